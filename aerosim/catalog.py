@@ -1,0 +1,210 @@
+"""The term catalog of the structured model: which gain multiplies which basis function (Eq. 14-31).
+
+This table is the one place that says what the model *is*. The model evaluation, its Jacobian, the
+JSBSim XML writer, the callback coupling and the identification all read it.
+
+Each coefficient is a sum of terms ``gain(M) * basis(state)`` (Eq. 31): the static and rotational
+terms of Eq. 20-21, the unsteady terms of Eq. 24/27/28 and the control terms of Eq. 29-30. The
+gain numbering follows ../shared/notes/terms.md and the paper's Table 1 (1 = uu static, 2 = uw,
+3 = ww, 5 = uq, 9 = delta_e linear, ...), so that ``F2sup^L`` of Table 1 is parameter ``Fsup`` of
+gain ``CL.F_uw``.
+
+Choices where the paper is ambiguous or inconsistent (each also noted in the term's ``note``):
+
+* Eq. 21 prints ``F^l_vq`` in C_l; it is the rotational gain ``G^l_vq`` (typo).
+* Eq. 30 writes ``delta^2`` for the lateral coefficients, which would break the oddness in the
+  lateral controls stated in Sec. III.A and V.A; the lateral terms use ``delta |delta|`` instead.
+* The longitudinal coefficients are even in delta_a and delta_r (Sec. V.A); they carry the
+  quadratic terms ``F_a3 delta_a^2`` and ``F_r3 delta_r^2`` (an interpretation of Eq. 30).
+* Eq. 29's exponent is n = 2 for C_D and n = 3 for C_L and C_m (as stated after Eq. 29).
+* The quadratic rate terms H of Eq. 13 are dropped, as the paper does from Eq. 14 on; the
+  elevator's effect on the lateral coefficients is left out, as in the paper.
+* Control deflections and the ``delta * alpha`` products use radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+COEFFICIENTS: tuple[str, ...] = ("CD", "CS", "CL", "Cl", "Cm", "Cn")
+LONGITUDINAL: tuple[str, ...] = ("CD", "CL", "Cm")
+LATERAL: tuple[str, ...] = ("CS", "Cl", "Cn")
+
+#: Table 1 superscripts of each coefficient.
+TABLE1_SUPERSCRIPT = {"CD": "D", "CS": "S", "CL": "L", "Cl": "l", "Cm": "m", "Cn": "n"}
+
+
+@dataclass(frozen=True)
+class Term:
+    """One addend of a coefficient: ``gain(Mach) * basis(state)``.
+
+    Attributes
+    ----------
+    coefficient : str
+        One of :data:`COEFFICIENTS`.
+    gain : str
+        The paper's gain symbol, e.g. ``F_uw`` (static), ``G_uq`` (rotational), ``A_1`` (alpha-dot),
+        ``F_e1`` (elevator).
+    number : int
+        The gain's number within its coefficient (../shared/notes/terms.md, Table 1 numbering).
+    basis : str
+        Key of the basis function in :data:`BASIS_FORMULAS`.
+    equation : str
+        Where the term comes from in the paper.
+    kind : str
+        ``static``, ``rotational``, ``unsteady`` or ``control``.
+    note : str
+        A typo or interpretation applied to this term, if any.
+    """
+
+    coefficient: str
+    gain: str
+    number: int
+    basis: str
+    equation: str
+    kind: str
+    note: str = ""
+
+    @property
+    def name(self) -> str:
+        """The gain's full name, e.g. ``CL.F_uw``."""
+        return f"{self.coefficient}.{self.gain}"
+
+    @property
+    def table1_symbol(self) -> str:
+        """Table 1 style symbol of the gain, e.g. ``F2^L`` (append ``0`` or ``sup`` for a parameter)."""
+        return f"F{self.number}^{TABLE1_SUPERSCRIPT[self.coefficient]}"
+
+
+#: Basis functions in words (the evaluating code is in :mod:`aerosim.basis`). Angles in rad;
+#: p, q, r, alphadot, betadot non-dimensional (hat) with the reference length L (Eq. 10, 25).
+BASIS_FORMULAS: dict[str, str] = {
+    "uu": "cos(alpha)^2 cos(beta)^2",
+    "uw": "cos(alpha) sin(alpha) cos(beta)^2",
+    "ww": "sin(alpha)^2 cos(beta)^2",
+    "vv": "sin(beta)^2",
+    "uq": "cos(alpha) cos(beta) q",
+    "wq": "sin(alpha) cos(beta) q",
+    "vr": "sin(beta) r",
+    "vp": "sin(beta) p",
+    "uv": "cos(alpha) sin(beta) cos(beta)",
+    "vw": "sin(alpha) sin(beta) cos(beta)",
+    "up": "cos(alpha) cos(beta) p",
+    "ur": "cos(alpha) cos(beta) r",
+    "vq": "sin(beta) q",
+    "wp": "sin(alpha) cos(beta) p",
+    "wr": "sin(alpha) cos(beta) r",
+    "A1": "sin(alpha) cos(beta) alphadot",
+    "A2": "cos(alpha) cos(beta) alphadot",
+    "B1": "cos(alpha) sin(beta) betadot",
+    "B2": "cos(beta) betadot",
+    "B3": "sin(alpha) sin(beta) betadot",
+    "de": "de",
+    "de_alpha": "de alpha",
+    "de2": "de^2",
+    "de3": "de^3",
+    "da": "da",
+    "da_alpha": "da alpha",
+    "da2": "da^2",
+    "da_absda": "da |da|",
+    "dr": "dr",
+    "dr_alpha": "dr alpha",
+    "dr2": "dr^2",
+    "dr_absdr": "dr |dr|",
+}
+
+
+def _longitudinal(c: str) -> list[Term]:
+    n = 2 if c == "CD" else 3
+    return [
+        Term(c, "F_uu", 1, "uu", "Eq. 20-21", "static"),
+        Term(c, "F_uw", 2, "uw", "Eq. 20-21", "static"),
+        Term(c, "F_ww", 3, "ww", "Eq. 20-21", "static"),
+        Term(c, "F_vv", 4, "vv", "Eq. 20-21", "static"),
+        Term(c, "G_uq", 5, "uq", "Eq. 20-21", "rotational"),
+        Term(c, "G_wq", 6, "wq", "Eq. 20-21", "rotational"),
+        Term(c, "G_vr", 7, "vr", "Eq. 20-21", "rotational"),
+        Term(c, "G_vp", 8, "vp", "Eq. 20-21", "rotational"),
+        Term(c, "F_e1", 9, "de", "Eq. 29", "control"),
+        Term(c, "F_e2", 10, "de_alpha", "Eq. 29", "control"),
+        Term(c, "F_e3", 11, f"de{n}", "Eq. 29", "control", f"exponent n = {n} as stated after Eq. 29"),
+        Term(c, "A_1", 12, "A1", "Eq. 24, 27", "unsteady"),
+        Term(c, "A_2", 13, "A2", "Eq. 24, 27", "unsteady"),
+        Term(c, "B_1", 14, "B1", "Eq. 24, 28", "unsteady"),
+        Term(c, "B_3", 15, "B3", "Eq. 24, 28", "unsteady"),
+        Term(c, "F_a3", 16, "da2", "Eq. 30", "control",
+             "longitudinal coefficients even in delta_a (Sec. V.A): delta_a^2"),
+        Term(c, "F_r3", 17, "dr2", "Eq. 30", "control",
+             "longitudinal coefficients even in delta_r (Sec. V.A): delta_r^2"),
+    ]
+
+
+def _lateral(c: str) -> list[Term]:
+    odd = "Eq. 30 prints delta^2; delta|delta| keeps the oddness of Sec. III.A"
+    return [
+        Term(c, "F_uv", 1, "uv", "Eq. 20-21", "static"),
+        Term(c, "F_vw", 2, "vw", "Eq. 20-21", "static"),
+        Term(c, "G_up", 3, "up", "Eq. 20-21", "rotational"),
+        Term(c, "G_ur", 4, "ur", "Eq. 20-21", "rotational"),
+        Term(c, "G_vq", 5, "vq", "Eq. 20-21", "rotational",
+             "Eq. 21 prints F^l_vq for C_l: the rotational gain G^l_vq" if c == "Cl" else ""),
+        Term(c, "G_wp", 6, "wp", "Eq. 20-21", "rotational"),
+        Term(c, "G_wr", 7, "wr", "Eq. 20-21", "rotational"),
+        Term(c, "B_2", 8, "B2", "Eq. 24, 28", "unsteady"),
+        Term(c, "F_a1", 9, "da", "Eq. 30", "control"),
+        Term(c, "F_a2", 10, "da_alpha", "Eq. 30", "control"),
+        Term(c, "F_a3", 11, "da_absda", "Eq. 30", "control", odd),
+        Term(c, "F_r1", 12, "dr", "Eq. 30", "control"),
+        Term(c, "F_r2", 13, "dr_alpha", "Eq. 30", "control"),
+        Term(c, "F_r3", 14, "dr_absdr", "Eq. 30", "control", odd),
+    ]
+
+
+def _build() -> tuple[Term, ...]:
+    terms: list[Term] = []
+    for c in COEFFICIENTS:
+        terms.extend(_longitudinal(c) if c in LONGITUDINAL else _lateral(c))
+    return tuple(terms)
+
+
+#: Every term of the model, grouped by coefficient in the order of :data:`COEFFICIENTS`.
+CATALOG: tuple[Term, ...] = _build()
+GAIN_NAMES: tuple[str, ...] = tuple(t.name for t in CATALOG)
+GAIN_INDEX: dict[str, int] = {name: i for i, name in enumerate(GAIN_NAMES)}
+
+
+def terms_of(coefficient: str) -> tuple[Term, ...]:
+    """The terms of one coefficient, in catalog order."""
+    if coefficient not in COEFFICIENTS:
+        raise KeyError(f"unknown coefficient {coefficient!r}; expected one of {', '.join(COEFFICIENTS)}")
+    return tuple(t for t in CATALOG if t.coefficient == coefficient)
+
+
+def term(name: str) -> Term:
+    """The term of a gain by its full name (``CL.F_uw``); the error lists close names."""
+    try:
+        return CATALOG[GAIN_INDEX[name]]
+    except KeyError:
+        import difflib
+
+        close = difflib.get_close_matches(name, GAIN_NAMES, n=3)
+        hint = f"; did you mean {', '.join(close)}?" if close else ""
+        raise KeyError(f"unknown gain {name!r}{hint}") from None
+
+
+def table1_gain(symbol: str) -> tuple[str, str]:
+    """Map a Table 1 parameter symbol such as ``F2sup^L`` or ``F10^D`` to (gain name, parameter).
+
+    ``F<k>0`` is the gain's ``F0`` and ``F<k>sup`` its ``Fsup``; ``k`` is the gain number.
+    """
+    import re
+
+    match = re.fullmatch(r"F(\d+?)(0|sup)\^([DSLlmn])", symbol)
+    if not match:
+        raise KeyError(f"not a Table 1 symbol: {symbol!r} (expected e.g. 'F2sup^L' or 'F10^D')")
+    number, which, sup = int(match.group(1)), match.group(2), match.group(3)
+    coef = {v: k for k, v in TABLE1_SUPERSCRIPT.items()}[sup]
+    for t in terms_of(coef):
+        if t.number == number:
+            return t.name, ("F0" if which == "0" else "Fsup")
+    raise KeyError(f"{symbol}: coefficient {coef} has no gain number {number}")

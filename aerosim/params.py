@@ -1,0 +1,269 @@
+"""Parameter sets of the structured model as data (JSON), with value, 1-sigma std and free flag.
+
+A parameter set holds, for every gain of :data:`aerosim.catalog.CATALOG`, the 12 parameters of
+Eq. 16-17 (:data:`aerosim.mach.PARAM_NAMES`). A parameter's full name is
+``<coefficient>.<gain>.<parameter>``, e.g. ``CL.F_uw.Fsup`` (Table 1's ``F2sup^L``).
+
+File format (``format: aerosim.parameters``, ``version: 1``)::
+
+    {
+      "format": "aerosim.parameters",
+      "version": 1,
+      "name": "FTB1 preflight",
+      "description": "...",
+      "gains": {
+        "CD.F_uu": {
+          "F0":   {"value": 0.059, "std": 0.006, "free": true},
+          "m":    {"value": 1.0,   "std": 0.0,   "free": false},
+          ... all 12 parameters ...
+        },
+        ... every gain of the catalog ...
+      }
+    }
+
+Every gain of the catalog must be present, with all 12 parameters, each with ``value`` (finite),
+``std`` (finite, >= 0) and ``free`` (boolean). Anything else is refused with a message naming the
+file and the field.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import numpy as np
+
+from .catalog import CATALOG, GAIN_INDEX, GAIN_NAMES, term
+from .errors import ParameterError
+from .fileio import atomic_write_json
+from .mach import N_PARAMS, NEUTRAL_SHAPE, PARAM_NAMES, check_mach_parameters
+
+FORMAT = "aerosim.parameters"
+VERSION = 1
+_PARAM_INDEX = {p: i for i, p in enumerate(PARAM_NAMES)}
+
+
+def split_name(name: str) -> tuple[int, int]:
+    """(gain index, parameter index) of a full parameter name such as ``CL.F_uw.Fsup``."""
+    gain, _, param = name.rpartition(".")
+    if not gain or param not in _PARAM_INDEX:
+        raise ParameterError(f"{name!r} is not a parameter name '<coefficient>.<gain>.<parameter>' "
+                             f"with parameter one of {', '.join(PARAM_NAMES)}")
+    try:
+        term(gain)
+    except KeyError as exc:
+        raise ParameterError(f"parameter {name!r}: {exc.args[0]}") from None
+    return GAIN_INDEX[gain], _PARAM_INDEX[param]
+
+
+def all_parameter_names() -> list[str]:
+    """Full names of all parameters, gain-major in catalog order."""
+    return [f"{g}.{p}" for g in GAIN_NAMES for p in PARAM_NAMES]
+
+
+@dataclass
+class ParameterSet:
+    """Values, 1-sigma standard deviations and free flags of every model parameter.
+
+    Attributes
+    ----------
+    values : ndarray, shape (G, 12)
+        Parameter values, rows in catalog order (:data:`aerosim.catalog.GAIN_NAMES`), columns in
+        the order of :data:`aerosim.mach.PARAM_NAMES`. Units: a gain's ``F0``/``Fsup`` carry the
+        unit of its coefficient per unit of its basis function (basis in rad, hat rates); the
+        shape parameters are dimensionless.
+    std : ndarray, shape (G, 12)
+        1-sigma uncertainty of each value (0 when unknown or fixed).
+    free : ndarray of bool, shape (G, 12)
+        Whether identification may change the parameter.
+    name, description : str
+        Human labels, kept in the file.
+    """
+
+    values: np.ndarray
+    std: np.ndarray
+    free: np.ndarray
+    name: str = ""
+    description: str = ""
+    source: str = field(default="", compare=False)
+
+    def __post_init__(self):
+        shape = (len(CATALOG), N_PARAMS)
+        self.values = np.array(self.values, dtype=float)
+        self.std = np.array(self.std, dtype=float)
+        self.free = np.array(self.free, dtype=bool)
+        for label, arr in (("values", self.values), ("std", self.std), ("free", self.free)):
+            if arr.shape != shape:
+                raise ParameterError(f"parameter set {label} must have shape {shape}, got {arr.shape}")
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def zeros(cls, name: str = "", description: str = "") -> "ParameterSet":
+        """A parameter set whose gains are all identically zero (F0 = Fsup = 0, neutral shape)."""
+        values = np.zeros((len(CATALOG), N_PARAMS))
+        for key, v in NEUTRAL_SHAPE.items():
+            values[:, _PARAM_INDEX[key]] = v
+        return cls(values, np.zeros_like(values), np.zeros(values.shape, bool), name, description)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], source: str = "<dict>") -> "ParameterSet":
+        """Build and validate a parameter set from the JSON structure of the module docstring."""
+        where = source
+        if not isinstance(data, Mapping):
+            raise ParameterError(f"{where}: top level must be a JSON object")
+        if data.get("format") != FORMAT:
+            raise ParameterError(f"{where}: field 'format' must be {FORMAT!r}, got {data.get('format')!r}")
+        if data.get("version") != VERSION:
+            raise ParameterError(f"{where}: field 'version' must be {VERSION}, got {data.get('version')!r}")
+        gains = data.get("gains")
+        if not isinstance(gains, Mapping):
+            raise ParameterError(f"{where}: field 'gains' missing or not an object")
+        unknown = [g for g in gains if g not in GAIN_INDEX]
+        if unknown:
+            details = []
+            for g in unknown[:5]:
+                try:
+                    term(g)
+                except KeyError as exc:
+                    details.append(exc.args[0])
+            raise ParameterError(f"{where}: gains: {'; '.join(details)}")
+        missing = [g for g in GAIN_NAMES if g not in gains]
+        if missing:
+            more = f" and {len(missing) - 5} more" if len(missing) > 5 else ""
+            raise ParameterError(f"{where}: gains: missing {', '.join(missing[:5])}{more}")
+        shape = (len(CATALOG), N_PARAMS)
+        values, std, free = np.zeros(shape), np.zeros(shape), np.zeros(shape, bool)
+        for gname, entry in gains.items():
+            gi = GAIN_INDEX[gname]
+            if not isinstance(entry, Mapping):
+                raise ParameterError(f"{where}: gains.{gname} must be an object of parameters")
+            extra = [k for k in entry if k not in _PARAM_INDEX]
+            if extra:
+                raise ParameterError(f"{where}: gains.{gname}: unknown parameter(s) {', '.join(extra)}; "
+                                     f"expected {', '.join(PARAM_NAMES)}")
+            for pname, pi in _PARAM_INDEX.items():
+                fld = f"{where}: gains.{gname}.{pname}"
+                if pname not in entry:
+                    raise ParameterError(f"{fld}: missing")
+                p = entry[pname]
+                if not isinstance(p, Mapping):
+                    raise ParameterError(f"{fld}: must be an object with value, std, free")
+                for key in ("value", "std", "free"):
+                    if key not in p:
+                        raise ParameterError(f"{fld}.{key}: missing")
+                extra = [k for k in p if k not in ("value", "std", "free")]
+                if extra:
+                    raise ParameterError(f"{fld}: unknown field(s) {', '.join(extra)}")
+                for key in ("value", "std"):
+                    v = p[key]
+                    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                        raise ParameterError(f"{fld}.{key}: must be a finite number, got {v!r}")
+                if p["std"] < 0:
+                    raise ParameterError(f"{fld}.std: must be >= 0, got {p['std']!r}")
+                if not isinstance(p["free"], bool):
+                    raise ParameterError(f"{fld}.free: must be true or false, got {p['free']!r}")
+                values[gi, pi], std[gi, pi], free[gi, pi] = p["value"], p["std"], p["free"]
+        pset = cls(values, std, free, str(data.get("name", "")), str(data.get("description", "")), source)
+        pset.validate(where)
+        return pset
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> "ParameterSet":
+        """Load and validate a parameter-set JSON file."""
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ParameterError(f"{path}: cannot read parameter file ({exc.strerror})") from None
+        try:
+            data = json.loads(text, parse_constant=lambda c: float(c))
+        except json.JSONDecodeError as exc:
+            raise ParameterError(f"{path}: not valid JSON (line {exc.lineno}, column {exc.colno}: "
+                                 f"{exc.msg})") from None
+        return cls.from_dict(data, source=str(path))
+
+    # ------------------------------------------------------------------ output
+    def to_dict(self) -> dict:
+        """The JSON structure of the module docstring."""
+        gains = {}
+        for gi, gname in enumerate(GAIN_NAMES):
+            gains[gname] = {p: {"value": float(self.values[gi, pi]), "std": float(self.std[gi, pi]),
+                                "free": bool(self.free[gi, pi])}
+                            for pi, p in enumerate(PARAM_NAMES)}
+        return {"format": FORMAT, "version": VERSION, "name": self.name,
+                "description": self.description, "gains": gains}
+
+    def save(self, path: str | os.PathLike) -> Path:
+        """Validate, then write the set to ``path`` atomically (temporary file, then rename)."""
+        self.validate(str(path))
+        return atomic_write_json(path, self.to_dict())
+
+    # ------------------------------------------------------------------ checks and access
+    def validate(self, where: str = "parameter set") -> None:
+        """Refuse non-finite entries and gains for which Eq. 16 is undefined on Mach [0, 3]."""
+        for label, arr in (("value", self.values), ("std", self.std)):
+            bad = np.argwhere(~np.isfinite(arr))
+            if bad.size:
+                gi, pi = bad[0]
+                raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.{label} not finite")
+        neg = np.argwhere(self.std < 0)
+        if neg.size:
+            gi, pi = neg[0]
+            raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.std negative")
+        try:
+            check_mach_parameters(self.values, names=GAIN_NAMES)
+        except ParameterError as exc:
+            raise ParameterError(f"{where}: {exc}") from None
+
+    def copy(self) -> "ParameterSet":
+        return ParameterSet(self.values.copy(), self.std.copy(), self.free.copy(),
+                            self.name, self.description, self.source)
+
+    def value(self, name: str) -> float:
+        gi, pi = split_name(name)
+        return float(self.values[gi, pi])
+
+    def set(self, name: str, value: float | None = None, std: float | None = None,
+            free: bool | None = None) -> "ParameterSet":
+        """Set a parameter's value, std and/or free flag in place; returns self for chaining."""
+        gi, pi = split_name(name)
+        if value is not None:
+            self.values[gi, pi] = value
+        if std is not None:
+            self.std[gi, pi] = std
+        if free is not None:
+            self.free[gi, pi] = free
+        return self
+
+    def set_gain(self, gain: str, **params: float) -> "ParameterSet":
+        """Set several parameters of one gain, e.g. ``set_gain('CL.F_uw', F0=4.41, Fsup=8.14)``."""
+        for pname, v in params.items():
+            self.set(f"{gain}.{pname}", v)
+        return self
+
+    def names(self, which: Iterable[tuple[int, int]] | None = None) -> list[str]:
+        if which is None:
+            return all_parameter_names()
+        return [f"{GAIN_NAMES[g]}.{PARAM_NAMES[p]}" for g, p in which]
+
+    @property
+    def free_indices(self) -> np.ndarray:
+        """(k, 2) array of (gain, parameter) indices of the free parameters, gain-major."""
+        return np.argwhere(self.free)
+
+    @property
+    def free_names(self) -> list[str]:
+        return self.names(map(tuple, self.free_indices))
+
+    def free_vector(self) -> np.ndarray:
+        return self.values[self.free]
+
+    def with_free_vector(self, vector: np.ndarray) -> "ParameterSet":
+        """A copy with the free parameters (in :attr:`free_names` order) replaced by ``vector``."""
+        out = self.copy()
+        out.values[self.free] = np.asarray(vector, dtype=float)
+        return out

@@ -1,0 +1,84 @@
+"""Figures (matplotlib, Agg backend) and machine-readable summaries.
+
+Figures read from result objects and never recompute a model result of their own; every figure is
+written atomically (rendered to memory, then written through :mod:`aerosim.fileio`).
+"""
+
+from __future__ import annotations
+
+import io
+import os
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from .fileio import atomic_write_bytes
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save_figure(fig, path: str | os.PathLike, dpi: int = 110) -> Path:
+    """Render ``fig`` to PNG in memory, write it atomically, close it."""
+    plt = _pyplot()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    return atomic_write_bytes(path, buf.getvalue())
+
+
+#: The derivatives a flight-test engineer looks at first, as (gain, label) pairs (paper Figs. 5-8).
+MAIN_GAINS: tuple[tuple[str, str], ...] = (
+    ("CD.F_uu", r"$C_{D0}=F^D_{uu}$"), ("CD.F_uw", r"$C_{D\alpha}=F^D_{uw}$"),
+    ("CD.F_ww", r"$F^D_{ww}$"), ("CL.F_uu", r"$C_{L0}=F^L_{uu}$"),
+    ("CL.F_uw", r"$C_{L\alpha}=F^L_{uw}$ [1/rad]"), ("CL.F_ww", r"$F^L_{ww}$"),
+    ("Cm.F_uu", r"$C_{m0}=F^m_{uu}$"), ("Cm.F_uw", r"$C_{m\alpha}=F^m_{uw}$ [1/rad]"),
+    ("Cm.G_uq", r"$C_{mq}=G^m_{uq}$"), ("CL.F_e1", r"$C_{L\delta_e}=F^L_{e1}$ [1/rad]"),
+    ("Cm.F_e1", r"$C_{m\delta_e}=F^m_{e1}$ [1/rad]"), ("CS.F_uv", r"$C_{S\beta}=F^S_{uv}$ [1/rad]"),
+    ("Cl.F_uv", r"$C_{l\beta}=F^l_{uv}$ [1/rad]"), ("Cn.F_uv", r"$C_{n\beta}=F^n_{uv}$ [1/rad]"),
+    ("Cl.G_up", r"$C_{lp}=G^l_{up}$"), ("Cn.G_ur", r"$C_{nr}=G^n_{ur}$"),
+)
+
+
+def plot_characteristic_functions(mach: np.ndarray, curves: Sequence[tuple[str, np.ndarray, np.ndarray | None]],
+                                  gains: Iterable[tuple[str, str]], gain_index: dict[str, int]):
+    """Characteristic functions against Mach (the paper's Figs. 5-8), one panel per gain.
+
+    Parameters
+    ----------
+    mach : (N,) Mach grid [-]
+    curves : list of (label, values (N, G), 1-sigma (N, G) or None) — one line (and band) per set
+    gains : (gain name, axis label) pairs to draw
+    gain_index : gain name -> column of ``values``
+    """
+    plt = _pyplot()
+    gains = list(gains)
+    ncol = 4
+    nrow = int(np.ceil(len(gains) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.4 * ncol, 2.5 * nrow), sharex=True, squeeze=False)
+    for ax, (gain, label) in zip(axes.ravel(), gains):
+        k = gain_index[gain]
+        for name, values, sigma in curves:
+            line, = ax.plot(mach, values[:, k], label=name, lw=1.4)
+            if sigma is not None:
+                ax.fill_between(mach, values[:, k] - sigma[:, k], values[:, k] + sigma[:, k],
+                                color=line.get_color(), alpha=0.2, lw=0)
+        ax.set_title(label, fontsize=9)
+        ax.axvline(1.0, color="0.7", lw=0.6, ls=":")
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    for ax in axes.ravel()[len(gains):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("Mach [-]", fontsize=8)
+    axes.ravel()[0].legend(fontsize=7)
+    fig.suptitle("Characteristic functions of the structured model (Eq. 16) vs Mach", fontsize=11)
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,267 @@
+"""Vehicle description (``vehicle.toml``): geometry, mass, inertia, surfaces, control mixing, sensors.
+
+Units in the file are carried by the key names (``_m``, ``_kg``, ``_kg_m2``, ``_deg``, ``_s``,
+``_hz``); :class:`Vehicle` holds SI and radians only. Positions are given in the *structural frame*
+used by JSBSim: x aft from the nose, y right, z up, in metres. :meth:`Vehicle.to_body` turns a
+structural position into a body-axis offset from the centre of gravity (x forward, y right, z down).
+
+The control mixing maps surface positions to the model's pseudo-controls (Eq. 29-30)::
+
+    [controls.de]            # symmetric elevon = elevator
+    elevon_left = 0.5
+    elevon_right = 0.5
+
+so ``de = 0.5 elevon_left + 0.5 elevon_right``. Any vehicle with named surfaces (elevator, ailerons,
+rudder, elevons) is described the same way.
+"""
+
+from __future__ import annotations
+
+import os
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from .errors import VehicleError
+
+PSEUDO_CONTROLS = ("de", "da", "dr")
+
+
+@dataclass(frozen=True)
+class Surface:
+    """A control surface with position limits and a first-order, rate-limited actuator.
+
+    Attributes
+    ----------
+    name : str
+    min_rad, max_rad : float — position limits [rad]
+    tau_s : float — actuator time constant [s] (0: ideal)
+    rate_limit_rad_s : float — actuator rate limit [rad/s] (inf: none)
+    """
+
+    name: str
+    min_rad: float
+    max_rad: float
+    tau_s: float
+    rate_limit_rad_s: float
+
+
+@dataclass(frozen=True)
+class Sensor:
+    """A sensor package: where it sits, how fast it samples and how noisy its channels are.
+
+    Attributes
+    ----------
+    name : str
+    position_m : ndarray (3,) — structural frame [m]
+    rate_hz : float — sample rate [Hz]
+    noise : dict — channel name (unit-suffixed, e.g. ``q_rad_s``) → 1-sigma noise in that unit
+    """
+
+    name: str
+    position_m: np.ndarray
+    rate_hz: float
+    noise: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """Everything about a vehicle except its aerodynamics.
+
+    Attributes
+    ----------
+    name : str — also the JSBSim model name
+    area_m2 : float — reference area S of Eq. 9 [m^2]
+    length_m : float — reference length L of Eq. 9-10 [m]
+    span_m : float — wing span b [m]
+    mrp_m : ndarray (3,) — moment reference point, structural frame [m]
+    mass_kg : float
+    cg_m : ndarray (3,) — centre of gravity, structural frame [m]
+    inertia_kg_m2 : ndarray (3, 3) — body-axis inertia tensor about the CG,
+        [[Ixx, 0, -Ixz], [0, Iyy, 0], [-Ixz, 0, Izz]] with Ixz = integral of x z dm
+    ixz_kg_m2 : float — the product of inertia Ixz as given in the file
+    surfaces : tuple of Surface
+    mixing : dict — pseudo-control ('de', 'da', 'dr') → {surface name: weight}
+    sensors : tuple of Sensor
+    source : str — the file it was read from
+    """
+
+    name: str
+    area_m2: float
+    length_m: float
+    span_m: float
+    mrp_m: np.ndarray
+    mass_kg: float
+    cg_m: np.ndarray
+    ixx_kg_m2: float
+    iyy_kg_m2: float
+    izz_kg_m2: float
+    ixz_kg_m2: float
+    surfaces: tuple[Surface, ...]
+    mixing: dict[str, dict[str, float]]
+    sensors: tuple[Sensor, ...] = ()
+    description: str = ""
+    source: str = ""
+
+    @property
+    def inertia_kg_m2(self) -> np.ndarray:
+        return np.array([[self.ixx_kg_m2, 0.0, -self.ixz_kg_m2],
+                         [0.0, self.iyy_kg_m2, 0.0],
+                         [-self.ixz_kg_m2, 0.0, self.izz_kg_m2]])
+
+    def to_body(self, position_m) -> np.ndarray:
+        """Body-axis offset (x fwd, y right, z down) [m] of a structural-frame position from the CG."""
+        d = np.asarray(position_m, float) - self.cg_m
+        return np.array([-d[0], d[1], -d[2]])
+
+    def surface(self, name: str) -> Surface:
+        for s in self.surfaces:
+            if s.name == name:
+                return s
+        raise VehicleError(f"{self.source or self.name}: no surface named {name!r}; "
+                           f"surfaces are {', '.join(s.name for s in self.surfaces)}")
+
+    def pseudo_controls(self, positions: Mapping[str, Any]) -> dict[str, np.ndarray]:
+        """Model controls (de, da, dr) [rad] from surface positions [rad] via the mixing table."""
+        out = {}
+        for ctrl in PSEUDO_CONTROLS:
+            total = 0.0
+            for surf, w in self.mixing.get(ctrl, {}).items():
+                total = total + w * np.asarray(positions[surf], float)
+            out[ctrl] = total
+        return out
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> "Vehicle":
+        """Read and validate a vehicle.toml (a file or a vehicle folder holding one)."""
+        path = Path(path)
+        if path.is_dir():
+            path = path / "vehicle.toml"
+        try:
+            with open(path, "rb") as handle:
+                data = tomllib.load(handle)
+        except OSError as exc:
+            raise VehicleError(f"{path}: cannot read vehicle file ({exc.strerror})") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise VehicleError(f"{path}: not valid TOML ({exc})") from None
+        return cls.from_dict(data, source=str(path))
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], source: str = "<dict>") -> "Vehicle":
+        r = _Reader(data, source)
+        name = r.string("vehicle.name")
+        if not name.replace("_", "").replace("-", "").isalnum():
+            raise VehicleError(f"{source}: field vehicle.name must be letters, digits, '-' or '_' "
+                               f"(it names the JSBSim model), got {name!r}")
+        surfaces = []
+        seen = set()
+        for i, s in enumerate(r.table_list("surfaces")):
+            sr = _Reader(s, source, prefix=f"surfaces[{i}].")
+            sname = sr.string("name")
+            if sname in seen:
+                raise VehicleError(f"{source}: surfaces[{i}].name {sname!r} appears twice")
+            seen.add(sname)
+            lo, hi = sr.number("min_deg"), sr.number("max_deg")
+            if not lo < hi:
+                raise VehicleError(f"{source}: surfaces[{i}] ({sname}): min_deg must be < max_deg")
+            tau = sr.number("tau_s", minimum=0.0)
+            rate = sr.number("rate_limit_deg_s", minimum=0.0, strict=True, default=float("inf"))
+            surfaces.append(Surface(sname, np.radians(lo), np.radians(hi), tau, np.radians(rate)))
+        controls = data.get("controls", {})
+        if not isinstance(controls, Mapping):
+            raise VehicleError(f"{source}: field controls must be a table")
+        mixing: dict[str, dict[str, float]] = {}
+        for ctrl, weights in controls.items():
+            if ctrl not in PSEUDO_CONTROLS:
+                raise VehicleError(f"{source}: controls.{ctrl}: unknown pseudo-control; expected "
+                                   f"{', '.join(PSEUDO_CONTROLS)}")
+            if not isinstance(weights, Mapping):
+                raise VehicleError(f"{source}: controls.{ctrl} must be a table of surface = weight")
+            mixing[ctrl] = {}
+            for surf, w in weights.items():
+                if surf not in seen:
+                    raise VehicleError(f"{source}: controls.{ctrl}.{surf}: no such surface "
+                                       f"(surfaces: {', '.join(sorted(seen))})")
+                if isinstance(w, bool) or not isinstance(w, (int, float)) or not np.isfinite(w):
+                    raise VehicleError(f"{source}: controls.{ctrl}.{surf} must be a finite number")
+                mixing[ctrl][surf] = float(w)
+        sensors = []
+        for i, s in enumerate(r.table_list("sensors", required=False)):
+            sr = _Reader(s, source, prefix=f"sensors[{i}].")
+            noise = s.get("noise", {})
+            if not isinstance(noise, Mapping):
+                raise VehicleError(f"{source}: sensors[{i}].noise must be a table")
+            nr = _Reader(noise, source, prefix=f"sensors[{i}].noise.")
+            sensors.append(Sensor(sr.string("name"), sr.vector("position_m"),
+                                  sr.number("rate_hz", minimum=0.0, strict=True),
+                                  {k: nr.number(k, minimum=0.0) for k in noise}))
+        return cls(
+            name=name,
+            description=str(data.get("vehicle", {}).get("description", "")),
+            area_m2=r.number("reference.area_m2", minimum=0.0, strict=True),
+            length_m=r.number("reference.length_m", minimum=0.0, strict=True),
+            span_m=r.number("reference.span_m", minimum=0.0, strict=True),
+            mrp_m=r.vector("reference.mrp_m"),
+            mass_kg=r.number("mass.mass_kg", minimum=0.0, strict=True),
+            cg_m=r.vector("mass.cg_m"),
+            ixx_kg_m2=r.number("mass.ixx_kg_m2", minimum=0.0, strict=True),
+            iyy_kg_m2=r.number("mass.iyy_kg_m2", minimum=0.0, strict=True),
+            izz_kg_m2=r.number("mass.izz_kg_m2", minimum=0.0, strict=True),
+            ixz_kg_m2=r.number("mass.ixz_kg_m2", default=0.0),
+            surfaces=tuple(surfaces), mixing=mixing, sensors=tuple(sensors), source=source)
+
+
+class _Reader:
+    """Typed access to nested TOML fields with errors that name the file and the dotted field."""
+
+    def __init__(self, data: Mapping[str, Any], source: str, prefix: str = ""):
+        self.data, self.source, self.prefix = data, source, prefix
+
+    def _get(self, dotted: str, default: Any = None, required: bool = True):
+        node: Any = self.data
+        for part in dotted.split("."):
+            if not isinstance(node, Mapping) or part not in node:
+                if not required or default is not None:
+                    return default
+                raise VehicleError(f"{self.source}: field {self.prefix}{dotted} missing")
+            node = node[part]
+        return node
+
+    def string(self, dotted: str) -> str:
+        v = self._get(dotted)
+        if not isinstance(v, str) or not v:
+            raise VehicleError(f"{self.source}: field {self.prefix}{dotted} must be a non-empty string")
+        return v
+
+    def number(self, dotted: str, minimum: float | None = None, strict: bool = False,
+               default: float | None = None) -> float:
+        v = self._get(dotted, default=default)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or np.isnan(v):
+            raise VehicleError(f"{self.source}: field {self.prefix}{dotted} must be a number, got {v!r}")
+        if not np.isfinite(v) and v is not default:
+            raise VehicleError(f"{self.source}: field {self.prefix}{dotted} must be finite")
+        if minimum is not None and (v < minimum or (strict and v == minimum)):
+            op = ">" if strict else ">="
+            raise VehicleError(f"{self.source}: field {self.prefix}{dotted} must be {op} {minimum:g}, got {v!r}")
+        return float(v)
+
+    def vector(self, dotted: str) -> np.ndarray:
+        v = self._get(dotted)
+        if (not isinstance(v, list) or len(v) != 3
+                or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)
+                or not np.all(np.isfinite(v))):
+            raise VehicleError(f"{self.source}: field {self.prefix}{dotted} must be 3 finite numbers "
+                               f"[x, y, z] in metres, got {v!r}")
+        return np.array(v, dtype=float)
+
+    def table_list(self, dotted: str, required: bool = True) -> list:
+        v = self._get(dotted, required=required)
+        if v is None:
+            return []
+        if not isinstance(v, list) or not all(isinstance(x, Mapping) for x in v):
+            raise VehicleError(f"{self.source}: field {self.prefix}{dotted} must be an array of tables "
+                               f"([[{dotted}]])")
+        return v

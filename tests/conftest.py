@@ -1,0 +1,57 @@
+"""Shared fixtures: the shipped FTB1 vehicle and parameter set, and a fully populated random set."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from aerosim import ParameterSet, StructuredAeroModel
+from aerosim.mach import PARAM_NAMES
+
+ROOT = Path(__file__).resolve().parents[1]
+FTB1 = ROOT / "aircraft" / "ftb1"
+
+
+def random_parameter_set(seed: int = 0) -> ParameterSet:
+    """Every gain non-zero, with valid but non-trivial shapes (exercises every term)."""
+    rng = np.random.default_rng(seed)
+    p = ParameterSet.zeros(name=f"random {seed}")
+    g = p.values.shape[0]
+    col = {n: i for i, n in enumerate(PARAM_NAMES)}
+    p.values[:, col["F0"]] = rng.normal(0.0, 1.0, g)
+    p.values[:, col["Fsup"]] = rng.normal(0.0, 1.0, g)
+    p.values[:, col["m"]] = rng.uniform(0.2, 1.5, g)
+    p.values[:, col["eps"]] = rng.uniform(0.1, 2.0, g)
+    p.values[:, col["h1"]] = rng.uniform(0.0, 0.5, g)
+    p.values[:, col["h2"]] = rng.uniform(0.0, 0.3, g)
+    p.values[:, col["xi"]] = rng.uniform(1.0, 4.0, g)
+    p.values[:, col["g1"]] = rng.uniform(-0.3, 0.5, g)
+    p.values[:, col["y1"]] = rng.uniform(0.5, 3.0, g)
+    p.values[:, col["g2"]] = rng.uniform(0.0, 1.0, g)
+    p.values[:, col["y2"]] = rng.uniform(0.5, 3.0, g)
+    p.values[:, col["h"]] = rng.uniform(3.0, 15.0, g)
+    p.free[:] = True
+    p.validate()
+    return p
+
+
+@pytest.fixture(scope="session")
+def preflight() -> ParameterSet:
+    return ParameterSet.load(FTB1 / "params" / "preflight.json")
+
+
+@pytest.fixture(scope="session")
+def preflight_model(preflight) -> StructuredAeroModel:
+    return StructuredAeroModel(preflight)
+
+
+@pytest.fixture(scope="session")
+def random_params() -> ParameterSet:
+    return random_parameter_set(0)
+
+
+@pytest.fixture(scope="session")
+def random_model(random_params) -> StructuredAeroModel:
+    return StructuredAeroModel(random_params)
