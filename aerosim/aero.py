@@ -334,9 +334,10 @@ class StructuredAeroModel:
         M2 = mach * mach
         N = eps + m * (1.0 + h1 * M2 + h2 * (M2 * mach))
         omx = 1.0 - np.exp(xi * lnM)
-        t = np.tanh(h * (1.0 - mach))
-        gain = (0.5 * F0) * (1.0 + t) * np.sqrt(N / (eps + m * omx * omx)) \
-            + (0.5 * Fsup) * (1.0 - t) * (1.0 + g1 * np.exp(y1 * lnM)) / (1.0 + g2 * np.exp(y2 * lnM))
+        e = np.exp(np.minimum((2.0 * (mach - 1.0)) * h, 700.0))
+        h_sub = 1.0 / (1.0 + e)
+        gain = F0 * h_sub * np.sqrt(N / (eps + m * omx * omx)) \
+            + Fsup * (e * h_sub) * (1.0 + g1 * np.exp(y1 * lnM)) / (1.0 + g2 * np.exp(y2 * lnM))
         ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
         cacb, sacb = ca * cb, sa * cb
         b = (cacb * cacb, cacb * sacb, sacb * sacb, sb * sb,

@@ -10,7 +10,10 @@ the flight Mach number of the form of Eq. 16,
                    + F_{sup} H_{sup}(M) \\frac{1 + g_1 M^{y_1}}{1 + g_2 M^{y_2}},
 
 with the sigmoids of Eq. 17, :math:`H_{sub} = (\\tanh h(1-M) + 1)/2` and
-:math:`H_{sup} = (\\tanh h(M-1) + 1)/2 = 1 - H_{sub}`.
+:math:`H_{sup} = (\\tanh h(M-1) + 1)/2 = 1 - H_{sub}`. They are evaluated in the exactly equal
+logistic form :math:`H_{sub} = 1/(1+e)`, :math:`H_{sup} = e/(1+e)` with :math:`e = \\exp 2h(M-1)`,
+which keeps full relative precision where one of them is tiny (``(1 - tanh)/2`` does not) and
+needs only ``exp``, which JSBSim's function language has (it has no ``tanh``).
 
 One gain carries the 11 parameters of Eq. 16 plus its own transonic sharpness ``h``: the 12
 parameters of :data:`PARAM_NAMES`, in that order, form the last axis of every parameter array here.
@@ -46,6 +49,7 @@ NEUTRAL_SHAPE = {"m": 0.0, "eps": 1.0, "h1": 0.0, "h2": 0.0, "xi": 2.0,
 VALID_MACH_RANGE = (0.0, 3.0)
 
 _TINY_MACH = 1e-300  # ln(0) stand-in: exp(y * ln(1e-300)) underflows to 0 for any y > 0.4
+_MAX_EXP = 700.0     # exp(700) is finite: the logistic form of Eq. 17 never meets inf/inf
 
 
 def _split(theta: np.ndarray):
@@ -68,7 +72,6 @@ class _Parts:
     N: np.ndarray      # eps + m P
     D: np.ndarray      # eps + m (1 - M^xi)^2
     S: np.ndarray      # sqrt(N / D)
-    t: np.ndarray      # tanh(h (1 - M))
     Hsub: np.ndarray
     Hsup: np.ndarray
     My1: np.ndarray
@@ -89,14 +92,14 @@ def _parts(mach: np.ndarray, theta: np.ndarray) -> _Parts:
     one_minus = 1.0 - Mxi
     D = eps + m * one_minus * one_minus
     S = np.sqrt(N / D)
-    t = np.tanh(h * (1.0 - M))
-    Hsub = 0.5 * (1.0 + t)
-    Hsup = 0.5 * (1.0 - t)
+    e = np.exp(np.minimum(2.0 * h * (M - 1.0), _MAX_EXP))
+    Hsub = 1.0 / (1.0 + e)
+    Hsup = e * Hsub
     My1 = np.exp(y1 * lnM)
     My2 = np.exp(y2 * lnM)
     den = 1.0 + g2 * My2
     R = (1.0 + g1 * My1) / den
-    return _Parts(lnM, M2, M3, Mxi, P, N, D, S, t, Hsub, Hsup, My1, My2, den, R)
+    return _Parts(lnM, M2, M3, Mxi, P, N, D, S, Hsub, Hsup, My1, My2, den, R)
 
 
 def _broadcast_mach(mach, theta) -> tuple[np.ndarray, np.ndarray]:
@@ -156,7 +159,8 @@ def mach_function_jacobian(mach, theta) -> tuple[np.ndarray, np.ndarray]:
     :math:`\\partial T_1/\\partial h_1 = T_1 m M^2/(2N)`,
     :math:`\\partial T_1/\\partial\\xi = T_1 m (1-M^\\xi) M^\\xi \\ln M / D`,
     :math:`\\partial T_2/\\partial g_2 = -T_2 M^{y_2}/(1+g_2M^{y_2})`, and
-    :math:`\\partial H_{sub}/\\partial h = -\\partial H_{sup}/\\partial h = (1-M)(1-\\tanh^2)/2`.
+    :math:`\\partial H_{sub}/\\partial h = -\\partial H_{sup}/\\partial h = (1-M)(1-\\tanh^2)/2
+    = 2(1-M) H_{sub} H_{sup}`.
     """
     mach, theta = _broadcast_mach(mach, theta)
     F0, m, eps, h1, h2, xi, Fsup, g1, y1, g2, y2, h = _split(theta)
@@ -181,7 +185,7 @@ def mach_function_jacobian(mach, theta) -> tuple[np.ndarray, np.ndarray]:
     T2_over_den = T2 / p.den
     jac[..., I_G2] = -T2_over_den * p.My2
     jac[..., I_Y2] = -T2_over_den * g2 * p.My2 * p.lnM
-    dHsub_dh = 0.5 * (1.0 - mach) * (1.0 - p.t * p.t)
+    dHsub_dh = 2.0 * (1.0 - mach) * p.Hsub * p.Hsup  # = (1 - M)(1 - tanh^2)/2
     jac[..., I_H] = dHsub_dh * (F0 * p.S - Fsup * p.R)
     return value, jac
 
@@ -212,8 +216,8 @@ class GainSet:
         col = lambda idx, k: np.ascontiguousarray(theta[idx, k])  # noqa: E731
         self._sub_cols = [col(self._sub, k) for k in (I_F0, I_M, I_EPS, I_H1, I_H2, I_XI, I_H)]
         self._sup_cols = [col(self._sup, k) for k in (I_FSUP, I_G1, I_Y1, I_G2, I_Y2, I_H)]
-        self._sub_cols[0] = 0.5 * self._sub_cols[0]
-        self._sup_cols[0] = 0.5 * self._sup_cols[0]
+        self._sub_cols[-1] = 2.0 * self._sub_cols[-1]  # 2h of the logistic form
+        self._sup_cols[-1] = 2.0 * self._sup_cols[-1]
 
     def values(self, mach) -> np.ndarray:
         """Eq. 16 for every gain at every Mach: shape (N, G)."""
@@ -226,16 +230,17 @@ class GainSet:
 
     def _values_into(self, M: np.ndarray, out: np.ndarray) -> None:
         lnM = np.log(np.maximum(M, _TINY_MACH))
+        Mm1 = M - 1.0
         if self._sub.size:
-            half_F0, m, eps, h1, h2, xi, h = self._sub_cols
+            F0, m, eps, h1, h2, xi, two_h = self._sub_cols
             M2 = M * M
             omx = 1.0 - np.exp(xi * lnM)
             root = np.sqrt((eps + m * (1.0 + h1 * M2 + h2 * (M2 * M))) / (eps + m * omx * omx))
-            out[:, self._sub] = half_F0 * (1.0 + np.tanh(h * (1.0 - M))) * root
+            out[:, self._sub] = F0 * root / (1.0 + np.exp(np.minimum(two_h * Mm1, _MAX_EXP)))
         if self._sup.size:
-            half_Fsup, g1, y1, g2, y2, h = self._sup_cols
+            Fsup, g1, y1, g2, y2, two_h = self._sup_cols
             ratio = (1.0 + g1 * np.exp(y1 * lnM)) / (1.0 + g2 * np.exp(y2 * lnM))
-            out[:, self._sup] += half_Fsup * (1.0 - np.tanh(h * (1.0 - M))) * ratio
+            out[:, self._sup] += Fsup * ratio / (1.0 + np.exp(np.minimum(-two_h * Mm1, _MAX_EXP)))
 
     def jacobian(self, mach) -> tuple[np.ndarray, np.ndarray]:
         """Eq. 16 and its derivatives: shapes (N, G) and (N, G, 12); see :func:`mach_function_jacobian`."""
