@@ -1,0 +1,102 @@
+"""Flight data: time series with canonical, unit-suffixed channel names (DESIGN.md, *Units*).
+
+:class:`FlightData` wraps a pandas DataFrame whose ``time_s`` column is strictly increasing and
+whose other columns are channels of :data:`CHANNELS` (or surface positions ``<surface>_rad``).
+Simulations, synthetic flights and imported flight logs all arrive as one.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from .errors import AerosimError
+from .fileio import atomic_write_text
+
+#: Canonical channels: name -> (unit, description). Body axes x fwd, y right, z down.
+CHANNELS: dict[str, tuple[str, str]] = {
+    "time_s": ("s", "time"),
+    "h_m": ("m", "altitude above sea level"),
+    "h_agl_m": ("m", "height above ground"),
+    "lat_rad": ("rad", "geodetic latitude"),
+    "lon_rad": ("rad", "longitude"),
+    "tas_m_s": ("m/s", "true airspeed"),
+    "mach": ("-", "Mach number"),
+    "qbar_pa": ("Pa", "dynamic pressure"),
+    "alpha_rad": ("rad", "angle of attack"),
+    "beta_rad": ("rad", "sideslip angle"),
+    "alphadot_rad_s": ("rad/s", "rate of change of alpha"),
+    "betadot_rad_s": ("rad/s", "rate of change of beta"),
+    "p_rad_s": ("rad/s", "body roll rate"),
+    "q_rad_s": ("rad/s", "body pitch rate"),
+    "r_rad_s": ("rad/s", "body yaw rate"),
+    "phi_rad": ("rad", "bank angle"),
+    "theta_rad": ("rad", "pitch angle"),
+    "psi_rad": ("rad", "heading"),
+    "ax_m_s2": ("m/s^2", "specific force along body x at the CG (what an accelerometer reads)"),
+    "ay_m_s2": ("m/s^2", "specific force along body y at the CG"),
+    "az_m_s2": ("m/s^2", "specific force along body z at the CG"),
+    "de_rad": ("rad", "elevator pseudo-control (symmetric elevon)"),
+    "da_rad": ("rad", "aileron pseudo-control (differential elevon)"),
+    "dr_rad": ("rad", "rudder pseudo-control"),
+    "CD": ("-", "drag coefficient (wind axes, Eq. 9)"),
+    "CS": ("-", "side-force coefficient (wind axes, Eq. 9: positive left)"),
+    "CL": ("-", "lift coefficient (wind axes)"),
+    "Cl": ("-", "rolling-moment coefficient (body axes, about the MRP)"),
+    "Cm": ("-", "pitching-moment coefficient"),
+    "Cn": ("-", "yawing-moment coefficient"),
+}
+
+#: Initial-condition channels, in the order JSBSim needs them set (../shared/notes/jsbsim.md).
+IC_ORDER: tuple[str, ...] = ("lat_rad", "lon_rad", "h_m", "mach", "tas_m_s", "alpha_rad", "beta_rad",
+                             "phi_rad", "theta_rad", "psi_rad", "p_rad_s", "q_rad_s", "r_rad_s")
+
+
+@dataclass
+class FlightData:
+    """A validated time series of canonical channels.
+
+    Attributes
+    ----------
+    frame : DataFrame — a ``time_s`` column and one column per channel, SI units
+    meta : dict — free-form provenance (source, coupling, vehicle, ...)
+    """
+
+    frame: pd.DataFrame
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.validate()
+
+    def validate(self, source: str = "flight data") -> None:
+        f = self.frame
+        if "time_s" not in f.columns:
+            raise AerosimError(f"{source}: no 'time_s' column")
+        t = f["time_s"].to_numpy(float)
+        if not np.all(np.isfinite(t)):
+            raise AerosimError(f"{source}: 'time_s' not finite at row {int(np.flatnonzero(~np.isfinite(t))[0])}")
+        bad = np.flatnonzero(np.diff(t) <= 0)
+        if bad.size:
+            raise AerosimError(f"{source}: 'time_s' not strictly increasing at rows {bad[0]}-{bad[0] + 1}")
+
+    @property
+    def time_s(self) -> np.ndarray:
+        return self.frame["time_s"].to_numpy(float)
+
+    def __getitem__(self, channel: str) -> np.ndarray:
+        if channel not in self.frame.columns:
+            raise AerosimError(f"channel {channel!r} not in the flight data; channels are "
+                               f"{', '.join(self.frame.columns)}")
+        return self.frame[channel].to_numpy(float)
+
+    def row(self, i: int = 0) -> dict[str, float]:
+        return {k: float(v) for k, v in self.frame.iloc[i].items()}
+
+    def to_csv(self, path: str | os.PathLike) -> Path:
+        """Write the channels as CSV (full precision), atomically."""
+        return atomic_write_text(path, self.frame.to_csv(index=False, float_format="%.12g"))

@@ -1,0 +1,70 @@
+"""Python-callback coupling: the numpy model feeds JSBSim's coefficients each step, with zero lag.
+
+JSBSim has no callback hook; Python acts only between ``run()`` calls. A callback-mode aircraft
+reads its six coefficients from the properties ``aerosim/coeff/<C>``. Fed naively (read the state
+after ``run()``, set, run again) they act one step late. The zero-lag scheme
+(../shared/notes/jsbsim.md) is used instead:
+
+1. ``run()`` integrates to t_{k+1} (with the derivatives evaluated at x_k, as in the XML path) and
+   evaluates forces with stale coefficients;
+2. Python computes C(x_{k+1}) from the state JSBSim just computed (Mach, alpha, beta, the
+   non-dimensional rates and the pseudo-controls of the pre-functions) and sets it;
+3. ``suspend_integration(); run(); resume_integration()`` re-evaluates the forces at x_{k+1}
+   without integrating, so the accelerations that the next step integrates are the right ones.
+   The flight-control channel is switched off for that re-run (``aerosim/fcs-execute = 0``) so the
+   actuators do not advance twice in one step.
+
+Property nodes are resolved once and written with ``set_double_value`` (no name lookups per step).
+Before the first step, :meth:`CallbackCoupling.seed` alternates "set coefficients" and
+``run_ic()`` a few times, since alpha-dot and the integrator history depend on them.
+"""
+
+from __future__ import annotations
+
+from ..aero import StructuredAeroModel
+from ..catalog import COEFFICIENTS
+from ..errors import JSBSimError
+from .xmlwriter import COEFF_PROPS, CONTROL_PROPS, FCS_EXECUTE_PROP, STATE_PROPS
+
+
+class CallbackCoupling:
+    """Feeds a callback-mode aircraft from a :class:`StructuredAeroModel` with the zero-lag scheme."""
+
+    seed_passes = 3
+
+    def __init__(self, fdm, node, model: StructuredAeroModel):
+        self.fdm = fdm
+        self.model = model
+        self._coeff = [node(COEFF_PROPS[c]) for c in COEFFICIENTS]
+        self._inputs = [node("velocities/mach"), node("aero/alpha-rad"), node("aero/beta-rad"),
+                        node(STATE_PROPS["phat"]), node(STATE_PROPS["qhat"]), node(STATE_PROPS["rhat"]),
+                        node(STATE_PROPS["adothat"]), node(STATE_PROPS["bdothat"]),
+                        node(CONTROL_PROPS["de"]), node(CONTROL_PROPS["da"]), node(CONTROL_PROPS["dr"])]
+        self._fcs = node(FCS_EXECUTE_PROP)
+
+    def _feed(self) -> None:
+        values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs))
+        for n, v in zip(self._coeff, values):
+            n.set_double_value(v)
+
+    def seed(self) -> None:
+        """Initial-condition passes: coefficients and run_ic alternately, ending with consistent ones."""
+        for _ in range(self.seed_passes):
+            if not self.fdm.run_ic():
+                raise JSBSimError("JSBSim run_ic failed")
+            self._feed()
+        self._rerun()
+
+    def _rerun(self) -> None:
+        self._fcs.set_double_value(0.0)
+        self.fdm.suspend_integration()
+        self.fdm.run()
+        self.fdm.resume_integration()
+        self._fcs.set_double_value(1.0)
+
+    def step(self) -> bool:
+        """One zero-lag step: integrate, compute C at the new state, re-evaluate the forces."""
+        ok = self.fdm.run()
+        self._feed()
+        self._rerun()
+        return ok

@@ -1,0 +1,317 @@
+"""Open-loop JSBSim runs of a generated aircraft: initial conditions, prescribed surfaces, recorder.
+
+:class:`Simulator` loads an aircraft file written by :mod:`aerosim.jsbsim.xmlwriter` from its own
+folder, sets initial conditions in the order JSBSim needs (and checks them after ``run_ic``), uses
+Adams-Bashforth 4 integrators at a configurable step, drives the surfaces with prescribed time
+histories (interpolated to each step; positions, or commands through the actuators), applies an
+optional external body-axis force and moment, and records the canonical channels of
+:data:`aerosim.flightdata.CHANNELS` every step. The run stops at the end time or on ground
+contact; a non-finite or diverging state raises :class:`SimulationError` with the time and the
+last finite state.
+
+Couplings: a file in ``analytic`` or ``tabulated`` mode computes its coefficients in JSBSim; a
+``callback`` file reads them from properties that :class:`aerosim.jsbsim.callback.CallbackCoupling`
+sets each step from the numpy model, with the zero-lag scheme.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+
+from ..aero import StructuredAeroModel
+from ..catalog import COEFFICIENTS
+from ..errors import JSBSimError
+from ..flightdata import IC_ORDER, FlightData
+from ..vehicle import Vehicle
+from .loader import check_loads_in_subprocess, load_fdm
+from .units import FT, LBF, LBF_FT, PSF, SLUG
+from .xmlwriter import (BYPASS_PROP, COEFF_PROPS, CONTROL_PROPS, EXTERNAL_FORCES, EXTERNAL_MOMENTS,
+                        STATE_PROPS, surface_cmd_prop, surface_pos_prop)
+
+#: Initial-condition channel -> (JSBSim ic property, factor SI -> JSBSim unit).
+_IC_PROPS = {
+    "lat_rad": ("ic/lat-geod-rad", 1.0), "lon_rad": ("ic/long-gc-rad", 1.0),
+    "h_m": ("ic/h-sl-ft", 1.0 / FT), "mach": ("ic/mach", 1.0), "tas_m_s": ("ic/vt-fps", 1.0 / FT),
+    "alpha_rad": ("ic/alpha-rad", 1.0), "beta_rad": ("ic/beta-rad", 1.0),
+    "phi_rad": ("ic/phi-rad", 1.0), "theta_rad": ("ic/theta-rad", 1.0), "psi_rad": ("ic/psi-true-rad", 1.0),
+    "p_rad_s": ("ic/p-rad_sec", 1.0), "q_rad_s": ("ic/q-rad_sec", 1.0), "r_rad_s": ("ic/r-rad_sec", 1.0),
+}
+#: Read-back of each initial condition after run_ic: (property, factor JSBSim -> SI, tolerance).
+_IC_CHECK = {
+    "h_m": ("position/h-sl-meters", 1.0, 1e-3), "mach": ("velocities/mach", 1.0, 1e-6),
+    "tas_m_s": ("velocities/vt-fps", FT, 1e-4), "alpha_rad": ("aero/alpha-rad", 1.0, 1e-7),
+    "beta_rad": ("aero/beta-rad", 1.0, 1e-7), "phi_rad": ("attitude/phi-rad", 1.0, 1e-7),
+    "theta_rad": ("attitude/theta-rad", 1.0, 1e-7), "psi_rad": ("attitude/psi-rad", 1.0, 1e-7),
+    "p_rad_s": ("velocities/p-rad_sec", 1.0, 1e-6), "q_rad_s": ("velocities/q-rad_sec", 1.0, 1e-6),
+    "r_rad_s": ("velocities/r-rad_sec", 1.0, 1e-6),
+}
+
+#: Recorded channel -> (JSBSim property, factor to SI). Specific forces are added separately.
+_RECORD = {
+    "time_s": ("simulation/sim-time-sec", 1.0),
+    "h_m": ("position/h-sl-meters", 1.0), "h_agl_m": ("position/h-agl-ft", FT),
+    "lat_rad": ("position/lat-geod-rad", 1.0), "lon_rad": ("position/long-gc-rad", 1.0),
+    "tas_m_s": ("velocities/vt-fps", FT), "mach": ("velocities/mach", 1.0),
+    "qbar_pa": ("aero/qbar-psf", PSF),
+    "alpha_rad": ("aero/alpha-rad", 1.0), "beta_rad": ("aero/beta-rad", 1.0),
+    "alphadot_rad_s": ("aero/alphadot-rad_sec", 1.0), "betadot_rad_s": ("aero/betadot-rad_sec", 1.0),
+    "p_rad_s": ("velocities/p-rad_sec", 1.0), "q_rad_s": ("velocities/q-rad_sec", 1.0),
+    "r_rad_s": ("velocities/r-rad_sec", 1.0),
+    "phi_rad": ("attitude/phi-rad", 1.0), "theta_rad": ("attitude/theta-rad", 1.0),
+    "psi_rad": ("attitude/psi-rad", 1.0),
+    "fx_total_lbf": ("forces/fbx-total-lbs", 1.0), "fy_total_lbf": ("forces/fby-total-lbs", 1.0),
+    "fz_total_lbf": ("forces/fbz-total-lbs", 1.0),
+    "de_rad": (CONTROL_PROPS["de"], 1.0), "da_rad": (CONTROL_PROPS["da"], 1.0),
+    "dr_rad": (CONTROL_PROPS["dr"], 1.0),
+    **{c: (COEFF_PROPS[c], 1.0) for c in COEFFICIENTS},
+}
+_EXTERNAL_COLUMNS = {"fx_n": (EXTERNAL_FORCES[0], 1 / LBF), "fy_n": (EXTERNAL_FORCES[1], 1 / LBF),
+                     "fz_n": (EXTERNAL_FORCES[2], 1 / LBF), "mx_nm": (EXTERNAL_MOMENTS[0], 1 / LBF_FT),
+                     "my_nm": (EXTERNAL_MOMENTS[1], 1 / LBF_FT), "mz_nm": (EXTERNAL_MOMENTS[2], 1 / LBF_FT)}
+
+
+class SimulationError(JSBSimError):
+    """A run went non-finite or diverged; ``partial`` holds what was recorded until then."""
+
+    def __init__(self, message: str, partial: FlightData | None = None):
+        super().__init__(message)
+        self.partial = partial
+
+
+@dataclass
+class SimulationResult:
+    """What a run produced.
+
+    Attributes
+    ----------
+    data : FlightData — recorded channels, one row per step, from the initial condition on
+    stop_reason : str — ``end_time`` or ``ground``
+    coupling : str — ``xml`` or ``callback``
+    dt_s : float — integration step [s]
+    steps : int — JSBSim steps taken
+    """
+
+    data: FlightData
+    stop_reason: str
+    coupling: str
+    dt_s: float
+    steps: int
+    meta: dict = field(default_factory=dict)
+
+
+class Simulator:
+    """Open-loop runs of one generated aircraft file.
+
+    Parameters
+    ----------
+    aircraft_xml : path
+        An aircraft file written by :func:`aerosim.jsbsim.xmlwriter.write_aircraft`.
+    vehicle : Vehicle
+        Its vehicle description (surfaces, mass for the specific forces).
+    model : StructuredAeroModel, optional
+        Required for a ``callback`` file: the model that feeds the coefficients.
+    dt : float
+        Integration step [s] (default 1/200 s).
+    integrator : str
+        JSBSim integrator for all four integrations (default ``ab4``, Adams-Bashforth 4).
+    check_load : bool
+        Load the file in a child process first, so that a JSBSim crash becomes an exception.
+    max_rate_rad_s : float
+        A body rate beyond this counts as divergence [rad/s].
+    """
+
+    def __init__(self, aircraft_xml, vehicle: Vehicle, model: StructuredAeroModel | None = None,
+                 dt: float = 0.005, integrator: str = "ab4", check_load: bool = True,
+                 max_rate_rad_s: float = 20.0):
+        self.path = Path(aircraft_xml)
+        self.vehicle = vehicle
+        self.dt = float(dt)
+        self.max_rate = float(max_rate_rad_s)
+        if not self.path.is_file():
+            raise JSBSimError(f"{self.path}: aircraft file not found")
+        text = self.path.read_text(encoding="utf-8")
+        self.coupling = "xml" if f'<function name="{COEFF_PROPS["CD"]}">' in text else "callback"
+        if self.coupling == "callback" and model is None:
+            raise JSBSimError(f"{self.path}: a callback-mode aircraft needs model=StructuredAeroModel(...)")
+        self.model = model if self.coupling == "callback" else None
+        if check_load:
+            check_loads_in_subprocess(self.path)
+        self.fdm = load_fdm(self.path, self.dt, integrator)
+        pm = self.fdm.get_property_manager()
+
+        def node(name: str):
+            n = pm.get_node(name, False)
+            if n is None:
+                raise JSBSimError(f"{self.path}: property {name!r} missing from the model")
+            return n
+
+        self._node = node
+        self._rec_nodes = [(ch, node(prop), k) for ch, (prop, k) in _RECORD.items()]
+        self._surf_names = [s.name for s in vehicle.surfaces]
+        self._rec_nodes += [(f"{s}_rad", node(surface_pos_prop(s)), 1.0) for s in self._surf_names]
+        self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
+        self._ext_nodes = {c: (node(f"external_reactions/{n}/magnitude" + ("-lbsft" if c.startswith("m") else "")), k)
+                           for c, (n, k) in _EXTERNAL_COLUMNS.items()}
+        self._bypass = node(BYPASS_PROP)
+        self._mass = node("inertia/mass-slugs")
+        self._agl = node("position/h-agl-ft")
+        if self.coupling == "callback":
+            from .callback import CallbackCoupling
+
+            self._callback = CallbackCoupling(self.fdm, node, self.model)
+
+    # ------------------------------------------------------------------ initial conditions
+    def set_initial_conditions(self, ic: Mapping[str, float]) -> dict[str, float]:
+        """Set the initial state from a dict or a flight-data row (canonical channel names).
+
+        Needs ``h_m``, one of ``mach``/``tas_m_s``, ``alpha_rad``, ``theta_rad``; the others
+        default to 0. Set in the order of :data:`aerosim.flightdata.IC_ORDER`, then checked after
+        ``run_ic``; a value JSBSim did not take raises :class:`JSBSimError` naming the channel.
+        """
+        ic = {k: float(v) for k, v in dict(ic).items() if k in _IC_PROPS and v is not None and not
+              (isinstance(v, float) and math.isnan(v))}
+        for required in ("h_m", "alpha_rad", "theta_rad"):
+            if required not in ic:
+                raise JSBSimError(f"initial conditions: channel {required!r} missing")
+        if "mach" in ic and "tas_m_s" in ic:
+            ic.pop("tas_m_s")  # Mach wins: the replay's air data define the flow
+        if "mach" not in ic and "tas_m_s" not in ic:
+            raise JSBSimError("initial conditions: need 'mach' or 'tas_m_s'")
+        for k, v in ic.items():
+            if not np.isfinite(v):
+                raise JSBSimError(f"initial conditions: channel {k!r} not finite")
+        for k in IC_ORDER:
+            if k in ic:
+                prop, factor = _IC_PROPS[k]
+                self.fdm[prop] = ic[k] * factor
+        for k in IC_ORDER:
+            if k not in ic and k in ("beta_rad", "phi_rad", "psi_rad", "p_rad_s", "q_rad_s", "r_rad_s"):
+                self.fdm[_IC_PROPS[k][0]] = 0.0
+        self._run_ic()
+        for k, v in ic.items():
+            if k in _IC_CHECK:
+                prop, factor, tol = _IC_CHECK[k]
+                got = self.fdm[prop] * factor
+                if abs(got - v) > tol * max(1.0, abs(v)):
+                    raise JSBSimError(f"initial conditions: {k} = {v:.9g} requested, JSBSim has "
+                                      f"{got:.9g} after run_ic")
+        return ic
+
+    def _run_ic(self) -> None:
+        if self.coupling == "callback":
+            self._callback.seed()
+        elif not self.fdm.run_ic():
+            raise JSBSimError(f"{self.path}: JSBSim run_ic failed")
+
+    # ------------------------------------------------------------------ run
+    def run(self, initial: Mapping[str, float], t_end: float, surfaces: pd.DataFrame | None = None,
+            surface_input: str = "position", external: pd.DataFrame | None = None) -> SimulationResult:
+        """Fly open loop from ``initial`` for ``t_end`` seconds of simulation time.
+
+        Parameters
+        ----------
+        initial : mapping — initial conditions (see :meth:`set_initial_conditions`)
+        t_end : float — duration [s]
+        surfaces : DataFrame, optional — ``time_s`` and one ``<surface>_rad`` column per surface of
+            the vehicle (missing surfaces stay at 0); times relative to the start of the run
+        surface_input : ``position`` (the columns are surface positions: the actuators are bypassed)
+            or ``command`` (they are commands through the actuators of vehicle.toml)
+        external : DataFrame, optional — ``time_s`` and any of ``fx_n, fy_n, fz_n`` [N] and
+            ``mx_nm, my_nm, mz_nm`` [N m], body axes, applied at the CG
+        """
+        if surface_input not in ("position", "command"):
+            raise JSBSimError(f"surface_input must be 'position' or 'command', got {surface_input!r}")
+        if not t_end > 0:
+            raise JSBSimError(f"t_end must be > 0, got {t_end!r}")
+        n_steps = int(round(t_end / self.dt))
+        t_grid = np.arange(n_steps + 1) * self.dt
+        surf_hist = self._interpolate(surfaces, t_grid, {f"{s}_rad": s for s in self._surf_names}, "surfaces")
+        ext_hist = self._interpolate(external, t_grid, {c: c for c in _EXTERNAL_COLUMNS}, "external")
+        self._bypass.set_double_value(1.0 if surface_input == "position" else 0.0)
+        self.fdm.set_sim_time(0.0)
+        self._apply(0, surf_hist, ext_hist)
+        applied = self.set_initial_conditions(initial)
+        rec = np.full((n_steps + 1, len(self._rec_nodes)), np.nan)
+        self._record(rec, 0)
+        stop = "end_time"
+        k = 0
+        step = self._callback.step if self.coupling == "callback" else self.fdm.run
+        for k in range(1, n_steps + 1):
+            self._apply(k, surf_hist, ext_hist)
+            step()
+            self._record(rec, k)
+            row = rec[k]
+            if not np.all(np.isfinite(row)) or np.any(np.abs(row[self._rate_cols]) > self.max_rate):
+                self._diverged(rec, k)
+            if self._agl.get_double_value() < 0.0:
+                stop = "ground"
+                break
+        data = self._to_flightdata(rec[: k + 1])
+        return SimulationResult(data, stop, self.coupling, self.dt, k, {"initial": applied})
+
+    @property
+    def _rate_cols(self) -> list[int]:
+        names = [ch for ch, _, _ in self._rec_nodes]
+        return [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
+
+    def _interpolate(self, frame, t_grid, columns: dict[str, str], what: str) -> dict[str, np.ndarray]:
+        if frame is None:
+            return {}
+        if "time_s" not in frame.columns:
+            raise JSBSimError(f"{what}: no 'time_s' column")
+        t = frame["time_s"].to_numpy(float)
+        if np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
+            raise JSBSimError(f"{what}: 'time_s' must be finite and strictly increasing")
+        unknown = [c for c in frame.columns if c != "time_s" and c not in columns]
+        if unknown:
+            raise JSBSimError(f"{what}: unknown column(s) {', '.join(unknown)}; expected "
+                              f"{', '.join(columns)}")
+        out = {}
+        for col, key in columns.items():
+            if col in frame.columns:
+                y = frame[col].to_numpy(float)
+                bad = np.flatnonzero(~np.isfinite(y))
+                if bad.size:
+                    raise JSBSimError(f"{what}: column {col!r} not finite at row {bad[0]}")
+                out[key] = np.interp(t_grid, t, y)
+        return out
+
+    def _apply(self, k: int, surf_hist: dict, ext_hist: dict) -> None:
+        for s, hist in surf_hist.items():
+            self._cmd_nodes[s].set_double_value(hist[k])
+        for c, hist in ext_hist.items():
+            n, factor = self._ext_nodes[c]
+            n.set_double_value(hist[k] * factor)
+
+    def _record(self, rec: np.ndarray, k: int) -> None:
+        row = rec[k]
+        for i, (_, n, factor) in enumerate(self._rec_nodes):
+            row[i] = n.get_double_value() * factor
+
+    def _to_flightdata(self, rec: np.ndarray) -> FlightData:
+        names = [ch for ch, _, _ in self._rec_nodes]
+        frame = pd.DataFrame(rec, columns=names)
+        mass_kg = self._mass.get_double_value() * SLUG
+        for axis in "xyz":
+            frame[f"a{axis}_m_s2"] = frame.pop(f"f{axis}_total_lbf") * LBF / mass_kg
+        frame["time_s"] = np.round(frame["time_s"].to_numpy(), 9)
+        return FlightData(frame, {"vehicle": self.vehicle.name, "aircraft": str(self.path),
+                                  "coupling": self.coupling, "dt_s": self.dt})
+
+    def _diverged(self, rec: np.ndarray, k: int) -> None:
+        names = [ch for ch, _, _ in self._rec_nodes]
+        row = rec[k]
+        bad = [n for n, v in zip(names, row) if not np.isfinite(v)]
+        what = f"{bad[0]} = nan" if bad else "a body rate beyond " f"{self.max_rate:g} rad/s"
+        last = rec[k - 1]
+        keys = ("time_s", "h_m", "mach", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s")
+        state = ", ".join(f"{n}={last[names.index(n)]:.6g}" for n in keys)
+        partial = self._to_flightdata(rec[:k])
+        raise SimulationError(f"simulation diverged at t = {k * self.dt:.4f} s ({what}); last finite "
+                              f"state: {state}", partial)
