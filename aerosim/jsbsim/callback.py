@@ -30,7 +30,7 @@ from .xmlwriter import COEFF_PROPS, CONTROL_PROPS, FCS_EXECUTE_PROP, STATE_PROPS
 class CallbackCoupling:
     """Feeds a callback-mode aircraft from a :class:`StructuredAeroModel` with the zero-lag scheme."""
 
-    seed_passes = 3
+    seed_passes = 6
 
     def __init__(self, fdm, node, model: StructuredAeroModel):
         self.fdm = fdm
@@ -41,15 +41,25 @@ class CallbackCoupling:
                         node(STATE_PROPS["adothat"]), node(STATE_PROPS["bdothat"]),
                         node(CONTROL_PROPS["de"]), node(CONTROL_PROPS["da"]), node(CONTROL_PROPS["dr"])]
         self._fcs = node(FCS_EXECUTE_PROP)
+        self._rates = (node("aero/alphadot-rad_sec"), node("aero/betadot-rad_sec"))
+        #: alpha-dot and beta-dot [rad/s] the coefficients of the last step used. The re-run
+        #: recomputes JSBSim's from the stale accelerations, so the recorder takes these instead.
+        self.alphadot_betadot = (0.0, 0.0)
 
     def _feed(self) -> None:
+        self.alphadot_betadot = (self._rates[0].get_double_value(), self._rates[1].get_double_value())
         values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs))
         for n, v in zip(self._coeff, values):
             n.set_double_value(v)
 
-    def seed(self) -> None:
-        """Initial-condition passes: coefficients and run_ic alternately, ending with consistent ones."""
-        for _ in range(self.seed_passes):
+    def seed(self, passes: int | None = None) -> None:
+        """Initial-condition passes: ``run_ic`` then coefficients, repeated, then a re-evaluation.
+
+        Each ``run_ic`` computes alpha-dot from the accelerations of the pass before and fills the
+        integrator history; repeating it converges both to the fixed point the XML path reaches
+        with the same number of plain ``run_ic`` passes.
+        """
+        for _ in range(passes or self.seed_passes):
             if not self.fdm.run_ic():
                 raise JSBSimError("JSBSim run_ic failed")
             self._feed()

@@ -155,6 +155,9 @@ class Simulator:
         self._rec_nodes = [(ch, node(prop), k) for ch, (prop, k) in _RECORD.items()]
         self._surf_names = [s.name for s in vehicle.surfaces]
         self._rec_nodes += [(f"{s}_rad", node(surface_pos_prop(s)), 1.0) for s in self._surf_names]
+        names = [ch for ch, _, _ in self._rec_nodes]
+        self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
+        self._adot_cols = [names.index("alphadot_rad_s"), names.index("betadot_rad_s")]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
         self._ext_nodes = {c: (node(f"external_reactions/{n}/magnitude" + ("-lbsft" if c.startswith("m") else "")), k)
                            for c, (n, k) in _EXTERNAL_COLUMNS.items()}
@@ -203,11 +206,18 @@ class Simulator:
                                       f"{got:.9g} after run_ic")
         return ic
 
+    #: run_ic passes: alpha-dot (and with it the alpha-dot terms of Eq. 25) is computed from the
+    #: previous evaluation's accelerations, so one pass starts the integrator history from an
+    #: inconsistent alpha-dot; repeated passes converge it (and both couplings to the same start).
+    ic_passes = 6
+
     def _run_ic(self) -> None:
         if self.coupling == "callback":
-            self._callback.seed()
-        elif not self.fdm.run_ic():
-            raise JSBSimError(f"{self.path}: JSBSim run_ic failed")
+            self._callback.seed(self.ic_passes)
+            return
+        for _ in range(self.ic_passes):
+            if not self.fdm.run_ic():
+                raise JSBSimError(f"{self.path}: JSBSim run_ic failed")
 
     # ------------------------------------------------------------------ run
     def run(self, initial: Mapping[str, float], t_end: float, surfaces: pd.DataFrame | None = None,
@@ -255,10 +265,6 @@ class Simulator:
         data = self._to_flightdata(rec[: k + 1])
         return SimulationResult(data, stop, self.coupling, self.dt, k, {"initial": applied})
 
-    @property
-    def _rate_cols(self) -> list[int]:
-        names = [ch for ch, _, _ in self._rec_nodes]
-        return [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
 
     def _interpolate(self, frame, t_grid, columns: dict[str, str], what: str) -> dict[str, np.ndarray]:
         if frame is None:
@@ -293,6 +299,8 @@ class Simulator:
         row = rec[k]
         for i, (_, n, factor) in enumerate(self._rec_nodes):
             row[i] = n.get_double_value() * factor
+        if self.coupling == "callback":
+            row[self._adot_cols] = self._callback.alphadot_betadot
 
     def _to_flightdata(self, rec: np.ndarray) -> FlightData:
         names = [ch for ch, _, _ in self._rec_nodes]

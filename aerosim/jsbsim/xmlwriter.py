@@ -200,7 +200,7 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
     dense = np.linspace(lo, hi, int(round((hi - lo) / dense_step)) + 1)
     fd = f(dense)
     scale = float(np.max(np.abs(fd)))
-    bound = tol * scale
+    bound = 0.9 * tol * scale  # a margin: the refinement test sees 16 points per interval, not all
     edges = list(np.linspace(lo, hi, int(round((hi - lo) / 0.1)) + 1))
     out = [edges[0]]
     stack = [(edges[i], edges[i + 1]) for i in range(len(edges) - 1)][::-1]
@@ -333,9 +333,10 @@ def _mass_balance(root: ET.Element, v: Vehicle) -> None:
     ET.SubElement(mb, "ixx", unit="SLUG*FT2").text = _num(v.ixx_kg_m2 / SLUG_FT2)
     ET.SubElement(mb, "iyy", unit="SLUG*FT2").text = _num(v.iyy_kg_m2 / SLUG_FT2)
     ET.SubElement(mb, "izz", unit="SLUG*FT2").text = _num(v.izz_kg_m2 / SLUG_FT2)
-    # negated_crossproduct_inertia="true": JSBSim puts -ixz into the tensor, whose off-diagonal
-    # must be -Ixz (Ixz = integral x z dm): enter +Ixz. A test pins the resulting roll-yaw coupling.
-    ET.SubElement(mb, "ixz", unit="SLUG*FT2").text = _num(v.ixz_kg_m2 / SLUG_FT2)
+    # With negated_crossproduct_inertia="true" JSBSim's tensor gets +ixz off the diagonal, where
+    # the inertia tensor has -Ixz (Ixz = integral of x z dm, the same in body and structural axes):
+    # enter -Ixz. Pinned by a test: a roll moment alone gives r-dot = Ixz L / (Ixx Izz - Ixz^2) > 0.
+    ET.SubElement(mb, "ixz", unit="SLUG*FT2").text = _num(-v.ixz_kg_m2 / SLUG_FT2)
     ET.SubElement(mb, "emptywt", unit="LBS").text = _num(v.mass_kg / LBM)
     _loc(mb, "location", v.cg_m, name="CG")
 
