@@ -71,7 +71,7 @@ class FlightData:
     meta: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self):
-        self.validate()
+        self.validate(self.meta.get("source", "flight data"))
 
     def validate(self, source: str = "flight data") -> None:
         f = self.frame
@@ -100,3 +100,51 @@ class FlightData:
     def to_csv(self, path: str | os.PathLike) -> Path:
         """Write the channels as CSV (full precision), atomically."""
         return atomic_write_text(path, self.frame.to_csv(index=False, float_format="%.12g"))
+
+    @classmethod
+    def read_csv(cls, path: str | os.PathLike) -> "FlightData":
+        """Read a CSV with a ``time_s`` column; errors name the file, the column and the row."""
+        path = Path(path)
+        if not path.is_file():
+            raise AerosimError(f"{path}: file not found")
+        try:
+            frame = pd.read_csv(path)
+        except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+            raise AerosimError(f"{path}: not a readable CSV file ({exc})") from None
+        for col in frame.columns:
+            if not pd.api.types.is_numeric_dtype(frame[col]):
+                bad = pd.to_numeric(frame[col], errors="coerce").isna() & frame[col].notna()
+                row = int(np.flatnonzero(bad.to_numpy())[0]) if bad.any() else 0
+                raise AerosimError(f"{path}: column {col!r} is not numeric (row {row + 2} of the file: "
+                                   f"{frame[col].iloc[row]!r})")
+        if "time_s" not in frame.columns:
+            raise AerosimError(f"{path}: no 'time_s' column (columns: {', '.join(map(str, frame.columns))})")
+        return cls(frame.astype(float), {"source": str(path)})
+
+
+def read_initial_conditions(path: str | os.PathLike) -> dict[str, float]:
+    """Initial conditions from a TOML or JSON file of canonical channels (``h_m = 15000.0`` ...)."""
+    import json
+    import tomllib
+
+    path = Path(path)
+    if not path.is_file():
+        raise AerosimError(f"{path}: file not found")
+    try:
+        if path.suffix.lower() == ".json":
+            data = json.loads(path.read_text(encoding="utf-8"))
+        else:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (ValueError, tomllib.TOMLDecodeError) as exc:
+        raise AerosimError(f"{path}: cannot parse ({exc})") from None
+    if not isinstance(data, dict):
+        raise AerosimError(f"{path}: expected a table of channel = value")
+    out = {}
+    for k, v in data.items():
+        if k not in IC_ORDER:
+            raise AerosimError(f"{path}: {k!r} is not an initial-condition channel; expected any of "
+                               f"{', '.join(IC_ORDER)}")
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
+            raise AerosimError(f"{path}: {k} must be a finite number, got {v!r}")
+        out[k] = float(v)
+    return out

@@ -82,3 +82,47 @@ def plot_characteristic_functions(mach: np.ndarray, curves: Sequence[tuple[str, 
     fig.suptitle("Characteristic functions of the structured model (Eq. 16) vs Mach", fontsize=11)
     fig.tight_layout()
     return fig
+
+
+#: Panels of a time-history figure: (channel, label, factor to the plotted unit).
+TIME_HISTORY_PANELS: tuple[tuple[str, str, float], ...] = (
+    ("alpha_rad", r"$\alpha$ [deg]", 180 / np.pi), ("beta_rad", r"$\beta$ [deg]", 180 / np.pi),
+    ("mach", "Mach [-]", 1.0),
+    ("p_rad_s", "p [deg/s]", 180 / np.pi), ("q_rad_s", "q [deg/s]", 180 / np.pi),
+    ("r_rad_s", "r [deg/s]", 180 / np.pi),
+    ("phi_rad", r"$\phi$ [deg]", 180 / np.pi), ("theta_rad", r"$\theta$ [deg]", 180 / np.pi),
+    ("h_m", "h [km]", 1e-3),
+    ("de_rad", r"$\delta_e$ [deg]", 180 / np.pi), ("da_rad", r"$\delta_a$ [deg]", 180 / np.pi),
+    ("dr_rad", r"$\delta_r$ [deg]", 180 / np.pi),
+)
+
+
+def plot_time_histories(series: Sequence[tuple[str, "object"]], title: str = "",
+                        panels: Sequence[tuple[str, str, float]] = TIME_HISTORY_PANELS):
+    """Time histories, one panel per channel, one line per series.
+
+    ``series`` holds (label, pandas DataFrame with ``time_s`` and channels); a channel a series
+    lacks is simply not drawn for it. The first series is drawn solid, the others dashed on top.
+    """
+    plt = _pyplot()
+    ncol = 3
+    nrow = int(np.ceil(len(panels) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.0 * ncol, 2.1 * nrow), sharex=True, squeeze=False)
+    for ax, (ch, label, k) in zip(axes.ravel(), panels):
+        for i, (name, frame) in enumerate(series):
+            if ch in frame.columns:
+                ax.plot(frame["time_s"], frame[ch] * k, lw=1.2 if i == 0 else 1.0,
+                        ls="-" if i == 0 else "--", label=name)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    for ax in axes.ravel()[len(panels):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]", fontsize=8)
+    if len(series) > 1:
+        axes.ravel()[0].legend(fontsize=7)
+    if title:
+        fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    return fig

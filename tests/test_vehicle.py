@@ -40,7 +40,7 @@ def test_errors_name_the_field(tmp_path):
         Vehicle.load(_write(tmp_path, good.replace("elevon_left = 0.5\nelevon_right = 0.5",
                                                    "elevon_middle = 1.0", 1)))
     with pytest.raises(VehicleError, match=r"mass\.cg_m must be 3 finite numbers"):
-        Vehicle.load(_write(tmp_path, good.replace("cg_m = [5.2, 0.0, 0.0]", "cg_m = [5.2, 0.0]")))
+        Vehicle.load(_write(tmp_path, good.replace("cg_m = [5.0, 0.0, 0.0]", "cg_m = [5.0, 0.0]")))
     with pytest.raises(VehicleError, match="not valid TOML"):
         Vehicle.load(_write(tmp_path, good + "\n[[[broken"))
     with pytest.raises(VehicleError, match=r"surfaces\[0\] \(elevon_left\): min_deg must be < max_deg"):

@@ -71,14 +71,23 @@ def load_fdm(xml_path: str | os.PathLike, dt: float, integrator: str = "ab4"):
         raise JSBSimError(f"unknown integrator {integrator!r}; expected one of {', '.join(INTEGRATORS)}")
     if not dt > 0:
         raise JSBSimError(f"time step must be > 0, got {dt!r}")
+    error = None
     with captured_output() as said:
         fdm = jsbsim.FGFDMExec(str(xml_path.parent))
         fdm.set_debug_level(0)
+        # before the load: flight-control components (actuator rate limits, lags) take the step
+        # size when they are built; set later, they would integrate with JSBSim's default 1/120 s
+        fdm.set_dt(dt)
         fdm.set_aircraft_path(str(xml_path.parent))
-        ok = fdm.load_model(xml_path.stem, False)
+        try:
+            ok = fdm.load_model(xml_path.stem, False)
+        except Exception as exc:  # noqa: BLE001 - JSBSim 1.3 raises its own types on some errors
+            ok, error = False, exc
     if not ok:
-        raise JSBSimError(f"{xml_path}: JSBSim could not load the model: {_tail(said[0]) or 'no message'}")
-    fdm.set_dt(dt)
+        said_text = _tail(said[0]) or (str(error).strip().replace("\n", " | ") if error else "") or "no message"
+        raise JSBSimError(f"{xml_path}: JSBSim could not load the model: {said_text}")
+    if fdm.get_delta_t() != dt:
+        raise JSBSimError(f"{xml_path}: JSBSim did not keep the step size {dt!r} s")
     for prop in INTEGRATOR_PROPS:
         fdm[prop] = INTEGRATORS[integrator]
     return fdm

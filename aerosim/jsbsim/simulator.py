@@ -75,6 +75,9 @@ _EXTERNAL_COLUMNS = {"fx_n": (EXTERNAL_FORCES[0], 1 / LBF), "fy_n": (EXTERNAL_FO
                      "fz_n": (EXTERNAL_FORCES[2], 1 / LBF), "mx_nm": (EXTERNAL_MOMENTS[0], 1 / LBF_FT),
                      "my_nm": (EXTERNAL_MOMENTS[1], 1 / LBF_FT), "mz_nm": (EXTERNAL_MOMENTS[2], 1 / LBF_FT)}
 
+#: External-input columns a run accepts: body-axis force [N] and moment [N m] at the CG.
+EXTERNAL_INPUTS = tuple(_EXTERNAL_COLUMNS)
+
 
 class SimulationError(JSBSimError):
     """A run went non-finite or diverged; ``partial`` holds what was recorded until then."""
