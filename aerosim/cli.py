@@ -219,7 +219,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="initial conditions (TOML/JSON of canonical channels); default: the "
                         "first row of --inputs")
     p.add_argument("--surface-input", choices=("position", "command"), default="position",
-                   help="the surface columns are positions (actuators bypassed) or commands")
+                   help="the surface columns are positions (actuators switched off) or commands")
     p.add_argument("--dt", type=_positive, default=0.005, help="integration step [s] (default 0.005)")
     p.add_argument("--t-end", type=_positive, default=None, help="duration [s] (default: the inputs' span)")
     p.add_argument("--out", type=Path, required=True, help="output folder")

@@ -37,3 +37,67 @@ def test_model_throughput(preflight_model, random_model):
           f"\nmodel single state: {one * 1e6:.1f} us/state (target <= 50 us)"
           f"\njacobian, {len(preflight_model.params.free_names)} free parameters: {10_000 / jac:,.0f} states/s")
     assert np.isfinite(batch) and np.isfinite(one)
+
+
+def _jsbsim_baseline(name: str, dt: float):
+    """One of JSBSim's own shipped aircraft (a speed baseline only), at a flying condition."""
+    import jsbsim
+
+    from aerosim.jsbsim.loader import INTEGRATOR_PROPS, captured_output
+
+    with captured_output():
+        fdm = jsbsim.FGFDMExec(None)
+        fdm.set_debug_level(0)
+        fdm.set_dt(dt)
+        assert fdm.load_model(name)
+    for prop in INTEGRATOR_PROPS:
+        fdm[prop] = 5
+    for prop, v in (("ic/h-sl-ft", 50000.0), ("ic/mach", 0.8), ("ic/alpha-rad", 0.08), ("ic/theta-rad", -0.2)):
+        fdm[prop] = v
+    fdm.run_ic()
+    return fdm
+
+
+@pytest.mark.benchmark
+def test_jsbsim_steps_per_second(tmp_path, preflight):
+    """Bare JSBSim step loops side by side, rounds interleaved; ratios to x24b (issue 3 targets)."""
+    from aerosim.jsbsim.build import write_aircraft
+    from aerosim.jsbsim.callback import CallbackCoupling
+    from aerosim.jsbsim.simulator import Simulator
+    from aerosim.vehicle import Vehicle
+
+    from conftest import FTB1
+
+    dt, n, rounds = 0.005, 2000, 7
+    vehicle = Vehicle.load(FTB1)
+    model = __import__("aerosim").StructuredAeroModel(preflight)
+    ic = {"h_m": 15000.0, "mach": 0.8, "alpha_rad": 0.087, "theta_rad": -0.26}
+    loops = {}
+    for mode in ("analytic", "tabulated", "callback"):
+        built = write_aircraft(vehicle, preflight, mode, tmp_path / mode)
+        sim = Simulator(built.path, vehicle, model=model, dt=dt, check_load=False)
+        sim.set_initial_conditions(ic)
+        loops[f"FTB1 {mode}"] = sim._callback.step if mode == "callback" else sim.fdm.run
+        if mode == "callback":
+            assert isinstance(sim._callback, CallbackCoupling)
+    for name in ("x24b", "ball"):
+        loops[name] = _jsbsim_baseline(name, dt).run
+
+    def run(step):
+        for _ in range(n):
+            step()
+
+    best = {k: np.inf for k in loops}
+    for _ in range(rounds):
+        for k, step in loops.items():
+            t = time.perf_counter()
+            run(step)
+            best[k] = min(best[k], time.perf_counter() - t)
+    rate = {k: n / v for k, v in best.items()}
+    targets = {"FTB1 tabulated": 0.8, "FTB1 analytic": 0.5, "FTB1 callback": 0.1}
+    lines = ["", "| aircraft | steps/s | x24b = 1 | target |", "|---|---:|---:|---:|"]
+    for k, r in rate.items():
+        tgt = f">= {targets[k]}" if k in targets else ""
+        lines.append(f"| {k} | {r:,.0f} | {r / rate['x24b']:.2f} | {tgt} |")
+    print("\n".join(lines))
+    assert all(np.isfinite(r) and r > 0 for r in rate.values())

@@ -66,11 +66,12 @@ class CallbackCoupling:
         self._rerun()
 
     def _rerun(self) -> None:
+        fcs_on = self._fcs.get_double_value()
         self._fcs.set_double_value(0.0)
         self.fdm.suspend_integration()
         self.fdm.run()
         self.fdm.resume_integration()
-        self._fcs.set_double_value(1.0)
+        self._fcs.set_double_value(fcs_on)
 
     def step(self) -> bool:
         """One zero-lag step: integrate, compute C at the new state, re-evaluate the forces."""

@@ -31,7 +31,7 @@ from ..flightdata import IC_ORDER, FlightData
 from ..vehicle import Vehicle
 from .loader import check_loads_in_subprocess, load_fdm
 from .units import FT, LBF, LBF_FT, PSF, SLUG
-from .xmlwriter import (BYPASS_PROP, COEFF_PROPS, CONTROL_PROPS, EXTERNAL_FORCES, EXTERNAL_MOMENTS,
+from .xmlwriter import (FCS_EXECUTE_PROP, COEFF_PROPS, CONTROL_PROPS, EXTERNAL_FORCE, EXTERNAL_MOMENT,
                         STATE_PROPS, surface_cmd_prop, surface_pos_prop)
 
 #: Initial-condition channel -> (JSBSim ic property, factor SI -> JSBSim unit).
@@ -71,10 +71,11 @@ _RECORD = {
     "dr_rad": (CONTROL_PROPS["dr"], 1.0),
     **{c: (COEFF_PROPS[c], 1.0) for c in COEFFICIENTS},
 }
-_EXTERNAL_COLUMNS = {"fx_n": (EXTERNAL_FORCES[0], 1 / LBF), "fy_n": (EXTERNAL_FORCES[1], 1 / LBF),
-                     "fz_n": (EXTERNAL_FORCES[2], 1 / LBF), "mx_nm": (EXTERNAL_MOMENTS[0], 1 / LBF_FT),
-                     "my_nm": (EXTERNAL_MOMENTS[1], 1 / LBF_FT), "mz_nm": (EXTERNAL_MOMENTS[2], 1 / LBF_FT)}
-
+_F, _M = f"external_reactions/{EXTERNAL_FORCE}", f"external_reactions/{EXTERNAL_MOMENT}"
+_EXTERNAL_COLUMNS = {"fx_n": (f"{_F}/x", 1 / LBF), "fy_n": (f"{_F}/y", 1 / LBF), "fz_n": (f"{_F}/z", 1 / LBF),
+                     "mx_nm": (f"{_M}/l", 1 / LBF_FT), "my_nm": (f"{_M}/m", 1 / LBF_FT),
+                     "mz_nm": (f"{_M}/n", 1 / LBF_FT)}
+_EXTERNAL_MAGNITUDES = (f"{_F}/magnitude", f"{_M}/magnitude-lbsft")
 #: External-input columns a run accepts: body-axis force [N] and moment [N m] at the CG.
 EXTERNAL_INPUTS = tuple(_EXTERNAL_COLUMNS)
 
@@ -162,9 +163,10 @@ class Simulator:
         self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
         self._adot_cols = [names.index("alphadot_rad_s"), names.index("betadot_rad_s")]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
-        self._ext_nodes = {c: (node(f"external_reactions/{n}/magnitude" + ("-lbsft" if c.startswith("m") else "")), k)
-                           for c, (n, k) in _EXTERNAL_COLUMNS.items()}
-        self._bypass = node(BYPASS_PROP)
+        self._ext_nodes = {c: (node(prop), k) for c, (prop, k) in _EXTERNAL_COLUMNS.items()}
+        self._ext_magnitudes = [node(prop) for prop in _EXTERNAL_MAGNITUDES]
+        self._pos_nodes = {s: node(surface_pos_prop(s)) for s in self._surf_names}
+        self._fcs_execute = node(FCS_EXECUTE_PROP)
         self._mass = node("inertia/mass-slugs")
         self._agl = node("position/h-agl-ft")
         if self.coupling == "callback":
@@ -233,7 +235,7 @@ class Simulator:
         t_end : float — duration [s]
         surfaces : DataFrame, optional — ``time_s`` and one ``<surface>_rad`` column per surface of
             the vehicle (missing surfaces stay at 0); times relative to the start of the run
-        surface_input : ``position`` (the columns are surface positions: the actuators are bypassed)
+        surface_input : ``position`` (the columns are surface positions: the actuators are switched off)
             or ``command`` (they are commands through the actuators of vehicle.toml)
         external : DataFrame, optional — ``time_s`` and any of ``fx_n, fy_n, fz_n`` [N] and
             ``mx_nm, my_nm, mz_nm`` [N m], body axes, applied at the CG
@@ -246,7 +248,15 @@ class Simulator:
         t_grid = np.arange(n_steps + 1) * self.dt
         surf_hist = self._interpolate(surfaces, t_grid, {f"{s}_rad": s for s in self._surf_names}, "surfaces")
         ext_hist = self._interpolate(external, t_grid, {c: c for c in _EXTERNAL_COLUMNS}, "external")
-        self._bypass.set_double_value(1.0 if surface_input == "position" else 0.0)
+        by_position = surface_input == "position"
+        self._fcs_execute.set_double_value(0.0 if by_position else 1.0)
+        self._targets = self._pos_nodes if by_position else self._cmd_nodes
+        for n in self._pos_nodes.values():
+            n.set_double_value(0.0)
+        for n, _ in self._ext_nodes.values():  # components not given stay zero for the whole run
+            n.set_double_value(0.0)
+        for n in self._ext_magnitudes:
+            n.set_double_value(1.0 if ext_hist else 0.0)
         self.fdm.set_sim_time(0.0)
         self._apply(0, surf_hist, ext_hist)
         applied = self.set_initial_conditions(initial)
@@ -293,7 +303,7 @@ class Simulator:
 
     def _apply(self, k: int, surf_hist: dict, ext_hist: dict) -> None:
         for s, hist in surf_hist.items():
-            self._cmd_nodes[s].set_double_value(hist[k])
+            self._targets[s].set_double_value(hist[k])
         for c, hist in ext_hist.items():
             n, factor = self._ext_nodes[c]
             n.set_double_value(hist[k] * factor)

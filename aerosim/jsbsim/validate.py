@@ -2,7 +2,7 @@
 
 :func:`probe` loads the file in a separate Python process (a JSBSim crash there cannot take the
 caller down), puts the vehicle at sample states (altitude, Mach, alpha, beta, body rates, surface
-positions, with the actuators bypassed) and reads back, per state, what JSBSim computed: the
+positions, with the actuators switched off) and reads back, per state, what JSBSim computed: the
 inputs of the model (Mach, alpha, beta, the non-dimensional rates and alpha-dot of Eq. 10 and 25,
 the pseudo-controls), the six coefficients, and the aerodynamic forces and moments at the CG.
 
@@ -74,7 +74,7 @@ def sample_states(n: int = 64, seed: int = 20261212, surfaces: tuple[str, ...] =
 # --------------------------------------------------------------------------- child process
 def _probe_child(xml_path: str, states: list[dict], coupling: str, params_path: str | None) -> list[dict]:
     from .loader import load_fdm
-    from .xmlwriter import BYPASS_PROP, COEFF_PROPS, surface_cmd_prop
+    from .xmlwriter import COEFF_PROPS, FCS_EXECUTE_PROP, surface_pos_prop
 
     fdm = load_fdm(xml_path, 0.005)
     pm = fdm.get_property_manager()
@@ -89,11 +89,11 @@ def _probe_child(xml_path: str, states: list[dict], coupling: str, params_path: 
     inputs = {k: node(p) for k, p in PROBE_INPUTS.items()}
     raw = {p: node(p) for p in PROBE_RAW}
     coeff = {c: node(COEFF_PROPS[c]) for c in COEFFICIENTS}
-    node(BYPASS_PROP).set_double_value(1.0)
+    node(FCS_EXECUTE_PROP).set_double_value(0.0)  # positions are set directly
     rows = []
     for s in states:
         for name, pos in s["surfaces"].items():
-            node(surface_cmd_prop(name)).set_double_value(pos)
+            node(surface_pos_prop(name)).set_double_value(pos)
         fdm["ic/h-sl-ft"] = s["h_m"] / FT
         fdm["ic/mach"] = s["mach"]
         for k in ("alpha", "beta", "phi", "theta"):

@@ -20,10 +20,11 @@ vehicle's moment reference point (JSBSim moves them to the CG).
 
 Around the aerodynamics: metrics and mass balance converted to ft, in, lbm, slug ft^2 in Python
 (exact factors of :mod:`aerosim.jsbsim.units`), an empty ground-reactions section, no propulsion,
-no output element, external body-axis forces and moments at the CG (``external_reactions/aerosim_f*``
-and ``aerosim_m*``, magnitudes in lbf and lbf ft), and a flight-control section with one actuator
-per surface (first-order lag 1/tau, rate limit, position limits) whose output a switch can bypass
-(``aerosim/surface-bypass = 1``: position = command, for replays driven by measured positions).
+no output element, an external body-axis force at the CG and moment (``external_reactions/
+aerosim_force`` and ``aerosim_moment``: magnitude 0 as loaded; the simulator sets magnitude 1 and
+the components), and a flight-control section with one actuator
+per surface (first-order lag 1/tau, rate limit, position limits), switched off by
+``aerosim/fcs-execute = 0`` when a replay prescribes the positions themselves.
 """
 
 from __future__ import annotations
@@ -51,14 +52,17 @@ STATE_PROPS = {  # model state field -> JSBSim property written by the pre-funct
 }
 CONTROL_PROPS = {"de": "aerosim/controls/de-rad", "da": "aerosim/controls/da-rad", "dr": "aerosim/controls/dr-rad"}
 COEFF_PROPS = {c: f"aerosim/coeff/{c}" for c in COEFFICIENTS}
-BYPASS_PROP = "aerosim/surface-bypass"
+L_OVER_V_PROP = "aerosim/state/l-over-v"
 FCS_EXECUTE_PROP = "aerosim/fcs-execute"
-EXTERNAL_FORCES = ("aerosim_fx", "aerosim_fy", "aerosim_fz")
-EXTERNAL_MOMENTS = ("aerosim_mx", "aerosim_my", "aerosim_mz")
+#: One external force at the CG and one moment, body axes. JSBSim does not normalise a direction
+#: set through its properties, so with magnitude 1 the direction components are the force [lbf]
+#: (external_reactions/aerosim_force/x, y, z) and the moment [lbf ft] (.../aerosim_moment/l, m, n).
+EXTERNAL_FORCE = "aerosim_force"
+EXTERNAL_MOMENT = "aerosim_moment"
 
 
 def surface_cmd_prop(surface: str) -> str:
-    """Command (or, with the bypass on, prescribed position) of a surface [rad]."""
+    """Command of a surface [rad], the input of its actuator."""
     return f"aerosim/surfaces/{surface}-cmd-rad"
 
 
@@ -126,46 +130,87 @@ def _mach_power(y: float) -> ET.Element:
     return OP("pow", P(MACH), V(y))
 
 
-def analytic_gain(theta: np.ndarray) -> ET.Element | None:
-    """Eq. 16-17 of one gain in JSBSim's function language (whitelisted operations only).
+class MachPieces:
+    """The Mach-only pieces of Eq. 16-17, each written once and shared by every gain that uses it.
 
-    Exact rewrites, each also used by :mod:`aerosim.mach`: H_sub = 1/(1 + exp(2h(M-1))),
-    H_sup = 1/(1 + exp(2h(1-M))) with the exponent capped at 700 (no inf/inf); a zero F0 or Fsup
-    drops its addend, m = 0 drops the root (it is 1), g1 = 0 or g2 = 0 drops that power.
-    Returns None for an identically zero gain.
+    Gains of one parameter set share their transonic sharpness h and often their shapes, so the
+    analytic file computes, once per distinct value:
+
+    * ``aerosim/mach/e<i>``    = exp(min(2h(M - 1), 700)) (Eq. 17's tanh as an exact logistic:
+      H_sub = 1/(1 + e), H_sup = e/(1 + e), the exponent capped so that e/(1 + e) never is inf/inf);
+    * ``aerosim/mach/hsub<i>``, ``aerosim/mach/hsup<i>``;
+    * ``aerosim/mach/sub<k>``  = sqrt((eps + m (1 + h1 M^2 + h2 M^3)) / (eps + m (1 - M^xi)^2)),
+      the subsonic factor of a shape (m, eps, h1, h2, xi) with m != 0 (m = 0 makes it 1);
+    * ``aerosim/mach/sup<j>``  = (1 + g1 M^y1) / (1 + g2 M^y2), the supersonic factor (1 when
+      g1 = g2 = 0);
+
+    and a gain is then F0 hsub<i> sub<k> + Fsup hsup<i> sup<j> (a zero F0 or Fsup drops its addend).
+    These are the formulas of :mod:`aerosim.mach`, in the same order of operations.
     """
-    F0, Fsup = theta[I_F0], theta[I_FSUP]
-    two_h = 2.0 * theta[I_H]
-    parts = []
-    if F0 != 0.0:
-        h_sub = OP("quotient", V(1.0), OP("sum", V(1.0), OP("exp", OP("min", OP(
-            "product", V(two_h), OP("difference", P(MACH), V(1.0))), V(700.0)))))
-        factors = [V(F0), h_sub]
-        m = theta[I_M]
-        if m != 0.0:
-            eps, h1, h2, xi = theta[I_EPS], theta[I_H1], theta[I_H2], theta[I_XI]
-            num = [V(eps + m)]
-            if h1 != 0.0:
-                num.append(OP("product", V(m * h1), _mach_power(2.0)))
-            if h2 != 0.0:
-                num.append(OP("product", V(m * h2), _mach_power(3.0)))
+
+    def __init__(self):
+        self.functions: list[ET.Element] = []
+        self._index: dict[tuple, str] = {}
+
+    def _get(self, kind: str, key: tuple, build) -> str:
+        full = (kind,) + key
+        if full not in self._index:
+            name = f"aerosim/mach/{kind}{sum(1 for k in self._index if k[0] == kind)}"
+            self._index[full] = name
+            self.functions.append(_function(name, build(), f"{kind} of {dict(zip(_PIECE_KEYS[kind], key))}"))
+        return self._index[full]
+
+    def logistic(self, h: float) -> tuple[str, str]:
+        e = self._get("e", (h,), lambda: OP("exp", OP("min", OP(
+            "product", V(2.0 * h), OP("difference", P(MACH), V(1.0))), V(700.0))))
+        hsub = self._get("hsub", (h,), lambda: OP("quotient", V(1.0), OP("sum", V(1.0), P(e))))
+        hsup = self._get("hsup", (h,), lambda: OP("product", P(e), P(hsub)))
+        return hsub, hsup
+
+    def subsonic(self, m, eps, h1, h2, xi) -> str | None:
+        if m == 0.0:
+            return None
+
+        def build():
+            num = OP("sum", V(eps), OP("product", V(m), OP("sum", V(1.0), OP("product", V(h1), _mach_power(2.0)),
+                                                            OP("product", V(h2), _mach_power(3.0)))))
             one_minus = OP("difference", V(1.0), _mach_power(xi))
-            den = OP("sum", V(eps), OP("product", V(m), OP("pow", one_minus, V(2.0))))
-            factors.append(OP("sqrt", OP("quotient", OP("sum", *num) if len(num) > 1 else num[0], den)))
-        parts.append(OP("product", *factors))
-    if Fsup != 0.0:
-        h_sup = OP("quotient", V(1.0), OP("sum", V(1.0), OP("exp", OP("min", OP(
-            "product", V(two_h), OP("difference", V(1.0), P(MACH))), V(700.0)))))
-        factors = [V(Fsup), h_sup]
-        g1, y1, g2, y2 = theta[I_G1], theta[I_Y1], theta[I_G2], theta[I_Y2]
-        if g1 != 0.0:
-            factors.append(OP("sum", V(1.0), OP("product", V(g1), _mach_power(y1))))
-        if g2 != 0.0:
-            factors.append(OP("quotient", V(1.0), OP("sum", V(1.0), OP("product", V(g2), _mach_power(y2)))))
-        parts.append(OP("product", *factors))
-    if not parts:
-        return None
-    return parts[0] if len(parts) == 1 else OP("sum", *parts)
+            den = OP("sum", V(eps), OP("product", V(m), one_minus, ET.fromstring(ET.tostring(one_minus))))
+            return OP("sqrt", OP("quotient", num, den))
+
+        return self._get("sub", (m, eps, h1, h2, xi), build)
+
+    def supersonic(self, g1, y1, g2, y2) -> str | None:
+        if g1 == 0.0 and g2 == 0.0:
+            return None
+        return self._get("sup", (g1, y1, g2, y2), lambda: OP(
+            "quotient", OP("sum", V(1.0), OP("product", V(g1), _mach_power(y1))),
+            OP("sum", V(1.0), OP("product", V(g2), _mach_power(y2)))))
+
+    def gain(self, theta: np.ndarray) -> list[ET.Element]:
+        """One gain's Eq. 16 over the shared pieces, as its addends (<product> elements)."""
+        F0, Fsup = theta[I_F0], theta[I_FSUP]
+        if F0 == 0.0 and Fsup == 0.0:
+            return []
+        hsub, hsup = self.logistic(float(theta[I_H]))
+        parts = []
+        if F0 != 0.0:
+            sub = self.subsonic(*(float(theta[i]) for i in (I_M, I_EPS, I_H1, I_H2, I_XI)))
+            parts.append(OP("product", V(F0), P(hsub), *([P(sub)] if sub else [])))
+        if Fsup != 0.0:
+            sup = self.supersonic(*(float(theta[i]) for i in (I_G1, I_Y1, I_G2, I_Y2)))
+            parts.append(OP("product", V(Fsup), P(hsup), *([P(sup)] if sup else [])))
+        return parts
+
+
+def _times(product: ET.Element, *factors: ET.Element) -> ET.Element:
+    """``product`` (a <product> element) with more factors."""
+    product.extend(factors)
+    return product
+
+
+_PIECE_KEYS = {"e": ("h",), "hsub": ("h",), "hsup": ("h",), "sub": ("m", "eps", "h1", "h2", "xi"),
+               "sup": ("g1", "y1", "g2", "y2")}
 
 
 # --------------------------------------------------------------------------- tabulation
@@ -222,8 +267,8 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
     return Tabulation(mach, values, err, scale)
 
 
-def _table(tab: Tabulation) -> ET.Element:
-    t = ET.Element("table")
+def _table(tab: Tabulation, name: str | None = None) -> ET.Element:
+    t = ET.Element("table", name=name) if name else ET.Element("table")
     iv = ET.SubElement(t, "independentVar", lookup="row")
     iv.text = MACH
     data = ET.SubElement(t, "tableData")
@@ -232,26 +277,42 @@ def _table(tab: Tabulation) -> ET.Element:
 
 
 # --------------------------------------------------------------------------- basis functions
-def _basis_expressions() -> dict[str, ET.Element]:
-    """Each basis function of the catalog in the function language (see aerosim.catalog)."""
-    ca, sa, cb, sb = (P("aerosim/basis/cos-alpha"), P("aerosim/basis/sin-alpha"),
-                      P("aerosim/basis/cos-beta"), P("aerosim/basis/sin-beta"))
-    c = lambda e: ET.fromstring(ET.tostring(e))  # noqa: E731  fresh copy of a leaf
+#: Products of trigonometric functions shared by several basis functions.
+_TRIG_PRODUCTS = {"cacb": ("cos-alpha", "cos-beta"), "sacb": ("sin-alpha", "cos-beta"),
+                  "casb": ("cos-alpha", "sin-beta"), "sasb": ("sin-alpha", "sin-beta")}
+#: Basis functions that are a control itself: the terms read the control's property directly.
+_CONTROL_BASIS = {"de": CONTROL_PROPS["de"], "da": CONTROL_PROPS["da"], "dr": CONTROL_PROPS["dr"]}
+
+
+def basis_source(key: str) -> str:
+    """The property a term multiplies its gain by: the basis function, or the control itself."""
+    return _CONTROL_BASIS.get(key, basis_prop(key))
+
+
+def _basis_expressions() -> dict[str, tuple[ET.Element, tuple[str, ...]]]:
+    """Each non-control basis function of the catalog in the function language, with the shared
+    trigonometric products (:data:`_TRIG_PRODUCTS`) it reads (formulas: aerosim.catalog)."""
+    t = lambda k: P(basis_prop(k))  # noqa: E731
+    ph, qh, rh = (lambda: P(STATE_PROPS["phat"])), (lambda: P(STATE_PROPS["qhat"])), (lambda: P(STATE_PROPS["rhat"]))
+    adh, bdh = (lambda: P(STATE_PROPS["adothat"])), (lambda: P(STATE_PROPS["bdothat"]))
     a = lambda: P("aero/alpha-rad")  # noqa: E731
-    ph, qh, rh = P(STATE_PROPS["phat"]), P(STATE_PROPS["qhat"]), P(STATE_PROPS["rhat"])
-    adh, bdh = P(STATE_PROPS["adothat"]), P(STATE_PROPS["bdothat"])
-    de, da, dr = (P(CONTROL_PROPS[k]) for k in ("de", "da", "dr"))
-    X = lambda *e: OP("product", *(c(x) for x in e))  # noqa: E731
+    de, da, dr = ((lambda k=k: P(CONTROL_PROPS[k])) for k in ("de", "da", "dr"))
+    X = lambda *e: OP("product", *e)  # noqa: E731
     return {
-        "uu": X(ca, ca, cb, cb), "uw": X(ca, sa, cb, cb), "ww": X(sa, sa, cb, cb), "vv": X(sb, sb),
-        "uq": X(ca, cb, qh), "wq": X(sa, cb, qh), "vr": X(sb, rh), "vp": X(sb, ph),
-        "uv": X(ca, sb, cb), "vw": X(sa, sb, cb),
-        "up": X(ca, cb, ph), "ur": X(ca, cb, rh), "vq": X(sb, qh), "wp": X(sa, cb, ph), "wr": X(sa, cb, rh),
-        "A1": X(sa, cb, adh), "A2": X(ca, cb, adh),
-        "B1": X(ca, sb, bdh), "B2": X(cb, bdh), "B3": X(sa, sb, bdh),
-        "de": c(de), "de_alpha": X(de, a()), "de2": X(de, de), "de3": X(de, de, de),
-        "da": c(da), "da_alpha": X(da, a()), "da2": X(da, da), "da_absda": OP("product", c(da), OP("abs", c(da))),
-        "dr": c(dr), "dr_alpha": X(dr, a()), "dr2": X(dr, dr), "dr_absdr": OP("product", c(dr), OP("abs", c(dr))),
+        "uu": (X(t("cacb"), t("cacb")), ("cacb",)), "uw": (X(t("cacb"), t("sacb")), ("cacb", "sacb")),
+        "ww": (X(t("sacb"), t("sacb")), ("sacb",)), "vv": (X(t("sin-beta"), t("sin-beta")), ()),
+        "uq": (X(t("cacb"), qh()), ("cacb",)), "wq": (X(t("sacb"), qh()), ("sacb",)),
+        "vr": (X(t("sin-beta"), rh()), ()), "vp": (X(t("sin-beta"), ph()), ()),
+        "uv": (X(t("casb"), t("cos-beta")), ("casb",)), "vw": (X(t("sasb"), t("cos-beta")), ("sasb",)),
+        "up": (X(t("cacb"), ph()), ("cacb",)), "ur": (X(t("cacb"), rh()), ("cacb",)),
+        "vq": (X(t("sin-beta"), qh()), ()), "wp": (X(t("sacb"), ph()), ("sacb",)),
+        "wr": (X(t("sacb"), rh()), ("sacb",)),
+        "A1": (X(t("sacb"), adh()), ("sacb",)), "A2": (X(t("cacb"), adh()), ("cacb",)),
+        "B1": (X(t("casb"), bdh()), ("casb",)), "B2": (X(t("cos-beta"), bdh()), ()),
+        "B3": (X(t("sasb"), bdh()), ("sasb",)),
+        "de_alpha": (X(de(), a()), ()), "de2": (X(de(), de()), ()), "de3": (X(de(), de(), de()), ()),
+        "da_alpha": (X(da(), a()), ()), "da2": (X(da(), da()), ()), "da_absda": (X(da(), OP("abs", da())), ()),
+        "dr_alpha": (X(dr(), a()), ()), "dr2": (X(dr(), dr()), ()), "dr_absdr": (X(dr(), OP("abs", dr())), ()),
     }
 
 
@@ -342,23 +403,28 @@ def _mass_balance(root: ET.Element, v: Vehicle) -> None:
 
 
 def _external_reactions(root: ET.Element, v: Vehicle) -> None:
+    """A force at the CG and a moment, both zero until the simulator sets them (see EXTERNAL_FORCE)."""
     ext = ET.SubElement(root, "external_reactions")
-    for tag, names in (("force", EXTERNAL_FORCES), ("moment", EXTERNAL_MOMENTS)):
-        for i, name in enumerate(names):
-            el = ET.SubElement(ext, tag, name=name, frame="BODY")
-            if tag == "force":
-                _loc(el, "location", v.cg_m)
-            d = ET.SubElement(el, "direction")
-            for j, axis in enumerate("xyz"):
-                ET.SubElement(d, axis).text = "1.0" if i == j else "0.0"
+    for tag, name in (("force", EXTERNAL_FORCE), ("moment", EXTERNAL_MOMENT)):
+        el = ET.SubElement(ext, tag, name=name, frame="BODY")
+        if tag == "force":
+            _loc(el, "location", v.cg_m)
+        d = ET.SubElement(el, "direction")
+        for axis in "xyz":
+            ET.SubElement(d, axis).text = "1.0" if axis == "x" else "0.0"
 
 
 def _flight_control(root: ET.Element, v: Vehicle) -> None:
+    """One actuator per surface, command -> position; the channel runs while fcs-execute = 1.
+
+    For replays driven by measured positions the simulator sets fcs-execute = 0 and writes the
+    positions itself (no actuator between), which also keeps the channel out of the step's cost.
+    """
     fcs = ET.SubElement(root, "flight_control", name="aerosim surfaces")
-    for prop, value in ((BYPASS_PROP, 0.0), (FCS_EXECUTE_PROP, 1.0)):
-        ET.SubElement(fcs, "property", value=_num(value)).text = prop
-    for s in v.surfaces:
+    ET.SubElement(fcs, "property", value="1.0").text = FCS_EXECUTE_PROP
+    for s in v.surfaces:  # declared, so that they exist however the channel is switched
         ET.SubElement(fcs, "property", value="0.0").text = surface_cmd_prop(s.name)
+        ET.SubElement(fcs, "property", value="0.0").text = surface_pos_prop(s.name)
     ch = ET.SubElement(fcs, "channel", name="surfaces", execute=FCS_EXECUTE_PROP)
     for s in v.surfaces:
         act = ET.SubElement(ch, "actuator", name=f"{s.name}-actuator")
@@ -370,12 +436,7 @@ def _flight_control(root: ET.Element, v: Vehicle) -> None:
         clip = ET.SubElement(act, "clipto")
         ET.SubElement(clip, "min").text = _num(s.min_rad)
         ET.SubElement(clip, "max").text = _num(s.max_rad)
-        ET.SubElement(act, "output").text = f"aerosim/actuator/{s.name}-rad"
-        sw = ET.SubElement(ch, "switch", name=f"{s.name}-position")
-        ET.SubElement(sw, "default", value=f"aerosim/actuator/{s.name}-rad")
-        test = ET.SubElement(sw, "test", logic="AND", value=surface_cmd_prop(s.name))
-        test.text = f"{BYPASS_PROP} == 1"
-        ET.SubElement(sw, "output").text = surface_pos_prop(s.name)
+        ET.SubElement(act, "output").text = surface_pos_prop(s.name)
 
 
 def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mode: str,
@@ -386,11 +447,11 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         for c in COEFFICIENTS:
             ET.SubElement(aero, "property", value="0.0").text = COEFF_PROPS[c]
     # Eq. 10, 25: rates made non-dimensional with L / V (air-relative rates, true airspeed)
-    inv_v = OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))
+    aero.append(_function(L_OVER_V_PROP, OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))))
     for key, src in (("phat", "velocities/p-aero-rad_sec"), ("qhat", "velocities/q-aero-rad_sec"),
                      ("rhat", "velocities/r-aero-rad_sec"), ("adothat", "aero/alphadot-rad_sec"),
                      ("bdothat", "aero/betadot-rad_sec")):
-        aero.append(_function(STATE_PROPS[key], OP("product", P(src), ET.fromstring(ET.tostring(inv_v)))))
+        aero.append(_function(STATE_PROPS[key], OP("product", P(src), P(L_OVER_V_PROP))))
     for ctrl, prop in CONTROL_PROPS.items():
         weights = v.mixing.get(ctrl, {})
         terms = [OP("product", V(w), P(surface_pos_prop(s))) for s, w in weights.items()]
@@ -403,25 +464,47 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                           ("cos-beta", ("cos", "aero/beta-rad")), ("sin-beta", ("sin", "aero/beta-rad"))):
             aero.append(_function(f"aerosim/basis/{trig}", OP(src[0], P(src[1]))))
         gains: dict[str, ET.Element] = {}
+        pieces = MachPieces()
         for gi, t in enumerate(CATALOG):
             theta = params.values[gi]
             if theta[I_F0] == 0.0 and theta[I_FSUP] == 0.0:
                 continue  # identically zero gain (Eq. 16 with F0 = Fsup = 0)
             if mode == "analytic":
-                gains[t.name] = analytic_gain(theta)
+                gains[t.name] = pieces.gain(theta)
             else:
                 tabs[t.name] = tabulate_gain(theta, tol)
-                gains[t.name] = _table(tabs[t.name])
+                gains[t.name] = _table(tabs[t.name], gain_prop(t.name))
             active.append(t.name)
         basis = _basis_expressions()
         used = [k for k in basis if any(t.basis == k for t in CATALOG if t.name in gains)]
+        trig = [k for k in _TRIG_PRODUCTS if any(k in basis[u][1] for u in used)]
+        for key in trig:
+            a, b = _TRIG_PRODUCTS[key]
+            aero.append(_function(basis_prop(key), OP("product", P(basis_prop(a)), P(basis_prop(b)))))
+        uses = {k: sum(1 for t in CATALOG if t.basis == k and t.name in gains) for k in used}
         for key in used:
-            aero.append(_function(basis_prop(key), basis[key]))
-        for name, body in gains.items():
-            aero.append(_function(gain_prop(name), body, f"Eq. 16 gain {name}"))
+            if uses[key] > 1:  # a basis function of one term only is written into that term
+                aero.append(_function(basis_prop(key), basis[key][0]))
+
+        def factors(key: str) -> list[ET.Element]:
+            if key in uses and uses[key] == 1:
+                return list(ET.fromstring(ET.tostring(basis[key][0])))  # the product's factors
+            return [P(basis_source(key))]
+
+        if mode == "analytic":
+            aero.extend(pieces.functions)
         for c in COEFFICIENTS:
-            terms = [OP("product", P(gain_prop(t.name)), P(basis_prop(t.basis)))
-                     for t in CATALOG if t.coefficient == c and t.name in gains]
+            # Eq. 31 with each gain inline (analytic: over the shared Mach pieces; tabulated: its
+            # table, which as a named table is still the property aerosim/gain/<gain>): one
+            # function per coefficient, not one per gain, is what keeps the file fast in JSBSim
+            terms = []
+            for t in CATALOG:
+                if t.coefficient == c and t.name in gains:
+                    g = gains[t.name]
+                    if mode == "analytic":
+                        terms.extend(_times(part, *factors(t.basis)) for part in g)
+                    else:
+                        terms.append(OP("product", g, *factors(t.basis)))
             body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
             aero.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
     scale = {"DRAG": ("CD", S_ft2), "SIDE": ("CS", -S_ft2), "LIFT": ("CL", S_ft2),

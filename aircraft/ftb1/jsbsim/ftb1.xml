@@ -38,7 +38,7 @@
   </mass_balance>
   <ground_reactions />
   <external_reactions>
-    <force name="aerosim_fx" frame="BODY">
+    <force name="aerosim_force" frame="BODY">
       <location unit="IN">
         <x>196.8503937007874</x>
         <y>0.0</y>
@@ -50,58 +50,22 @@
         <z>0.0</z>
       </direction>
     </force>
-    <force name="aerosim_fy" frame="BODY">
-      <location unit="IN">
-        <x>196.8503937007874</x>
-        <y>0.0</y>
-        <z>0.0</z>
-      </location>
-      <direction>
-        <x>0.0</x>
-        <y>1.0</y>
-        <z>0.0</z>
-      </direction>
-    </force>
-    <force name="aerosim_fz" frame="BODY">
-      <location unit="IN">
-        <x>196.8503937007874</x>
-        <y>0.0</y>
-        <z>0.0</z>
-      </location>
-      <direction>
-        <x>0.0</x>
-        <y>0.0</y>
-        <z>1.0</z>
-      </direction>
-    </force>
-    <moment name="aerosim_mx" frame="BODY">
+    <moment name="aerosim_moment" frame="BODY">
       <direction>
         <x>1.0</x>
         <y>0.0</y>
         <z>0.0</z>
-      </direction>
-    </moment>
-    <moment name="aerosim_my" frame="BODY">
-      <direction>
-        <x>0.0</x>
-        <y>1.0</y>
-        <z>0.0</z>
-      </direction>
-    </moment>
-    <moment name="aerosim_mz" frame="BODY">
-      <direction>
-        <x>0.0</x>
-        <y>0.0</y>
-        <z>1.0</z>
       </direction>
     </moment>
   </external_reactions>
   <flight_control name="aerosim surfaces">
-    <property value="0.0">aerosim/surface-bypass</property>
     <property value="1.0">aerosim/fcs-execute</property>
     <property value="0.0">aerosim/surfaces/elevon_left-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/elevon_left-pos-rad</property>
     <property value="0.0">aerosim/surfaces/elevon_right-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/elevon_right-pos-rad</property>
     <property value="0.0">aerosim/surfaces/rudder-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/rudder-pos-rad</property>
     <channel name="surfaces" execute="aerosim/fcs-execute">
       <actuator name="elevon_left-actuator">
         <input>aerosim/surfaces/elevon_left-cmd-rad</input>
@@ -111,13 +75,8 @@
           <min>-0.4363323129985824</min>
           <max>0.4363323129985824</max>
         </clipto>
-        <output>aerosim/actuator/elevon_left-rad</output>
-      </actuator>
-      <switch name="elevon_left-position">
-        <default value="aerosim/actuator/elevon_left-rad" />
-        <test logic="AND" value="aerosim/surfaces/elevon_left-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/elevon_left-pos-rad</output>
-      </switch>
+      </actuator>
       <actuator name="elevon_right-actuator">
         <input>aerosim/surfaces/elevon_right-cmd-rad</input>
         <lag>20.0</lag>
@@ -126,13 +85,8 @@
           <min>-0.4363323129985824</min>
           <max>0.4363323129985824</max>
         </clipto>
-        <output>aerosim/actuator/elevon_right-rad</output>
-      </actuator>
-      <switch name="elevon_right-position">
-        <default value="aerosim/actuator/elevon_right-rad" />
-        <test logic="AND" value="aerosim/surfaces/elevon_right-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/elevon_right-pos-rad</output>
-      </switch>
+      </actuator>
       <actuator name="rudder-actuator">
         <input>aerosim/surfaces/rudder-cmd-rad</input>
         <lag>20.0</lag>
@@ -141,74 +95,48 @@
           <min>-0.3490658503988659</min>
           <max>0.3490658503988659</max>
         </clipto>
-        <output>aerosim/actuator/rudder-rad</output>
-      </actuator>
-      <switch name="rudder-position">
-        <default value="aerosim/actuator/rudder-rad" />
-        <test logic="AND" value="aerosim/surfaces/rudder-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/rudder-pos-rad</output>
-      </switch>
+      </actuator>
     </channel>
   </flight_control>
   <aerodynamics>
+    <function name="aerosim/state/l-over-v">
+      <quotient>
+        <value>26.246719160104984</value>
+        <max>
+          <property>velocities/vt-fps</property>
+          <value>1e-06</value>
+        </max>
+      </quotient>
+    </function>
     <function name="aerosim/state/p-hat">
       <product>
         <property>velocities/p-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/q-hat">
       <product>
         <property>velocities/q-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/r-hat">
       <product>
         <property>velocities/r-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/alphadot-hat">
       <product>
         <property>aero/alphadot-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/betadot-hat">
       <product>
         <property>aero/betadot-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/controls/de-rad">
@@ -264,28 +192,46 @@
         <property>aero/beta-rad</property>
       </sin>
     </function>
-    <function name="aerosim/basis/uu">
+    <function name="aerosim/basis/cacb">
       <product>
         <property>aerosim/basis/cos-alpha</property>
+        <property>aerosim/basis/cos-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/sacb">
+      <product>
+        <property>aerosim/basis/sin-alpha</property>
+        <property>aerosim/basis/cos-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/casb">
+      <product>
         <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sin-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/sasb">
+      <product>
+        <property>aerosim/basis/sin-alpha</property>
+        <property>aerosim/basis/sin-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/uu">
+      <product>
+        <property>aerosim/basis/cacb</property>
+        <property>aerosim/basis/cacb</property>
       </product>
     </function>
     <function name="aerosim/basis/uw">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
+        <property>aerosim/basis/sacb</property>
       </product>
     </function>
     <function name="aerosim/basis/ww">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sacb</property>
+        <property>aerosim/basis/sacb</property>
       </product>
     </function>
     <function name="aerosim/basis/vv">
@@ -296,80 +242,56 @@
     </function>
     <function name="aerosim/basis/uq">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/q-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/wq">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sacb</property>
         <property>aerosim/state/q-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/uv">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/sin-beta</property>
+        <property>aerosim/basis/casb</property>
         <property>aerosim/basis/cos-beta</property>
       </product>
     </function>
     <function name="aerosim/basis/vw">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/sin-beta</property>
+        <property>aerosim/basis/sasb</property>
         <property>aerosim/basis/cos-beta</property>
       </product>
     </function>
     <function name="aerosim/basis/up">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/p-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/ur">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/r-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/wp">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sacb</property>
         <property>aerosim/state/p-hat</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/wr">
-      <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/state/r-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/A2">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/alphadot-hat</property>
       </product>
-    </function>
-    <function name="aerosim/basis/de">
-      <property>aerosim/controls/de-rad</property>
     </function>
     <function name="aerosim/basis/de_alpha">
       <product>
         <property>aerosim/controls/de-rad</property>
         <property>aero/alpha-rad</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/de2">
-      <product>
-        <property>aerosim/controls/de-rad</property>
-        <property>aerosim/controls/de-rad</property>
       </product>
     </function>
     <function name="aerosim/basis/de3">
@@ -379,3084 +301,342 @@
         <property>aerosim/controls/de-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/da">
-      <property>aerosim/controls/da-rad</property>
-    </function>
-    <function name="aerosim/basis/da_alpha">
-      <product>
-        <property>aerosim/controls/da-rad</property>
-        <property>aero/alpha-rad</property>
-      </product>
-    </function>
     <function name="aerosim/basis/da2">
       <product>
         <property>aerosim/controls/da-rad</property>
         <property>aerosim/controls/da-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/da_absda">
-      <product>
-        <property>aerosim/controls/da-rad</property>
-        <abs>
-          <property>aerosim/controls/da-rad</property>
-        </abs>
-      </product>
-    </function>
-    <function name="aerosim/basis/dr">
-      <property>aerosim/controls/dr-rad</property>
-    </function>
-    <function name="aerosim/basis/dr2">
-      <product>
-        <property>aerosim/controls/dr-rad</property>
-        <property>aerosim/controls/dr-rad</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/dr_absdr">
-      <product>
-        <property>aerosim/controls/dr-rad</property>
-        <abs>
-          <property>aerosim/controls/dr-rad</property>
-        </abs>
-      </product>
-    </function>
-    <function name="aerosim/gain/CD_F_uu">
-      <description>Eq. 16 gain CD.F_uu</description>
-      <sum>
-        <product>
-          <value>0.059</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
+    <function name="aerosim/mach/e0">
+      <description>e of {'h': 8.0}</description>
+      <exp>
+        <min>
+          <product>
+            <value>16.0</value>
+            <difference>
+              <property>velocities/mach</property>
               <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>1.15</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub0">
+      <description>hsub of {'h': 8.0}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e0</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup0">
+      <description>hsup of {'h': 8.0}</description>
+      <product>
+        <property>aerosim/mach/e0</property>
+        <property>aerosim/mach/hsub0</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub0">
+      <description>sub of {'m': 1.0, 'eps': 0.15, 'h1': 0.0, 'h2': 0.0, 'xi': 4.0}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.15</value>
+            <product>
+              <value>1.0</value>
               <sum>
-                <value>0.15</value>
+                <value>1.0</value>
                 <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <pow>
-                        <property>velocities/mach</property>
-                        <value>4.0</value>
-                      </pow>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
                 </product>
               </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-1.29</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sum>
-            <value>1.0</value>
-            <product>
-              <value>-1.08</value>
-              <property>velocities/mach</property>
             </product>
           </sum>
-          <quotient>
-            <value>1.0</value>
-            <sum>
+          <sum>
+            <value>0.15</value>
+            <product>
               <value>1.0</value>
-              <product>
+              <difference>
                 <value>1.0</value>
                 <pow>
                   <property>velocities/mach</property>
                   <value>4.0</value>
                 </pow>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_uw">
-      <description>Eq. 16 gain CD.F_uw</description>
-      <sum>
-        <product>
-          <value>-6e-05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>1.5</value>
-              <sum>
-                <value>0.5</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-0.13</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
                   <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
+                  <value>4.0</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
     </function>
-    <function name="aerosim/gain/CD_F_ww">
-      <description>Eq. 16 gain CD.F_ww</description>
-      <sum>
-        <product>
-          <value>4.12</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>4.81</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_vv">
-      <description>Eq. 16 gain CD.F_vv</description>
-      <sum>
-        <product>
-          <value>0.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.4</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_e1">
-      <description>Eq. 16 gain CD.F_e1</description>
-      <sum>
-        <product>
-          <value>0.02</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.02</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_e2">
-      <description>Eq. 16 gain CD.F_e2</description>
-      <sum>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_e3">
-      <description>Eq. 16 gain CD.F_e3</description>
-      <sum>
-        <product>
-          <value>0.4</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_a3">
-      <description>Eq. 16 gain CD.F_a3</description>
-      <sum>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CD_F_r3">
-      <description>Eq. 16 gain CD.F_r3</description>
-      <sum>
-        <product>
-          <value>0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.15</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_F_uv">
-      <description>Eq. 16 gain CS.F_uv</description>
-      <sum>
-        <product>
-          <value>0.8</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>0.7</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_F_vw">
-      <description>Eq. 16 gain CS.F_vw</description>
-      <sum>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_G_up">
-      <description>Eq. 16 gain CS.G_up</description>
-      <sum>
-        <product>
-          <value>0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_G_ur">
-      <description>Eq. 16 gain CS.G_ur</description>
-      <sum>
-        <product>
-          <value>-0.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.4</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_G_wp">
-      <description>Eq. 16 gain CS.G_wp</description>
-      <sum>
-        <product>
-          <value>0.1</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.08</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_F_a1">
-      <description>Eq. 16 gain CS.F_a1</description>
-      <sum>
-        <product>
-          <value>0.02</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.015</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CS_F_r1">
-      <description>Eq. 16 gain CS.F_r1</description>
-      <sum>
-        <product>
-          <value>-0.25</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-0.15</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_uu">
-      <description>Eq. 16 gain CL.F_uu</description>
-      <sum>
-        <product>
-          <value>0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.32</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_uw">
-      <description>Eq. 16 gain CL.F_uw</description>
-      <sum>
-        <product>
-          <value>4.41</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>1.5</value>
-              <sum>
-                <value>0.5</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>8.14</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_ww">
-      <description>Eq. 16 gain CL.F_ww</description>
-      <sum>
-        <product>
-          <value>0.33</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_vv">
-      <description>Eq. 16 gain CL.F_vv</description>
-      <sum>
-        <product>
-          <value>-0.1</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.08</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_G_uq">
-      <description>Eq. 16 gain CL.G_uq</description>
-      <sum>
-        <product>
-          <value>2.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>1.8</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_G_wq">
-      <description>Eq. 16 gain CL.G_wq</description>
-      <sum>
-        <product>
-          <value>0.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_e1">
-      <description>Eq. 16 gain CL.F_e1</description>
-      <sum>
-        <product>
-          <value>1.59</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>0.86</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_e2">
-      <description>Eq. 16 gain CL.F_e2</description>
-      <sum>
-        <product>
-          <value>-0.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_F_e3">
-      <description>Eq. 16 gain CL.F_e3</description>
-      <sum>
-        <product>
-          <value>-1.0</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.6</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/CL_A_2">
-      <description>Eq. 16 gain CL.A_2</description>
-      <sum>
-        <product>
+    <function name="aerosim/mach/sup0">
+      <description>sup of {'g1': -1.08, 'y1': 1.0, 'g2': 1.0, 'y2': 4.0}</description>
+      <quotient>
+        <sum>
           <value>1.0</value>
-          <quotient>
+          <product>
+            <value>-1.08</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
             <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.6</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
+            <pow>
+              <property>velocities/mach</property>
+              <value>4.0</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
     </function>
-    <function name="aerosim/gain/CL_F_a3">
-      <description>Eq. 16 gain CL.F_a3</description>
-      <sum>
-        <product>
-          <value>-0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
+    <function name="aerosim/mach/sub1">
+      <description>sub of {'m': 1.0, 'eps': 0.5, 'h1': 0.0, 'h2': 0.0, 'xi': 2.0}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.5</value>
+            <product>
               <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.15</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_F_uv">
-      <description>Eq. 16 gain Cl.F_uv</description>
-      <sum>
-        <product>
-          <value>-0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
               <sum>
-                <value>2.0</value>
+                <value>1.0</value>
                 <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
                 </product>
               </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-0.03</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.5</value>
+            <product>
               <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
+              <difference>
+                <value>1.0</value>
                 <product>
                   <property>velocities/mach</property>
                   <property>velocities/mach</property>
                 </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_F_vw">
-      <description>Eq. 16 gain Cl.F_vw</description>
-      <sum>
-        <product>
-          <value>-0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_G_up">
-      <description>Eq. 16 gain Cl.G_up</description>
-      <sum>
-        <product>
-          <value>-0.03</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.025</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_G_ur">
-      <description>Eq. 16 gain Cl.G_ur</description>
-      <sum>
-        <product>
-          <value>0.01</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.008</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_G_wr">
-      <description>Eq. 16 gain Cl.G_wr</description>
-      <sum>
-        <product>
-          <value>0.02</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.015</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_F_a1">
-      <description>Eq. 16 gain Cl.F_a1</description>
-      <sum>
-        <product>
-          <value>-0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
+              </difference>
+              <difference>
+                <value>1.0</value>
                 <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
+                  <property>velocities/mach</property>
+                  <property>velocities/mach</property>
+                </product>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup1">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.55, 'y2': 2.0}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.55</value>
+            <product>
+              <property>velocities/mach</property>
+              <property>velocities/mach</property>
+            </product>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub2">
+      <description>sub of {'m': 1.0, 'eps': 2.0, 'h1': 0.0, 'h2': 0.0, 'xi': 2.0}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.0</value>
+            <product>
+              <value>1.0</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
                 </product>
               </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-0.035</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.0</value>
+            <product>
               <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
+              <difference>
+                <value>1.0</value>
                 <product>
                   <property>velocities/mach</property>
                   <property>velocities/mach</property>
                 </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_F_a2">
-      <description>Eq. 16 gain Cl.F_a2</description>
-      <sum>
-        <product>
-          <value>0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.03</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_F_a3">
-      <description>Eq. 16 gain Cl.F_a3</description>
-      <sum>
-        <product>
-          <value>0.02</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.015</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cl_F_r1">
-      <description>Eq. 16 gain Cl.F_r1</description>
-      <sum>
-        <product>
-          <value>0.003</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.002</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_uu">
-      <description>Eq. 16 gain Cm.F_uu</description>
-      <sum>
-        <product>
-          <value>-0.02</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.06</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_uw">
-      <description>Eq. 16 gain Cm.F_uw</description>
-      <sum>
-        <product>
-          <value>0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>1.5</value>
-              <sum>
-                <value>0.5</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-0.22</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_ww">
-      <description>Eq. 16 gain Cm.F_ww</description>
-      <sum>
-        <product>
-          <value>-0.1</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.08</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_G_uq">
-      <description>Eq. 16 gain Cm.G_uq</description>
-      <sum>
-        <product>
-          <value>-4.0</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-4.15</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
+              </difference>
+              <difference>
+                <value>1.0</value>
                 <product>
                   <property>velocities/mach</property>
                   <property>velocities/mach</property>
                 </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_G_wq">
-      <description>Eq. 16 gain Cm.G_wq</description>
-      <sum>
-        <product>
-          <value>-0.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.4</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_e1">
-      <description>Eq. 16 gain Cm.F_e1</description>
-      <sum>
-        <product>
-          <value>-1.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-1.49</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_e2">
-      <description>Eq. 16 gain Cm.F_e2</description>
-      <sum>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.2</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_e3">
-      <description>Eq. 16 gain Cm.F_e3</description>
-      <sum>
-        <product>
-          <value>0.5</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.3</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_A_2">
-      <description>Eq. 16 gain Cm.A_2</description>
-      <sum>
-        <product>
-          <value>-1.0</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.8</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cm_F_a3">
-      <description>Eq. 16 gain Cm.F_a3</description>
-      <sum>
-        <product>
-          <value>0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_F_uv">
-      <description>Eq. 16 gain Cn.F_uv</description>
-      <sum>
-        <product>
-          <value>0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>0.03</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_F_vw">
-      <description>Eq. 16 gain Cn.F_vw</description>
-      <sum>
-        <product>
-          <value>-0.05</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_G_up">
-      <description>Eq. 16 gain Cn.G_up</description>
-      <sum>
-        <product>
-          <value>-0.005</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.004</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_G_ur">
-      <description>Eq. 16 gain Cn.G_ur</description>
-      <sum>
-        <product>
-          <value>-0.04</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.035</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_G_wp">
-      <description>Eq. 16 gain Cn.G_wp</description>
-      <sum>
-        <product>
-          <value>-0.01</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>-0.008</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_F_a1">
-      <description>Eq. 16 gain Cn.F_a1</description>
-      <sum>
-        <product>
-          <value>0.003</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.002</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_F_r1">
-      <description>Eq. 16 gain Cn.F_r1</description>
-      <sum>
-        <product>
-          <value>-0.035</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <sqrt>
-            <quotient>
-              <value>3.0</value>
-              <sum>
-                <value>2.0</value>
-                <product>
-                  <value>1.0</value>
-                  <pow>
-                    <difference>
-                      <value>1.0</value>
-                      <product>
-                        <property>velocities/mach</property>
-                        <property>velocities/mach</property>
-                      </product>
-                    </difference>
-                    <value>2.0</value>
-                  </pow>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-        </product>
-        <product>
-          <value>-0.025</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.55</value>
-                <product>
-                  <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
-              </product>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/gain/Cn_F_r3">
-      <description>Eq. 16 gain Cn.F_r3</description>
-      <sum>
-        <product>
-          <value>0.01</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <property>velocities/mach</property>
-                      <value>1.0</value>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-        <product>
-          <value>0.008</value>
-          <quotient>
-            <value>1.0</value>
-            <sum>
-              <value>1.0</value>
-              <exp>
-                <min>
-                  <product>
-                    <value>16.0</value>
-                    <difference>
-                      <value>1.0</value>
-                      <property>velocities/mach</property>
-                    </difference>
-                  </product>
-                  <value>700.0</value>
-                </min>
-              </exp>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
     </function>
     <function name="aerosim/coeff/CD">
       <description>CD, Eq. 31</description>
       <sum>
         <product>
-          <property>aerosim/gain/CD_F_uu</property>
+          <value>0.059</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub0</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_uw</property>
+          <value>-1.29</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup0</property>
+          <property>aerosim/basis/uu</property>
+        </product>
+        <product>
+          <value>-6e-05</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub1</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_ww</property>
+          <value>-0.13</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uw</property>
+        </product>
+        <product>
+          <value>4.12</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_vv</property>
+          <value>4.81</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/ww</property>
+        </product>
+        <product>
+          <value>0.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_e1</property>
-          <property>aerosim/basis/de</property>
+          <value>0.4</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_e2</property>
+          <value>0.02</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.02</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.3</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_e3</property>
-          <property>aerosim/basis/de2</property>
+          <value>0.2</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_a3</property>
+          <value>0.4</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/de-rad</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.3</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/de-rad</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.3</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
-          <property>aerosim/gain/CD_F_r3</property>
-          <property>aerosim/basis/dr2</property>
+          <value>0.2</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <value>0.2</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/dr-rad</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>0.15</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/dr-rad</property>
+          <property>aerosim/controls/dr-rad</property>
         </product>
       </sum>
     </function>
@@ -3464,32 +644,78 @@
       <description>CS, Eq. 31</description>
       <sum>
         <product>
-          <property>aerosim/gain/CS_F_uv</property>
+          <value>0.8</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <property>aerosim/gain/CS_F_vw</property>
+          <value>0.7</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uv</property>
+        </product>
+        <product>
+          <value>0.3</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <property>aerosim/gain/CS_G_up</property>
+          <value>0.2</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/vw</property>
+        </product>
+        <product>
+          <value>0.05</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <property>aerosim/gain/CS_G_ur</property>
+          <value>0.04</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/up</property>
+        </product>
+        <product>
+          <value>-0.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <property>aerosim/gain/CS_G_wp</property>
+          <value>-0.4</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/ur</property>
+        </product>
+        <product>
+          <value>0.1</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <property>aerosim/gain/CS_F_a1</property>
-          <property>aerosim/basis/da</property>
+          <value>0.08</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <property>aerosim/gain/CS_F_r1</property>
-          <property>aerosim/basis/dr</property>
+          <value>0.02</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <value>0.015</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <value>-0.25</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>-0.15</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/controls/dr-rad</property>
         </product>
       </sum>
     </function>
@@ -3497,47 +723,119 @@
       <description>CL, Eq. 31</description>
       <sum>
         <product>
-          <property>aerosim/gain/CL_F_uu</property>
+          <value>0.04</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_uw</property>
+          <value>-0.32</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uu</property>
+        </product>
+        <product>
+          <value>4.41</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub1</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_ww</property>
+          <value>8.14</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uw</property>
+        </product>
+        <product>
+          <value>0.33</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_vv</property>
+          <value>0.2</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/ww</property>
+        </product>
+        <product>
+          <value>-0.1</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_G_uq</property>
+          <value>-0.08</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/vv</property>
+        </product>
+        <product>
+          <value>2.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_G_wq</property>
+          <value>1.8</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uq</property>
+        </product>
+        <product>
+          <value>0.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_e1</property>
-          <property>aerosim/basis/de</property>
+          <value>0.3</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_e2</property>
+          <value>1.59</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.86</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>-0.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_e3</property>
+          <value>-0.3</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/de_alpha</property>
+        </product>
+        <product>
+          <value>-1.0</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_A_2</property>
+          <value>-0.6</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/de3</property>
+        </product>
+        <product>
+          <value>1.0</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
-          <property>aerosim/gain/CL_F_a3</property>
+          <value>0.6</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/A2</property>
+        </product>
+        <product>
+          <value>-0.2</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <value>-0.15</value>
+          <property>aerosim/mach/hsup0</property>
           <property>aerosim/basis/da2</property>
         </product>
       </sum>
@@ -3546,40 +844,108 @@
       <description>Cl, Eq. 31</description>
       <sum>
         <product>
-          <property>aerosim/gain/Cl_F_uv</property>
+          <value>-0.04</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_F_vw</property>
+          <value>-0.03</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uv</property>
+        </product>
+        <product>
+          <value>-0.05</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_G_up</property>
+          <value>-0.04</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/vw</property>
+        </product>
+        <product>
+          <value>-0.03</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_G_ur</property>
+          <value>-0.025</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/up</property>
+        </product>
+        <product>
+          <value>0.01</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_G_wr</property>
-          <property>aerosim/basis/wr</property>
+          <value>0.008</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_F_a1</property>
-          <property>aerosim/basis/da</property>
+          <value>0.02</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/basis/sacb</property>
+          <property>aerosim/state/r-hat</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_F_a2</property>
-          <property>aerosim/basis/da_alpha</property>
+          <value>0.015</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/sacb</property>
+          <property>aerosim/state/r-hat</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_F_a3</property>
-          <property>aerosim/basis/da_absda</property>
+          <value>-0.05</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
+          <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <property>aerosim/gain/Cl_F_r1</property>
-          <property>aerosim/basis/dr</property>
+          <value>-0.035</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <value>0.05</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/da-rad</property>
+          <property>aero/alpha-rad</property>
+        </product>
+        <product>
+          <value>0.03</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/da-rad</property>
+          <property>aero/alpha-rad</property>
+        </product>
+        <product>
+          <value>0.02</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/da-rad</property>
+          <abs>
+            <property>aerosim/controls/da-rad</property>
+          </abs>
+        </product>
+        <product>
+          <value>0.015</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/da-rad</property>
+          <abs>
+            <property>aerosim/controls/da-rad</property>
+          </abs>
+        </product>
+        <product>
+          <value>0.003</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>0.002</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/dr-rad</property>
         </product>
       </sum>
     </function>
@@ -3587,43 +953,107 @@
       <description>Cm, Eq. 31</description>
       <sum>
         <product>
-          <property>aerosim/gain/Cm_F_uu</property>
+          <value>-0.02</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_F_uw</property>
+          <value>-0.06</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/uu</property>
+        </product>
+        <product>
+          <value>0.05</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub1</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_F_ww</property>
+          <value>-0.22</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/uw</property>
+        </product>
+        <product>
+          <value>-0.1</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_G_uq</property>
+          <value>-0.08</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/ww</property>
+        </product>
+        <product>
+          <value>-4.0</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_G_wq</property>
+          <value>-4.15</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uq</property>
+        </product>
+        <product>
+          <value>-0.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_F_e1</property>
-          <property>aerosim/basis/de</property>
+          <value>-0.4</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_F_e2</property>
+          <value>-1.2</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>-1.49</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.3</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_F_e3</property>
+          <value>0.2</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/de_alpha</property>
+        </product>
+        <product>
+          <value>0.5</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_A_2</property>
+          <value>0.3</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/de3</property>
+        </product>
+        <product>
+          <value>-1.0</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
-          <property>aerosim/gain/Cm_F_a3</property>
+          <value>-0.8</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/A2</property>
+        </product>
+        <product>
+          <value>0.05</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <value>0.04</value>
+          <property>aerosim/mach/hsup0</property>
           <property>aerosim/basis/da2</property>
         </product>
       </sum>
@@ -3632,36 +1062,94 @@
       <description>Cn, Eq. 31</description>
       <sum>
         <product>
-          <property>aerosim/gain/Cn_F_uv</property>
+          <value>0.04</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_F_vw</property>
+          <value>0.03</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/basis/uv</property>
+        </product>
+        <product>
+          <value>-0.05</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_G_up</property>
+          <value>-0.04</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/vw</property>
+        </product>
+        <product>
+          <value>-0.005</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_G_ur</property>
+          <value>-0.004</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/up</property>
+        </product>
+        <product>
+          <value>-0.04</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_G_wp</property>
+          <value>-0.035</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/ur</property>
+        </product>
+        <product>
+          <value>-0.01</value>
+          <property>aerosim/mach/hsub0</property>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_F_a1</property>
-          <property>aerosim/basis/da</property>
+          <value>-0.008</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_F_r1</property>
-          <property>aerosim/basis/dr</property>
+          <value>0.003</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <property>aerosim/gain/Cn_F_r3</property>
-          <property>aerosim/basis/dr_absdr</property>
+          <value>0.002</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <value>-0.035</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/sub2</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>-0.025</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/sup1</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>0.01</value>
+          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/controls/dr-rad</property>
+          <abs>
+            <property>aerosim/controls/dr-rad</property>
+          </abs>
+        </product>
+        <product>
+          <value>0.008</value>
+          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/controls/dr-rad</property>
+          <abs>
+            <property>aerosim/controls/dr-rad</property>
+          </abs>
         </product>
       </sum>
     </function>

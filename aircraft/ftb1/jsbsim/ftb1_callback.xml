@@ -38,7 +38,7 @@
   </mass_balance>
   <ground_reactions />
   <external_reactions>
-    <force name="aerosim_fx" frame="BODY">
+    <force name="aerosim_force" frame="BODY">
       <location unit="IN">
         <x>196.8503937007874</x>
         <y>0.0</y>
@@ -50,58 +50,22 @@
         <z>0.0</z>
       </direction>
     </force>
-    <force name="aerosim_fy" frame="BODY">
-      <location unit="IN">
-        <x>196.8503937007874</x>
-        <y>0.0</y>
-        <z>0.0</z>
-      </location>
-      <direction>
-        <x>0.0</x>
-        <y>1.0</y>
-        <z>0.0</z>
-      </direction>
-    </force>
-    <force name="aerosim_fz" frame="BODY">
-      <location unit="IN">
-        <x>196.8503937007874</x>
-        <y>0.0</y>
-        <z>0.0</z>
-      </location>
-      <direction>
-        <x>0.0</x>
-        <y>0.0</y>
-        <z>1.0</z>
-      </direction>
-    </force>
-    <moment name="aerosim_mx" frame="BODY">
+    <moment name="aerosim_moment" frame="BODY">
       <direction>
         <x>1.0</x>
         <y>0.0</y>
         <z>0.0</z>
-      </direction>
-    </moment>
-    <moment name="aerosim_my" frame="BODY">
-      <direction>
-        <x>0.0</x>
-        <y>1.0</y>
-        <z>0.0</z>
-      </direction>
-    </moment>
-    <moment name="aerosim_mz" frame="BODY">
-      <direction>
-        <x>0.0</x>
-        <y>0.0</y>
-        <z>1.0</z>
       </direction>
     </moment>
   </external_reactions>
   <flight_control name="aerosim surfaces">
-    <property value="0.0">aerosim/surface-bypass</property>
     <property value="1.0">aerosim/fcs-execute</property>
     <property value="0.0">aerosim/surfaces/elevon_left-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/elevon_left-pos-rad</property>
     <property value="0.0">aerosim/surfaces/elevon_right-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/elevon_right-pos-rad</property>
     <property value="0.0">aerosim/surfaces/rudder-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/rudder-pos-rad</property>
     <channel name="surfaces" execute="aerosim/fcs-execute">
       <actuator name="elevon_left-actuator">
         <input>aerosim/surfaces/elevon_left-cmd-rad</input>
@@ -111,13 +75,8 @@
           <min>-0.4363323129985824</min>
           <max>0.4363323129985824</max>
         </clipto>
-        <output>aerosim/actuator/elevon_left-rad</output>
-      </actuator>
-      <switch name="elevon_left-position">
-        <default value="aerosim/actuator/elevon_left-rad" />
-        <test logic="AND" value="aerosim/surfaces/elevon_left-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/elevon_left-pos-rad</output>
-      </switch>
+      </actuator>
       <actuator name="elevon_right-actuator">
         <input>aerosim/surfaces/elevon_right-cmd-rad</input>
         <lag>20.0</lag>
@@ -126,13 +85,8 @@
           <min>-0.4363323129985824</min>
           <max>0.4363323129985824</max>
         </clipto>
-        <output>aerosim/actuator/elevon_right-rad</output>
-      </actuator>
-      <switch name="elevon_right-position">
-        <default value="aerosim/actuator/elevon_right-rad" />
-        <test logic="AND" value="aerosim/surfaces/elevon_right-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/elevon_right-pos-rad</output>
-      </switch>
+      </actuator>
       <actuator name="rudder-actuator">
         <input>aerosim/surfaces/rudder-cmd-rad</input>
         <lag>20.0</lag>
@@ -141,13 +95,8 @@
           <min>-0.3490658503988659</min>
           <max>0.3490658503988659</max>
         </clipto>
-        <output>aerosim/actuator/rudder-rad</output>
-      </actuator>
-      <switch name="rudder-position">
-        <default value="aerosim/actuator/rudder-rad" />
-        <test logic="AND" value="aerosim/surfaces/rudder-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/rudder-pos-rad</output>
-      </switch>
+      </actuator>
     </channel>
   </flight_control>
   <aerodynamics>
@@ -157,64 +106,43 @@
     <property value="0.0">aerosim/coeff/Cl</property>
     <property value="0.0">aerosim/coeff/Cm</property>
     <property value="0.0">aerosim/coeff/Cn</property>
+    <function name="aerosim/state/l-over-v">
+      <quotient>
+        <value>26.246719160104984</value>
+        <max>
+          <property>velocities/vt-fps</property>
+          <value>1e-06</value>
+        </max>
+      </quotient>
+    </function>
     <function name="aerosim/state/p-hat">
       <product>
         <property>velocities/p-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/q-hat">
       <product>
         <property>velocities/q-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/r-hat">
       <product>
         <property>velocities/r-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/alphadot-hat">
       <product>
         <property>aero/alphadot-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/betadot-hat">
       <product>
         <property>aero/betadot-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/controls/de-rad">

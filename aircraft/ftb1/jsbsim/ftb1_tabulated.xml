@@ -38,7 +38,7 @@
   </mass_balance>
   <ground_reactions />
   <external_reactions>
-    <force name="aerosim_fx" frame="BODY">
+    <force name="aerosim_force" frame="BODY">
       <location unit="IN">
         <x>196.8503937007874</x>
         <y>0.0</y>
@@ -50,58 +50,22 @@
         <z>0.0</z>
       </direction>
     </force>
-    <force name="aerosim_fy" frame="BODY">
-      <location unit="IN">
-        <x>196.8503937007874</x>
-        <y>0.0</y>
-        <z>0.0</z>
-      </location>
-      <direction>
-        <x>0.0</x>
-        <y>1.0</y>
-        <z>0.0</z>
-      </direction>
-    </force>
-    <force name="aerosim_fz" frame="BODY">
-      <location unit="IN">
-        <x>196.8503937007874</x>
-        <y>0.0</y>
-        <z>0.0</z>
-      </location>
-      <direction>
-        <x>0.0</x>
-        <y>0.0</y>
-        <z>1.0</z>
-      </direction>
-    </force>
-    <moment name="aerosim_mx" frame="BODY">
+    <moment name="aerosim_moment" frame="BODY">
       <direction>
         <x>1.0</x>
         <y>0.0</y>
         <z>0.0</z>
-      </direction>
-    </moment>
-    <moment name="aerosim_my" frame="BODY">
-      <direction>
-        <x>0.0</x>
-        <y>1.0</y>
-        <z>0.0</z>
-      </direction>
-    </moment>
-    <moment name="aerosim_mz" frame="BODY">
-      <direction>
-        <x>0.0</x>
-        <y>0.0</y>
-        <z>1.0</z>
       </direction>
     </moment>
   </external_reactions>
   <flight_control name="aerosim surfaces">
-    <property value="0.0">aerosim/surface-bypass</property>
     <property value="1.0">aerosim/fcs-execute</property>
     <property value="0.0">aerosim/surfaces/elevon_left-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/elevon_left-pos-rad</property>
     <property value="0.0">aerosim/surfaces/elevon_right-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/elevon_right-pos-rad</property>
     <property value="0.0">aerosim/surfaces/rudder-cmd-rad</property>
+    <property value="0.0">aerosim/surfaces/rudder-pos-rad</property>
     <channel name="surfaces" execute="aerosim/fcs-execute">
       <actuator name="elevon_left-actuator">
         <input>aerosim/surfaces/elevon_left-cmd-rad</input>
@@ -111,13 +75,8 @@
           <min>-0.4363323129985824</min>
           <max>0.4363323129985824</max>
         </clipto>
-        <output>aerosim/actuator/elevon_left-rad</output>
-      </actuator>
-      <switch name="elevon_left-position">
-        <default value="aerosim/actuator/elevon_left-rad" />
-        <test logic="AND" value="aerosim/surfaces/elevon_left-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/elevon_left-pos-rad</output>
-      </switch>
+      </actuator>
       <actuator name="elevon_right-actuator">
         <input>aerosim/surfaces/elevon_right-cmd-rad</input>
         <lag>20.0</lag>
@@ -126,13 +85,8 @@
           <min>-0.4363323129985824</min>
           <max>0.4363323129985824</max>
         </clipto>
-        <output>aerosim/actuator/elevon_right-rad</output>
-      </actuator>
-      <switch name="elevon_right-position">
-        <default value="aerosim/actuator/elevon_right-rad" />
-        <test logic="AND" value="aerosim/surfaces/elevon_right-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/elevon_right-pos-rad</output>
-      </switch>
+      </actuator>
       <actuator name="rudder-actuator">
         <input>aerosim/surfaces/rudder-cmd-rad</input>
         <lag>20.0</lag>
@@ -141,74 +95,48 @@
           <min>-0.3490658503988659</min>
           <max>0.3490658503988659</max>
         </clipto>
-        <output>aerosim/actuator/rudder-rad</output>
-      </actuator>
-      <switch name="rudder-position">
-        <default value="aerosim/actuator/rudder-rad" />
-        <test logic="AND" value="aerosim/surfaces/rudder-cmd-rad">aerosim/surface-bypass == 1</test>
         <output>aerosim/surfaces/rudder-pos-rad</output>
-      </switch>
+      </actuator>
     </channel>
   </flight_control>
   <aerodynamics>
+    <function name="aerosim/state/l-over-v">
+      <quotient>
+        <value>26.246719160104984</value>
+        <max>
+          <property>velocities/vt-fps</property>
+          <value>1e-06</value>
+        </max>
+      </quotient>
+    </function>
     <function name="aerosim/state/p-hat">
       <product>
         <property>velocities/p-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/q-hat">
       <product>
         <property>velocities/q-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/r-hat">
       <product>
         <property>velocities/r-aero-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/alphadot-hat">
       <product>
         <property>aero/alphadot-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/state/betadot-hat">
       <product>
         <property>aero/betadot-rad_sec</property>
-        <quotient>
-          <value>26.246719160104984</value>
-          <max>
-            <property>velocities/vt-fps</property>
-            <value>1e-06</value>
-          </max>
-        </quotient>
+        <property>aerosim/state/l-over-v</property>
       </product>
     </function>
     <function name="aerosim/controls/de-rad">
@@ -264,28 +192,46 @@
         <property>aero/beta-rad</property>
       </sin>
     </function>
-    <function name="aerosim/basis/uu">
+    <function name="aerosim/basis/cacb">
       <product>
         <property>aerosim/basis/cos-alpha</property>
+        <property>aerosim/basis/cos-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/sacb">
+      <product>
+        <property>aerosim/basis/sin-alpha</property>
+        <property>aerosim/basis/cos-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/casb">
+      <product>
         <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sin-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/sasb">
+      <product>
+        <property>aerosim/basis/sin-alpha</property>
+        <property>aerosim/basis/sin-beta</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/uu">
+      <product>
+        <property>aerosim/basis/cacb</property>
+        <property>aerosim/basis/cacb</property>
       </product>
     </function>
     <function name="aerosim/basis/uw">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
+        <property>aerosim/basis/sacb</property>
       </product>
     </function>
     <function name="aerosim/basis/ww">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sacb</property>
+        <property>aerosim/basis/sacb</property>
       </product>
     </function>
     <function name="aerosim/basis/vv">
@@ -296,80 +242,56 @@
     </function>
     <function name="aerosim/basis/uq">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/q-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/wq">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sacb</property>
         <property>aerosim/state/q-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/uv">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/sin-beta</property>
+        <property>aerosim/basis/casb</property>
         <property>aerosim/basis/cos-beta</property>
       </product>
     </function>
     <function name="aerosim/basis/vw">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/sin-beta</property>
+        <property>aerosim/basis/sasb</property>
         <property>aerosim/basis/cos-beta</property>
       </product>
     </function>
     <function name="aerosim/basis/up">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/p-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/ur">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/r-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/wp">
       <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/sacb</property>
         <property>aerosim/state/p-hat</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/wr">
-      <product>
-        <property>aerosim/basis/sin-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
-        <property>aerosim/state/r-hat</property>
       </product>
     </function>
     <function name="aerosim/basis/A2">
       <product>
-        <property>aerosim/basis/cos-alpha</property>
-        <property>aerosim/basis/cos-beta</property>
+        <property>aerosim/basis/cacb</property>
         <property>aerosim/state/alphadot-hat</property>
       </product>
-    </function>
-    <function name="aerosim/basis/de">
-      <property>aerosim/controls/de-rad</property>
     </function>
     <function name="aerosim/basis/de_alpha">
       <product>
         <property>aerosim/controls/de-rad</property>
         <property>aero/alpha-rad</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/de2">
-      <product>
-        <property>aerosim/controls/de-rad</property>
-        <property>aerosim/controls/de-rad</property>
       </product>
     </function>
     <function name="aerosim/basis/de3">
@@ -379,51 +301,19 @@
         <property>aerosim/controls/de-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/da">
-      <property>aerosim/controls/da-rad</property>
-    </function>
-    <function name="aerosim/basis/da_alpha">
-      <product>
-        <property>aerosim/controls/da-rad</property>
-        <property>aero/alpha-rad</property>
-      </product>
-    </function>
     <function name="aerosim/basis/da2">
       <product>
         <property>aerosim/controls/da-rad</property>
         <property>aerosim/controls/da-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/da_absda">
-      <product>
-        <property>aerosim/controls/da-rad</property>
-        <abs>
-          <property>aerosim/controls/da-rad</property>
-        </abs>
-      </product>
-    </function>
-    <function name="aerosim/basis/dr">
-      <property>aerosim/controls/dr-rad</property>
-    </function>
-    <function name="aerosim/basis/dr2">
-      <product>
-        <property>aerosim/controls/dr-rad</property>
-        <property>aerosim/controls/dr-rad</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/dr_absdr">
-      <product>
-        <property>aerosim/controls/dr-rad</property>
-        <abs>
-          <property>aerosim/controls/dr-rad</property>
-        </abs>
-      </product>
-    </function>
-    <function name="aerosim/gain/CD_F_uu">
-      <description>Eq. 16 gain CD.F_uu</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+    <function name="aerosim/coeff/CD">
+      <description>CD, Eq. 31</description>
+      <sum>
+        <product>
+          <table name="aerosim/gain/CD_F_uu">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.05899984819006638
           0.1 0.05900445664514346
           0.15000000000000002 0.0590245698650099
@@ -645,13 +535,13 @@
           2.95 0.03674978686380466
           3.0 0.03523902439024346
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_uw">
-      <description>Eq. 16 gain CD.F_uw</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uu</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_uw">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -6.0014622818957444e-05
           0.1 -6.047403508166833e-05
           0.2 -6.198327472517798e-05
@@ -846,13 +736,13 @@
           2.95 -0.02246657017562746
           3.0 -0.021848739495798037
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_ww">
-      <description>Eq. 16 gain CD.F_ww</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uw</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_ww">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 4.120000077649262
           0.025 4.120858448953779
           0.05 4.123433500509561
@@ -930,13 +820,13 @@
           2.9000000000000004 4.809999999999758
           3.0 4.80999999999995
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_vv">
-      <description>Eq. 16 gain CD.F_vv</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/ww</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_vv">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.49999998874648377
           0.1 0.49999994426099414
           0.2 0.49999972392350495
@@ -1013,13 +903,13 @@
           2.9000000000000004 0.40000000000000635
           3.0 0.4000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_e1">
-      <description>Eq. 16 gain CD.F_e1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/vv</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_e1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.02
           0.1 0.02
           0.2 0.019999999999999997
@@ -1052,13 +942,13 @@
           2.9000000000000004 0.020000000000000004
           3.0 0.02
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_e2">
-      <description>Eq. 16 gain CD.F_e2</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_e2">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.29999998874648376
           0.1 0.29999994426099413
           0.2 0.29999972392350494
@@ -1157,13 +1047,13 @@
           2.9000000000000004 0.2000000000000063
           3.0 0.2000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_e3">
-      <description>Eq. 16 gain CD.F_e3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/de_alpha</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_e3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.39999998874648385
           0.1 0.39999994426099417
           0.2 0.39999972392350497
@@ -1254,13 +1144,14 @@
           2.9000000000000004 0.3000000000000063
           3.0 0.30000000000000127
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_a3">
-      <description>Eq. 16 gain CD.F_a3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/de-rad</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_a3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.29999998874648376
           0.1 0.29999994426099413
           0.2 0.29999972392350494
@@ -1359,13 +1250,13 @@
           2.9000000000000004 0.2000000000000063
           3.0 0.2000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CD_F_r3">
-      <description>Eq. 16 gain CD.F_r3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CD_F_r3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.19999999437324192
           0.1 0.19999997213049708
           0.2 0.19999986196175248
@@ -1456,13 +1347,19 @@
           2.9000000000000004 0.15000000000000316
           3.0 0.15000000000000063
         </tableData>
-      </table>
+          </table>
+          <property>aerosim/controls/dr-rad</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+      </sum>
     </function>
-    <function name="aerosim/gain/CS_F_uv">
-      <description>Eq. 16 gain CS.F_uv</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+    <function name="aerosim/coeff/CS">
+      <description>CS, Eq. 31</description>
+      <sum>
+        <product>
+          <table name="aerosim/gain/CS_F_uv">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.7999999887464838
           0.025 0.800166649795558
           0.05 0.8006666402865364
@@ -1605,13 +1502,13 @@
           2.9000000000000004 0.12443338369923043
           3.0 0.11764705882353005
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CS_F_vw">
-      <description>Eq. 16 gain CS.F_vw</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uv</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CS_F_vw">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.29999998874648376
           0.1 0.29999994426099413
           0.2 0.29999972392350494
@@ -1710,13 +1607,13 @@
           2.9000000000000004 0.2000000000000063
           3.0 0.2000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CS_G_up">
-      <description>Eq. 16 gain CS.G_up</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/vw</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CS_G_up">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.049999998874648385
           0.1 0.04999999442609942
           0.2 0.049999972392350496
@@ -1793,13 +1690,13 @@
           2.9000000000000004 0.04000000000000063
           3.0 0.040000000000000126
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CS_G_ur">
-      <description>Eq. 16 gain CS.G_ur</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/up</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CS_G_ur">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.49999998874648377
           0.1 -0.49999994426099414
           0.2 -0.49999972392350495
@@ -1876,13 +1773,13 @@
           2.9000000000000004 -0.40000000000000635
           3.0 -0.4000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CS_G_wp">
-      <description>Eq. 16 gain CS.G_wp</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/ur</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CS_G_wp">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.09999999774929677
           0.1 0.09999998885219884
           0.2 0.09999994478470099
@@ -1959,13 +1856,13 @@
           2.9000000000000004 0.08000000000000126
           3.0 0.08000000000000025
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CS_F_a1">
-      <description>Eq. 16 gain CS.F_a1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/wp</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CS_F_a1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.019999999437324188
           0.1 0.01999999721304971
           0.2 0.019999986196175247
@@ -2056,13 +1953,13 @@
           2.9000000000000004 0.015000000000000315
           3.0 0.015000000000000064
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CS_F_r1">
-      <description>Eq. 16 gain CS.F_r1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CS_F_r1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.2499999887464838
           0.025 -0.2500520665231407
           0.05 -0.2502083078946398
@@ -2214,13 +2111,18 @@
           2.9000000000000004 -0.02666429650697908
           3.0 -0.025210084033613796
         </tableData>
-      </table>
+          </table>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+      </sum>
     </function>
-    <function name="aerosim/gain/CL_F_uu">
-      <description>Eq. 16 gain CL.F_uu</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+    <function name="aerosim/coeff/CL">
+      <description>CL, Eq. 31</description>
+      <sum>
+        <product>
+          <table name="aerosim/gain/CL_F_uu">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.03999995948734166
           0.1 0.03999980031521939
           0.2 0.03999902514202032
@@ -2426,13 +2328,13 @@
           2.95 -0.05530232658615878
           3.0 -0.05378151260504082
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_uw">
-      <description>Eq. 16 gain CL.F_uw</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uu</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_uw">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 4.410000419756154
           0.025 4.4118386997228365
           0.05 4.417360122132206
@@ -2587,13 +2489,13 @@
           2.95 1.4067529325354624
           3.0 1.3680672268907472
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_ww">
-      <description>Eq. 16 gain CL.F_ww</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uw</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_ww">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.32999998537042896
           0.1 0.3299999275392924
           0.2 0.32999964110055646
@@ -2696,13 +2598,13 @@
           2.9000000000000004 0.2000000000000082
           3.0 0.20000000000000168
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_vv">
-      <description>Eq. 16 gain CL.F_vv</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/ww</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_vv">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.09999999774929677
           0.1 -0.09999998885219884
           0.2 -0.09999994478470099
@@ -2779,13 +2681,13 @@
           2.9000000000000004 -0.08000000000000126
           3.0 -0.08000000000000025
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_G_uq">
-      <description>Eq. 16 gain CL.G_uq</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/vv</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_G_uq">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 2.499999921225387
           0.1 2.4999996043389814
           0.2 2.4999979604916462
@@ -2911,13 +2813,13 @@
           2.9000000000000004 0.3199715580838626
           3.0 0.3025210084033891
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_G_wq">
-      <description>Eq. 16 gain CL.G_wq</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uq</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_G_wq">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.4999999774929676
           0.1 0.4999998885219883
           0.2 0.4999994478470099
@@ -3020,13 +2922,13 @@
           2.9000000000000004 0.3000000000000126
           3.0 0.30000000000000254
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_e1">
-      <description>Eq. 16 gain CL.F_e1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/wq</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_e1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 1.5899999178493318
           0.025 1.5903311273116216
           0.05 1.5913248146997878
@@ -3180,13 +3082,13 @@
           2.9000000000000004 0.15287529997334898
           3.0 0.14453781512605285
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_e2">
-      <description>Eq. 16 gain CL.F_e2</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_e2">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.4999999774929676
           0.1 -0.4999998885219883
           0.2 -0.4999994478470099
@@ -3289,13 +3191,13 @@
           2.9000000000000004 -0.3000000000000126
           3.0 -0.30000000000000254
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_e3">
-      <description>Eq. 16 gain CL.F_e3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/de_alpha</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_e3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.9999999549859352
           0.1 -0.9999997770439766
           0.2 -0.9999988956940198
@@ -3398,13 +3300,13 @@
           2.9000000000000004 -0.6000000000000252
           3.0 -0.6000000000000051
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_A_2">
-      <description>Eq. 16 gain CL.A_2</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/de3</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_A_2">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.9999999549859352
           0.1 0.9999997770439766
           0.2 0.9999988956940198
@@ -3507,13 +3409,13 @@
           2.9000000000000004 0.6000000000000252
           3.0 0.6000000000000051
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/CL_F_a3">
-      <description>Eq. 16 gain CL.F_a3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/A2</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/CL_F_a3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.19999999437324192
           0.1 -0.19999997213049708
           0.2 -0.19999986196175248
@@ -3604,13 +3506,18 @@
           2.9000000000000004 -0.15000000000000316
           3.0 -0.15000000000000063
         </tableData>
-      </table>
+          </table>
+          <property>aerosim/basis/da2</property>
+        </product>
+      </sum>
     </function>
-    <function name="aerosim/gain/Cl_F_uv">
-      <description>Eq. 16 gain Cl.F_uv</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+    <function name="aerosim/coeff/Cl">
+      <description>Cl, Eq. 31</description>
+      <sum>
+        <product>
+          <table name="aerosim/gain/Cl_F_uv">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.039999998874648376
           0.025 -0.04000833165065272
           0.05 -0.040033330763788434
@@ -3756,13 +3663,13 @@
           2.9000000000000004 -0.005332859301395672
           3.0 -0.005042016806722732
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_F_vw">
-      <description>Eq. 16 gain Cl.F_vw</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uv</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_F_vw">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.049999998874648385
           0.1 -0.04999999442609942
           0.2 -0.049999972392350496
@@ -3839,13 +3746,13 @@
           2.9000000000000004 -0.04000000000000063
           3.0 -0.040000000000000126
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_G_up">
-      <description>Eq. 16 gain Cl.G_up</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/vw</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_G_up">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.029999999437324187
           0.1 -0.029999997213049707
           0.2 -0.02999998619617525
@@ -3914,13 +3821,13 @@
           2.9000000000000004 -0.025000000000000317
           3.0 -0.025000000000000067
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_G_ur">
-      <description>Eq. 16 gain Cl.G_ur</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/up</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_G_ur">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.009999999774929675
           0.1 0.009999998885219883
           0.2 0.009999994478470099
@@ -3997,13 +3904,13 @@
           2.9000000000000004 0.008000000000000127
           3.0 0.008000000000000026
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_G_wr">
-      <description>Eq. 16 gain Cl.G_wr</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/ur</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_G_wr">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.019999999437324188
           0.1 0.01999999721304971
           0.2 0.019999986196175247
@@ -4094,13 +4001,14 @@
           2.9000000000000004 0.015000000000000315
           3.0 0.015000000000000064
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_F_a1">
-      <description>Eq. 16 gain Cl.F_a1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/sacb</property>
+          <property>aerosim/state/r-hat</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_F_a1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.04999999831197258
           0.025 -0.05001041414375332
           0.05 -0.05004166282946636
@@ -4249,13 +4157,13 @@
           2.9000000000000004 -0.006221669184961666
           3.0 -0.00588235294117653
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_F_a2">
-      <description>Eq. 16 gain Cl.F_a2</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_F_a2">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.04999999774929676
           0.1 0.049999988852198834
           0.2 0.049999944784700996
@@ -4358,13 +4266,14 @@
           2.9000000000000004 0.03000000000000126
           3.0 0.030000000000000256
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_F_a3">
-      <description>Eq. 16 gain Cl.F_a3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/da-rad</property>
+          <property>aero/alpha-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_F_a3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.019999999437324188
           0.1 0.01999999721304971
           0.2 0.019999986196175247
@@ -4455,13 +4364,16 @@
           2.9000000000000004 0.015000000000000315
           3.0 0.015000000000000064
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cl_F_r1">
-      <description>Eq. 16 gain Cl.F_r1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/da-rad</property>
+          <abs>
+            <property>aerosim/controls/da-rad</property>
+          </abs>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cl_F_r1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.002999999887464838
           0.1 0.002999999442609942
           0.2 0.0029999972392350496
@@ -4560,13 +4472,18 @@
           2.9000000000000004 0.002000000000000063
           3.0 0.002000000000000013
         </tableData>
-      </table>
+          </table>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+      </sum>
     </function>
-    <function name="aerosim/gain/Cm_F_uu">
-      <description>Eq. 16 gain Cm.F_uu</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+    <function name="aerosim/coeff/Cm">
+      <description>Cm, Eq. 31</description>
+      <sum>
+        <product>
+          <table name="aerosim/gain/Cm_F_uu">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.02000000450140648
           0.1 -0.020000022295602344
           0.2 -0.020000110430598007
@@ -4681,13 +4598,13 @@
           2.9000000000000004 -0.0599999999999975
           3.0 -0.0599999999999995
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_F_uw">
-      <description>Eq. 16 gain Cm.F_uw</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uu</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_F_uw">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.04999996961550625
           0.025 0.05002079451281925
           0.05 0.05008336991489079
@@ -4876,13 +4793,13 @@
           2.9000000000000004 -0.2199999999999857
           3.0 -0.21999999999999714
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_F_ww">
-      <description>Eq. 16 gain Cm.F_ww</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uw</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_F_ww">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.09999999774929677
           0.1 -0.09999998885219884
           0.2 -0.09999994478470099
@@ -4959,13 +4876,13 @@
           2.9000000000000004 -0.08000000000000126
           3.0 -0.08000000000000025
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_G_uq">
-      <description>Eq. 16 gain Cm.G_uq</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/ww</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_G_uq">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -4.000000016880274
           0.1 -4.000000070955672
           0.2 -4.0000001674828045
@@ -5085,13 +5002,13 @@
           2.95 -0.717202047914374
           3.0 -0.6974789915966803
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_G_wq">
-      <description>Eq. 16 gain Cm.G_wq</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uq</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_G_wq">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.49999998874648377
           0.1 -0.49999994426099414
           0.2 -0.49999972392350495
@@ -5168,13 +5085,13 @@
           2.9000000000000004 -0.40000000000000635
           3.0 -0.4000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_F_e1">
-      <description>Eq. 16 gain Cm.F_e1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/wq</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_F_e1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -1.200000032635197
           0.025 -1.2002500485363523
           0.05 -1.201000070477182
@@ -5315,13 +5232,13 @@
           2.95 -0.2575014581668145
           3.0 -0.2504201680672269
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_F_e2">
-      <description>Eq. 16 gain Cm.F_e2</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_F_e2">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.29999998874648376
           0.1 0.29999994426099413
           0.2 0.29999972392350494
@@ -5420,13 +5337,13 @@
           2.9000000000000004 0.2000000000000063
           3.0 0.2000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_F_e3">
-      <description>Eq. 16 gain Cm.F_e3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/de_alpha</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_F_e3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.4999999774929676
           0.1 0.4999998885219883
           0.2 0.4999994478470099
@@ -5529,13 +5446,13 @@
           2.9000000000000004 0.3000000000000126
           3.0 0.30000000000000254
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_A_2">
-      <description>Eq. 16 gain Cm.A_2</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/de3</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_A_2">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.9999999774929675
           0.1 -0.9999998885219883
           0.2 -0.9999994478470099
@@ -5612,13 +5529,13 @@
           2.9000000000000004 -0.8000000000000127
           3.0 -0.8000000000000026
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cm_F_a3">
-      <description>Eq. 16 gain Cm.F_a3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/A2</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cm_F_a3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.049999998874648385
           0.1 0.04999999442609942
           0.2 0.049999972392350496
@@ -5695,13 +5612,18 @@
           2.9000000000000004 0.04000000000000063
           3.0 0.040000000000000126
         </tableData>
-      </table>
+          </table>
+          <property>aerosim/basis/da2</property>
+        </product>
+      </sum>
     </function>
-    <function name="aerosim/gain/Cn_F_uv">
-      <description>Eq. 16 gain Cn.F_uv</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+    <function name="aerosim/coeff/Cn">
+      <description>Cn, Eq. 31</description>
+      <sum>
+        <product>
+          <table name="aerosim/gain/Cn_F_uv">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.039999998874648376
           0.025 0.04000833165065272
           0.05 0.040033330763788434
@@ -5847,13 +5769,13 @@
           2.9000000000000004 0.005332859301395672
           3.0 0.005042016806722732
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_F_vw">
-      <description>Eq. 16 gain Cn.F_vw</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/uv</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_F_vw">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.049999998874648385
           0.1 -0.04999999442609942
           0.2 -0.049999972392350496
@@ -5930,13 +5852,13 @@
           2.9000000000000004 -0.04000000000000063
           3.0 -0.040000000000000126
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_G_up">
-      <description>Eq. 16 gain Cn.G_up</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/vw</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_G_up">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.0049999998874648375
           0.1 -0.0049999994426099415
           0.2 -0.004999997239235049
@@ -6013,13 +5935,13 @@
           2.9000000000000004 -0.004000000000000063
           3.0 -0.004000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_G_ur">
-      <description>Eq. 16 gain Cn.G_ur</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/up</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_G_ur">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.03999999943732419
           0.1 -0.039999997213049705
           0.2 -0.039999986196175244
@@ -6086,13 +6008,13 @@
           2.9000000000000004 -0.03500000000000032
           3.0 -0.035000000000000066
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_G_wp">
-      <description>Eq. 16 gain Cn.G_wp</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/ur</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_G_wp">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.009999999774929675
           0.1 -0.009999998885219883
           0.2 -0.009999994478470099
@@ -6169,13 +6091,13 @@
           2.9000000000000004 -0.008000000000000127
           3.0 -0.008000000000000026
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_F_a1">
-      <description>Eq. 16 gain Cn.F_a1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/basis/wp</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_F_a1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.002999999887464838
           0.1 0.002999999442609942
           0.2 0.0029999972392350496
@@ -6274,13 +6196,13 @@
           2.9000000000000004 0.002000000000000063
           3.0 0.002000000000000013
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_F_r1">
-      <description>Eq. 16 gain Cn.F_r1</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/da-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_F_r1">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 -0.03499999887464838
           0.025 -0.03500728998453984
           0.05 -0.03502916410568029
@@ -6429,13 +6351,13 @@
           2.9000000000000004 -0.004444049417829751
           3.0 -0.004201680672268948
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/gain/Cn_F_r3">
-      <description>Eq. 16 gain Cn.F_r3</description>
-      <table>
-        <independentVar lookup="row">velocities/mach</independentVar>
-        <tableData>
+          </table>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <table name="aerosim/gain/Cn_F_r3">
+            <independentVar lookup="row">velocities/mach</independentVar>
+            <tableData>
           0.0 0.009999999774929675
           0.1 0.009999998885219883
           0.2 0.009999994478470099
@@ -6512,251 +6434,11 @@
           2.9000000000000004 0.008000000000000127
           3.0 0.008000000000000026
         </tableData>
-      </table>
-    </function>
-    <function name="aerosim/coeff/CD">
-      <description>CD, Eq. 31</description>
-      <sum>
-        <product>
-          <property>aerosim/gain/CD_F_uu</property>
-          <property>aerosim/basis/uu</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_uw</property>
-          <property>aerosim/basis/uw</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_ww</property>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_vv</property>
-          <property>aerosim/basis/vv</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_e1</property>
-          <property>aerosim/basis/de</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_e2</property>
-          <property>aerosim/basis/de_alpha</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_e3</property>
-          <property>aerosim/basis/de2</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_a3</property>
-          <property>aerosim/basis/da2</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CD_F_r3</property>
-          <property>aerosim/basis/dr2</property>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/coeff/CS">
-      <description>CS, Eq. 31</description>
-      <sum>
-        <product>
-          <property>aerosim/gain/CS_F_uv</property>
-          <property>aerosim/basis/uv</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CS_F_vw</property>
-          <property>aerosim/basis/vw</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CS_G_up</property>
-          <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CS_G_ur</property>
-          <property>aerosim/basis/ur</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CS_G_wp</property>
-          <property>aerosim/basis/wp</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CS_F_a1</property>
-          <property>aerosim/basis/da</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CS_F_r1</property>
-          <property>aerosim/basis/dr</property>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/coeff/CL">
-      <description>CL, Eq. 31</description>
-      <sum>
-        <product>
-          <property>aerosim/gain/CL_F_uu</property>
-          <property>aerosim/basis/uu</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_uw</property>
-          <property>aerosim/basis/uw</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_ww</property>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_vv</property>
-          <property>aerosim/basis/vv</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_G_uq</property>
-          <property>aerosim/basis/uq</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_G_wq</property>
-          <property>aerosim/basis/wq</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_e1</property>
-          <property>aerosim/basis/de</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_e2</property>
-          <property>aerosim/basis/de_alpha</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_e3</property>
-          <property>aerosim/basis/de3</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_A_2</property>
-          <property>aerosim/basis/A2</property>
-        </product>
-        <product>
-          <property>aerosim/gain/CL_F_a3</property>
-          <property>aerosim/basis/da2</property>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/coeff/Cl">
-      <description>Cl, Eq. 31</description>
-      <sum>
-        <product>
-          <property>aerosim/gain/Cl_F_uv</property>
-          <property>aerosim/basis/uv</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_F_vw</property>
-          <property>aerosim/basis/vw</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_G_up</property>
-          <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_G_ur</property>
-          <property>aerosim/basis/ur</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_G_wr</property>
-          <property>aerosim/basis/wr</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_F_a1</property>
-          <property>aerosim/basis/da</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_F_a2</property>
-          <property>aerosim/basis/da_alpha</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_F_a3</property>
-          <property>aerosim/basis/da_absda</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cl_F_r1</property>
-          <property>aerosim/basis/dr</property>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/coeff/Cm">
-      <description>Cm, Eq. 31</description>
-      <sum>
-        <product>
-          <property>aerosim/gain/Cm_F_uu</property>
-          <property>aerosim/basis/uu</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_F_uw</property>
-          <property>aerosim/basis/uw</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_F_ww</property>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_G_uq</property>
-          <property>aerosim/basis/uq</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_G_wq</property>
-          <property>aerosim/basis/wq</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_F_e1</property>
-          <property>aerosim/basis/de</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_F_e2</property>
-          <property>aerosim/basis/de_alpha</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_F_e3</property>
-          <property>aerosim/basis/de3</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_A_2</property>
-          <property>aerosim/basis/A2</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cm_F_a3</property>
-          <property>aerosim/basis/da2</property>
-        </product>
-      </sum>
-    </function>
-    <function name="aerosim/coeff/Cn">
-      <description>Cn, Eq. 31</description>
-      <sum>
-        <product>
-          <property>aerosim/gain/Cn_F_uv</property>
-          <property>aerosim/basis/uv</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_F_vw</property>
-          <property>aerosim/basis/vw</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_G_up</property>
-          <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_G_ur</property>
-          <property>aerosim/basis/ur</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_G_wp</property>
-          <property>aerosim/basis/wp</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_F_a1</property>
-          <property>aerosim/basis/da</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_F_r1</property>
-          <property>aerosim/basis/dr</property>
-        </product>
-        <product>
-          <property>aerosim/gain/Cn_F_r3</property>
-          <property>aerosim/basis/dr_absdr</property>
+          </table>
+          <property>aerosim/controls/dr-rad</property>
+          <abs>
+            <property>aerosim/controls/dr-rad</property>
+          </abs>
         </product>
       </sum>
     </function>
