@@ -34,6 +34,17 @@ def save_figure(fig, path: str | os.PathLike, dpi: int = 110) -> Path:
     return atomic_write_bytes(path, buf.getvalue())
 
 
+def _finish_grid(axes, n_used: int, xlabel: str) -> None:
+    """Grid and tick style on every used panel, unused panels hidden, x labels on the bottom row."""
+    for ax in axes.ravel()[:n_used]:
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    for ax in axes.ravel()[n_used:]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel(xlabel, fontsize=8)
+
+
 #: The derivatives a flight-test engineer looks at first, as (gain, label) pairs (paper Figs. 5-8).
 MAIN_GAINS: tuple[tuple[str, str], ...] = (
     ("CD.F_uu", r"$C_{D0}=F^D_{uu}$"), ("CD.F_uw", r"$C_{D\alpha}=F^D_{uw}$"),
@@ -72,12 +83,7 @@ def plot_characteristic_functions(mach: np.ndarray, curves: Sequence[tuple[str, 
                                 color=line.get_color(), alpha=0.2, lw=0)
         ax.set_title(label, fontsize=9)
         ax.axvline(1.0, color="0.7", lw=0.6, ls=":")
-        ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=8)
-    for ax in axes.ravel()[len(gains):]:
-        ax.set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("Mach [-]", fontsize=8)
+    _finish_grid(axes, len(gains), "Mach [-]")
     axes.ravel()[0].legend(fontsize=7)
     fig.suptitle("Characteristic functions of the structured model (Eq. 16) vs Mach", fontsize=11)
     fig.tight_layout()
@@ -114,12 +120,7 @@ def plot_time_histories(series: Sequence[tuple[str, "object"]], title: str = "",
                 ax.plot(frame["time_s"], frame[ch] * k, lw=1.2 if i == 0 else 1.0,
                         ls="-" if i == 0 else "--", label=name)
         ax.set_ylabel(label, fontsize=8)
-        ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=8)
-    for ax in axes.ravel()[len(panels):]:
-        ax.set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("time [s]", fontsize=8)
+    _finish_grid(axes, len(panels), "time [s]")
     if len(series) > 1:
         axes.ravel()[0].legend(fontsize=7)
     if title:
