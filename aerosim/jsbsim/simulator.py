@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping
+from typing import Callable, Mapping
 
 import numpy as np
 import pandas as pd
@@ -80,6 +80,43 @@ _EXTERNAL_MAGNITUDES = (f"{_F}/magnitude", f"{_M}/magnitude-lbsft")
 EXTERNAL_INPUTS = tuple(_EXTERNAL_COLUMNS)
 
 
+class StepContext:
+    """What a run's hook sees before step ``k`` (which integrates to ``t = k dt``).
+
+    ``get(prop)`` reads a JSBSim property (nodes cached), ``set(prop, value)`` writes one;
+    ``surface(name, value)`` sets a surface's position or command (as the run's surface_input);
+    ``external(fx_n=..., ..., mz_nm=...)`` sets the external body-axis load [N, N m].
+    """
+
+    __slots__ = ("sim", "k", "t", "_nodes")
+
+    def __init__(self, sim: "Simulator", k: int, t: float):
+        self.sim, self.k, self.t = sim, k, t
+        self._nodes: dict = {}
+
+    def _n(self, prop: str):
+        n = self._nodes.get(prop)
+        if n is None:
+            n = self._nodes[prop] = self.sim._node(prop)
+        return n
+
+    def get(self, prop: str) -> float:
+        return self._n(prop).get_double_value()
+
+    def set(self, prop: str, value: float) -> None:
+        self._n(prop).set_double_value(value)
+
+    def surface(self, name: str, value: float) -> None:
+        self.sim._targets[name].set_double_value(value)
+
+    def external(self, **loads: float) -> None:
+        for c, v in loads.items():
+            if c not in self.sim._ext_nodes:
+                raise JSBSimError(f"unknown external load {c!r}; expected {', '.join(self.sim._ext_nodes)}")
+            n, factor = self.sim._ext_nodes[c]
+            n.set_double_value(v * factor)
+
+
 class SimulationError(JSBSimError):
     """A run went non-finite or diverged; ``partial`` holds what was recorded until then."""
 
@@ -128,11 +165,13 @@ class Simulator:
         Load the file in a child process first, so that a JSBSim crash becomes an exception.
     max_rate_rad_s : float
         A body rate beyond this counts as divergence [rad/s].
+    extra_channels : mapping, optional
+        More channels to record: name -> (JSBSim property, factor to SI).
     """
 
     def __init__(self, aircraft_xml, vehicle: Vehicle, model: StructuredAeroModel | None = None,
                  dt: float = 0.005, integrator: str = "ab4", check_load: bool = True,
-                 max_rate_rad_s: float = 20.0):
+                 max_rate_rad_s: float = 20.0, extra_channels: Mapping[str, tuple[str, float]] | None = None):
         self.path = Path(aircraft_xml)
         self.vehicle = vehicle
         self.dt = float(dt)
@@ -159,6 +198,7 @@ class Simulator:
         self._rec_nodes = [(ch, node(prop), k) for ch, (prop, k) in _RECORD.items()]
         self._surf_names = [s.name for s in vehicle.surfaces]
         self._rec_nodes += [(f"{s}_rad", node(surface_pos_prop(s)), 1.0) for s in self._surf_names]
+        self._rec_nodes += [(ch, node(prop), k) for ch, (prop, k) in (extra_channels or {}).items()]
         names = [ch for ch, _, _ in self._rec_nodes]
         self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
         self._adot_cols = [names.index("alphadot_rad_s"), names.index("betadot_rad_s")]
@@ -226,7 +266,8 @@ class Simulator:
 
     # ------------------------------------------------------------------ run
     def run(self, initial: Mapping[str, float], t_end: float, surfaces: pd.DataFrame | None = None,
-            surface_input: str = "position", external: pd.DataFrame | None = None) -> SimulationResult:
+            surface_input: str = "position", external: pd.DataFrame | None = None,
+            hook: Callable[["StepContext"], None] | None = None) -> SimulationResult:
         """Fly open loop from ``initial`` for ``t_end`` seconds of simulation time.
 
         Parameters
@@ -239,6 +280,10 @@ class Simulator:
             or ``command`` (they are commands through the actuators of vehicle.toml)
         external : DataFrame, optional — ``time_s`` and any of ``fx_n, fy_n, fz_n`` [N] and
             ``mx_nm, my_nm, mz_nm`` [N m], body axes, applied at the CG
+        hook : callable, optional — called before every step (and once before the initial
+            condition) with a :class:`StepContext`, through which a closed loop (a flight-control
+            system, a gust, an event) reads the state and sets surfaces, external loads and
+            properties; what it sets overrides the prescribed histories for that step
         """
         if surface_input not in ("position", "command"):
             raise JSBSimError(f"surface_input must be 'position' or 'command', got {surface_input!r}")
@@ -256,9 +301,15 @@ class Simulator:
         for n, _ in self._ext_nodes.values():  # components not given stay zero for the whole run
             n.set_double_value(0.0)
         for n in self._ext_magnitudes:
-            n.set_double_value(1.0 if ext_hist else 0.0)
+            n.set_double_value(0.0)
         self.fdm.set_sim_time(0.0)
+        ctx = StepContext(self, 0, 0.0) if hook is not None else None
+        if ext_hist or hook is not None:
+            for n in self._ext_magnitudes:
+                n.set_double_value(1.0)
         self._apply(0, surf_hist, ext_hist)
+        if ctx is not None:
+            hook(ctx)
         applied = self.set_initial_conditions(initial)
         rec = np.full((n_steps + 1, len(self._rec_nodes)), np.nan)
         self._record(rec, 0)
@@ -267,6 +318,9 @@ class Simulator:
         step = self._callback.step if self.coupling == "callback" else self.fdm.run
         for k in range(1, n_steps + 1):
             self._apply(k, surf_hist, ext_hist)
+            if ctx is not None:
+                ctx.k, ctx.t = k, k * self.dt
+                hook(ctx)
             step()
             self._record(rec, k)
             row = rec[k]

@@ -1,0 +1,84 @@
+"""The truth's aerodynamics: the structured model of the truth parameters plus the aero effects.
+
+:class:`TruthAero` has the per-step interface of :meth:`StructuredAeroModel.coefficients_one`, so
+the callback coupling of :mod:`aerosim.jsbsim.callback` feeds JSBSim with it. Effects with a state
+(the wake lag) advance when JSBSim's simulation time advances, so the coupling's repeated
+evaluations within one step (initial-condition passes, the zero-lag re-run) do not advance them.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..aero import StructuredAeroModel
+from ..params import ParameterSet
+from .effects import EffectSet
+
+_CD, _CS, _CL, _Cl, _Cm, _Cn = range(6)
+
+
+class TruthAero:
+    """Truth coefficients (C_D, C_S, C_L, C_l, C_m, C_n) at one state, effects included."""
+
+    def __init__(self, params: ParameterSet, effects: EffectSet, length_m: float):
+        self.model = StructuredAeroModel(params)
+        self.effects = effects
+        self.length_m = float(length_m)
+        self._time = self._vt = None
+        self._t_last = None
+        self._alpha_lag = None
+        self.unsteady = effects.get("unsteady")
+        self.wake = effects.get("wake_lag")
+        self.brk = effects.get("transonic_break")
+        sat = effects.get("control_nonlinearity")
+        self.sat_rad = math.radians(sat["saturation_deg"]) if sat else None
+
+    def bind(self, get_node) -> None:
+        """Give the model JSBSim's clock and airspeed (for the wake lag's time constant)."""
+        self._time = get_node("simulation/sim-time-sec")
+        self._vt = get_node("velocities/vt-fps")
+
+    def reset(self) -> None:
+        self._t_last = None
+        self._alpha_lag = None
+
+    def coefficients_one(self, mach, alpha, beta=0.0, p_hat=0.0, q_hat=0.0, r_hat=0.0,
+                         alphadot_hat=0.0, betadot_hat=0.0, de=0.0, da=0.0, dr=0.0):
+        if self.sat_rad is not None:
+            s = self.sat_rad
+            de, da, dr = s * math.tanh(de / s), s * math.tanh(da / s), s * math.tanh(dr / s)
+        args = (p_hat, q_hat, r_hat, alphadot_hat, betadot_hat, de, da, dr)
+        c = list(self.model.coefficients_one(mach, alpha, beta, *args))
+        if self.wake is not None:
+            a_lag = self._lagged_alpha(alpha)
+            lagged = self.model.coefficients_one(mach, a_lag, beta, *args)
+            f = self.wake["fraction"]
+            c[_CL] += f * (lagged[_CL] - c[_CL])
+            c[_Cm] += f * (lagged[_Cm] - c[_Cm])
+        if self.unsteady is not None:
+            u = self.unsteady
+            c[_Cm] += u["cm_alphadot"] * alphadot_hat
+            c[_CL] += u["cl_alphadot"] * alphadot_hat
+            c[_Cn] += u["cn_betadot"] * betadot_hat
+            c[_CS] += u["cs_betadot"] * betadot_hat
+        if self.brk is not None:
+            b = self.brk
+            bump = math.exp(-(((mach - b["mach"]) / b["width"]) ** 2))
+            c[_Cm] += b["dcm_dalpha"] * bump * alpha
+            c[_CL] += b["dcl_dalpha"] * bump * alpha
+        return tuple(c)
+
+    def _lagged_alpha(self, alpha: float) -> float:
+        t = self._time.get_double_value() if self._time is not None else 0.0
+        if self._alpha_lag is None:
+            self._alpha_lag, self._t_last = alpha, t
+            self._alpha_prev = alpha
+            return alpha
+        if t > self._t_last:
+            v = max(self._vt.get_double_value() * 0.3048, 1.0) if self._vt is not None else 100.0
+            tau = self.wake["lag_lengths"] * self.length_m / v
+            k = 1.0 - math.exp(-(t - self._t_last) / tau)
+            self._alpha_lag += (self._alpha_prev - self._alpha_lag) * k
+            self._t_last = t
+        self._alpha_prev = alpha
+        return self._alpha_lag

@@ -1,0 +1,165 @@
+"""Physical effects the truth vehicle can have and a model may lack, by name, with parameters.
+
+Each effect has a primary parameter (what ``--effect NAME=VALUE`` sets) and others with defaults;
+``aerosim world effects`` lists them. Where the physics allows, the truth is richer than the
+simplest formula a model would use (a second-order actuator with rate limit and delay rather
+than a pure delay; a wake lag as a first-order filter of alpha with a speed-dependent time
+constant; a transonic break localised in Mach and growing with alpha).
+
+Categories and where they act:
+
+* ``aero``        — added to the truth's coefficients in :class:`aerosim.world.aero.TruthAero`;
+* ``actuator``    — the surface actuators (:mod:`aerosim.world.actuators`);
+* ``air_data``    — the alpha/beta vanes (:mod:`aerosim.world.sensors`);
+* ``vehicle``     — the truth's mass properties (the model keeps vehicle.toml's);
+* ``environment`` — wind, gusts, turbulence (JSBSim's winds model);
+* ``event``       — an external force localised in time (:mod:`aerosim.jsbsim` external load).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import AerosimError
+
+
+@dataclass(frozen=True)
+class Parameter:
+    default: float
+    unit: str
+    description: str
+
+
+@dataclass(frozen=True)
+class Effect:
+    """A named effect: category, primary parameter, parameters with defaults, description."""
+
+    name: str
+    category: str
+    primary: str
+    parameters: dict[str, Parameter]
+    description: str
+
+    def resolve(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
+        values = {k: p.default for k, p in self.parameters.items()}
+        for k, v in (overrides or {}).items():
+            if k not in values:
+                raise AerosimError(f"effect {self.name!r} has no parameter {k!r}; parameters are "
+                                   f"{', '.join(values)}")
+            values[k] = float(v)
+        return values
+
+
+def _p(default, unit, description):
+    return Parameter(float(default), unit, description)
+
+
+EFFECTS: dict[str, Effect] = {e.name: e for e in (
+    Effect("unsteady", "aero", "cm_alphadot", {
+        "cm_alphadot": _p(-6.0, "1", "added dCm/d(alphadot L/V)"),
+        "cl_alphadot": _p(3.0, "1", "added dCL/d(alphadot L/V)"),
+        "cn_betadot": _p(0.3, "1", "added dCn/d(betadot L/V)"),
+        "cs_betadot": _p(-0.5, "1", "added dCS/d(betadot L/V)")},
+        "unsteady alpha-dot and beta-dot aerodynamics beyond the model's (Eq. 25 terms)"),
+    Effect("wake_lag", "aero", "lag_lengths", {
+        "lag_lengths": _p(4.0, "L/V", "time constant of the lagged alpha, in vehicle lengths travelled"),
+        "fraction": _p(0.5, "1", "share of the static alpha-dependence of CL and Cm that lags")},
+        "history of motion: part of C_L and C_m follows a first-order lag of alpha (wake, vortices)"),
+    Effect("transonic_break", "aero", "dcm_dalpha", {
+        "dcm_dalpha": _p(-0.4, "1/rad", "peak change of the pitching-moment slope"),
+        "dcl_dalpha": _p(-1.0, "1/rad", "peak change of the lift slope"),
+        "mach": _p(0.97, "-", "Mach of the break"),
+        "width": _p(0.04, "-", "half-width in Mach (Gaussian)")},
+        "a local transonic break in C_m and C_L, narrower than Eq. 16's shapes can follow"),
+    Effect("control_nonlinearity", "aero", "saturation_deg", {
+        "saturation_deg": _p(10.0, "deg", "deflection scale of the effectiveness loss, s tanh(d/s)")},
+        "control effectiveness saturating with deflection (separation on the surfaces)"),
+    Effect("actuator", "actuator", "delay_s", {
+        "delay_s": _p(0.04, "s", "transport delay of the surface commands"),
+        "omega_rad_s": _p(22.0, "rad/s", "natural frequency (nominal: 2/tau = 40)"),
+        "zeta": _p(0.55, "1", "damping ratio (nominal: 1)"),
+        "rate_limit_deg_s": _p(60.0, "deg/s", "rate limit (nominal: vehicle.toml)")},
+        "slower, underdamped, delayed and more rate-limited surfaces than vehicle.toml says"),
+    Effect("air_data", "air_data", "alpha_bias_deg", {
+        "alpha_bias_deg": _p(0.6, "deg", "alpha vane bias"),
+        "alpha_scale": _p(1.06, "1", "alpha vane scale factor (upwash)"),
+        "beta_bias_deg": _p(0.3, "deg", "beta vane bias"),
+        "beta_scale": _p(1.03, "1", "beta vane scale factor (sidewash)"),
+        "delay_s": _p(0.06, "s", "pneumatic/processing delay of the air data")},
+        "air-data errors: alpha/beta bias, upwash scale factor, time delay"),
+    Effect("cg_offset", "vehicle", "dx_m", {
+        "dx_m": _p(0.10, "m", "true CG aft of vehicle.toml's (structural x)"),
+        "dz_m": _p(0.0, "m", "true CG above vehicle.toml's (structural z)")},
+        "the true CG is not where the mass properties say"),
+    Effect("mass_error", "vehicle", "ratio", {
+        "ratio": _p(1.04, "1", "true mass / nominal (the inertias scale with it)")},
+        "the true mass and inertias differ from the nominal ones"),
+    Effect("wind", "environment", "speed_m_s", {
+        "speed_m_s": _p(15.0, "m/s", "steady horizontal wind speed"),
+        "from_deg": _p(270.0, "deg", "direction the wind blows from (0 = north)")},
+        "a steady horizontal wind"),
+    Effect("gust", "environment", "amplitude_m_s", {
+        "amplitude_m_s": _p(6.0, "m/s", "peak vertical gust (positive down)"),
+        "start_s": _p(25.0, "s", "start time"),
+        "length_s": _p(1.5, "s", "duration of the 1-cosine gust")},
+        "a discrete 1-cosine vertical gust"),
+    Effect("turbulence", "environment", "severity", {
+        "severity": _p(3.0, "-", "JSBSim MIL-F-8785C severity index (1 light ... 7 extreme)"),
+        "wind20ft_m_s": _p(8.0, "m/s", "wind speed at 20 ft for the low-altitude model")},
+        "continuous turbulence from JSBSim's winds model"),
+    Effect("parachute", "event", "force_n", {
+        "force_n": _p(6000.0, "N", "peak pull along -x body (aft)"),
+        "start_s": _p(41.0, "s", "start of the pull"),
+        "duration_s": _p(1.2, "s", "duration at peak"),
+        "ramp_s": _p(0.15, "s", "rise and fall time")},
+        "an event-localised external pull, like a parachute deploying early"),
+)}
+
+
+def parse_effect(text: str) -> tuple[str, dict[str, float]]:
+    """``NAME`` or ``NAME=VALUE`` (the primary parameter) or ``NAME:param=value,param=value``."""
+    text = text.strip()
+    name, sep, rest = text.partition(":")
+    overrides: dict[str, float] = {}
+    if not sep:
+        name, eq, value = text.partition("=")
+        if eq:
+            rest = f"{EFFECTS[name].primary}={value}" if name in EFFECTS else ""
+    if name not in EFFECTS:
+        raise AerosimError(f"unknown effect {name!r}; effects are {', '.join(EFFECTS)}")
+    for item in filter(None, (s.strip() for s in rest.split(","))):
+        key, eq, value = item.partition("=")
+        if not eq:
+            raise AerosimError(f"effect {text!r}: expected param=value, got {item!r}")
+        try:
+            overrides[key.strip()] = float(value)
+        except ValueError:
+            raise AerosimError(f"effect {text!r}: {key.strip()} = {value!r} is not a number") from None
+    EFFECTS[name].resolve(overrides)  # checks the parameter names
+    return name, overrides
+
+
+@dataclass
+class EffectSet:
+    """Effects active in one flight, with resolved parameters."""
+
+    active: dict[str, dict[str, float]] = field(default_factory=dict)
+
+    @classmethod
+    def from_specs(cls, specs) -> "EffectSet":
+        out = cls()
+        for spec in specs or ():
+            name, overrides = parse_effect(spec) if isinstance(spec, str) else spec
+            if name in out.active:
+                raise AerosimError(f"effect {name!r} given twice")
+            out.active[name] = EFFECTS[name].resolve(overrides)
+        return out
+
+    def get(self, name: str) -> dict[str, float] | None:
+        return self.active.get(name)
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.active
+
+    def as_dict(self) -> dict:
+        return {k: dict(v) for k, v in self.active.items()}

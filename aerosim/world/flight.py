@@ -1,0 +1,223 @@
+"""Fly a synthetic flight: truth vehicle in JSBSim, FCS in the loop, effects, sensors.
+
+:func:`fly` builds the truth (parameters of :mod:`.truth`, mass properties with the vehicle
+effects), feeds JSBSim's aerodynamics with :class:`.aero.TruthAero` through the zero-lag callback
+coupling, closes the loops with :class:`.fcs.FlightControl` at the FCS rate, moves the surfaces
+through the truth actuators (:mod:`.actuators`), applies winds, gusts and events, records the clean
+states at the simulation rate and hands them to the sensors (:mod:`.sensors`). The result is a
+:class:`Flight`: the measured time series (what identification may read), its metadata, and the
+truth (what only this package and the tests may read), each written to its own file.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tempfile
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..aero import StructuredAeroModel
+from ..errors import AerosimError
+from ..fileio import atomic_write_json
+from ..flightdata import FlightData
+from ..jsbsim.build import write_aircraft
+from ..jsbsim.simulator import Simulator, StepContext
+from ..jsbsim.units import FT
+from ..params import ParameterSet
+from ..vehicle import Vehicle
+from .actuators import Actuator, ActuatorModel
+from .aero import TruthAero
+from .effects import EffectSet
+from .fcs import FlightControl, TrimTable
+from .missions import MISSIONS
+from .sensors import SensorSuite
+from .truth import truth_parameters
+
+SCENARIOS = tuple(MISSIONS)
+FTB1 = Path(__file__).resolve().parents[2] / "aircraft" / "ftb1"
+G0 = 9.80665
+
+#: Clean channels recorded beyond the simulator's standard ones (the sensors need them).
+EXTRA_CHANNELS = {
+    "pdot_rad_s2": ("accelerations/pdot-rad_sec2", 1.0), "qdot_rad_s2": ("accelerations/qdot-rad_sec2", 1.0),
+    "rdot_rad_s2": ("accelerations/rdot-rad_sec2", 1.0), "p_static_pa": ("atmosphere/P-psf", 47.88025898033584),
+    "vn_m_s": ("velocities/v-north-fps", FT), "ve_m_s": ("velocities/v-east-fps", FT),
+    "vd_m_s": ("velocities/v-down-fps", FT),
+}
+
+
+@dataclass
+class Flight:
+    """A synthetic flight.
+
+    Attributes
+    ----------
+    measured : FlightData — the sensor outputs, canonical channels (what a flight test gives)
+    meta : dict — vehicle, scenario, sensor rates and noise, seed (public)
+    truth : dict — truth parameters, effects, clean states (only aerosim.world and tests read it)
+    clean : DataFrame — the clean states at the simulation rate
+    """
+
+    measured: FlightData
+    meta: dict
+    truth: dict
+    clean: pd.DataFrame = field(repr=False)
+
+    def write(self, out_dir) -> dict[str, Path]:
+        """``flight.csv`` + ``flight.json`` (public) and ``truth/`` (truth.json, clean.csv)."""
+        out = Path(out_dir)
+        paths = {"flight": self.measured.to_csv(out / "flight.csv"),
+                 "meta": atomic_write_json(out / "flight.json", self.meta),
+                 "truth": atomic_write_json(out / "truth" / "truth.json", self.truth)}
+        FlightData(self.clean.copy(), {}).to_csv(out / "truth" / "clean.csv")
+        paths["clean"] = out / "truth" / "clean.csv"
+        return paths
+
+
+@lru_cache(maxsize=4)
+def _trim_table(aircraft_dir: str, params_mtime: float) -> TrimTable:
+    vehicle = Vehicle.load(aircraft_dir)
+    model = StructuredAeroModel(ParameterSet.load(Path(aircraft_dir) / "params" / "preflight.json"))
+    return TrimTable(model, vehicle)
+
+
+def truth_vehicle(vehicle: Vehicle, effects: EffectSet) -> Vehicle:
+    """The vehicle's true mass properties under the ``cg_offset`` and ``mass_error`` effects."""
+    v = vehicle
+    if (e := effects.get("cg_offset")) is not None:
+        v = dataclasses.replace(v, cg_m=v.cg_m + np.array([e["dx_m"], 0.0, e["dz_m"]]))
+    if (e := effects.get("mass_error")) is not None:
+        k = e["ratio"]
+        v = dataclasses.replace(v, mass_kg=v.mass_kg * k, ixx_kg_m2=v.ixx_kg_m2 * k,
+                                iyy_kg_m2=v.iyy_kg_m2 * k, izz_kg_m2=v.izz_kg_m2 * k, ixz_kg_m2=v.ixz_kg_m2 * k)
+    return v
+
+
+def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, dt: float = 0.005,
+        rate_hz: float = 100.0, fcs_hz: float = 100.0, duration_s: float | None = None,
+        noise: bool = True) -> Flight:
+    """Fly ``scenario`` with ``effects`` (specs such as ``"wake_lag=4"``); sensors seeded by ``seed``."""
+    if scenario not in MISSIONS:
+        raise AerosimError(f"unknown scenario {scenario!r}; scenarios are {', '.join(MISSIONS)}")
+    mission = MISSIONS[scenario]
+    aircraft_dir = Path(aircraft_dir)
+    vehicle = Vehicle.load(aircraft_dir)
+    params_path = aircraft_dir / "params" / "preflight.json"
+    preflight = ParameterSet.load(params_path)
+    truth = truth_parameters(preflight)
+    fx = EffectSet.from_specs(effects)
+    true_vehicle = truth_vehicle(vehicle, fx)
+    trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)
+    duration = float(duration_s if duration_s is not None else mission.duration_s)
+
+    with tempfile.TemporaryDirectory(prefix="aerosim-world-") as tmp:
+        built = write_aircraft(true_vehicle, None, "callback", tmp, validate=False)
+        aero = TruthAero(truth, fx, vehicle.length_m)
+        sim = Simulator(built.path, true_vehicle, model=aero, dt=dt, check_load=False,
+                        extra_channels=EXTRA_CHANNELS, max_rate_rad_s=10.0)
+        aero.bind(sim._node)
+        loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed)
+        result = sim.run(mission.initial, duration, surface_input="position", hook=loop)
+    clean = result.data.frame
+    if result.stop_reason != "end_time":
+        raise AerosimError(f"{scenario}: the synthetic flight hit the ground at t = {clean['time_s'].iloc[-1]:.2f} s")
+    suite = SensorSuite(vehicle, fx, seed, rate_hz, noise=noise)
+    measured = suite.measure(clean)
+    meta = {
+        "format": "aerosim.flight", "version": 1, "vehicle": vehicle.name, "scenario": scenario,
+        "description": mission.description, "seed": int(seed), "rate_hz": rate_hz,
+        "duration_s": duration, "events": mission.events, "sensors": suite.describe(),
+        "channels": list(measured.frame.columns), "synthetic": True,
+    }
+    truth_doc = {
+        "format": "aerosim.truth", "version": 1, "scenario": scenario, "seed": int(seed),
+        "effects": fx.as_dict(), "parameters": truth.to_dict(),
+        "vehicle": {"mass_kg": true_vehicle.mass_kg, "cg_m": true_vehicle.cg_m.tolist(),
+                    "ixx_kg_m2": true_vehicle.ixx_kg_m2, "iyy_kg_m2": true_vehicle.iyy_kg_m2,
+                    "izz_kg_m2": true_vehicle.izz_kg_m2, "ixz_kg_m2": true_vehicle.ixz_kg_m2},
+        "simulation": {"dt_s": dt, "fcs_hz": fcs_hz, "coupling": "callback", "integrator": "ab4"},
+    }
+    return Flight(FlightData(measured.frame, {"source": f"synthetic {scenario} seed {seed}"}), meta,
+                  truth_doc, clean)
+
+
+class _Loop:
+    """The closed loop, called by the simulator before every step (see StepContext)."""
+
+    def __init__(self, sim: Simulator, mission, vehicle: Vehicle, trim: TrimTable, fx: EffectSet,
+                 dt: float, fcs_hz: float, seed: int):
+        self.mission, self.dt = mission, dt
+        self.fcs = FlightControl(trim)
+        self.every = max(1, int(round(1.0 / (fcs_hz * dt))))
+        names = [s.name for s in vehicle.surfaces]
+        W = np.array([[vehicle.mixing.get(c, {}).get(n, 0.0) for n in names] for c in ("de", "da", "dr")])
+        self.unmix = np.linalg.pinv(W)
+        self.names = names
+        act = fx.get("actuator")
+        self.actuators = []
+        for s in vehicle.surfaces:
+            m = ActuatorModel.nominal(s)
+            if act is not None:
+                m = dataclasses.replace(m, omega_rad_s=act["omega_rad_s"], zeta=act["zeta"], delay_s=act["delay_s"],
+                                        rate_limit_rad_s=math.radians(act["rate_limit_deg_s"]))
+            self.actuators.append(Actuator(m, dt))
+        self.commands = np.zeros(len(names))
+        self.fx = fx
+        self.seed = seed
+
+    def __call__(self, ctx: StepContext) -> None:
+        if ctx.k == 0:
+            self._environment_start(ctx)
+        if ctx.k % self.every == 0:
+            self._fcs(ctx)
+        for name, act, u in zip(self.names, self.actuators, self.commands):
+            ctx.surface(name, act.step(u) if ctx.k > 0 else act.x)
+        self._events(ctx)
+
+    def _fcs(self, ctx: StepContext) -> None:
+        t = ctx.t
+        cmd = self.mission.commands(t)
+        nz = -ctx.get("forces/fbz-total-lbs") / max(ctx.get("inertia/weight-lbs"), 1e-9)
+        de, da, dr = self.fcs.update(
+            self.dt * self.every, cmd, ctx.get("velocities/mach"), ctx.get("aero/qbar-psf") * 47.88025898033584,
+            ctx.get("aero/alpha-rad"), ctx.get("aero/beta-rad"), ctx.get("velocities/p-rad_sec"),
+            ctx.get("velocities/q-rad_sec"), ctx.get("velocities/r-rad_sec"), ctx.get("attitude/phi-rad"), nz,
+            ctx.get("attitude/theta-rad"))
+        self.commands = self.unmix @ np.array([de, da, dr])
+
+    def _environment_start(self, ctx: StepContext) -> None:
+        if (w := self.fx.get("wind")) is not None:
+            frm = math.radians(w["from_deg"])
+            ctx.set("atmosphere/wind-north-fps", -w["speed_m_s"] * math.cos(frm) / FT)
+            ctx.set("atmosphere/wind-east-fps", -w["speed_m_s"] * math.sin(frm) / FT)
+        if (tb := self.fx.get("turbulence")) is not None:
+            ctx.set("simulation/randomseed", float(self.seed))
+            ctx.set("atmosphere/turb-type", 3.0)
+            ctx.set("atmosphere/turbulence/milspec/severity", tb["severity"])
+            ctx.set("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", tb["wind20ft_m_s"] / FT)
+
+    def _events(self, ctx: StepContext) -> None:
+        t = ctx.t
+        if (g := self.fx.get("gust")) is not None:
+            x = (t - g["start_s"]) / g["length_s"]
+            w = 0.5 * g["amplitude_m_s"] * (1.0 - math.cos(2.0 * math.pi * x)) if 0.0 <= x <= 1.0 else 0.0
+            ctx.set("atmosphere/gust-down-fps", w / FT)
+        if (pc := self.fx.get("parachute")) is not None:
+            t0, d, r = pc["start_s"], pc["duration_s"], pc["ramp_s"]
+            if t < t0 or t > t0 + d + 2 * r:
+                f = 0.0
+            elif t < t0 + r:
+                f = (t - t0) / r
+            elif t <= t0 + r + d:
+                f = 1.0
+            else:
+                f = (t0 + 2 * r + d - t) / r
+            ctx.external(fx_n=-pc["force_n"] * f)
+
+
+

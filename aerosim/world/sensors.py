@@ -1,0 +1,178 @@
+"""Sensors of the synthetic flights: IMU, air data, attitude, GPS, surface positions.
+
+Each sensor samples the clean states (recorded at the simulation rate) at its own rate, with its
+own noise, bias and quantisation, from one seeded generator (numpy's PCG64, one stream per sensor
+so adding a sensor does not change the others' noise). The outputs share one time base, the
+flight's output rate; a channel whose sensor is slower holds its last sample (zero-order hold),
+as a flight-test recorder does.
+
+* IMU (``imu`` in vehicle.toml): body rates and specific forces at the IMU's location,
+  a = a_CG + w' x r + w x (w x r);
+* air data (``air_data``): alpha and beta vanes at the boom (the rate-induced flow angles
+  q x / V, -r x / V included), static pressure -> pressure altitude (standard atmosphere, via the
+  ambiance library), total pressure -> Mach (Rayleigh pitot formula when supersonic), true airspeed;
+  the ``air_data`` effect adds bias, scale factor and delay to the vanes;
+* attitude (from the IMU's navigation solution): phi, theta, psi;
+* GPS (``gps``): altitude, held between fixes;
+* surface position sensors: each surface's position.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from ..errors import AerosimError
+from ..vehicle import Vehicle
+from .effects import EffectSet
+
+GAMMA = 1.4
+
+#: 1-sigma noise where vehicle.toml gives none: (sensor, channel) -> sigma in the channel's unit.
+_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05)}
+#: Quantisation steps (resolution of the recorder) and 1-sigma of the constant turn-on biases.
+_QUANTUM = {"rate": math.radians(0.005), "accel": 0.002, "vane": math.radians(0.02),
+            "surface": math.radians(0.01)}
+_BIAS_SIGMA = {"rate": math.radians(0.02), "accel": 0.01}
+
+
+def _pressure_altitude(p_pa: np.ndarray) -> np.ndarray:
+    """Geopotential pressure altitude [m] of static pressure in the standard atmosphere (ambiance)."""
+    from ambiance import Atmosphere
+
+    h = np.linspace(-1000.0, 40000.0, 41001)
+    p = Atmosphere(h).pressure
+    return np.interp(p_pa, p[::-1], h[::-1])
+
+
+def _mach_from_pressures(pt_over_p: np.ndarray) -> np.ndarray:
+    """Mach from pitot total / static pressure: isentropic below 1, Rayleigh pitot above."""
+    sub = np.sqrt(np.maximum((pt_over_p ** ((GAMMA - 1) / GAMMA) - 1.0) * 2 / (GAMMA - 1), 0.0))
+    out = sub.copy()
+    sup = pt_over_p > (1 + 0.5 * (GAMMA - 1)) ** (GAMMA / (GAMMA - 1))
+    if np.any(sup):
+        from scipy.optimize import brentq
+
+        for i in np.flatnonzero(sup):
+            out[i] = brentq(lambda m: _pitot_ratio(m) - pt_over_p[i], 1.0, 6.0, xtol=1e-12)
+    return out
+
+
+def _pitot_ratio(M):
+    """p_t2 / p (total pressure behind the normal shock of a pitot, over static) at Mach M >= 1."""
+    g = GAMMA
+    return (((g + 1) ** 2 * M ** 2 / (4 * g * M ** 2 - 2 * (g - 1))) ** (g / (g - 1))
+            * (1 - g + 2 * g * M ** 2) / (g + 1))
+
+
+def _total_over_static(M: np.ndarray) -> np.ndarray:
+    g = GAMMA
+    out = (1 + 0.5 * (g - 1) * M ** 2) ** (g / (g - 1))
+    sup = M > 1
+    out[sup] = _pitot_ratio(M[sup])
+    return out
+
+
+class SensorSuite:
+    """The sensors of a vehicle, seeded; :meth:`measure` turns clean states into flight data."""
+
+    def __init__(self, vehicle: Vehicle, effects: EffectSet, seed: int, rate_hz: float = 100.0,
+                 noise: bool = True):
+        self.vehicle = vehicle
+        self.effects = effects
+        self.seed = int(seed)
+        self.rate_hz = float(rate_hz)
+        self.noise = noise
+        self.sensors = {s.name: s for s in vehicle.sensors}
+        for required in ("imu", "air_data", "gps"):
+            if required not in self.sensors:
+                raise AerosimError(f"{vehicle.source or vehicle.name}: no sensor named {required!r} "
+                                   f"(the synthetic flights need imu, air_data and gps)")
+
+    def _sigma(self, sensor: str, channel: str) -> float:
+        if not self.noise:
+            return 0.0
+        if sensor in self.sensors and channel in self.sensors[sensor].noise:
+            return float(self.sensors[sensor].noise[channel])
+        if (sensor, channel) in _NOISE_DEFAULTS:
+            return _NOISE_DEFAULTS[(sensor, channel)]
+        raise AerosimError(f"{self.vehicle.source or self.vehicle.name}: sensor {sensor!r} gives no noise "
+                           f"for channel {channel!r} ([sensors.noise] {channel} = ...)")
+
+    def describe(self) -> dict:
+        return {name: {"rate_hz": s.rate_hz, "position_m": list(map(float, s.position_m)),
+                       "noise": {k: float(v) for k, v in s.noise.items()}}
+                for name, s in self.sensors.items()} | {"output_rate_hz": self.rate_hz}
+
+    def measure(self, clean: pd.DataFrame):
+        from ..flightdata import FlightData
+
+        t_clean = clean["time_s"].to_numpy()
+        t_end = t_clean[-1]
+        t = np.round(np.arange(0.0, t_end + 1e-9, 1.0 / self.rate_hz), 9)
+        rng = {name: np.random.default_rng([self.seed, i]) for i, name in
+               enumerate(("gyro", "accel", "attitude", "vane", "pressure", "gps", "surface", "bias"))}
+        v = self.vehicle
+
+        def sample(col: str, rate: float, delay: float = 0.0) -> np.ndarray:
+            """Zero-order-held samples at ``rate`` of a clean channel, delayed by ``delay``."""
+            ts = np.floor(t * rate + 1e-9) / rate - delay
+            return np.interp(ts, t_clean, clean[col].to_numpy())
+
+        def noisy(x, sensor, channel, stream, quantum=None):
+            y = x + (rng[stream].normal(0.0, self._sigma(sensor, channel), x.shape) if self.noise else 0.0)
+            return np.round(y / quantum) * quantum if (quantum and self.noise) else y
+
+        out = {"time_s": t}
+        imu = self.sensors["imu"]
+        r_imu = v.to_body(imu.position_m)
+        w = np.column_stack([sample(c, imu.rate_hz) for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
+        wdot = np.column_stack([sample(c, imu.rate_hz) for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
+        a_cg = np.column_stack([sample(c, imu.rate_hz) for c in ("ax_m_s2", "ay_m_s2", "az_m_s2")])
+        a_imu = a_cg + np.cross(wdot, r_imu) + np.cross(w, np.cross(w, r_imu))
+        gyro_bias = rng["bias"].normal(0.0, _BIAS_SIGMA["rate"], 3) if self.noise else np.zeros(3)
+        acc_bias = rng["bias"].normal(0.0, _BIAS_SIGMA["accel"], 3) if self.noise else np.zeros(3)
+        self.biases = {"gyro_rad_s": gyro_bias.tolist(), "accel_m_s2": acc_bias.tolist()}
+        for i, c in enumerate(("p_rad_s", "q_rad_s", "r_rad_s")):
+            out[c] = noisy(w[:, i] + gyro_bias[i], "imu", c, "gyro", _QUANTUM["rate"])
+        for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
+            out[c] = noisy(a_imu[:, i] + acc_bias[i], "imu", c, "accel", _QUANTUM["accel"])
+        for c in ("phi_rad", "theta_rad", "psi_rad"):
+            out[c] = noisy(sample(c, imu.rate_hz), "imu", c, "attitude")
+
+        ad = self.sensors["air_data"]
+        e = self.effects.get("air_data") or {"alpha_bias_deg": 0.0, "alpha_scale": 1.0, "beta_bias_deg": 0.0,
+                                             "beta_scale": 1.0, "delay_s": 0.0}
+        delay = e["delay_s"]
+        x_boom = v.to_body(ad.position_m)[0]
+        vt = sample("tas_m_s", ad.rate_hz, delay)
+        alpha = sample("alpha_rad", ad.rate_hz, delay) - sample("q_rad_s", ad.rate_hz, delay) * x_boom / vt
+        beta = sample("beta_rad", ad.rate_hz, delay) + sample("r_rad_s", ad.rate_hz, delay) * x_boom / vt
+        out["alpha_rad"] = noisy(alpha * e["alpha_scale"] + math.radians(e["alpha_bias_deg"]), "air_data",
+                                 "alpha_rad", "vane", _QUANTUM["vane"])
+        out["beta_rad"] = noisy(beta * e["beta_scale"] + math.radians(e["beta_bias_deg"]), "air_data",
+                                "beta_rad", "vane", _QUANTUM["vane"])
+        p_static = sample("p_static_pa", ad.rate_hz, delay)
+        mach_true = sample("mach", ad.rate_hz, delay)
+        p_total = p_static * _total_over_static(mach_true)
+        # pressure noise sized to give vehicle.toml's altitude and Mach noise: dp/p = -g dh / (R T)
+        # (scale height ~6.3 km in the stratosphere), and d(pt/p)/(pt/p) ~ gamma M dM / (1 + 0.2 M^2)
+        sig_p = self._sigma("air_data", "h_m") / 6340.0
+        p_s = p_static * (1.0 + rng["pressure"].normal(0.0, 1.0, t.shape) * sig_p)
+        m_ = np.maximum(mach_true, 0.3)
+        sig_t = self._sigma("air_data", "mach") * GAMMA * m_ / (1 + 0.2 * m_ ** 2)
+        p_t = p_total * (1.0 + rng["pressure"].normal(0.0, 1.0, t.shape) * sig_t) * p_s / p_static
+        out["h_m"] = _pressure_altitude(p_s)
+        out["mach"] = _mach_from_pressures(p_t / p_s)
+        out["tas_m_s"] = noisy(vt, "air_data", "tas_m_s", "pressure")
+        out["qbar_pa"] = 0.5 * GAMMA * p_s * out["mach"] ** 2
+
+        gps = self.sensors["gps"]
+        out["h_gps_m"] = noisy(sample("h_m", gps.rate_hz), "gps", "h_m", "gps")
+        for s in v.surfaces:
+            out[f"{s.name}_rad"] = noisy(sample(f"{s.name}_rad", self.rate_hz), "surfaces", "surface_rad",
+                                         "surface", _QUANTUM["surface"])
+        frame = pd.DataFrame(out)
+        return FlightData(frame, {"source": "synthetic sensors"})

@@ -1,0 +1,45 @@
+"""The truth parameter set: the preflight set with the paper's Table 1 corrections (postflight/preflight).
+
+Table 1 of the paper lists, for the gains DTFT1 could identify, the preflight value and the
+postflight estimate with its standard deviation. The synthetic world's truth multiplies each listed
+parameter of the current preflight set by the ratio postflight/preflight, so it follows the
+preflight set automatically when that is refitted to the database.
+"""
+
+from __future__ import annotations
+
+from ..catalog import table1_gain
+from ..params import ParameterSet
+
+#: Table 1: symbol -> (preflight, postflight, postflight 1 sigma), ../shared/notes/ftb1.md.
+TABLE1: dict[str, tuple[float, float, float]] = {
+    "F10^D": (0.059, 0.048, 0.001), "F1sup^D": (-1.29, -1.18, 0.005),
+    "F20^D": (-6e-5, 2e-4, 1e-5), "F2sup^D": (-0.13, -0.30, 0.02),
+    "F30^D": (4.12, 3.11, 0.05), "F3sup^D": (4.81, 6.32, 0.11),
+    "F10^L": (0.04, 5e-4, 1e-4), "F1sup^L": (-0.32, 0.19, 0.003),
+    "F20^L": (4.41, 4.04, 0.001), "F2sup^L": (8.14, 7.97, 0.015),
+    "F90^L": (1.59, 1.23, 0.001), "F9sup^L": (0.86, 0.70, 0.006),
+    "F1sup^m": (-0.06, 0.004, 0.007), "F2sup^m": (-0.22, -0.17, 0.01),
+    "F5sup^m": (-4.15, -6.79, 4.56), "F9sup^m": (-1.49, -0.98, 0.07),
+}
+
+
+def table1_ratios() -> dict[str, float]:
+    """Full parameter name (``CL.F_uw.Fsup``) -> postflight / preflight of Table 1."""
+    out = {}
+    for symbol, (pre, post, _) in TABLE1.items():
+        gain, param = table1_gain(symbol)
+        out[f"{gain}.{param}"] = post / pre
+    return out
+
+
+def truth_parameters(preflight: ParameterSet) -> ParameterSet:
+    """The truth: ``preflight`` with every Table 1 parameter scaled by postflight/preflight."""
+    truth = preflight.copy()
+    truth.name = "truth (preflight x Table 1 postflight/preflight)"
+    truth.description = ("Synthetic-world truth: " + (preflight.name or "preflight")
+                         + " with the Table 1 parameters scaled by postflight/preflight.")
+    for name, ratio in table1_ratios().items():
+        truth.set(name, truth.value(name) * ratio)
+    truth.validate("truth parameter set")
+    return truth
