@@ -101,3 +101,23 @@ def test_jsbsim_steps_per_second(tmp_path, preflight):
         lines.append(f"| {k} | {r:,.0f} | {r / rate['x24b']:.2f} | {tgt} |")
     print("\n".join(lines))
     assert all(np.isfinite(r) and r > 0 for r in rate.values())
+
+
+@pytest.mark.benchmark
+def test_world_flight_and_database_time():
+    """One 60-s DTFT1 flight (100 Hz, FCS, sensors; target < 2 s) and the database (target < 30 s)."""
+    from aerosim.vehicle import Vehicle
+    from aerosim.world import fly
+    from aerosim.world.adb_standin import build_database
+
+    from conftest import FTB1
+
+    fly("dtft1")  # warm-up: imports, trim table
+    flight = _best(lambda: fly("dtft1", seed=1), 3)
+    flight2 = _best(lambda: fly("dtft2", seed=1), 1)
+    vehicle = Vehicle.load(FTB1)
+    adb = _best(lambda: build_database(vehicle), 3)
+    print(f"\nDTFT1 flight, 60 s at 100 Hz with FCS and sensors: {flight:.2f} s (target < 2 s)"
+          f"\nDTFT2 flight, 140 s: {flight2:.2f} s"
+          f"\npreflight database stand-in ({len(build_database(vehicle))} rows): {adb:.3f} s (target < 30 s)")
+    assert flight > 0 and adb > 0

@@ -95,9 +95,10 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "ratio": _p(1.04, "1", "true mass / nominal (the inertias scale with it)")},
         "the true mass and inertias differ from the nominal ones"),
     Effect("wind", "environment", "speed_m_s", {
-        "speed_m_s": _p(15.0, "m/s", "steady horizontal wind speed"),
-        "from_deg": _p(270.0, "deg", "direction the wind blows from (0 = north)")},
-        "a steady horizontal wind"),
+        "speed_m_s": _p(25.0, "m/s", "horizontal wind speed at 20 km"),
+        "from_deg": _p(270.0, "deg", "direction the wind blows from (0 = north)"),
+        "speed_8km_m_s": _p(8.0, "m/s", "wind speed at 8 km (linear in altitude between)")},
+        "a horizontal wind, steady in time, sheared with altitude"),
     Effect("gust", "environment", "amplitude_m_s", {
         "amplitude_m_s": _p(6.0, "m/s", "peak vertical gust (positive down)"),
         "start_s": _p(25.0, "s", "start time"),

@@ -127,7 +127,8 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
     if result.stop_reason != "end_time":
         raise AerosimError(f"{scenario}: the synthetic flight hit the ground at t = {clean['time_s'].iloc[-1]:.2f} s")
     suite = SensorSuite(vehicle, fx, seed, rate_hz, noise=noise)
-    measured = suite.measure(clean)
+    offset = loop.wind_ned(mission.initial["h_m"]) if "wind" in fx else (0.0, 0.0)
+    measured = suite.measure(clean, ground_velocity_offset=offset)
     meta = {
         "format": "aerosim.flight", "version": 1, "vehicle": vehicle.name, "scenario": scenario,
         "description": mission.description, "seed": int(seed), "rate_hz": rate_hz,
@@ -191,18 +192,36 @@ class _Loop:
         self.commands = self.unmix @ np.array([de, da, dr])
 
     def _environment_start(self, ctx: StepContext) -> None:
-        if (w := self.fx.get("wind")) is not None:
-            frm = math.radians(w["from_deg"])
-            ctx.set("atmosphere/wind-north-fps", -w["speed_m_s"] * math.cos(frm) / FT)
-            ctx.set("atmosphere/wind-east-fps", -w["speed_m_s"] * math.sin(frm) / FT)
+        if self.fx.get("wind") is not None:
+            self._wind(ctx)
         if (tb := self.fx.get("turbulence")) is not None:
             ctx.set("simulation/randomseed", float(self.seed))
             ctx.set("atmosphere/turb-type", 3.0)
             ctx.set("atmosphere/turbulence/milspec/severity", tb["severity"])
             ctx.set("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", tb["wind20ft_m_s"] / FT)
 
+    def wind_ned(self, h_m: float) -> tuple[float, float]:
+        """The wind effect's (north, east) wind [m/s] at altitude ``h_m`` (linear shear)."""
+        w = self.fx.get("wind")
+        x = min(max((h_m - 8000.0) / 12000.0, 0.0), 1.2)
+        speed = w["speed_8km_m_s"] + (w["speed_m_s"] - w["speed_8km_m_s"]) * x
+        frm = math.radians(w["from_deg"])
+        return -speed * math.cos(frm), -speed * math.sin(frm)
+
+    def _wind(self, ctx: StepContext) -> None:
+        # JSBSim flies in the frame of the air at release (the vehicle drifts with it on the
+        # balloon): its wind is W(h) - W(h0), and the sensors add W(h0) back to the ground speeds.
+        # A uniform wind changes no air-relative motion, so this is exact but for Earth rotation.
+        h = ctx.get("position/h-sl-meters") if ctx.k > 0 else self.mission.initial["h_m"]
+        n, e = self.wind_ned(h)
+        n0, e0 = self.wind_ned(self.mission.initial["h_m"])
+        ctx.set("atmosphere/wind-north-fps", (n - n0) / FT)
+        ctx.set("atmosphere/wind-east-fps", (e - e0) / FT)
+
     def _events(self, ctx: StepContext) -> None:
         t = ctx.t
+        if self.fx.get("wind") is not None and ctx.k > 0:
+            self._wind(ctx)
         if (g := self.fx.get("gust")) is not None:
             x = (t - g["start_s"]) / g["length_s"]
             w = 0.5 * g["amplitude_m_s"] * (1.0 - math.cos(2.0 * math.pi * x)) if 0.0 <= x <= 1.0 else 0.0

@@ -13,7 +13,7 @@ as a flight-test recorder does.
   ambiance library), total pressure -> Mach (Rayleigh pitot formula when supersonic), true airspeed;
   the ``air_data`` effect adds bias, scale factor and delay to the vanes;
 * attitude (from the IMU's navigation solution): phi, theta, psi;
-* GPS (``gps``): altitude, held between fixes;
+* GPS (``gps``): altitude and north/east/down ground velocity, held between fixes;
 * surface position sensors: each surface's position.
 """
 
@@ -31,7 +31,8 @@ from .effects import EffectSet
 GAMMA = 1.4
 
 #: 1-sigma noise where vehicle.toml gives none: (sensor, channel) -> sigma in the channel's unit.
-_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05)}
+_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("gps", "vn_m_s"): 0.1,
+                   ("gps", "ve_m_s"): 0.1, ("gps", "vd_m_s"): 0.15}
 #: Quantisation steps (resolution of the recorder) and 1-sigma of the constant turn-on biases.
 _QUANTUM = {"rate": math.radians(0.005), "accel": 0.002, "vane": math.radians(0.02),
             "surface": math.radians(0.01)}
@@ -106,7 +107,7 @@ class SensorSuite:
                        "noise": {k: float(v) for k, v in s.noise.items()}}
                 for name, s in self.sensors.items()} | {"output_rate_hz": self.rate_hz}
 
-    def measure(self, clean: pd.DataFrame):
+    def measure(self, clean: pd.DataFrame, ground_velocity_offset: tuple[float, float] = (0.0, 0.0)):
         from ..flightdata import FlightData
 
         t_clean = clean["time_s"].to_numpy()
@@ -171,6 +172,8 @@ class SensorSuite:
 
         gps = self.sensors["gps"]
         out["h_gps_m"] = noisy(sample("h_m", gps.rate_hz), "gps", "h_m", "gps")
+        for c, off in zip(("vn_m_s", "ve_m_s", "vd_m_s"), (*ground_velocity_offset, 0.0)):
+            out[c] = noisy(sample(c, gps.rate_hz) + off, "gps", c, "gps")
         for s in v.surfaces:
             out[f"{s.name}_rad"] = noisy(sample(f"{s.name}_rad", self.rate_hz), "surfaces", "surface_rad",
                                          "surface", _QUANTUM["surface"])

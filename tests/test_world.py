@@ -1,0 +1,209 @@
+"""The synthetic world: DTFT1 envelope, determinism, effects, the database stand-in, the wall."""
+
+from __future__ import annotations
+
+import ast
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from aerosim.adb import AeroDatabase
+from aerosim.errors import AerosimError
+from aerosim.vehicle import Vehicle
+from aerosim.world import EFFECTS, fly, parse_effect, truth_parameters
+from aerosim.world.adb_standin import COEFFICIENT_UNCERTAINTY, TRANSONIC_FACTOR, build_database
+
+from conftest import FTB1, ROOT
+
+
+@pytest.fixture(scope="module")
+def nominal():
+    return fly("dtft1", seed=3)
+
+
+@pytest.fixture(scope="module")
+def nominal_clean_sensors():
+    return fly("dtft1", noise=False)
+
+
+def test_dtft1_matches_the_published_envelope(nominal):
+    c = nominal.clean
+    t = c["time_s"].to_numpy()
+    mach = c["mach"].to_numpy()
+    assert abs(np.interp(17.0, t, mach) - 0.57) <= 0.05
+    assert 1.05 <= mach[t < 40].max() <= 1.10
+    w = (t >= 20) & (t <= 38)
+    alpha = np.degrees(c["alpha_rad"].to_numpy()[w])
+    assert np.all(np.abs(alpha - 7.0) <= 1.0)
+    assert np.max(np.abs(np.degrees(c["beta_rad"]))) < 0.5
+    sup = (mach >= 1.0) & (mach <= 1.1)
+    assert sup.any() and np.all((c["h_m"][sup] >= 10_000) & (c["h_m"][sup] <= 15_000))
+    assert nominal.meta["events"]["safety_mode_s"] == 39.0
+
+
+def test_safety_mode_at_39s_drives_surfaces_to_neutral_and_excites_the_short_period(nominal):
+    c = nominal.clean
+    t = c["time_s"].to_numpy()
+    de = np.degrees(c["de_rad"].to_numpy())
+    q = np.degrees(c["q_rad_s"].to_numpy())
+    before = (t > 37) & (t < 39)
+    after = (t > 39.5) & (t < 41)
+    assert np.all(np.abs(de[before]) > 0.5)
+    assert np.all(np.abs(de[after]) < 0.05)
+    jump = np.max(np.abs(q[(t > 39) & (t < 40)] - q[(t > 38.9) & (t < 39.0)].mean()))
+    assert jump > 3.0  # deg/s: the short period rings
+
+
+def test_measured_channels_are_canonical_and_separate_from_the_truth(nominal, tmp_path):
+    m = nominal.measured.frame
+    for ch in ("time_s", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "az_m_s2",
+               "phi_rad", "theta_rad", "mach", "h_m", "tas_m_s", "elevon_left_rad", "rudder_rad"):
+        assert ch in m.columns
+    assert not any(c in m.columns for c in ("CL", "Cm", "de_rad"))  # coefficients are not measured
+    paths = nominal.write(tmp_path)
+    assert paths["flight"].parent == tmp_path and paths["truth"].parent.name == "truth"
+    assert "parameters" not in (tmp_path / "flight.json").read_text()
+    assert np.diff(m["time_s"]).max() == pytest.approx(0.01)
+
+
+def test_same_seed_same_flight_to_the_bit_other_seed_other_noise(nominal):
+    again = fly("dtft1", seed=3)
+    pd.testing.assert_frame_equal(nominal.measured.frame, again.measured.frame, check_exact=True)
+    other = fly("dtft1", seed=4)
+    pd.testing.assert_frame_equal(nominal.clean, other.clean, check_exact=True)  # same physics
+    assert not np.array_equal(nominal.measured["q_rad_s"], other.measured["q_rad_s"])
+
+
+#: Sensor noise 1 sigma (vehicle.toml) of the channels compared below.
+_NOISE = {"alpha_rad": 0.0026, "beta_rad": 0.0026, "q_rad_s": 0.0012, "p_rad_s": 0.0012, "theta_rad": 0.0009,
+          "az_m_s2": 0.02, "mach": 0.002, "h_m": 5.0, "ve_m_s": 0.1, "elevon_left_rad": math.radians(0.05)}
+
+
+@pytest.mark.parametrize("effect", sorted(EFFECTS))
+def test_every_effect_changes_the_measured_flight_beyond_noise(effect, nominal_clean_sensors):
+    base = nominal_clean_sensors.measured.frame
+    f = fly("dtft1", effects=[effect], noise=False)
+    m = f.measured.frame
+    ratio = {c: float(np.max(np.abs(m[c] - base[c])) / s) for c, s in _NOISE.items()}
+    assert max(ratio.values()) > 5.0, ratio
+    assert f.truth["effects"] == {effect: EFFECTS[effect].resolve()}
+
+
+def test_effect_specs_parse_and_bad_ones_are_named():
+    assert parse_effect("wake_lag") == ("wake_lag", {})
+    assert parse_effect("wake_lag=6") == ("wake_lag", {"lag_lengths": 6.0})
+    assert parse_effect("gust:amplitude_m_s=3,start_s=30") == ("gust", {"amplitude_m_s": 3.0, "start_s": 30.0})
+    with pytest.raises(AerosimError, match="unknown effect 'wake'"):
+        parse_effect("wake")
+    with pytest.raises(AerosimError, match="no parameter 'speed'"):
+        parse_effect("gust:speed=3")
+
+
+def test_truth_applies_table1_ratios(preflight):
+    truth = truth_parameters(preflight)
+    assert truth.value("CL.F_uw.Fsup") == pytest.approx(preflight.value("CL.F_uw.Fsup") * 7.97 / 8.14)
+    assert truth.value("Cm.F_uu.Fsup") == pytest.approx(preflight.value("Cm.F_uu.Fsup") * 0.004 / -0.06)
+    changed = np.argwhere(truth.values != preflight.values)
+    assert len(changed) == 16  # the 16 Table 1 parameters, nothing else
+
+
+def test_dtft2_is_a_different_longer_flight():
+    f = fly("dtft2", noise=False)
+    c = f.clean
+    assert c["time_s"].iloc[-1] == pytest.approx(140.0)
+    assert 1.15 <= c["mach"].max() <= 1.3
+    assert np.degrees(c["phi_rad"]).abs().max() > 20      # turns
+    assert np.degrees(c["beta_rad"]).abs().max() > 1.0    # with sideslip
+
+
+# --------------------------------------------------------------------------- the database
+def test_shipped_database_is_the_standin_and_loads_back(tmp_path):
+    db = AeroDatabase.load(FTB1 / "adb")
+    fresh = build_database(Vehicle.load(FTB1))
+    fresh.save(tmp_path)
+    assert (tmp_path / "adb.csv").read_bytes() == (FTB1 / "adb" / "adb.csv").read_bytes()
+    assert (tmp_path / "adb.json").read_bytes() == (FTB1 / "adb" / "adb.json").read_bytes()
+    grid = db.meta["sweeps"]
+    for name, axes in grid.items():
+        n = int(np.prod([len(v) for v in axes.values()]))
+        assert len(db.sweep(name)) == n
+    static = db.sweep("static").frame
+    assert sorted(static["mach"].unique()) == pytest.approx(grid["static"]["mach"])
+    assert np.allclose(np.degrees(sorted(static["alpha_rad"].unique())), np.arange(-4, 17, 2))
+
+
+def test_database_uncertainty_is_what_its_metadata_says():
+    db = AeroDatabase.load(FTB1 / "adb")
+    f = db.frame
+    unc = db.meta["uncertainty"]["coefficients"]
+    k = unc["k"]
+    assert k == TRANSONIC_FACTOR
+    for c, v in unc["values"].items():
+        assert (v["a"], v["r"]) == COEFFICIENT_UNCERTAINTY[c]
+        expect = (v["a"] + v["r"] * f[c].abs()) * (1 + k * np.exp(-(((f["mach"] - 1.0) / 0.08) ** 2)))
+        assert np.allclose(f[f"sigma_{c}"], expect, rtol=1e-8)
+    d = db.meta["uncertainty"]["derivatives"]
+    assert len(d["mach"]) == len(d["values"]["CL_alpha"]["sigma_fraction"])
+
+
+def test_database_is_not_the_structured_model(preflight):
+    """The stand-in comes from other physics: the preflight model misses it by a visible margin."""
+    from aerosim.aero import StructuredAeroModel
+
+    db = AeroDatabase.load(FTB1 / "adb")
+    model = StructuredAeroModel(preflight)
+    pred = model.coefficients(db.states()).as_array()
+    err = np.abs(pred - db.coefficients())
+    span = np.ptp(db.coefficients(), axis=0)
+    assert np.max(err / span) > 0.01
+
+
+def test_database_errors_name_the_file_and_row(tmp_path):
+    build_database(Vehicle.load(FTB1)).save(tmp_path)
+    text = (tmp_path / "adb.csv").read_text().splitlines()
+    cells = text[5].split(",")
+    cells[12] = "nan"
+    text[5] = ",".join(cells)
+    (tmp_path / "adb.csv").write_text("\n".join(text) + "\n")
+    with pytest.raises(AerosimError, match=r"adb\.csv: column 'CL' not a finite number at row 6"):
+        AeroDatabase.load(tmp_path)
+
+
+# --------------------------------------------------------------------------- the wall
+def test_no_module_outside_world_imports_it():
+    """Only aerosim.world holds a truth; the CLI may reach it only in its `aerosim world` commands."""
+    offenders = []
+    for path in sorted((ROOT / "aerosim").rglob("*.py")):
+        rel = path.relative_to(ROOT / "aerosim")
+        if rel.parts[0] == "world":
+            continue
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            names = []
+            if isinstance(node, ast.ImportFrom):
+                names = [(node.module or "")] if node.level == 0 else ["." * node.level + (node.module or "")]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            if any(n.startswith(("aerosim.world", ".world", "..world")) for n in names):
+                offenders.append((str(rel), node.lineno))
+    allowed = {("cli.py", n.lineno) for n in ast.walk(ast.parse((ROOT / "aerosim" / "cli.py").read_text()))
+               if isinstance(n, ast.FunctionDef) and n.name.startswith("cmd_world_")
+               for n in ast.walk(n) if isinstance(n, ast.ImportFrom)}
+    assert [o for o in offenders if o not in allowed] == []
+
+
+def test_world_cli_commands(tmp_path):
+    from aerosim.cli import main
+
+    assert main(["world", "fly", "--scenario", "dtft1", "--effect", "gust=4", "--seed", "2",
+                 "--out", str(tmp_path / "f")]) == 0
+    import json
+
+    s = json.loads((tmp_path / "f" / "summary.json").read_text())
+    assert s["effects"]["gust"]["amplitude_m_s"] == 4.0 and s["rows"] == 6001
+    assert (tmp_path / "f" / "truth" / "truth.json").is_file() and (tmp_path / "f" / "flight.png").is_file()
+    assert main(["world", "adb", "--out", str(tmp_path / "adb")]) == 0
+    assert AeroDatabase.load(tmp_path / "adb").meta["synthetic"] is True
+    assert main(["world", "fly", "--effect", "nope", "--out", str(tmp_path / "g")]) == 2
