@@ -142,6 +142,7 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
                     "ixx_kg_m2": true_vehicle.ixx_kg_m2, "iyy_kg_m2": true_vehicle.iyy_kg_m2,
                     "izz_kg_m2": true_vehicle.izz_kg_m2, "ixz_kg_m2": true_vehicle.ixz_kg_m2},
         "simulation": {"dt_s": dt, "fcs_hz": fcs_hz, "coupling": "callback", "integrator": "ab4"},
+        "sensor_biases": suite.biases,
     }
     return Flight(FlightData(measured.frame, {"source": f"synthetic {scenario} seed {seed}"}), meta,
                   truth_doc, clean)

@@ -36,7 +36,7 @@ _NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("gps", "vn_
 #: Quantisation steps (resolution of the recorder) and 1-sigma of the constant turn-on biases.
 _QUANTUM = {"rate": math.radians(0.005), "accel": 0.002, "vane": math.radians(0.02),
             "surface": math.radians(0.01)}
-_BIAS_SIGMA = {"rate": math.radians(0.02), "accel": 0.01}
+_BIAS_SIGMA = {"rate": math.radians(0.02), "accel": 0.01, "vane": math.radians(0.05)}
 
 
 def _pressure_altitude(p_pa: np.ndarray) -> np.ndarray:
@@ -135,7 +135,9 @@ class SensorSuite:
         a_imu = a_cg + np.cross(wdot, r_imu) + np.cross(w, np.cross(w, r_imu))
         gyro_bias = rng["bias"].normal(0.0, _BIAS_SIGMA["rate"], 3) if self.noise else np.zeros(3)
         acc_bias = rng["bias"].normal(0.0, _BIAS_SIGMA["accel"], 3) if self.noise else np.zeros(3)
-        self.biases = {"gyro_rad_s": gyro_bias.tolist(), "accel_m_s2": acc_bias.tolist()}
+        vane_bias = rng["bias"].normal(0.0, _BIAS_SIGMA["vane"], 2) if self.noise else np.zeros(2)
+        self.biases = {"gyro_rad_s": gyro_bias.tolist(), "accel_m_s2": acc_bias.tolist(),
+                       "vane_rad": vane_bias.tolist()}
         for i, c in enumerate(("p_rad_s", "q_rad_s", "r_rad_s")):
             out[c] = noisy(w[:, i] + gyro_bias[i], "imu", c, "gyro", _QUANTUM["rate"])
         for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
@@ -151,9 +153,9 @@ class SensorSuite:
         vt = sample("tas_m_s", ad.rate_hz, delay)
         alpha = sample("alpha_rad", ad.rate_hz, delay) - sample("q_rad_s", ad.rate_hz, delay) * x_boom / vt
         beta = sample("beta_rad", ad.rate_hz, delay) + sample("r_rad_s", ad.rate_hz, delay) * x_boom / vt
-        out["alpha_rad"] = noisy(alpha * e["alpha_scale"] + math.radians(e["alpha_bias_deg"]), "air_data",
+        out["alpha_rad"] = noisy(alpha * e["alpha_scale"] + math.radians(e["alpha_bias_deg"]) + vane_bias[0], "air_data",
                                  "alpha_rad", "vane", _QUANTUM["vane"])
-        out["beta_rad"] = noisy(beta * e["beta_scale"] + math.radians(e["beta_bias_deg"]), "air_data",
+        out["beta_rad"] = noisy(beta * e["beta_scale"] + math.radians(e["beta_bias_deg"]) + vane_bias[1], "air_data",
                                 "beta_rad", "vane", _QUANTUM["vane"])
         p_static = sample("p_static_pa", ad.rate_hz, delay)
         mach_true = sample("mach", ad.rate_hz, delay)
