@@ -38,7 +38,14 @@ def random_parameter_set(seed: int = 0) -> ParameterSet:
 
 
 @pytest.fixture(scope="session")
+def prior() -> ParameterSet:
+    """The engineering prior (Table 1 preflight values, assumed shapes): the preflight fit's start."""
+    return ParameterSet.load(FTB1 / "params" / "prior.json")
+
+
+@pytest.fixture(scope="session")
 def preflight() -> ParameterSet:
+    """The shipped preflight set: the prior fitted to the database (aerosim identify preflight)."""
     return ParameterSet.load(FTB1 / "params" / "preflight.json")
 
 

@@ -28,8 +28,8 @@ def test_round_trip(tmp_path, random_params):
 
 
 @pytest.fixture()
-def good_dict(preflight):
-    return preflight.to_dict()
+def good_dict(prior):
+    return prior.to_dict()
 
 
 def _load(tmp_path, data, text=None):
@@ -106,11 +106,11 @@ def test_save_refuses_invalid_set_and_writes_nothing(tmp_path, preflight):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_shipped_preflight_matches_its_build_script(preflight):
-    spec = importlib.util.spec_from_file_location("build_preflight", FTB1 / "params" / "build_preflight.py")
+def test_shipped_prior_matches_its_build_script(prior):
+    spec = importlib.util.spec_from_file_location("build_prior", FTB1 / "params" / "build_prior.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    assert module.build().to_dict() == preflight.to_dict()
+    assert module.build().to_dict() == prior.to_dict()
 
 
 @pytest.mark.parametrize("symbol, value", [
@@ -119,9 +119,9 @@ def test_shipped_preflight_matches_its_build_script(preflight):
     ("F90^L", 1.59), ("F9sup^L", 0.86), ("F1sup^m", -0.06), ("F2sup^m", -0.22), ("F5sup^m", -4.15),
     ("F9sup^m", -1.49),
 ])
-def test_preflight_uses_table1_values(preflight, symbol, value):
+def test_prior_uses_table1_values(prior, symbol, value):
     gain, param = table1_gain(symbol)
-    assert preflight.value(f"{gain}.{param}") == value
+    assert prior.value(f"{gain}.{param}") == value
 
 
 def test_table1_symbols_map_to_catalog():

@@ -262,6 +262,13 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
         else:
             out.append(b)
     mach = np.array(out)
+    for _ in range(30):  # then make sure on the dense grid: split every interval still above tol
+        values = f(mach)
+        bad = np.abs(np.interp(dense, mach, values) - fd) > tol * scale
+        if not bad.any():
+            break
+        cells = np.unique(np.clip(np.searchsorted(mach, dense[bad]) - 1, 0, mach.size - 2))
+        mach = np.unique(np.concatenate([mach, 0.5 * (mach[cells] + mach[cells + 1])]))
     values = f(mach)
     err = float(np.max(np.abs(np.interp(dense, mach, values) - fd)))
     return Tabulation(mach, values, err, scale)

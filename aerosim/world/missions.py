@@ -52,10 +52,9 @@ def _dtft1(t: float) -> Commands:
 
 
 def _dtft2(t: float) -> Commands:
-    alpha = _ramp(t, 10.0, 22.0, D(0.0), D(6.0))                     # dive, then long pull-up
-    alpha = _ramp(t, 40.0, 48.0, alpha, D(4.0))                      # supersonic cruise-down
-    if 55.0 <= t < 75.0:                                             # alpha sweep 2 -> 10 deg
-        alpha = D(4.0) + D(4.0) * math.sin(2 * math.pi * (t - 55.0) / 20.0)
+    alpha = _ramp(t, 6.0, 14.0, D(0.0), D(7.5))                     # dive, then long pull-up
+    if 55.0 <= t < 75.0:                                             # alpha sweep 3.5 -> 11.5 deg
+        alpha = D(7.5) + D(4.0) * math.sin(2 * math.pi * (t - 55.0) / 20.0)
     phi = 0.0
     beta = 0.0
     for t0, sign in ((80.0, 1.0), (100.0, -1.0)):                    # two turns with sideslip

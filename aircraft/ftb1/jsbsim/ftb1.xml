@@ -3,7 +3,7 @@
   <fileheader>
     <author>aerosim (generated; do not edit)</author>
     <version>aerosim 0.1.0</version>
-    <description>CIRA FTB1 unpowered winged slender re-entry test bed (DTFT1 configuration): structured aerodynamic model, analytic mode, parameter set 'FTB1 preflight (stand-in)'</description>
+    <description>CIRA FTB1 unpowered winged slender re-entry test bed (DTFT1 configuration): structured aerodynamic model, analytic mode, parameter set 'FTB1 preflight (fit to the database)'</description>
   </fileheader>
   <metrics>
     <wingarea unit="FT2">38.750077500155</wingarea>
@@ -282,6 +282,12 @@
         <property>aerosim/state/p-hat</property>
       </product>
     </function>
+    <function name="aerosim/basis/wr">
+      <product>
+        <property>aerosim/basis/sacb</property>
+        <property>aerosim/state/r-hat</property>
+      </product>
+    </function>
     <function name="aerosim/basis/A2">
       <product>
         <property>aerosim/basis/cacb</property>
@@ -301,13 +307,371 @@
         <property>aerosim/controls/de-rad</property>
       </product>
     </function>
+    <function name="aerosim/basis/da_alpha">
+      <product>
+        <property>aerosim/controls/da-rad</property>
+        <property>aero/alpha-rad</property>
+      </product>
+    </function>
     <function name="aerosim/basis/da2">
       <product>
         <property>aerosim/controls/da-rad</property>
         <property>aerosim/controls/da-rad</property>
       </product>
     </function>
+    <function name="aerosim/basis/da_absda">
+      <product>
+        <property>aerosim/controls/da-rad</property>
+        <abs>
+          <property>aerosim/controls/da-rad</property>
+        </abs>
+      </product>
+    </function>
+    <function name="aerosim/basis/dr_alpha">
+      <product>
+        <property>aerosim/controls/dr-rad</property>
+        <property>aero/alpha-rad</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/dr2">
+      <product>
+        <property>aerosim/controls/dr-rad</property>
+        <property>aerosim/controls/dr-rad</property>
+      </product>
+    </function>
+    <function name="aerosim/basis/dr_absdr">
+      <product>
+        <property>aerosim/controls/dr-rad</property>
+        <abs>
+          <property>aerosim/controls/dr-rad</property>
+        </abs>
+      </product>
+    </function>
     <function name="aerosim/mach/e0">
+      <description>e of {'h': 36.181866426289986}</description>
+      <exp>
+        <min>
+          <product>
+            <value>72.36373285257997</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub0">
+      <description>hsub of {'h': 36.181866426289986}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e0</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup0">
+      <description>hsup of {'h': 36.181866426289986}</description>
+      <product>
+        <property>aerosim/mach/e0</property>
+        <property>aerosim/mach/hsub0</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub0">
+      <description>sub of {'m': 2.8117960641805, 'eps': 1.2477894999516983, 'h1': 7.69094191399703e-05, 'h2': 0.00012889178120588092, 'xi': 11.999999772371797}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.2477894999516983</value>
+            <product>
+              <value>2.8117960641805</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>7.69094191399703e-05</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.00012889178120588092</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.2477894999516983</value>
+            <product>
+              <value>2.8117960641805</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999772371797</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999772371797</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup0">
+      <description>sup of {'g1': -1.1803349654569408, 'y1': 0.0017213128029354885, 'g2': 4.999983277531353, 'y2': 1.831298841199545}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>-1.1803349654569408</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.0017213128029354885</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.999983277531353</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>1.831298841199545</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e1">
+      <description>e of {'h': 5.396583977613291}</description>
+      <exp>
+        <min>
+          <product>
+            <value>10.793167955226583</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub1">
+      <description>hsub of {'h': 5.396583977613291}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e1</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup1">
+      <description>hsup of {'h': 5.396583977613291}</description>
+      <product>
+        <property>aerosim/mach/e1</property>
+        <property>aerosim/mach/hsub1</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub1">
+      <description>sub of {'m': 4.94827112066806, 'eps': 0.06722512126126472, 'h1': 2.587429972602241e-05, 'h2': 0.002586756906604419, 'xi': 4.052519125054479}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.06722512126126472</value>
+            <product>
+              <value>4.94827112066806</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>2.587429972602241e-05</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.002586756906604419</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.06722512126126472</value>
+            <product>
+              <value>4.94827112066806</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>4.052519125054479</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>4.052519125054479</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup1">
+      <description>sup of {'g1': -1.8086070515017254, 'y1': 0.792354348528272, 'g2': 2.5753365087202225, 'y2': 5.978680638788574}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>-1.8086070515017254</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.792354348528272</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>2.5753365087202225</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.978680638788574</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e2">
+      <description>e of {'h': 12.482514149725574}</description>
+      <exp>
+        <min>
+          <product>
+            <value>24.96502829945115</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub2">
+      <description>hsub of {'h': 12.482514149725574}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e2</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup2">
+      <description>hsup of {'h': 12.482514149725574}</description>
+      <product>
+        <property>aerosim/mach/e2</property>
+        <property>aerosim/mach/hsub2</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub2">
+      <description>sub of {'m': 0.9480330275767787, 'eps': 3.341188287129708, 'h1': 2.4167505710128725, 'h2': 2.722667189042433, 'xi': 9.464848726880266}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>3.341188287129708</value>
+            <product>
+              <value>0.9480330275767787</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>2.4167505710128725</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>2.722667189042433</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>3.341188287129708</value>
+            <product>
+              <value>0.9480330275767787</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>9.464848726880266</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>9.464848726880266</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup2">
+      <description>sup of {'g1': 1.0272204609472149, 'y1': 0.0004306546318739908, 'g2': 4.160903037722971, 'y2': 0.8871282508489636}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.0272204609472149</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.0004306546318739908</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.160903037722971</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.8871282508489636</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e3">
       <description>e of {'h': 8.0}</description>
       <exp>
         <min>
@@ -322,31 +686,31 @@
         </min>
       </exp>
     </function>
-    <function name="aerosim/mach/hsub0">
+    <function name="aerosim/mach/hsub3">
       <description>hsub of {'h': 8.0}</description>
       <quotient>
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e0</property>
+          <property>aerosim/mach/e3</property>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup0">
+    <function name="aerosim/mach/hsup3">
       <description>hsup of {'h': 8.0}</description>
       <product>
-        <property>aerosim/mach/e0</property>
-        <property>aerosim/mach/hsub0</property>
+        <property>aerosim/mach/e3</property>
+        <property>aerosim/mach/hsub3</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub0">
-      <description>sub of {'m': 1.0, 'eps': 0.15, 'h1': 0.0, 'h2': 0.0, 'xi': 4.0}</description>
+    <function name="aerosim/mach/sub3">
+      <description>sub of {'m': 0.6684612096637218, 'eps': 3.8719001606668657, 'h1': 0.0, 'h2': 0.0, 'xi': 10.741646995870424}</description>
       <sqrt>
         <quotient>
           <sum>
-            <value>0.15</value>
+            <value>3.8719001606668657</value>
             <product>
-              <value>1.0</value>
+              <value>0.6684612096637218</value>
               <sum>
                 <value>1.0</value>
                 <product>
@@ -368,21 +732,21 @@
             </product>
           </sum>
           <sum>
-            <value>0.15</value>
+            <value>3.8719001606668657</value>
             <product>
-              <value>1.0</value>
+              <value>0.6684612096637218</value>
               <difference>
                 <value>1.0</value>
                 <pow>
                   <property>velocities/mach</property>
-                  <value>4.0</value>
+                  <value>10.741646995870424</value>
                 </pow>
               </difference>
               <difference>
                 <value>1.0</value>
                 <pow>
                   <property>velocities/mach</property>
-                  <value>4.0</value>
+                  <value>10.741646995870424</value>
                 </pow>
               </difference>
             </product>
@@ -390,36 +754,68 @@
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup0">
-      <description>sup of {'g1': -1.08, 'y1': 1.0, 'g2': 1.0, 'y2': 4.0}</description>
+    <function name="aerosim/mach/sup3">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.6866980194879118, 'y2': 0.823729814653164}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
-            <value>-1.08</value>
+            <value>0.0</value>
             <property>velocities/mach</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
-            <value>1.0</value>
+            <value>1.6866980194879118</value>
             <pow>
               <property>velocities/mach</property>
-              <value>4.0</value>
+              <value>0.823729814653164</value>
             </pow>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub1">
-      <description>sub of {'m': 1.0, 'eps': 0.5, 'h1': 0.0, 'h2': 0.0, 'xi': 2.0}</description>
+    <function name="aerosim/mach/e4">
+      <description>e of {'h': 10.0}</description>
+      <exp>
+        <min>
+          <product>
+            <value>20.0</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub4">
+      <description>hsub of {'h': 10.0}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e4</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup4">
+      <description>hsup of {'h': 10.0}</description>
+      <product>
+        <property>aerosim/mach/e4</property>
+        <property>aerosim/mach/hsub4</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub4">
+      <description>sub of {'m': 1.846034550581007e-08, 'eps': 9.950215674813414, 'h1': 0.0, 'h2': 0.0, 'xi': 1.3448435606733125}</description>
       <sqrt>
         <quotient>
           <sum>
-            <value>0.5</value>
+            <value>9.950215674813414</value>
             <product>
-              <value>1.0</value>
+              <value>1.846034550581007e-08</value>
               <sum>
                 <value>1.0</value>
                 <product>
@@ -441,29 +837,1324 @@
             </product>
           </sum>
           <sum>
-            <value>0.5</value>
+            <value>9.950215674813414</value>
             <product>
-              <value>1.0</value>
+              <value>1.846034550581007e-08</value>
               <difference>
                 <value>1.0</value>
-                <product>
+                <pow>
                   <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
+                  <value>1.3448435606733125</value>
+                </pow>
               </difference>
               <difference>
                 <value>1.0</value>
-                <product>
+                <pow>
                   <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
+                  <value>1.3448435606733125</value>
+                </pow>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup1">
+    <function name="aerosim/mach/sup4">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 8.659539751348823e-09, 'y2': 0.8548278632207323}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>8.659539751348823e-09</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.8548278632207323</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub5">
+      <description>sub of {'m': 2.9711408288782076e-11, 'eps': 7.967909769758995, 'h1': 0.0, 'h2': 0.0, 'xi': 0.859367416085929}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>7.967909769758995</value>
+            <product>
+              <value>2.9711408288782076e-11</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>7.967909769758995</value>
+            <product>
+              <value>2.9711408288782076e-11</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.859367416085929</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.859367416085929</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup5">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.31531022704362177, 'y2': 1.74634994589067}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.31531022704362177</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>1.74634994589067</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub6">
+      <description>sub of {'m': 2.178080618562755e-10, 'eps': 5.750345691686712, 'h1': 0.0, 'h2': 0.0, 'xi': 9.091628031752215}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>5.750345691686712</value>
+            <product>
+              <value>2.178080618562755e-10</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>5.750345691686712</value>
+            <product>
+              <value>2.178080618562755e-10</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>9.091628031752215</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>9.091628031752215</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup6">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 6.553270651411673e-10, 'y2': 0.7841873022373856}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>6.553270651411673e-10</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.7841873022373856</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub7">
+      <description>sub of {'m': 4.6819168127544884e-15, 'eps': 5.723393234601734, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000579540031997}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>5.723393234601734</value>
+            <product>
+              <value>4.6819168127544884e-15</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>5.723393234601734</value>
+            <product>
+              <value>4.6819168127544884e-15</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000579540031997</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000579540031997</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup7">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.697507522316589e-10, 'y2': 4.437640127295713}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.697507522316589e-10</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>4.437640127295713</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub8">
+      <description>sub of {'m': 0.0002311072640310731, 'eps': 6.967339307286415, 'h1': 0.0, 'h2': 0.0, 'xi': 1.418639457420519}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.967339307286415</value>
+            <product>
+              <value>0.0002311072640310731</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>6.967339307286415</value>
+            <product>
+              <value>0.0002311072640310731</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>1.418639457420519</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>1.418639457420519</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup8">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.5951284686548762e-06, 'y2': 0.0012970983217951734}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.5951284686548762e-06</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.0012970983217951734</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub9">
+      <description>sub of {'m': 0.9785575645200784, 'eps': 1.8292783361187905, 'h1': 0.0, 'h2': 0.0, 'xi': 6.3135824114828525}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.8292783361187905</value>
+            <product>
+              <value>0.9785575645200784</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.8292783361187905</value>
+            <product>
+              <value>0.9785575645200784</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.3135824114828525</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.3135824114828525</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup9">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.019739434218627, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.019739434218627</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub10">
+      <description>sub of {'m': 1.3671055529829237, 'eps': 1.143368155109957, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000000000000001}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.143368155109957</value>
+            <product>
+              <value>1.3671055529829237</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.143368155109957</value>
+            <product>
+              <value>1.3671055529829237</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000000000000001</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000000000000001</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup10">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 5.8460233738890125e-33, 'y2': 5.997754007930912}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>5.8460233738890125e-33</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.997754007930912</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub11">
+      <description>sub of {'m': 3.392501470643117e-11, 'eps': 6.946736681453596, 'h1': 0.0, 'h2': 0.0, 'xi': 0.7912080992997088}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.946736681453596</value>
+            <product>
+              <value>3.392501470643117e-11</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>6.946736681453596</value>
+            <product>
+              <value>3.392501470643117e-11</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.7912080992997088</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.7912080992997088</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup11">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 5.465679843500992e-11, 'y2': 0.17152511228136524}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>5.465679843500992e-11</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.17152511228136524</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub12">
+      <description>sub of {'m': 2.9679787683703514, 'eps': 0.4160603336282722, 'h1': 0.0, 'h2': 0.0, 'xi': 4.816053675251113}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.4160603336282722</value>
+            <product>
+              <value>2.9679787683703514</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.4160603336282722</value>
+            <product>
+              <value>2.9679787683703514</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>4.816053675251113</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>4.816053675251113</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup12">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.932888558479822, 'y2': 4.168474538466865}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.932888558479822</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>4.168474538466865</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub13">
+      <description>sub of {'m': 3.077582891722142, 'eps': 0.42816704472439326, 'h1': 0.0, 'h2': 0.0, 'xi': 3.59352829852568}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.42816704472439326</value>
+            <product>
+              <value>3.077582891722142</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.42816704472439326</value>
+            <product>
+              <value>3.077582891722142</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>3.59352829852568</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>3.59352829852568</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup13">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.6258216708341514e-11, 'y2': 1.023159544537719}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.6258216708341514e-11</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>1.023159544537719</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub14">
+      <description>sub of {'m': 1.380992740827101, 'eps': 2.7062882163430007, 'h1': 0.0, 'h2': 0.0, 'xi': 5.693613493468727}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.7062882163430007</value>
+            <product>
+              <value>1.380992740827101</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.7062882163430007</value>
+            <product>
+              <value>1.380992740827101</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.693613493468727</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.693613493468727</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup14">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04256854943061394, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.04256854943061394</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub15">
+      <description>sub of {'m': 3.7744924778712075, 'eps': 0.005000000000000001, 'h1': 0.0, 'h2': 0.0, 'xi': 6.441579660260648}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.005000000000000001</value>
+            <product>
+              <value>3.7744924778712075</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.005000000000000001</value>
+            <product>
+              <value>3.7744924778712075</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.441579660260648</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.441579660260648</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup15">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.57010984792395, 'y2': 5.718743256866407}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.57010984792395</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.718743256866407</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub16">
+      <description>sub of {'m': 0.2641054397307058, 'eps': 3.5007677256629584, 'h1': 0.0, 'h2': 0.0, 'xi': 6.3347914951414905}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>3.5007677256629584</value>
+            <product>
+              <value>0.2641054397307058</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>3.5007677256629584</value>
+            <product>
+              <value>0.2641054397307058</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.3347914951414905</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.3347914951414905</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup16">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.683022635874429, 'y2': 5.942730953901236}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.683022635874429</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.942730953901236</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e5">
+      <description>e of {'h': 14.265264565813414}</description>
+      <exp>
+        <min>
+          <product>
+            <value>28.530529131626828</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub5">
+      <description>hsub of {'h': 14.265264565813414}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e5</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup5">
+      <description>hsup of {'h': 14.265264565813414}</description>
+      <product>
+        <property>aerosim/mach/e5</property>
+        <property>aerosim/mach/hsub5</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub17">
+      <description>sub of {'m': 0.12727567535109663, 'eps': 2.9868828285134557, 'h1': 0.0014578714413836032, 'h2': 0.04883343755033284, 'xi': 5.532015505579735}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.9868828285134557</value>
+            <product>
+              <value>0.12727567535109663</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0014578714413836032</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.04883343755033284</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.9868828285134557</value>
+            <product>
+              <value>0.12727567535109663</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.532015505579735</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.532015505579735</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup17">
+      <description>sup of {'g1': -0.4612268350257285, 'y1': 0.15937777072158493, 'g2': 2.1275200883078775, 'y2': 1.2201420891321626}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>-0.4612268350257285</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.15937777072158493</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>2.1275200883078775</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>1.2201420891321626</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e6">
+      <description>e of {'h': 16.92882000507347}</description>
+      <exp>
+        <min>
+          <product>
+            <value>33.85764001014694</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub6">
+      <description>hsub of {'h': 16.92882000507347}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e6</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup6">
+      <description>hsup of {'h': 16.92882000507347}</description>
+      <product>
+        <property>aerosim/mach/e6</property>
+        <property>aerosim/mach/hsub6</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub18">
+      <description>sub of {'m': 0.29621949070660414, 'eps': 1.243374019900366, 'h1': 2.3375770528684394, 'h2': 2.9999841544134767, 'xi': 6.667862090926545}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.243374019900366</value>
+            <product>
+              <value>0.29621949070660414</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>2.3375770528684394</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>2.9999841544134767</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.243374019900366</value>
+            <product>
+              <value>0.29621949070660414</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.667862090926545</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.667862090926545</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup18">
+      <description>sup of {'g1': 0.6656784298735422, 'y1': 3.557085460688586, 'g2': 3.054414527078765, 'y2': 3.4893553932930343}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.6656784298735422</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>3.557085460688586</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.054414527078765</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>3.4893553932930343</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e7">
+      <description>e of {'h': 10.782030566609338}</description>
+      <exp>
+        <min>
+          <product>
+            <value>21.564061133218676</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub7">
+      <description>hsub of {'h': 10.782030566609338}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e7</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup7">
+      <description>hsup of {'h': 10.782030566609338}</description>
+      <product>
+        <property>aerosim/mach/e7</property>
+        <property>aerosim/mach/hsub7</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub19">
+      <description>sub of {'m': 4.55202006080403, 'eps': 0.07847032127781585, 'h1': 2.312571840695249e-06, 'h2': 1.3007782682698258e-06, 'xi': 11.999999999947024}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.07847032127781585</value>
+            <product>
+              <value>4.55202006080403</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>2.312571840695249e-06</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>1.3007782682698258e-06</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.07847032127781585</value>
+            <product>
+              <value>4.55202006080403</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999999947024</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999999947024</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup19">
+      <description>sup of {'g1': -0.9351771064722305, 'y1': 0.8430033848743566, 'g2': 2.771610012277791, 'y2': 5.999999992215148}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>-0.9351771064722305</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.8430033848743566</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>2.771610012277791</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999992215148</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub20">
+      <description>sub of {'m': 7.08445136699644e-29, 'eps': 9.260715588439043, 'h1': 0.0, 'h2': 0.0, 'xi': 0.500022666241222}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>9.260715588439043</value>
+            <product>
+              <value>7.08445136699644e-29</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>9.260715588439043</value>
+            <product>
+              <value>7.08445136699644e-29</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.500022666241222</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.500022666241222</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup20">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.06169722427541477, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.06169722427541477</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sup21">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.55, 'y2': 2.0}</description>
       <quotient>
         <sum>
@@ -485,14 +2176,14 @@
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub2">
-      <description>sub of {'m': 1.0, 'eps': 2.0, 'h1': 0.0, 'h2': 0.0, 'xi': 2.0}</description>
+    <function name="aerosim/mach/sub21">
+      <description>sub of {'m': 1.071932743191052, 'eps': 2.0843822506773426, 'h1': 0.0, 'h2': 0.0, 'xi': 5.819263431704208}</description>
       <sqrt>
         <quotient>
           <sum>
-            <value>2.0</value>
+            <value>2.0843822506773426</value>
             <product>
-              <value>1.0</value>
+              <value>1.071932743191052</value>
               <sum>
                 <value>1.0</value>
                 <product>
@@ -514,129 +2205,2404 @@
             </product>
           </sum>
           <sum>
-            <value>2.0</value>
+            <value>2.0843822506773426</value>
             <product>
-              <value>1.0</value>
+              <value>1.071932743191052</value>
               <difference>
                 <value>1.0</value>
-                <product>
+                <pow>
                   <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
+                  <value>5.819263431704208</value>
+                </pow>
               </difference>
               <difference>
                 <value>1.0</value>
-                <product>
+                <pow>
                   <property>velocities/mach</property>
-                  <property>velocities/mach</property>
-                </product>
+                  <value>5.819263431704208</value>
+                </pow>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
+    <function name="aerosim/mach/sup22">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04214991835457349, 'y2': 5.999999999654714}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.04214991835457349</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999654714</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub22">
+      <description>sub of {'m': 1.2732322559928915, 'eps': 2.9786457434786544, 'h1': 0.0, 'h2': 0.0, 'xi': 5.997024170047017}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.9786457434786544</value>
+            <product>
+              <value>1.2732322559928915</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.9786457434786544</value>
+            <product>
+              <value>1.2732322559928915</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.997024170047017</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.997024170047017</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup23">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.5036241066724896, 'y2': 1.2623857312357158}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.5036241066724896</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>1.2623857312357158</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub23">
+      <description>sub of {'m': 0.26908941743434234, 'eps': 6.2044875906844785, 'h1': 0.0, 'h2': 0.0, 'xi': 11.999885238086101}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.2044875906844785</value>
+            <product>
+              <value>0.26908941743434234</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>6.2044875906844785</value>
+            <product>
+              <value>0.26908941743434234</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999885238086101</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999885238086101</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup24">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 2.9920715964714186, 'y2': 5.3724777581073955}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>2.9920715964714186</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.3724777581073955</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub24">
+      <description>sub of {'m': 1.2749679738264535e-13, 'eps': 9.988322294389796, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5023280165418191}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>9.988322294389796</value>
+            <product>
+              <value>1.2749679738264535e-13</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>9.988322294389796</value>
+            <product>
+              <value>1.2749679738264535e-13</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5023280165418191</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5023280165418191</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup25">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.8217721878572603e-23, 'y2': 0.0011686338460777602}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.8217721878572603e-23</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.0011686338460777602</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub25">
+      <description>sub of {'m': 3.594992996806456, 'eps': 2.4986177884015834, 'h1': 0.0, 'h2': 0.0, 'xi': 2.916379680685229}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.4986177884015834</value>
+            <product>
+              <value>3.594992996806456</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.4986177884015834</value>
+            <product>
+              <value>3.594992996806456</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.916379680685229</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.916379680685229</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup26">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.8273453201123881, 'y2': 2.5619550890583858}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.8273453201123881</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>2.5619550890583858</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub26">
+      <description>sub of {'m': 1.0008948583046766, 'eps': 1.8741557102686197, 'h1': 0.0, 'h2': 0.0, 'xi': 6.324420833161967}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.8741557102686197</value>
+            <product>
+              <value>1.0008948583046766</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.8741557102686197</value>
+            <product>
+              <value>1.0008948583046766</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.324420833161967</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.324420833161967</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup27">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.019746500614526468, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.019746500614526468</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub27">
+      <description>sub of {'m': 0.897862182277834, 'eps': 2.3254690739602903, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000000000000001}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.3254690739602903</value>
+            <product>
+              <value>0.897862182277834</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.3254690739602903</value>
+            <product>
+              <value>0.897862182277834</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000000000000001</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000000000000001</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup28">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.127718194845435e-34, 'y2': 5.923094289356147}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.127718194845435e-34</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.923094289356147</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub28">
+      <description>sub of {'m': 1.4446033685804747, 'eps': 2.7282978529570894, 'h1': 0.0, 'h2': 0.0, 'xi': 5.849576928810436}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.7282978529570894</value>
+            <product>
+              <value>1.4446033685804747</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.7282978529570894</value>
+            <product>
+              <value>1.4446033685804747</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.849576928810436</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.849576928810436</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup29">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.047863342653496226, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.047863342653496226</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub29">
+      <description>sub of {'m': 0.7200034639516458, 'eps': 1.5750756446338916, 'h1': 0.0, 'h2': 0.0, 'xi': 5.829575799722297}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.5750756446338916</value>
+            <product>
+              <value>0.7200034639516458</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.5750756446338916</value>
+            <product>
+              <value>0.7200034639516458</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.829575799722297</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.829575799722297</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup30">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.9477676313948575, 'y2': 0.9222448914439249}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.9477676313948575</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.9222448914439249</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub30">
+      <description>sub of {'m': 0.36325733135933513, 'eps': 7.7906062163949015, 'h1': 0.0, 'h2': 0.0, 'xi': 11.999999999999998}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>7.7906062163949015</value>
+            <product>
+              <value>0.36325733135933513</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>7.7906062163949015</value>
+            <product>
+              <value>0.36325733135933513</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999999999998</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999999999998</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup31">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.4851056083221446, 'y2': 2.2758332106089587}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.4851056083221446</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>2.2758332106089587</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub31">
+      <description>sub of {'m': 0.00037546604876748444, 'eps': 5.514028793094845, 'h1': 0.0, 'h2': 0.0, 'xi': 1.6970910964144656}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>5.514028793094845</value>
+            <product>
+              <value>0.00037546604876748444</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>5.514028793094845</value>
+            <product>
+              <value>0.00037546604876748444</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>1.6970910964144656</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>1.6970910964144656</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup32">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.00058261988592421, 'y2': 0.0021320749147730506}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.00058261988592421</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.0021320749147730506</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub32">
+      <description>sub of {'m': 1.8078448575382149, 'eps': 0.44451228861226216, 'h1': 0.0, 'h2': 0.0, 'xi': 2.208656103324641}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.44451228861226216</value>
+            <product>
+              <value>1.8078448575382149</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.44451228861226216</value>
+            <product>
+              <value>1.8078448575382149</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.208656103324641</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.208656103324641</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup33">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.2527967641611781e-05, 'y2': 0.39794853362011995}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.2527967641611781e-05</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.39794853362011995</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub33">
+      <description>sub of {'m': 1.6561883282195837, 'eps': 0.656780542662051, 'h1': 0.0, 'h2': 0.0, 'xi': 2.453930505299997}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.656780542662051</value>
+            <product>
+              <value>1.6561883282195837</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.656780542662051</value>
+            <product>
+              <value>1.6561883282195837</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.453930505299997</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.453930505299997</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup34">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.0025630522416139564, 'y2': 0.6827178607967924}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0025630522416139564</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.6827178607967924</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e8">
+      <description>e of {'h': 14.437341965262847}</description>
+      <exp>
+        <min>
+          <product>
+            <value>28.874683930525695</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub8">
+      <description>hsub of {'h': 14.437341965262847}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e8</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup8">
+      <description>hsup of {'h': 14.437341965262847}</description>
+      <product>
+        <property>aerosim/mach/e8</property>
+        <property>aerosim/mach/hsub8</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub34">
+      <description>sub of {'m': 0.0002547986252337225, 'eps': 3.838949517660713, 'h1': 0.09222894163737425, 'h2': 0.11347496795150487, 'xi': 0.5045315158716156}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>3.838949517660713</value>
+            <product>
+              <value>0.0002547986252337225</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.09222894163737425</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.11347496795150487</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>3.838949517660713</value>
+            <product>
+              <value>0.0002547986252337225</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5045315158716156</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5045315158716156</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup35">
+      <description>sup of {'g1': 1.1239120243255312, 'y1': 0.46333300488457, 'g2': 1.2658221243140593, 'y2': 0.00014329175558536758}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.1239120243255312</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.46333300488457</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.2658221243140593</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.00014329175558536758</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e9">
+      <description>e of {'h': 6.844368631100646}</description>
+      <exp>
+        <min>
+          <product>
+            <value>13.688737262201292</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub9">
+      <description>hsub of {'h': 6.844368631100646}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e9</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup9">
+      <description>hsup of {'h': 6.844368631100646}</description>
+      <product>
+        <property>aerosim/mach/e9</property>
+        <property>aerosim/mach/hsub9</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub35">
+      <description>sub of {'m': 0.5153249827470325, 'eps': 0.5187731009191181, 'h1': 0.0030994592761050504, 'h2': 0.14750837644072137, 'xi': 2.7513945739120684}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.5187731009191181</value>
+            <product>
+              <value>0.5153249827470325</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0030994592761050504</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.14750837644072137</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.5187731009191181</value>
+            <product>
+              <value>0.5153249827470325</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.7513945739120684</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>2.7513945739120684</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup36">
+      <description>sup of {'g1': 0.6711085288608043, 'y1': 0.0004411127993229144, 'g2': 0.37336201842039707, 'y2': 2.0352290287710986}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.6711085288608043</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.0004411127993229144</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.37336201842039707</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>2.0352290287710986</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/e10">
+      <description>e of {'h': 5.125810386905437}</description>
+      <exp>
+        <min>
+          <product>
+            <value>10.251620773810874</value>
+            <difference>
+              <property>velocities/mach</property>
+              <value>1.0</value>
+            </difference>
+          </product>
+          <value>700.0</value>
+        </min>
+      </exp>
+    </function>
+    <function name="aerosim/mach/hsub10">
+      <description>hsub of {'h': 5.125810386905437}</description>
+      <quotient>
+        <value>1.0</value>
+        <sum>
+          <value>1.0</value>
+          <property>aerosim/mach/e10</property>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/hsup10">
+      <description>hsup of {'h': 5.125810386905437}</description>
+      <product>
+        <property>aerosim/mach/e10</property>
+        <property>aerosim/mach/hsub10</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/sub36">
+      <description>sub of {'m': 2.4871415085188255, 'eps': 0.5609319690836113, 'h1': 8.400824645371301e-08, 'h2': 5.646214042531517e-09, 'xi': 11.99999999922407}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.5609319690836113</value>
+            <product>
+              <value>2.4871415085188255</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>8.400824645371301e-08</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>5.646214042531517e-09</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.5609319690836113</value>
+            <product>
+              <value>2.4871415085188255</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.99999999922407</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.99999999922407</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup37">
+      <description>sup of {'g1': 4.999307077896278, 'y1': 2.4337826868219485, 'g2': 0.8944191084070076, 'y2': 0.023742192287553303}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.999307077896278</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>2.4337826868219485</value>
+            </pow>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.8944191084070076</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.023742192287553303</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub37">
+      <description>sub of {'m': 7.675586517226764e-14, 'eps': 9.765446284641701, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5008731799630638}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>9.765446284641701</value>
+            <product>
+              <value>7.675586517226764e-14</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>9.765446284641701</value>
+            <product>
+              <value>7.675586517226764e-14</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5008731799630638</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5008731799630638</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup38">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.047345938961456e-10, 'y2': 0.009633670932186698}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.047345938961456e-10</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.009633670932186698</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub38">
+      <description>sub of {'m': 1.180714292918197, 'eps': 2.281266668799387, 'h1': 0.0, 'h2': 0.0, 'xi': 5.813828885836524}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.281266668799387</value>
+            <product>
+              <value>1.180714292918197</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.281266668799387</value>
+            <product>
+              <value>1.180714292918197</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.813828885836524</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.813828885836524</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup39">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04218533109371782, 'y2': 5.999999999855036}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.04218533109371782</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999855036</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub39">
+      <description>sub of {'m': 0.565984707920455, 'eps': 3.5711027653199228, 'h1': 0.0, 'h2': 0.0, 'xi': 7.567149314051423}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>3.5711027653199228</value>
+            <product>
+              <value>0.565984707920455</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>3.5711027653199228</value>
+            <product>
+              <value>0.565984707920455</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>7.567149314051423</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>7.567149314051423</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup40">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.5223580514579066, 'y2': 0.5087702788674051}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.5223580514579066</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.5087702788674051</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub40">
+      <description>sub of {'m': 7.416405573713025e-10, 'eps': 4.589161710635558, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000873647540204}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>4.589161710635558</value>
+            <product>
+              <value>7.416405573713025e-10</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>4.589161710635558</value>
+            <product>
+              <value>7.416405573713025e-10</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000873647540204</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000873647540204</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup41">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.7201666361457284, 'y2': 5.765220074535413}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.7201666361457284</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.765220074535413</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub41">
+      <description>sub of {'m': 0.010667545569023437, 'eps': 6.410041432267676, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000007712191329}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.410041432267676</value>
+            <product>
+              <value>0.010667545569023437</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>6.410041432267676</value>
+            <product>
+              <value>0.010667545569023437</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000007712191329</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000007712191329</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup42">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.00031273937440316833, 'y2': 0.06998660543228381}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.00031273937440316833</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.06998660543228381</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub42">
+      <description>sub of {'m': 4.00850117942831, 'eps': 2.5629274112740115, 'h1': 0.0, 'h2': 0.0, 'xi': 5.731105865796946}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.5629274112740115</value>
+            <product>
+              <value>4.00850117942831</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.5629274112740115</value>
+            <product>
+              <value>4.00850117942831</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.731105865796946</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.731105865796946</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup43">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.9499461465031125, 'y2': 2.3773055491677106}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.9499461465031125</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>2.3773055491677106</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub43">
+      <description>sub of {'m': 1.039658166060975, 'eps': 1.912604507385516, 'h1': 0.0, 'h2': 0.0, 'xi': 6.224816590754622}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.912604507385516</value>
+            <product>
+              <value>1.039658166060975</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>1.912604507385516</value>
+            <product>
+              <value>1.039658166060975</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.224816590754622</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>6.224816590754622</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup44">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.02102711465397334, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.02102711465397334</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub44">
+      <description>sub of {'m': 6.240090144455065e-34, 'eps': 4.530819211480338, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000019196783372}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>4.530819211480338</value>
+            <product>
+              <value>6.240090144455065e-34</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>4.530819211480338</value>
+            <product>
+              <value>6.240090144455065e-34</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000019196783372</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000019196783372</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup45">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 2.853880604109355, 'y2': 0.12752417910729708}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>2.853880604109355</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.12752417910729708</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub45">
+      <description>sub of {'m': 0.003906087772819504, 'eps': 6.700984994251779, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000291982524931}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.700984994251779</value>
+            <product>
+              <value>0.003906087772819504</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>6.700984994251779</value>
+            <product>
+              <value>0.003906087772819504</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000291982524931</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>0.5000291982524931</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup46">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.0001627480926181649, 'y2': 0.25511001793694615}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0001627480926181649</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.25511001793694615</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub46">
+      <description>sub of {'m': 2.161154268511625, 'eps': 0.5626175626045262, 'h1': 0.0, 'h2': 0.0, 'xi': 3.8693210436627252}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.5626175626045262</value>
+            <product>
+              <value>2.161154268511625</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.5626175626045262</value>
+            <product>
+              <value>2.161154268511625</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>3.8693210436627252</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>3.8693210436627252</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup47">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.8340829930731891, 'y2': 0.803664316713987}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.8340829930731891</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.803664316713987</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub47">
+      <description>sub of {'m': 1.4277744732132156, 'eps': 0.29663951695220453, 'h1': 0.0, 'h2': 0.0, 'xi': 5.565747705351754}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.29663951695220453</value>
+            <product>
+              <value>1.4277744732132156</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.29663951695220453</value>
+            <product>
+              <value>1.4277744732132156</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.565747705351754</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.565747705351754</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup48">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.36686694645431234, 'y2': 0.7941648593920322}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.36686694645431234</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.7941648593920322</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub48">
+      <description>sub of {'m': 1.3890827074763559, 'eps': 2.6517527540186827, 'h1': 0.0, 'h2': 0.0, 'xi': 5.831451198832161}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.6517527540186827</value>
+            <product>
+              <value>1.3890827074763559</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>2.6517527540186827</value>
+            <product>
+              <value>1.3890827074763559</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.831451198832161</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>5.831451198832161</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup49">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04698054108853307, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.04698054108853307</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>5.999999999999999</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub49">
+      <description>sub of {'m': 1.4565871869472533, 'eps': 0.26191245318799034, 'h1': 0.0, 'h2': 0.0, 'xi': 3.4819623068073047}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>0.26191245318799034</value>
+            <product>
+              <value>1.4565871869472533</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>0.26191245318799034</value>
+            <product>
+              <value>1.4565871869472533</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>3.4819623068073047</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>3.4819623068073047</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup50">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.0067196308915777395, 'y2': 0.00324871226626014}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0067196308915777395</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>0.00324871226626014</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/sub50">
+      <description>sub of {'m': 0.39875795816543635, 'eps': 9.382770061348385, 'h1': 0.0, 'h2': 0.0, 'xi': 11.999999999999998}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>9.382770061348385</value>
+            <product>
+              <value>0.39875795816543635</value>
+              <sum>
+                <value>1.0</value>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+                <product>
+                  <value>0.0</value>
+                  <product>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                    <property>velocities/mach</property>
+                  </product>
+                </product>
+              </sum>
+            </product>
+          </sum>
+          <sum>
+            <value>9.382770061348385</value>
+            <product>
+              <value>0.39875795816543635</value>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999999999998</value>
+                </pow>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <property>velocities/mach</property>
+                  <value>11.999999999999998</value>
+                </pow>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup51">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.5448302960809994, 'y2': 1.982397754651307}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>3.5448302960809994</value>
+            <pow>
+              <property>velocities/mach</property>
+              <value>1.982397754651307</value>
+            </pow>
+          </product>
+        </sum>
+      </quotient>
+    </function>
     <function name="aerosim/coeff/CD">
       <description>CD, Eq. 31</description>
       <sum>
         <product>
-          <value>0.059</value>
+          <value>0.060233293586876</value>
           <property>aerosim/mach/hsub0</property>
           <property>aerosim/mach/sub0</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-1.29</value>
+          <value>-4.5478733058751315</value>
           <property>aerosim/mach/hsup0</property>
           <property>aerosim/mach/sup0</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-6e-05</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.014051696913319185</value>
+          <property>aerosim/mach/hsub1</property>
           <property>aerosim/mach/sub1</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>-0.13</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.37468474150448583</value>
+          <property>aerosim/mach/hsup1</property>
           <property>aerosim/mach/sup1</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>4.12</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>4.242861980846775</value>
+          <property>aerosim/mach/hsub2</property>
           <property>aerosim/mach/sub2</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>4.81</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>11.893444223955148</value>
+          <property>aerosim/mach/hsup2</property>
+          <property>aerosim/mach/sup2</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>0.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.6375572140820952</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub3</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>0.4</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>2.0030086790118955</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup3</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>0.02</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>2.3061724482728974e-20</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/basis/uq</property>
+        </product>
+        <product>
+          <value>-2.384751820581851e-19</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/basis/uq</property>
+        </product>
+        <product>
+          <value>-1.536618925858747e-20</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/basis/wq</property>
+        </product>
+        <product>
+          <value>1.147190562624249e-18</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/basis/wq</property>
+        </product>
+        <product>
+          <value>0.0018642350478813728</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub4</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.02</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.001864235077927555</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup4</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>5.441087477512363e-12</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub5</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>0.2</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-1.0800084744808354e-11</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup5</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>0.4</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.45198253950985434</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub6</property>
           <property>aerosim/controls/de-rad</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.45198253997155213</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup6</property>
           <property>aerosim/controls/de-rad</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.26999999987230827</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub7</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
-          <value>0.2</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.2700000002293176</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup7</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
-          <value>0.2</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/controls/dr-rad</property>
-          <property>aerosim/controls/dr-rad</property>
+          <value>0.18999762021816655</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub8</property>
+          <property>aerosim/basis/dr2</property>
         </product>
         <product>
-          <value>0.15</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/controls/dr-rad</property>
-          <property>aerosim/controls/dr-rad</property>
+          <value>0.19000003178823976</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup8</property>
+          <property>aerosim/basis/dr2</property>
         </product>
       </sum>
     </function>
@@ -644,78 +4610,140 @@
       <description>CS, Eq. 31</description>
       <sum>
         <product>
-          <value>0.8</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>0.8571010058761956</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub9</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>0.7</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>0.418037215427222</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup9</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.19626415959996102</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub10</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>0.2</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.2776890393181376</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup10</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>0.05</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.050028887903465505</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>0.04</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.050028887903465505</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>-0.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.4699999999893249</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>-0.4</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.46999999998932496</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>0.1</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.09525824796630485</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>0.08</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.0952582479663048</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>0.02</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-1.6195332898070656e-11</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/basis/wr</property>
+        </product>
+        <product>
+          <value>-1.6195841861545905e-11</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/basis/wr</property>
+        </product>
+        <product>
+          <value>0.018000000002267206</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub11</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>0.015</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.01800000000329641</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup11</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>-0.25</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>8.436489816107854e-16</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub12</property>
+          <property>aerosim/basis/da_alpha</property>
+        </product>
+        <product>
+          <value>-1.7176816151980835e-13</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup12</property>
+          <property>aerosim/basis/da_alpha</property>
+        </product>
+        <product>
+          <value>-7.555742684407176e-14</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub13</property>
+          <property>aerosim/basis/da_absda</property>
+        </product>
+        <product>
+          <value>3.541041827236144e-14</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup13</property>
+          <property>aerosim/basis/da_absda</property>
+        </product>
+        <product>
+          <value>-0.26697531901354155</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub14</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
-          <value>-0.15</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-0.19993983286178812</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup14</property>
           <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>-0.0016190621151407887</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub15</property>
+          <property>aerosim/basis/dr_alpha</property>
+        </product>
+        <product>
+          <value>0.04109034959144919</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup15</property>
+          <property>aerosim/basis/dr_alpha</property>
+        </product>
+        <product>
+          <value>0.013937371598119816</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub16</property>
+          <property>aerosim/basis/dr_absdr</property>
+        </product>
+        <product>
+          <value>0.13272900966314816</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup16</property>
+          <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>
     </function>
@@ -723,120 +4751,143 @@
       <description>CL, Eq. 31</description>
       <sum>
         <product>
-          <value>0.04</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.039995482298831944</value>
+          <property>aerosim/mach/hsub5</property>
+          <property>aerosim/mach/sub17</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-0.32</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-1.0194554232608142</value>
+          <property>aerosim/mach/hsup5</property>
+          <property>aerosim/mach/sup17</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>4.41</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub1</property>
+          <value>4.569485238438813</value>
+          <property>aerosim/mach/hsub6</property>
+          <property>aerosim/mach/sub18</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>8.14</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>12.82774030239449</value>
+          <property>aerosim/mach/hsup6</property>
+          <property>aerosim/mach/sup18</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>0.33</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.30787829492984237</value>
+          <property>aerosim/mach/hsub7</property>
+          <property>aerosim/mach/sub19</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>0.2</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-30.548793312565206</value>
+          <property>aerosim/mach/hsup7</property>
+          <property>aerosim/mach/sup19</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>-0.1</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.032727781955924365</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub20</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>-0.08</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.2882950312893844</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup20</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>2.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>2.4093912490828493</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <value>1.8</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>2.552087258039693</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup21</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <value>0.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.24193271411889633</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.22570213786439125</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <value>1.59</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>1.6141605000837722</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub21</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.86</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>1.1954142569667903</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup22</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>-0.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.5143753073924994</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub22</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>-0.3</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.9645568395115215</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup23</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>-1.0</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.4193190516184899</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub23</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
-          <value>-0.6</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-2.0189704418615593</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup24</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
           <value>1.0</value>
-          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
           <value>0.6</value>
-          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
-          <value>-0.2</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.18000000007109965</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub24</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
-          <value>-0.15</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.18000000001098487</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup25</property>
           <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <value>5.889406562960966e-18</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub25</property>
+          <property>aerosim/basis/dr2</property>
+        </product>
+        <product>
+          <value>1.48490005348788e-17</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup26</property>
+          <property>aerosim/basis/dr2</property>
         </product>
       </sum>
     </function>
@@ -844,108 +4895,140 @@
       <description>Cl, Eq. 31</description>
       <sum>
         <product>
-          <value>-0.04</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>-0.042036444455661647</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub26</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>-0.03</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-0.020513042826207358</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup27</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>-0.05</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.03777866914539001</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub27</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>-0.04</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.043784203937300085</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup28</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>-0.03</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.029466481950133086</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>-0.025</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.018174418722797132</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>0.01</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.00950548870130697</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>0.008</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.00950548870130697</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>0.02</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/basis/sacb</property>
-          <property>aerosim/state/r-hat</property>
+          <value>-0.003400687734439477</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>0.015</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/basis/sacb</property>
-          <property>aerosim/state/r-hat</property>
+          <value>-0.0014444063526841357</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>-0.05</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>0.019999067118776696</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/basis/wr</property>
+        </product>
+        <product>
+          <value>0.01999906711877667</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/basis/wr</property>
+        </product>
+        <product>
+          <value>-0.053242102192615576</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub28</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>-0.035</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-0.03999058097722108</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup29</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>0.05</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/controls/da-rad</property>
-          <property>aero/alpha-rad</property>
+          <value>0.04251718205993035</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub29</property>
+          <property>aerosim/basis/da_alpha</property>
         </product>
         <product>
-          <value>0.03</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/controls/da-rad</property>
-          <property>aero/alpha-rad</property>
+          <value>0.09167240460515746</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup30</property>
+          <property>aerosim/basis/da_alpha</property>
         </product>
         <product>
-          <value>0.02</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/controls/da-rad</property>
-          <abs>
-            <property>aerosim/controls/da-rad</property>
-          </abs>
+          <value>0.018955131652561904</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub30</property>
+          <property>aerosim/basis/da_absda</property>
         </product>
         <product>
-          <value>0.015</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/controls/da-rad</property>
-          <abs>
-            <property>aerosim/controls/da-rad</property>
-          </abs>
+          <value>0.111021291191161</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup31</property>
+          <property>aerosim/basis/da_absda</property>
         </product>
         <product>
-          <value>0.003</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.0027999799851641206</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub31</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
-          <value>0.002</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.002801601292588224</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup32</property>
           <property>aerosim/controls/dr-rad</property>
+        </product>
+        <product>
+          <value>-1.6345716375726536e-08</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub32</property>
+          <property>aerosim/basis/dr_alpha</property>
+        </product>
+        <product>
+          <value>1.3155131633781666e-08</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup33</property>
+          <property>aerosim/basis/dr_alpha</property>
+        </product>
+        <product>
+          <value>-1.359740595966187e-07</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub33</property>
+          <property>aerosim/basis/dr_absdr</property>
+        </product>
+        <product>
+          <value>9.665924332591791e-08</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup34</property>
+          <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>
     </function>
@@ -953,108 +5036,143 @@
       <description>Cm, Eq. 31</description>
       <sum>
         <product>
-          <value>-0.02</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.019973766783818146</value>
+          <property>aerosim/mach/hsub8</property>
+          <property>aerosim/mach/sub34</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-0.06</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.05787737438352797</value>
+          <property>aerosim/mach/hsup8</property>
+          <property>aerosim/mach/sup35</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>0.05</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub1</property>
+          <value>0.05034197427597861</value>
+          <property>aerosim/mach/hsub9</property>
+          <property>aerosim/mach/sub35</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>-0.22</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.19585340399247902</value>
+          <property>aerosim/mach/hsup9</property>
+          <property>aerosim/mach/sup36</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>-0.1</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.08428827004311654</value>
+          <property>aerosim/mach/hsub10</property>
+          <property>aerosim/mach/sub36</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>-0.08</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.023437549839637226</value>
+          <property>aerosim/mach/hsup10</property>
+          <property>aerosim/mach/sup37</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>-4.0</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.015695631446878078</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub37</property>
+          <property>aerosim/basis/vv</property>
+        </product>
+        <product>
+          <value>-0.07882712155944493</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup38</property>
+          <property>aerosim/basis/vv</property>
+        </product>
+        <product>
+          <value>-3.915260779820967</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <value>-4.15</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-4.147141795056562</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup21</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <value>-0.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.393140656391917</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <value>-0.4</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.36676598169146446</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <value>-1.2</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>-1.283895976620147</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub38</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>-1.49</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-0.950893203447109</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup39</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.4104085627967735</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub39</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>0.2</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.5768289988646687</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup40</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>0.5</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.3373293336745816</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub40</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
-          <value>0.3</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>2.014233851908224</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup41</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
           <value>-1.0</value>
-          <property>aerosim/mach/hsub0</property>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
           <value>-0.8</value>
-          <property>aerosim/mach/hsup0</property>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
-          <value>0.05</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>0.04996089766919587</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub41</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
-          <value>0.04</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.05001488332141869</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup42</property>
           <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <value>-2.1712523849008292e-18</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub42</property>
+          <property>aerosim/basis/dr2</property>
+        </product>
+        <product>
+          <value>1.5476978938199505e-18</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup43</property>
+          <property>aerosim/basis/dr2</property>
         </product>
       </sum>
     </function>
@@ -1062,94 +5180,140 @@
       <description>Cn, Eq. 31</description>
       <sum>
         <product>
-          <value>0.04</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>0.041941430992143744</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub43</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>0.03</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>0.02051507636566069</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup44</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>-0.05</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.047053868227420685</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub44</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>-0.04</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.1842364292072274</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup45</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>-0.005</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.004802773238595669</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>-0.004</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.00480277323859567</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>-0.04</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.03962733779367796</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>-0.035</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.024441459662652786</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>-0.01</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.010004791811734508</value>
+          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>-0.008</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>-0.010004791811734526</value>
+          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>0.003</value>
-          <property>aerosim/mach/hsub0</property>
+          <value>-0.004573338677144973</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/basis/wr</property>
+        </product>
+        <product>
+          <value>-0.001942477508982787</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/basis/wr</property>
+        </product>
+        <product>
+          <value>0.002799308389175253</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub45</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>0.002</value>
-          <property>aerosim/mach/hsup0</property>
+          <value>0.002800425960242325</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup46</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>-0.035</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/mach/sub2</property>
+          <value>-2.9060682937463355e-08</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub46</property>
+          <property>aerosim/basis/da_alpha</property>
+        </product>
+        <product>
+          <value>3.3586110515144675e-08</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup47</property>
+          <property>aerosim/basis/da_alpha</property>
+        </product>
+        <product>
+          <value>-3.4399371396910524e-07</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub47</property>
+          <property>aerosim/basis/da_absda</property>
+        </product>
+        <product>
+          <value>3.125404769605218e-07</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup48</property>
+          <property>aerosim/basis/da_absda</property>
+        </product>
+        <product>
+          <value>-0.03700810364712737</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub48</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
-          <value>-0.025</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/mach/sup1</property>
+          <value>-0.027750256066938716</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup49</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
-          <value>0.01</value>
-          <property>aerosim/mach/hsub0</property>
-          <property>aerosim/controls/dr-rad</property>
-          <abs>
-            <property>aerosim/controls/dr-rad</property>
-          </abs>
+          <value>-3.7165824985774594e-05</value>
+          <property>aerosim/mach/hsub4</property>
+          <property>aerosim/mach/sub49</property>
+          <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
-          <value>0.008</value>
-          <property>aerosim/mach/hsup0</property>
-          <property>aerosim/controls/dr-rad</property>
-          <abs>
-            <property>aerosim/controls/dr-rad</property>
-          </abs>
+          <value>4.598259826173719e-05</value>
+          <property>aerosim/mach/hsup4</property>
+          <property>aerosim/mach/sup50</property>
+          <property>aerosim/basis/dr_alpha</property>
+        </product>
+        <product>
+          <value>0.010917536247238171</value>
+          <property>aerosim/mach/hsub3</property>
+          <property>aerosim/mach/sub50</property>
+          <property>aerosim/basis/dr_absdr</property>
+        </product>
+        <product>
+          <value>0.05987761801689014</value>
+          <property>aerosim/mach/hsup3</property>
+          <property>aerosim/mach/sup51</property>
+          <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>
     </function>

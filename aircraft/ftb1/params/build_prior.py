@@ -1,4 +1,4 @@
-"""Build aircraft/ftb1/params/preflight.json, the first FTB1 parameter set.
+"""Build aircraft/ftb1/params/prior.json, the engineering prior of the FTB1 parameter set.
 
 Where the paper's Table 1 gives a preflight value (the F0 or Fsup of a C_D, C_L, C_m gain), that
 value is used. Every other number is an engineering assumption chosen to reproduce the trends of
@@ -8,9 +8,10 @@ divergence) and the usual signs of a stable lifting body. Moments are normalised
 length L (Eq. 9) and rates with L/V (Eq. 10), so lateral derivatives quoted per span b are scaled by
 b/L (static) and (b/L)^2/2 (rates).
 
-This set is a stand-in until the preflight identification (Eq. 32) fits one to the preflight
-database. Run ``python aircraft/ftb1/params/build_preflight.py`` to rewrite the JSON; a test
-checks that the shipped file matches this script.
+This prior is the starting point of the preflight identification (Eq. 32), which fits it to the
+preflight database and writes ``preflight.json`` (``aerosim identify preflight``). Run
+``python aircraft/ftb1/params/build_prior.py`` to rewrite the JSON; a test checks that the shipped
+file matches this script.
 
 Shapes (parameters other than F0, Fsup; see aerosim.mach):
 
@@ -115,10 +116,9 @@ ABS_STD = 1e-3   # ... and at least this
 
 def build() -> ParameterSet:
     pset = ParameterSet.zeros(
-        name="FTB1 preflight (stand-in)",
+        name="FTB1 engineering prior",
         description="Table 1 preflight values where given; assumed shapes and other gains "
-                    "(aircraft/ftb1/params/build_preflight.py). Replaced by the fit to the "
-                    "preflight database once that exists.")
+                    "(aircraft/ftb1/params/build_prior.py). The start of the preflight fit.")
     for gain, (f0, fsup, sub, sup) in GAINS.items():
         pset.set_gain(gain, F0=f0, Fsup=fsup, h=H, **SUB[sub], **SUP[sup])
     for gi in range(pset.values.shape[0]):
@@ -130,6 +130,6 @@ def build() -> ParameterSet:
 
 
 if __name__ == "__main__":
-    out = HERE / "preflight.json"
+    out = HERE / "prior.json"
     build().save(out)
     print(f"wrote {out}")
