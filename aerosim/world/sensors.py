@@ -174,6 +174,8 @@ class SensorSuite:
 
         gps = self.sensors["gps"]
         out["h_gps_m"] = noisy(sample("h_m", gps.rate_hz), "gps", "h_m", "gps")
+        out["lat_rad"] = sample("lat_rad", gps.rate_hz)    # ~1 m resolution is beyond what matters here
+        out["lon_rad"] = sample("lon_rad", gps.rate_hz)
         for c, off in zip(("vn_m_s", "ve_m_s", "vd_m_s"), (*ground_velocity_offset, 0.0)):
             out[c] = noisy(sample(c, gps.rate_hz) + off, "gps", c, "gps")
         for s in v.surfaces:
