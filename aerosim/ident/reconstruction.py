@@ -87,7 +87,7 @@ def atmosphere() -> _Density:
 class ReconstructionSettings:
     """Process noise (1 sigma per sqrt(s)) and initial uncertainty of the reconstruction."""
 
-    coefficient_walk: tuple[float, ...] = (0.02, 0.05, 0.10, 0.005, 0.01, 0.005)
+    coefficient_walk: tuple[float, ...] = (0.05, 0.1, 0.3, 0.01, 0.05, 0.01)
     state_noise: tuple[float, ...] = (0.05, 0.05, 0.05, 0.01, 0.01, 0.01)   # u v w [m/s/sqrt(s)], p q r
     bias_walk: float = 1e-5
     wind_walk: float = 0.1

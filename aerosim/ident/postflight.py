@@ -1,0 +1,252 @@
+"""Step 2 of the postflight identification, with the Cramér-Rao selection (Eq. 33-34).
+
+From the step-1 reconstruction (:mod:`.reconstruction`) the coefficients C_D ... C_n are known as
+time histories with the flight state that produced them. Eq. 31 is linear in each gain's F0 and
+Fsup, and each parameter belongs to one coefficient, so for a window of the flight and a set of
+parameters the update is, per coefficient, the linear least-squares problem
+
+    y_c(t) - C_c(theta_fixed; x(t)) = J_c(x(t)) theta_c + residual,
+
+solved with scipy. Two standard deviations are reported for every estimate (../shared/notes/
+sysid-practice.md): the conventional Cramér-Rao bound sigma^2 (J^T J)^-1 (white residuals), and
+the bound corrected for coloured residuals by the residual-autocorrelation method
+(Morelli & Klein): (J^T J)^-1 J^T R J (J^T J)^-1 with R the Toeplitz matrix of the residuals'
+autocorrelation.
+
+Selection: starting from the candidates (F0 in the subsonic window, Fsup in the supersonic one),
+a parameter whose term never rises above the step-1 uncertainty of its coefficient is not excited
+and is rejected; then the parameter with the worst relative corrected bound
+sigma/|theta_prior| is dropped while that exceeds ``max_relative_bound``, then the weaker of any
+pair correlated beyond ``max_correlation``; each rejection keeps its reason. As in the paper, the
+subsonic (17-36 s) window informs the F0 and the supersonic (38-44 s) window the Fsup; but Eq. 17's
+transonic blend reaches into both (at Mach 1.05, H_sub is still ~0.25), and estimating them
+separately with the other window's parameters held leaves biases of up to 20 sigma on synthetic
+flights, so the two windows' data are fitted together, F0 and Fsup at once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+from scipy.linalg import lstsq, toeplitz
+
+from ..aero import AeroState, StructuredAeroModel
+from ..catalog import CATALOG, COEFFICIENTS
+from ..errors import AerosimError
+from ..flightdata import FlightData
+from ..params import ParameterSet, split_name
+from ..vehicle import Vehicle
+from .reconstruction import FlightPathReconstruction, Reconstruction, ReconstructionSettings
+
+SURFACE_CUTOFF_HZ = 4.0
+DEFAULT_WINDOWS = {"subsonic": (17.0, 36.0, "F0"), "supersonic": (38.0, 44.0, "Fsup")}
+
+
+@dataclass
+class WindowResult:
+    """One window's selection and estimates."""
+
+    name: str
+    t_start: float
+    t_end: float
+    candidates: list[str]
+    selected: list[str]
+    rejected: dict[str, str]
+    estimate: dict[str, float] = field(default_factory=dict)
+    std_conventional: dict[str, float] = field(default_factory=dict)
+    std_corrected: dict[str, float] = field(default_factory=dict)
+    correlation: pd.DataFrame | None = None
+    residual_rms: dict[str, float] = field(default_factory=dict)
+
+
+@dataclass
+class PostflightResult:
+    params: ParameterSet
+    prior: ParameterSet
+    windows: dict[str, WindowResult]
+    reconstruction: Reconstruction
+
+    def table(self, truth: ParameterSet | None = None) -> pd.DataFrame:
+        """Table 1 style: preflight value, estimate, conventional and corrected 1 sigma."""
+        rows = []
+        for w in self.windows.values():
+            for n in w.selected:
+                row = {"parameter": n, "window": w.name, "preflight": self.prior.value(n),
+                       "estimate": w.estimate[n], "std_conventional": w.std_conventional[n],
+                       "std_corrected": w.std_corrected[n]}
+                if truth is not None:
+                    row["truth"] = truth.value(n)
+                rows.append(row)
+        return pd.DataFrame(rows)
+
+
+def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
+                t_start: float, t_end: float) -> tuple[AeroState, np.ndarray, np.ndarray, np.ndarray]:
+    """The model's states, the coefficient histories (N, 6) and their 1 sigma over a window."""
+    f = rec.frame
+    sel = (f["time_s"] >= t_start - 1e-9) & (f["time_s"] <= t_end + 1e-9)
+    f = f[sel]
+    if len(f) < 20:
+        raise AerosimError(f"window [{t_start}, {t_end}] s: {len(f)} reconstructed samples")
+    t = f["time_s"].to_numpy()
+    V = f["tas_m_s"].to_numpy()
+    L = vehicle.length_m
+    alpha, beta = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy()
+    m = flight.frame
+    # the surface sensors' noise, entering the regressors, biases least squares (errors in
+    # variables, amplified by the near-collinear trim deflections of a constant-alpha flight):
+    # the positions are low-passed without phase lag below the actuators' bandwidth first
+    from scipy.signal import butter, filtfilt
+
+    tm = m["time_s"].to_numpy()
+    fs = 1.0 / float(np.median(np.diff(tm)))
+    b, a = butter(4, min(SURFACE_CUTOFF_HZ / (0.5 * fs), 0.99))
+    surf = {s.name: np.interp(t, tm, filtfilt(b, a, m[f"{s.name}_rad"].to_numpy()))
+            for s in vehicle.surfaces if f"{s.name}_rad" in m.columns}
+    missing = [s.name for s in vehicle.surfaces if s.name not in surf]
+    if missing:
+        raise AerosimError(f"flight data lacks surface channel(s) {', '.join(s + '_rad' for s in missing)}")
+    ctrl = vehicle.pseudo_controls(surf)
+    state = AeroState(mach=f["mach"].to_numpy(), alpha=alpha, beta=beta,
+                      p_hat=f["p_rad_s"].to_numpy() * L / V, q_hat=f["q_rad_s"].to_numpy() * L / V,
+                      r_hat=f["r_rad_s"].to_numpy() * L / V,
+                      alphadot_hat=np.gradient(alpha, t) * L / V, betadot_hat=np.gradient(beta, t) * L / V,
+                      de=ctrl["de"], da=ctrl["da"], dr=ctrl["dr"])
+    y = f[list(COEFFICIENTS)].to_numpy()
+    sig = f[[f"sigma_{c}" for c in COEFFICIENTS]].to_numpy()
+    return state, y, sig, t
+
+
+def coloured_covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Conventional and residual-autocorrelation-corrected covariance of a linear LS estimate."""
+    N, P = J.shape
+    JtJ_inv = np.linalg.pinv(J.T @ J)
+    dof = max(N - P, 1)
+    conv = JtJ_inv * float(r @ r) / dof
+    rc = r - r.mean()
+    full = np.correlate(rc, rc, mode="full")[N - 1:] / N       # biased autocorrelation, lags 0..N-1
+    Rm = toeplitz(full)
+    corr = JtJ_inv @ (J.T @ Rm @ J) @ JtJ_inv * (N / dof)
+    return conv, corr
+
+
+def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str]):
+    """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear)."""
+    jac = model.jacobian(state, names)
+    J = jac.values
+    ci = int(jac.coefficient_index[0])
+    pred = model.coefficients(state).as_array()[:, ci]
+    theta0 = np.array([model.params.value(n) for n in names])
+    target = y_c - pred + J @ theta0          # exact for parameters that enter linearly
+    theta = lstsq(J, target)[0]
+    r = target - J @ theta
+    conv, corr = coloured_covariance(J, r)
+    return theta, conv, corr, r
+
+
+def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma: np.ndarray,
+                    candidates: list[str], max_relative_bound: float, max_correlation: float,
+                    prior: ParameterSet, min_excitation: float):
+    rejected: dict[str, str] = {}
+    model = StructuredAeroModel(params)
+    # excitation first: a term whose contribution theta_prior * dC/dtheta stays below the
+    # coefficient's step-1 uncertainty cannot be told from the reconstruction's own errors
+    jac = model.jacobian(state, candidates) if candidates else None
+    active = []
+    for k, n in enumerate(candidates):
+        col = jac.values[:, k]
+        ci = int(jac.coefficient_index[k])
+        contribution = float(np.sqrt(np.mean((col * prior.value(n)) ** 2)))
+        noise = float(np.sqrt(np.mean(sigma[:, ci] ** 2)))
+        ratio = contribution / max(noise, 1e-12)
+        if contribution == 0.0:
+            rejected[n] = "no sensitivity in this window"
+        elif ratio < min_excitation:
+            rejected[n] = (f"not excited: its term contributes {ratio:.2g} x the step-1 uncertainty of "
+                           f"{COEFFICIENTS[ci]} (< {min_excitation:g})")
+        else:
+            active.append(n)
+    # every excited parameter of a coefficient is estimated jointly, so that a poorly determined
+    # one cannot bias the others by being held at its preflight value; the marginal corrected
+    # bounds of that joint fit then decide which are identifiable
+    est, conv_sd, corr_sd, corr_mat, res_rms = {}, {}, {}, {}, {}
+    for ci, c in enumerate(COEFFICIENTS):
+        names = [n for n in active if split_name(n)[0] in _GAINS_OF[c]]
+        if not names:
+            continue
+        theta, conv, corr, r = _fit_coefficient(model, state, y[:, ci], names)
+        sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
+        d = np.where(sd > 0, sd, 1e-300)
+        rho = corr / np.outer(d, d)
+        corr_mat[c] = pd.DataFrame(rho, index=names, columns=names)
+        res_rms[c] = float(np.sqrt(np.mean(r ** 2)))
+        for k, n in enumerate(names):
+            est[n], conv_sd[n], corr_sd[n] = float(theta[k]), float(np.sqrt(max(conv[k, k], 0))), float(sd[k])
+        ok = list(range(len(names)))
+        rel = {k: sd[k] / max(abs(prior.value(names[k])), 1e-6) for k in ok}
+        for k in sorted(ok, key=lambda k: -rel[k]):
+            if rel[k] > max_relative_bound:
+                rejected[names[k]] = f"relative Cramér-Rao bound {rel[k]:.3g} > {max_relative_bound:g}"
+                ok.remove(k)
+        changed = True
+        while changed:  # among the survivors, the weaker of a highly correlated pair goes
+            changed = False
+            pairs = [(abs(rho[i, j]), i, j) for i in ok for j in ok if i < j and abs(rho[i, j]) > max_correlation]
+            if pairs:
+                _, i, j = max(pairs)
+                drop, keep = (i, j) if rel[i] >= rel[j] else (j, i)
+                rejected[names[drop]] = (f"correlation {rho[i, j]:+.3f} with {names[keep]} beyond "
+                                         f"{max_correlation:g}")
+                ok.remove(drop)
+                changed = True
+    selected = [n for n in active if n not in rejected]
+    return selected, rejected, est, conv_sd, corr_sd, corr_mat, res_rms
+
+
+_GAINS_OF = {c: {gi for gi, t in enumerate(CATALOG) if t.coefficient == c} for c in COEFFICIENTS}
+
+
+def candidates_for(params: ParameterSet, which: str) -> list[str]:
+    """F0 or Fsup of every gain whose value in ``params`` is not identically zero."""
+    k = 0 if which == "F0" else 6
+    return [f"{t.name}.{which}" for gi, t in enumerate(CATALOG) if params.values[gi, k] != 0.0]
+
+
+def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
+                    windows: dict[str, tuple[float, float, str]] | None = None,
+                    max_relative_bound: float = 0.2, max_correlation: float = 0.9, min_excitation: float = 0.1,
+                    settings: ReconstructionSettings | None = None) -> PostflightResult:
+    """Two-step postflight identification: step-1 reconstruction, then selection and update."""
+    windows = windows or DEFAULT_WINDOWS
+    t0 = min(w[0] for w in windows.values())
+    t1 = max(w[1] for w in windows.values())
+    rec = FlightPathReconstruction(vehicle, settings).run(flight, t0, t1)
+    data = [aero_states(rec, flight, vehicle, a, b) for (a, b, _) in windows.values()]
+    state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data]) for k in AeroState.__dataclass_fields__})
+    y = np.concatenate([d[1] for d in data])
+    sig = np.concatenate([d[2] for d in data])
+    params = prior.copy()
+    params.name = f"postflight update of {prior.name or 'preflight'}"
+    which_of = {name: which for name, (_, _, which) in windows.items()}
+    cands = [c for name in windows for c in candidates_for(prior, which_of[name])]
+    active, rejected, est, conv_sd, corr_sd, corr_mat, res_rms = _select_and_fit(
+        params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation)
+    selected = set(active)
+    for n in selected:
+        params.set(n, est[n], std=corr_sd[n])
+    results: dict[str, WindowResult] = {}
+    for name, (a, b, which) in windows.items():
+        mine = lambda n: n.endswith("." + which)  # noqa: E731
+        results[name] = WindowResult(
+            name, a, b, [c for c in cands if mine(c)], [n for n in active if mine(n)],
+            {n: r for n, r in rejected.items() if mine(n)},
+            {n: est[n] for n in active if mine(n)}, {n: conv_sd[n] for n in active if mine(n)},
+            {n: corr_sd[n] for n in active if mine(n)}, None, res_rms)
+    params.free[:] = False
+    for w in results.values():
+        for n in w.selected:
+            params.set(n, free=True)
+    params.validate("postflight parameter set")
+    return PostflightResult(params, prior, results, rec)
