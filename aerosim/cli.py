@@ -185,6 +185,80 @@ def cmd_simulate(args) -> dict:
     return summary
 
 
+# --------------------------------------------------------------------------- identify
+def cmd_identify_preflight(args) -> dict:
+    """Fit the structured model to a tabular aerodynamic database (Eq. 32), stage by stage."""
+    from .adb import AeroDatabase
+    from .fileio import atomic_write_text
+    from .ident.preflight import fit_preflight
+    from .params import ParameterSet
+    from .report import plot_database_fit, save_figure
+    from .vehicle import Vehicle
+
+    aircraft, _ = _resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    adb_dir = args.adb or aircraft / "adb"
+    db = AeroDatabase.load(adb_dir)
+    prior_path = args.prior or aircraft / "params" / "prior.json"
+    prior = ParameterSet.load(prior_path)
+    params, report = fit_preflight(db, prior, progress=lambda stage, r: print(
+        f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.seconds:5.1f} s",
+        file=sys.stderr, flush=True))
+    params.name = f"{vehicle.name} preflight (fit to {Path(adb_dir).name})"
+    out = args.out
+    params.save(out / "params.json")
+    atomic_write_text(out / "fit_report.csv", report.table().to_csv(float_format="%.4f"))
+    atomic_write_text(out / "fit_report.md", report.markdown() + "\n")
+    save_figure(plot_database_fit(db, params), out / "database_fit.png")
+    return {"command": "identify preflight", "vehicle": vehicle.name, "database": str(adb_dir),
+            "prior": str(prior_path), "rows": len(db),
+            "fit_error_pct": {c: {"max": round(report.max_error_pct[c], 4), "rms": round(report.rms_error_pct[c], 4)}
+                              for c in report.max_error_pct},
+            "stages": [{"stage": r.name, "parameters": len(r.parameters), "rows": r.rows,
+                        "seconds": round(r.seconds, 2)} for r in report.stages],
+            "outputs": ["params.json", "fit_report.csv", "fit_report.md", "database_fit.png", "summary.json"]}
+
+
+def cmd_identify_flight(args) -> dict:
+    """Two-step postflight identification: UKF reconstruction, Cramér-Rao selection, update."""
+    from .fileio import atomic_write_text
+    from .flightdata import FlightData
+    from .ident.postflight import identify_flight
+    from .params import ParameterSet
+    from .report import plot_reconstruction, save_figure
+    from .vehicle import Vehicle
+
+    aircraft, params_path = _resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    prior = ParameterSet.load(params_path)
+    path = Path(args.flight)
+    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+    res = identify_flight(flight, vehicle, prior, max_relative_bound=args.max_relative_bound,
+                          max_correlation=args.max_correlation)
+    out = args.out
+    res.params.save(out / "params.json")
+    table = res.table()
+    atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
+    md = ["| parameter | window | preflight | estimate | σ conventional | σ corrected |", "|---|---|---:|---:|---:|---:|"]
+    md += [f"| {r.parameter} | {r.window} | {r.preflight:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | "
+           f"{r.std_corrected:.2g} |" for r in table.itertuples()]
+    atomic_write_text(out / "table.md", "\n".join(md) + "\n")
+    rej = [{"parameter": n, "window": w.name, "reason": why} for w in res.windows.values() for n, why in w.rejected.items()]
+    import pandas as pd
+
+    atomic_write_text(out / "rejected.csv", pd.DataFrame(rej).to_csv(index=False))
+    FlightData(res.reconstruction.frame, {}).to_csv(out / "reconstruction.csv")
+    save_figure(plot_reconstruction(res, vehicle, flight), out / "coefficients.png")
+    return {"command": "identify flight", "flight": str(path), "prior": str(params_path),
+            "reconstruction_s": round(res.reconstruction.seconds, 3),
+            "covariance_repairs": res.reconstruction.repairs,
+            "selected": int(len(table)), "rejected": len(rej),
+            "table": [{k: (float(v) if isinstance(v, (int, float)) else v) for k, v in r.items()}
+                      for r in table.to_dict("records")],
+            "outputs": ["params.json", "table.csv", "table.md", "rejected.csv", "reconstruction.csv",
+                        "coefficients.png", "summary.json"]}
+
+
 # --------------------------------------------------------------------------- world
 def cmd_world_adb(args) -> dict:
     """Write the synthetic stand-in of the preflight aerodynamic database (aerosim.world)."""
@@ -291,6 +365,25 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--t-end", type=_positive, default=None, help="duration [s] (default: the inputs' span)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_simulate)
+
+    ident = sub.add_parser("identify", help="preflight fit to a database; postflight update from a flight",
+                           description="Identification of the structured model (the paper's Sec. IV).")
+    isub = ident.add_subparsers(dest="identify_command", required=True, metavar="IDENTIFY_COMMAND")
+    p = isub.add_parser("preflight", help="fit the model to the preflight database (Eq. 32)",
+                        description=cmd_identify_preflight.__doc__)
+    _add_aircraft(p, params=False)
+    p.add_argument("--adb", type=Path, default=None, help="database folder (default: <aircraft>/adb)")
+    p.add_argument("--prior", type=Path, default=None, help="starting parameter set (default: <aircraft>/params/prior.json)")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.set_defaults(func=cmd_identify_preflight, command="identify preflight")
+    p = isub.add_parser("flight", help="two-step postflight update from a flight", description=cmd_identify_flight.__doc__)
+    p.add_argument("flight", type=Path, help="flight folder (flight.csv) or CSV file")
+    _add_aircraft(p)
+    p.add_argument("--max-relative-bound", type=_positive, default=0.2,
+                   help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
+    p.add_argument("--max-correlation", type=_positive, default=0.9, help="largest |correlation| kept")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.set_defaults(func=cmd_identify_flight, command="identify flight")
 
     world = sub.add_parser("world", help="the synthetic world: preflight database stand-in, DTFT flights",
                            description="The documented stand-in for CIRA's preflight database and the "

@@ -127,3 +127,63 @@ def plot_time_histories(series: Sequence[tuple[str, "object"]], title: str = "",
         fig.suptitle(title, fontsize=11)
     fig.tight_layout()
     return fig
+
+
+def plot_database_fit(db, params, mach_values=(0.6, 0.95, 1.05, 1.3)):
+    """Database against the fitted model: C_L, C_D, C_m vs alpha at a few Mach numbers (static)."""
+    from .aero import StructuredAeroModel
+
+    plt = _pyplot()
+    static = db.sweep("static").frame
+    model = StructuredAeroModel(params)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for M in mach_values:
+        rows = static[np.isclose(static["mach"], M)]
+        if rows.empty:
+            continue
+        from .aero import AeroState
+
+        a = np.linspace(rows["alpha_rad"].min(), rows["alpha_rad"].max(), 60)
+        c = model.coefficients(AeroState.from_mapping({"mach": np.full_like(a, M), "alpha": a}))
+        for ax, name in zip(axes, ("CL", "CD", "Cm")):
+            line, = ax.plot(np.degrees(a), getattr(c, name), lw=1.2, label=f"model M {M:g}")
+            ax.plot(np.degrees(rows["alpha_rad"]), rows[name], "o", ms=3.5, color=line.get_color())
+    for ax, name in zip(axes, ("$C_L$", "$C_D$", "$C_m$")):
+        ax.set_xlabel(r"$\alpha$ [deg]", fontsize=8)
+        ax.set_ylabel(name, fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("Preflight fit: database (dots) and the structured model (lines)", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def plot_reconstruction(result, vehicle, flight):
+    """Step-1 coefficient histories (with 2 sigma) against the prior and the updated model."""
+    from .aero import StructuredAeroModel
+    from .ident.postflight import aero_states
+
+    plt = _pyplot()
+    t0 = min(w.t_start for w in result.windows.values())
+    t1 = max(w.t_end for w in result.windows.values())
+    state, y, sig, t = aero_states(result.reconstruction, flight, vehicle, t0, t1)
+    before = StructuredAeroModel(result.prior).coefficients(state).as_array()
+    after = StructuredAeroModel(result.params).coefficients(state).as_array()
+    fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex=True)
+    for k, (ax, name) in enumerate(zip(axes.ravel(), ("CD", "CS", "CL", "Cl", "Cm", "Cn"))):
+        ax.fill_between(t, y[:, k] - 2 * sig[:, k], y[:, k] + 2 * sig[:, k], color="0.8", lw=0, label="step 1 ± 2σ")
+        ax.plot(t, y[:, k], color="k", lw=0.8, label="step 1 (UKF + RTS)")
+        ax.plot(t, before[:, k], lw=1.0, ls="--", label="preflight model")
+        ax.plot(t, after[:, k], lw=1.0, label="updated model")
+        for w in result.windows.values():
+            ax.axvspan(w.t_start, w.t_end, color="C2", alpha=0.04)
+        ax.set_ylabel(name, fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]", fontsize=8)
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("Postflight identification: reconstructed coefficients and models", fontsize=11)
+    fig.tight_layout()
+    return fig

@@ -120,14 +120,27 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
 
 
 def coloured_covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Conventional and residual-autocorrelation-corrected covariance of a linear LS estimate."""
+    """Conventional and residual-autocorrelation-corrected covariance of a linear LS estimate.
+
+    The corrected one is (J^T J)^-1 J^T R J (J^T J)^-1 with R the Toeplitz matrix of the
+    residuals' sample autocorrelation, tapered (Bartlett) beyond the lag where the correlation
+    has died out: summing the sample autocorrelation over all lags would cancel, for any
+    regressor in the model, exactly the part the residuals are orthogonal to, and so shrink the
+    bound towards zero.
+    """
     N, P = J.shape
     JtJ_inv = np.linalg.pinv(J.T @ J)
     dof = max(N - P, 1)
     conv = JtJ_inv * float(r @ r) / dof
     rc = r - r.mean()
-    full = np.correlate(rc, rc, mode="full")[N - 1:] / N       # biased autocorrelation, lags 0..N-1
-    Rm = toeplitz(full)
+    acf = np.correlate(rc, rc, mode="full")[N - 1:] / N        # lags 0..N-1
+    rho = acf / max(acf[0], 1e-300)
+    below = np.flatnonzero(rho < 2.0 / np.sqrt(N))
+    k0 = int(below[0]) if below.size else N // 4
+    L = int(min(max(3 * k0, 1), N // 4))
+    taper = np.zeros(N)
+    taper[: L + 1] = 1.0 - np.arange(L + 1) / (L + 1)
+    Rm = toeplitz(acf * taper)
     corr = JtJ_inv @ (J.T @ Rm @ J) @ JtJ_inv * (N / dof)
     return conv, corr
 

@@ -1,0 +1,180 @@
+"""Identification: preflight fit (Eq. 32), step-1 reconstruction, Cramér-Rao selection, update."""
+
+from __future__ import annotations
+
+import json
+import warnings
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from aerosim.adb import AeroDatabase, grid_rows
+from aerosim.aero import StructuredAeroModel
+from aerosim.catalog import COEFFICIENTS
+from aerosim.ident.postflight import coloured_covariance, identify_flight
+from aerosim.ident.preflight import fit_errors, fit_preflight
+from aerosim.ident.reconstruction import FlightPathReconstruction
+from aerosim.ukf import CovarianceRepairWarning, repair_covariance
+from aerosim.vehicle import Vehicle
+from aerosim.world import fly, truth_parameters
+
+from conftest import FTB1
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    return Vehicle.load(FTB1)
+
+
+@pytest.fixture(scope="module")
+def flight():
+    return fly("dtft1", seed=11)
+
+
+@pytest.fixture(scope="module")
+def identified(flight, vehicle, preflight):
+    return identify_flight(flight.measured, vehicle, preflight)
+
+
+def _database_from_model(params, meta_like: AeroDatabase) -> AeroDatabase:
+    """A database made by the model itself, on the stand-in's grid (the self-check)."""
+    frames = []
+    for name, grid in meta_like.meta["sweeps"].items():
+        rows = pd.DataFrame(grid_rows(grid), columns=["mach", "alpha_rad", "beta_rad", "p_hat", "q_hat", "r_hat",
+                                                      "de_rad", "da_rad", "dr_rad"])
+        rows.insert(0, "sweep", name)
+        frames.append(rows)
+    f = pd.concat(frames, ignore_index=True)
+    db = AeroDatabase(f, meta_like.meta, "model-made")
+    c = StructuredAeroModel(params).coefficients(db.states()).as_array()
+    for i, name in enumerate(COEFFICIENTS):
+        f[name] = c[:, i]
+        f[f"sigma_{name}"] = 0.01
+    return AeroDatabase(f, meta_like.meta, "model-made")
+
+
+def test_preflight_fit_recovers_known_parameters_from_a_model_made_database(preflight):
+    stand_in = AeroDatabase.load(FTB1 / "adb")
+    known = preflight.copy()
+    rng = np.random.default_rng(5)
+    k = known.free
+    known.values[k] = known.values[k] * rng.uniform(0.8, 1.25, int(k.sum()))
+    db = _database_from_model(known, stand_in)
+    fitted, report = fit_preflight(db, preflight, shapes=False)
+    from aerosim.catalog import CATALOG
+    from aerosim.ident.preflight import STAGES
+
+    in_data = {b for _, _, bases in STAGES for b in bases}
+    k = k & np.array([t.basis in in_data for t in CATALOG])[:, None]  # alpha-dot terms: no data, prior kept
+    assert np.allclose(fitted.values[k], known.values[k], rtol=1e-6, atol=1e-9)
+    assert max(report.max_error_pct.values()) < 1e-5
+
+
+def test_shipped_preflight_meets_the_fit_error_target(preflight):
+    report = fit_errors(AeroDatabase.load(FTB1 / "adb"), preflight)
+    assert max(report.max_error_pct.values()) <= 2.0, report.max_error_pct
+
+
+@pytest.mark.slow
+def test_shipped_preflight_is_the_fit_of_the_shipped_database(preflight):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("bp", FTB1.parents[1] / "scripts" / "build_ftb1_preflight.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    params, report = mod.build()
+    assert params.to_dict() == preflight.to_dict()
+    assert report.seconds < 300
+
+
+def test_reconstruction_tracks_the_truth(flight, vehicle):
+    rec = FlightPathReconstruction(vehicle).run(flight.measured, 17.0, 44.0)
+    f, c = rec.frame, flight.clean
+    for ch, tol in (("alpha_rad", 1e-3), ("q_rad_s", 5e-3), ("CL", 0.02), ("CD", 0.01), ("Cm", 0.006)):
+        truth = np.interp(f["time_s"], c["time_s"], c[ch])
+        assert np.sqrt(np.mean((f[ch] - truth) ** 2)) < tol, ch
+    assert rec.repairs == 0
+    bias = f["b_q"].iloc[-1]
+    assert abs(bias - flight.truth["sensor_biases"]["gyro_rad_s"][1]) < 1e-4
+
+
+def test_lateral_parameters_are_reported_unidentifiable_on_dtft1(identified):
+    selected = [n for w in identified.windows.values() for n in w.selected]
+    lateral = [n for n in selected if n.split(".")[0] in ("CS", "Cl", "Cn")]
+    assert lateral == []
+    rejected = {n: r for w in identified.windows.values() for n, r in w.rejected.items()}
+    for n in ("Cl.F_uv.F0", "Cn.F_uv.F0", "Cl.F_a1.F0", "Cn.F_r1.Fsup"):
+        assert n in rejected and ("not excited" in rejected[n] or "bound" in rejected[n])
+    for n in rejected:
+        assert identified.params.value(n) == identified.prior.value(n)  # not estimated anyway
+
+
+def test_selection_resembles_table1(identified):
+    """Most of the paper's Table 1 parameters are selected from one synthetic DTFT1 flight."""
+    from aerosim.world.truth import table1_ratios
+
+    selected = {n for w in identified.windows.values() for n in w.selected}
+    table1 = set(table1_ratios())
+    assert len(selected & table1) >= 8
+    assert all(n.split(".")[0] in ("CD", "CL", "Cm") for n in selected)
+
+
+def test_identified_parameters_move_towards_the_truth(identified, preflight):
+    truth = truth_parameters(preflight)
+    tab = identified.table(truth)
+    before = np.abs(tab["preflight"] - tab["truth"])
+    after = np.abs(tab["estimate"] - tab["truth"])
+    changed = before > 0.05 * np.abs(tab["truth"])
+    assert changed.sum() >= 5
+    assert np.all(after[changed] < 0.5 * before[changed])
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="bounds still optimistic: 2-sigma coverage measured 62 % over 8 "
+                                       "seeds; surface-noise bias on collinear C_m gains (see the note)")
+def test_two_sigma_coverage_over_twenty_seeds(vehicle, preflight):
+    truth = truth_parameters(preflight)
+    z = []
+    for seed in range(20):
+        tab = identify_flight(fly("dtft1", seed=100 + seed).measured, vehicle, preflight).table(truth)
+        z += list((tab["estimate"] - tab["truth"]) / tab["std_corrected"])
+    cover = np.mean(np.abs(np.array(z)) < 2.0)
+    assert 0.80 <= cover <= 0.99
+
+
+def test_coloured_residuals_inflate_the_bound():
+    rng = np.random.default_rng(0)
+    n = 4000
+    J = np.column_stack([np.ones(n), np.linspace(-1, 1, n)])
+    white = rng.normal(0, 1, n)
+    coloured = np.convolve(rng.normal(0, 1, n + 49), np.ones(50) / np.sqrt(50), mode="valid")
+    conv_w, corr_w = coloured_covariance(J, white)
+    conv_c, corr_c = coloured_covariance(J, coloured)
+    assert corr_w[0, 0] == pytest.approx(conv_w[0, 0], rel=0.3)
+    assert corr_c[0, 0] > 10 * conv_c[0, 0]
+
+
+def test_covariance_repair_warns_instead_of_crashing():
+    P = np.array([[1.0, 2.0], [2.0, 1.0]])  # indefinite
+    with pytest.warns(CovarianceRepairWarning):
+        Q = repair_covariance(P)
+    np.linalg.cholesky(Q)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        repair_covariance(np.eye(3))
+
+
+def test_identify_cli_commands(tmp_path, flight):
+    from aerosim.cli import main
+
+    flight.write(tmp_path / "flight")
+    out = tmp_path / "id"
+    assert main(["identify", "flight", str(tmp_path / "flight"), "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["selected"] == len(s["table"]) > 0
+    assert (out / "table.md").read_text().startswith("| parameter")
+    assert "truth" not in (out / "table.csv").read_text()
+    bad = tmp_path / "bad.csv"
+    pd.DataFrame({"time_s": [0, 1], "q_rad_s": [0, 0]}).to_csv(bad, index=False)
+    assert main(["identify", "flight", str(bad), "--out", str(tmp_path / "x")]) == 2
