@@ -259,6 +259,55 @@ def cmd_identify_flight(args) -> dict:
                         "coefficients.png", "summary.json"]}
 
 
+# --------------------------------------------------------------------------- replay
+def cmd_replay(args) -> dict:
+    """Open-loop replay driven by the measured surfaces, compared with the flight (Fig. 15)."""
+    import pandas as pd
+
+    from .fileio import atomic_write_text
+    from .flightdata import FlightData
+    from .params import ParameterSet
+    from .replay import compare, plot_replays, plot_residuals, replay
+    from .report import save_figure
+    from .vehicle import Vehicle
+
+    aircraft, _ = _resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    path = Path(args.flight)
+    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+    t = flight.time_s
+    start = args.start if args.start is not None else float(t[0])
+    end = args.end if args.end is not None else float(t[-1])
+    recon = None
+    if args.reconstruction is not None:
+        recon = FlightData.read_csv(args.reconstruction).frame
+    param_files = args.params or [aircraft / "params" / "preflight.json"]
+    labels = []
+    for p in param_files:
+        label = Path(p).parent.name if Path(p).stem == "params" else Path(p).stem
+        while label in labels:
+            label += "'"
+        labels.append(label)
+    runs = [replay(flight, vehicle, ParameterSet.load(p), start, end, window=args.window, label=lab,
+                   mode=args.mode, reconstruction=recon) for p, lab in zip(param_files, labels)]
+    overall = compare(flight, runs)
+    per_window = compare(flight, runs, per_window=True) if args.window else pd.DataFrame()
+    out = args.out
+    atomic_write_text(out / "metrics.csv", pd.concat([overall, per_window], ignore_index=True)
+                      .to_csv(index=False, float_format="%.6g"))
+    what = f"{start:g}-{end:g} s" + (f", restarted every {args.window:g} s" if args.window else ", one open-loop run")
+    save_figure(plot_replays(flight, runs, f"Open-loop replay of {path.name} ({what})"), out / "replay.png")
+    save_figure(plot_residuals(flight, runs), out / "residuals.png")
+    table = {r.label: {row.channel: {"tic": row.tic, "rms": row.rms} for row in overall[overall.params == r.label].itertuples()}
+             for r in runs}
+    return {"command": "replay", "flight": str(path), "start_s": start, "end_s": end, "window_s": args.window,
+            "mode": args.mode, "params": [str(p) for p in param_files], "metrics": table,
+            "diverged": {r.label: r.diverged for r in runs},
+            "replay_seconds": {r.label: round(r.seconds, 4) for r in runs},
+            "steps": {r.label: r.steps for r in runs},
+            "outputs": ["replay.png", "residuals.png", "metrics.csv", "summary.json"]}
+
+
 # --------------------------------------------------------------------------- world
 def cmd_world_adb(args) -> dict:
     """Write the synthetic stand-in of the preflight aerodynamic database (aerosim.world)."""
@@ -384,6 +433,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-correlation", type=_positive, default=0.9, help="largest |correlation| kept")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_identify_flight, command="identify flight")
+
+    p = sub.add_parser("replay", help="open-loop replay driven by the measured surfaces", description=cmd_replay.__doc__)
+    p.add_argument("flight", type=Path, help="flight folder (flight.csv) or CSV file")
+    p.add_argument("--aircraft", type=_aircraft_dir, default=None,
+                   help="vehicle folder holding vehicle.toml and params/ (default: the shipped FTB1)")
+    p.add_argument("--params", type=Path, action="append", default=None,
+                   help="parameter set to replay (repeatable; default <aircraft>/params/preflight.json)")
+    p.add_argument("--window", type=_positive, default=None, help="restart from the flight's state every SECONDS")
+    p.add_argument("--start", type=float, default=None, help="start time [s] (default: the flight's first)")
+    p.add_argument("--end", type=float, default=None, help="end time [s] (default: the flight's last)")
+    p.add_argument("--reconstruction", type=Path, default=None,
+                   help="step-1 reconstruction CSV (identify flight's reconstruction.csv) for the initial states")
+    p.add_argument("--mode", choices=("analytic", "tabulated"), default="tabulated")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.set_defaults(func=cmd_replay, command="replay")
 
     world = sub.add_parser("world", help="the synthetic world: preflight database stand-in, DTFT flights",
                            description="The documented stand-in for CIRA's preflight database and the "

@@ -121,3 +121,58 @@ def test_world_flight_and_database_time():
           f"\nDTFT2 flight, 140 s: {flight2:.2f} s"
           f"\npreflight database stand-in ({len(build_database(vehicle))} rows): {adb:.3f} s (target < 30 s)")
     assert flight > 0 and adb > 0
+
+
+@pytest.mark.benchmark
+def test_replay_and_reconstruction_time(tmp_path, preflight):
+    """27-s replay at 120 Hz (target <= 0.1 s, tabulated) beside a bare JSBSim loop of the same steps;
+    step-1 UKF over the 27-s window at 100 Hz (target < 10 s) beside a plain filterpy UKF loop."""
+    from filterpy.kalman import MerweScaledSigmaPoints, UnscentedKalmanFilter
+
+    from aerosim.ident.reconstruction import N_STATE, FlightPathReconstruction
+    from aerosim.jsbsim.build import write_aircraft
+    from aerosim.jsbsim.simulator import Simulator
+    from aerosim.replay import replay
+    from aerosim.vehicle import Vehicle
+    from aerosim.world import fly
+
+    from conftest import FTB1
+
+    from aerosim.world import truth_parameters
+
+    vehicle = Vehicle.load(FTB1)
+    flight = fly("dtft1", seed=1).measured
+    truth = truth_parameters(preflight)  # a replay that does not diverge: all 27 s are run
+    runs = [replay(flight, vehicle, truth, 17.0, 44.0, mode="tabulated") for _ in range(3)]
+    rep = min(r.seconds for r in runs)
+    built = write_aircraft(vehicle, preflight, "tabulated", tmp_path)
+    sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
+    sim.set_initial_conditions({"h_m": 18000, "mach": 0.6, "alpha_rad": 0.12, "theta_rad": -1.3})
+    t = time.perf_counter()
+    for _ in range(runs[0].steps):
+        sim.fdm.run()
+    bare = time.perf_counter() - t
+
+    fpr = FlightPathReconstruction(vehicle)
+    rec = min((fpr.run(flight, 17.0, 44.0) for _ in range(2)), key=lambda r: r.seconds)
+    # the same filter through filterpy's own per-sigma-point loop, 200 steps, scaled to the window
+    f = flight.frame[(flight.frame["time_s"] >= 17.0) & (flight.frame["time_s"] <= 44.0)]
+    pts = MerweScaledSigmaPoints(N_STATE, alpha=1e-3, beta=2.0, kappa=0.0)
+    ukf = UnscentedKalmanFilter(N_STATE, 9, 0.01, hx=lambda x: fpr.h_imu(x[None])[0],
+                                fx=lambda x, dt: fpr.fx(x[None], dt)[0], points=pts)
+    ukf.x, ukf.P = fpr._initial(f)
+    ukf.Q = fpr._Q(0.01)
+    ukf.R = np.diag(fpr._noise()["imu"] ** 2)
+    Z = f[["p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad", "psi_rad"]].to_numpy()
+    n = 200
+    t = time.perf_counter()
+    for k in range(n):
+        ukf.predict()
+        ukf.update(Z[k])
+    plain = (time.perf_counter() - t) * len(f) / n
+    print(f"\nreplay 27 s at 120 Hz ({runs[0].steps} steps, tabulated): {rep:.3f} s (target <= 0.1 s); "
+          f"bare JSBSim run of the same steps {bare:.3f} s (replay/bare = {rep / bare:.1f})"
+          f"\nstep-1 UKF + RTS over 27 s at 100 Hz: {rec.seconds:.2f} s (forward {rec.forward_seconds:.2f} s; "
+          f"target < 10 s); plain filterpy UKF loop, IMU updates only, extrapolated: {plain:.1f} s "
+          f"(ratio {plain / rec.forward_seconds:.1f})")
+    assert rep > 0 and plain > 0

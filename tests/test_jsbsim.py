@@ -90,7 +90,7 @@ def test_shipped_aircraft_files_regenerate_byte_for_byte(vehicle, preflight):
 def test_generated_xml_uses_only_whitelisted_operations(vehicle, random_params):
     import xml.etree.ElementTree as ET
 
-    allowed = {"property", "value", "sum", "product", "difference", "quotient", "pow", "exp", "sqrt",
+    allowed = {"property", "value", "sum", "product", "difference", "quotient", "pow", "exp", "ln", "sqrt",
                "min", "max", "abs", "cos", "sin", "table", "independentVar", "tableData", "description"}
     for mode in ("analytic", "tabulated"):
         root = ET.fromstring(generate(vehicle, random_params, mode, tol=1e-2).xml)

@@ -13,6 +13,13 @@ the bound corrected for coloured residuals by the residual-autocorrelation metho
 (Morelli & Klein): (J^T J)^-1 J^T R J (J^T J)^-1 with R the Toeplitz matrix of the residuals'
 autocorrelation.
 
+The updated set: the identifiable parameters take their estimates (with their corrected bounds
+as 1 sigma); the excited but not identifiable ones of the same coefficients keep their values from
+the joint fit (flagged fixed, prior 1 sigma), so that the coefficient model matches the flight it
+was fitted to — holding them at the preflight values instead, as the paper does, leaves a model
+that replays the flight several times worse (``carry_joint=False`` restores that). Parameters of
+coefficients with nothing identifiable, and those not excited, stay at the prior.
+
 Selection: starting from the candidates (F0 in the subsonic window, Fsup in the supersonic one),
 a parameter whose term never rises above the step-1 uncertainty of its coefficient is not excited
 and is rejected; then the parameter with the worst relative corrected bound
@@ -230,7 +237,7 @@ def candidates_for(params: ParameterSet, which: str) -> list[str]:
 def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
                     windows: dict[str, tuple[float, float, str]] | None = None,
                     max_relative_bound: float = 0.2, max_correlation: float = 0.9, min_excitation: float = 0.1,
-                    settings: ReconstructionSettings | None = None) -> PostflightResult:
+                    settings: ReconstructionSettings | None = None, carry_joint: bool = True) -> PostflightResult:
     """Two-step postflight identification: step-1 reconstruction, then selection and update."""
     windows = windows or DEFAULT_WINDOWS
     t0 = min(w[0] for w in windows.values())
@@ -246,9 +253,14 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     cands = [c for name in windows for c in candidates_for(prior, which_of[name])]
     active, rejected, est, conv_sd, corr_sd, corr_mat, res_rms = _select_and_fit(
         params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation)
-    selected = set(active)
-    for n in selected:
-        params.set(n, est[n], std=corr_sd[n])
+    # identifiable parameters take their estimates; with ``carry_joint`` the excited but not
+    # identifiable ones keep their joint-fit values too (the coefficient model then matches the
+    # flight it was fitted to), otherwise they return to the prior, as in the paper
+    informed = {CATALOG[split_name(n)[0]].coefficient for n in active}
+    for n in est:
+        carry = carry_joint and CATALOG[split_name(n)[0]].coefficient in informed
+        if n in active or carry:
+            params.set(n, est[n], std=corr_sd[n] if n in active else prior.std[split_name(n)])
     results: dict[str, WindowResult] = {}
     for name, (a, b, which) in windows.items():
         mine = lambda n: n.endswith("." + which)  # noqa: E731

@@ -138,6 +138,7 @@ def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, st
         stage_results.append(StageResult(stage, names, len(rows), res[1], res[2], res[3], time.perf_counter() - t0))
         if progress is not None:
             progress(stage, stage_results[-1])
+    prune_negligible_gains(params, db, prior)
     for gi, t in enumerate(CATALOG):
         params.free[gi, :] = False
         if params.values[gi, 0] != 0.0 or params.values[gi, 6] != 0.0:
@@ -214,6 +215,26 @@ def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, 
         if best is None or r.cost < best.cost:
             best = r
     return with_x(best.x), float(best.cost), nfev, starts
+
+
+NEGLIGIBLE = 1e-4
+
+
+def prune_negligible_gains(params: ParameterSet, db: AeroDatabase, prior: ParameterSet,
+                           threshold: float = NEGLIGIBLE) -> list[str]:
+    """Zero again the gains the prior had at zero whose largest contribution over the database is
+    below ``threshold`` times their coefficient's range (a fitted 1e-18 is a zero the optimiser
+    did not reach); gains the prior carries are kept, excited by the database or not."""
+    model = StructuredAeroModel(params)
+    contrib = np.max(np.abs(model.contributions(db.states())), axis=0)
+    span = np.ptp(db.coefficients(), axis=0)
+    pruned = []
+    for gi, t in enumerate(CATALOG):
+        if prior.values[gi, 0] == 0.0 and prior.values[gi, 6] == 0.0 and \
+                contrib[gi] < threshold * span[COEFFICIENTS.index(t.coefficient)]:
+            params.values[gi, 0] = params.values[gi, 6] = 0.0
+            pruned.append(t.name)
+    return pruned
 
 
 #: Main derivatives of a database's uncertainty model -> the gain that carries them.

@@ -120,16 +120,6 @@ def _function(name: str, body: ET.Element, description: str | None = None) -> ET
     return f
 
 
-def _mach_power(y: float) -> ET.Element:
-    if y == 1.0:
-        return P(MACH)
-    if y == 2.0:
-        return OP("product", P(MACH), P(MACH))
-    if y == 3.0:
-        return OP("product", P(MACH), P(MACH), P(MACH))
-    return OP("pow", P(MACH), V(y))
-
-
 class MachPieces:
     """The Mach-only pieces of Eq. 16-17, each written once and shared by every gain that uses it.
 
@@ -160,6 +150,21 @@ class MachPieces:
             self.functions.append(_function(name, build(), f"{kind} of {dict(zip(_PIECE_KEYS[kind], key))}"))
         return self._index[full]
 
+    def power(self, y: float) -> ET.Element:
+        """M**y: M, M*M, M*M*M for y = 1, 2, 3, else exp(y ln M) over one shared ln M (cheaper
+        than pow in JSBSim; ln of max(M, 1e-12) keeps M = 0 finite, where M**y is 0 for y > 0)."""
+        if y == 0.0:
+            return V(1.0)
+        if y == 1.0:
+            return P(MACH)
+        if y in (2.0, 3.0):
+            m2 = self._get("m2_", (), lambda: OP("product", P(MACH), P(MACH)))
+            if y == 2.0:
+                return P(m2)
+            return P(self._get("m3_", (), lambda: OP("product", P(m2), P(MACH))))
+        ln = self._get("lnmach", (), lambda: OP("ln", OP("max", P(MACH), V(1e-12))))
+        return P(self._get("pow", (y,), lambda: OP("exp", OP("product", V(y), P(ln)))))
+
     def logistic(self, h: float) -> tuple[str, str]:
         e = self._get("e", (h,), lambda: OP("exp", OP("min", OP(
             "product", V(2.0 * h), OP("difference", P(MACH), V(1.0))), V(700.0))))
@@ -172,9 +177,13 @@ class MachPieces:
             return None
 
         def build():
-            num = OP("sum", V(eps), OP("product", V(m), OP("sum", V(1.0), OP("product", V(h1), _mach_power(2.0)),
-                                                            OP("product", V(h2), _mach_power(3.0)))))
-            one_minus = OP("difference", V(1.0), _mach_power(xi))
+            poly = [V(1.0)]
+            if h1 != 0.0:
+                poly.append(OP("product", V(h1), self.power(2.0)))
+            if h2 != 0.0:
+                poly.append(OP("product", V(h2), self.power(3.0)))
+            num = OP("sum", V(eps), OP("product", V(m), OP("sum", *poly) if len(poly) > 1 else poly[0]))
+            one_minus = OP("difference", V(1.0), self.power(xi))
             den = OP("sum", V(eps), OP("product", V(m), one_minus, ET.fromstring(ET.tostring(one_minus))))
             return OP("sqrt", OP("quotient", num, den))
 
@@ -184,8 +193,8 @@ class MachPieces:
         if g1 == 0.0 and g2 == 0.0:
             return None
         return self._get("sup", (g1, y1, g2, y2), lambda: OP(
-            "quotient", OP("sum", V(1.0), OP("product", V(g1), _mach_power(y1))),
-            OP("sum", V(1.0), OP("product", V(g2), _mach_power(y2)))))
+            "quotient", OP("sum", V(1.0), OP("product", V(g1), self.power(y1))),
+            OP("sum", V(1.0), OP("product", V(g2), self.power(y2)))))
 
     def gain(self, theta: np.ndarray) -> list[ET.Element]:
         """One gain's Eq. 16 over the shared pieces, as its addends (<product> elements)."""
@@ -209,7 +218,7 @@ def _times(product: ET.Element, *factors: ET.Element) -> ET.Element:
     return product
 
 
-_PIECE_KEYS = {"e": ("h",), "hsub": ("h",), "hsup": ("h",), "sub": ("m", "eps", "h1", "h2", "xi"),
+_PIECE_KEYS = {"m2_": (), "m3_": (), "lnmach": (), "pow": ("y",), "e": ("h",), "hsub": ("h",), "hsup": ("h",), "sub": ("m", "eps", "h1", "h2", "xi"),
                "sup": ("g1", "y1", "g2", "y2")}
 
 

@@ -307,36 +307,16 @@
         <property>aerosim/controls/de-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/da_alpha">
-      <product>
-        <property>aerosim/controls/da-rad</property>
-        <property>aero/alpha-rad</property>
-      </product>
-    </function>
     <function name="aerosim/basis/da2">
       <product>
         <property>aerosim/controls/da-rad</property>
         <property>aerosim/controls/da-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/da_absda">
-      <product>
-        <property>aerosim/controls/da-rad</property>
-        <abs>
-          <property>aerosim/controls/da-rad</property>
-        </abs>
-      </product>
-    </function>
     <function name="aerosim/basis/dr_alpha">
       <product>
         <property>aerosim/controls/dr-rad</property>
         <property>aero/alpha-rad</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/dr2">
-      <product>
-        <property>aerosim/controls/dr-rad</property>
-        <property>aerosim/controls/dr-rad</property>
       </product>
     </function>
     <function name="aerosim/basis/dr_absdr">
@@ -379,6 +359,38 @@
         <property>aerosim/mach/hsub0</property>
       </product>
     </function>
+    <function name="aerosim/mach/m2_0">
+      <description>m2_ of {}</description>
+      <product>
+        <property>velocities/mach</property>
+        <property>velocities/mach</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/m3_0">
+      <description>m3_ of {}</description>
+      <product>
+        <property>aerosim/mach/m2_0</property>
+        <property>velocities/mach</property>
+      </product>
+    </function>
+    <function name="aerosim/mach/lnmach0">
+      <description>lnmach of {}</description>
+      <ln>
+        <max>
+          <property>velocities/mach</property>
+          <value>1e-12</value>
+        </max>
+      </ln>
+    </function>
+    <function name="aerosim/mach/pow0">
+      <description>pow of {'y': 11.999999772371797}</description>
+      <exp>
+        <product>
+          <value>11.999999772371797</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
     <function name="aerosim/mach/sub0">
       <description>sub of {'m': 2.8117960641805, 'eps': 1.2477894999516983, 'h1': 7.69094191399703e-05, 'h2': 0.00012889178120588092, 'xi': 11.999999772371797}</description>
       <sqrt>
@@ -391,18 +403,11 @@
                 <value>1.0</value>
                 <product>
                   <value>7.69094191399703e-05</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>0.00012889178120588092</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -413,22 +418,34 @@
               <value>2.8117960641805</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999772371797</value>
-                </pow>
+                <property>aerosim/mach/pow0</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999772371797</value>
-                </pow>
+                <property>aerosim/mach/pow0</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
+    </function>
+    <function name="aerosim/mach/pow1">
+      <description>pow of {'y': 0.0017213128029354885}</description>
+      <exp>
+        <product>
+          <value>0.0017213128029354885</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow2">
+      <description>pow of {'y': 1.831298841199545}</description>
+      <exp>
+        <product>
+          <value>1.831298841199545</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
     <function name="aerosim/mach/sup0">
       <description>sup of {'g1': -1.1803349654569408, 'y1': 0.0017213128029354885, 'g2': 4.999983277531353, 'y2': 1.831298841199545}</description>
@@ -437,20 +454,14 @@
           <value>1.0</value>
           <product>
             <value>-1.1803349654569408</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.0017213128029354885</value>
-            </pow>
+            <property>aerosim/mach/pow1</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>4.999983277531353</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>1.831298841199545</value>
-            </pow>
+            <property>aerosim/mach/pow2</property>
           </product>
         </sum>
       </quotient>
@@ -487,6 +498,15 @@
         <property>aerosim/mach/hsub1</property>
       </product>
     </function>
+    <function name="aerosim/mach/pow3">
+      <description>pow of {'y': 4.052519125054479}</description>
+      <exp>
+        <product>
+          <value>4.052519125054479</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
     <function name="aerosim/mach/sub1">
       <description>sub of {'m': 4.94827112066806, 'eps': 0.06722512126126472, 'h1': 2.587429972602241e-05, 'h2': 0.002586756906604419, 'xi': 4.052519125054479}</description>
       <sqrt>
@@ -499,18 +519,11 @@
                 <value>1.0</value>
                 <product>
                   <value>2.587429972602241e-05</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>0.002586756906604419</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -521,22 +534,34 @@
               <value>4.94827112066806</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>4.052519125054479</value>
-                </pow>
+                <property>aerosim/mach/pow3</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>4.052519125054479</value>
-                </pow>
+                <property>aerosim/mach/pow3</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
+    </function>
+    <function name="aerosim/mach/pow4">
+      <description>pow of {'y': 0.792354348528272}</description>
+      <exp>
+        <product>
+          <value>0.792354348528272</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow5">
+      <description>pow of {'y': 5.978680638788574}</description>
+      <exp>
+        <product>
+          <value>5.978680638788574</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
     <function name="aerosim/mach/sup1">
       <description>sup of {'g1': -1.8086070515017254, 'y1': 0.792354348528272, 'g2': 2.5753365087202225, 'y2': 5.978680638788574}</description>
@@ -545,20 +570,14 @@
           <value>1.0</value>
           <product>
             <value>-1.8086070515017254</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.792354348528272</value>
-            </pow>
+            <property>aerosim/mach/pow4</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>2.5753365087202225</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.978680638788574</value>
-            </pow>
+            <property>aerosim/mach/pow5</property>
           </product>
         </sum>
       </quotient>
@@ -595,6 +614,15 @@
         <property>aerosim/mach/hsub2</property>
       </product>
     </function>
+    <function name="aerosim/mach/pow6">
+      <description>pow of {'y': 9.464848726880266}</description>
+      <exp>
+        <product>
+          <value>9.464848726880266</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
     <function name="aerosim/mach/sub2">
       <description>sub of {'m': 0.9480330275767787, 'eps': 3.341188287129708, 'h1': 2.4167505710128725, 'h2': 2.722667189042433, 'xi': 9.464848726880266}</description>
       <sqrt>
@@ -607,18 +635,11 @@
                 <value>1.0</value>
                 <product>
                   <value>2.4167505710128725</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>2.722667189042433</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -629,22 +650,34 @@
               <value>0.9480330275767787</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>9.464848726880266</value>
-                </pow>
+                <property>aerosim/mach/pow6</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>9.464848726880266</value>
-                </pow>
+                <property>aerosim/mach/pow6</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
+    </function>
+    <function name="aerosim/mach/pow7">
+      <description>pow of {'y': 0.0004306546318739908}</description>
+      <exp>
+        <product>
+          <value>0.0004306546318739908</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow8">
+      <description>pow of {'y': 0.8871282508489636}</description>
+      <exp>
+        <product>
+          <value>0.8871282508489636</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
     <function name="aerosim/mach/sup2">
       <description>sup of {'g1': 1.0272204609472149, 'y1': 0.0004306546318739908, 'g2': 4.160903037722971, 'y2': 0.8871282508489636}</description>
@@ -653,20 +686,14 @@
           <value>1.0</value>
           <product>
             <value>1.0272204609472149</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.0004306546318739908</value>
-            </pow>
+            <property>aerosim/mach/pow7</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>4.160903037722971</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.8871282508489636</value>
-            </pow>
+            <property>aerosim/mach/pow8</property>
           </product>
         </sum>
       </quotient>
@@ -703,6 +730,15 @@
         <property>aerosim/mach/hsub3</property>
       </product>
     </function>
+    <function name="aerosim/mach/pow9">
+      <description>pow of {'y': 10.741646995870424}</description>
+      <exp>
+        <product>
+          <value>10.741646995870424</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
     <function name="aerosim/mach/sub3">
       <description>sub of {'m': 0.6684612096637218, 'eps': 3.8719001606668657, 'h1': 0.0, 'h2': 0.0, 'xi': 10.741646995870424}</description>
       <sqrt>
@@ -711,24 +747,7 @@
             <value>3.8719001606668657</value>
             <product>
               <value>0.6684612096637218</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -737,22 +756,25 @@
               <value>0.6684612096637218</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>10.741646995870424</value>
-                </pow>
+                <property>aerosim/mach/pow9</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>10.741646995870424</value>
-                </pow>
+                <property>aerosim/mach/pow9</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
+    </function>
+    <function name="aerosim/mach/pow10">
+      <description>pow of {'y': 0.823729814653164}</description>
+      <exp>
+        <product>
+          <value>0.823729814653164</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
     <function name="aerosim/mach/sup3">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.6866980194879118, 'y2': 0.823729814653164}</description>
@@ -768,10 +790,583 @@
           <value>1.0</value>
           <product>
             <value>1.6866980194879118</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.823729814653164</value>
-            </pow>
+            <property>aerosim/mach/pow10</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow11">
+      <description>pow of {'y': 1.3448435606733125}</description>
+      <exp>
+        <product>
+          <value>1.3448435606733125</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub4">
+      <description>sub of {'m': 1.846034550581007e-08, 'eps': 9.950215674813414, 'h1': 0.0, 'h2': 0.0, 'xi': 1.3448435606733125}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>9.950215674813414</value>
+            <product>
+              <value>1.846034550581007e-08</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>9.950215674813414</value>
+            <product>
+              <value>1.846034550581007e-08</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow11</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow11</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow12">
+      <description>pow of {'y': 0.8548278632207323}</description>
+      <exp>
+        <product>
+          <value>0.8548278632207323</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup4">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 8.659539751348823e-09, 'y2': 0.8548278632207323}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>8.659539751348823e-09</value>
+            <property>aerosim/mach/pow12</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow13">
+      <description>pow of {'y': 0.859367416085929}</description>
+      <exp>
+        <product>
+          <value>0.859367416085929</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub5">
+      <description>sub of {'m': 2.9711408288782076e-11, 'eps': 7.967909769758995, 'h1': 0.0, 'h2': 0.0, 'xi': 0.859367416085929}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>7.967909769758995</value>
+            <product>
+              <value>2.9711408288782076e-11</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>7.967909769758995</value>
+            <product>
+              <value>2.9711408288782076e-11</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow13</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow13</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow14">
+      <description>pow of {'y': 1.74634994589067}</description>
+      <exp>
+        <product>
+          <value>1.74634994589067</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup5">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.31531022704362177, 'y2': 1.74634994589067}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.31531022704362177</value>
+            <property>aerosim/mach/pow14</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow15">
+      <description>pow of {'y': 9.091628031752215}</description>
+      <exp>
+        <product>
+          <value>9.091628031752215</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub6">
+      <description>sub of {'m': 2.178080618562755e-10, 'eps': 5.750345691686712, 'h1': 0.0, 'h2': 0.0, 'xi': 9.091628031752215}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>5.750345691686712</value>
+            <product>
+              <value>2.178080618562755e-10</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>5.750345691686712</value>
+            <product>
+              <value>2.178080618562755e-10</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow15</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow15</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow16">
+      <description>pow of {'y': 0.7841873022373856}</description>
+      <exp>
+        <product>
+          <value>0.7841873022373856</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup6">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 6.553270651411673e-10, 'y2': 0.7841873022373856}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>6.553270651411673e-10</value>
+            <property>aerosim/mach/pow16</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow17">
+      <description>pow of {'y': 0.5000579540031997}</description>
+      <exp>
+        <product>
+          <value>0.5000579540031997</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub7">
+      <description>sub of {'m': 4.6819168127544884e-15, 'eps': 5.723393234601734, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000579540031997}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>5.723393234601734</value>
+            <product>
+              <value>4.6819168127544884e-15</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>5.723393234601734</value>
+            <product>
+              <value>4.6819168127544884e-15</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow17</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow17</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow18">
+      <description>pow of {'y': 4.437640127295713}</description>
+      <exp>
+        <product>
+          <value>4.437640127295713</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup7">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.697507522316589e-10, 'y2': 4.437640127295713}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>4.697507522316589e-10</value>
+            <property>aerosim/mach/pow18</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow19">
+      <description>pow of {'y': 1.418639457420519}</description>
+      <exp>
+        <product>
+          <value>1.418639457420519</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub8">
+      <description>sub of {'m': 0.0002311072640310731, 'eps': 6.967339307286415, 'h1': 0.0, 'h2': 0.0, 'xi': 1.418639457420519}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.967339307286415</value>
+            <product>
+              <value>0.0002311072640310731</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>6.967339307286415</value>
+            <product>
+              <value>0.0002311072640310731</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow19</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow19</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow20">
+      <description>pow of {'y': 0.0012970983217951734}</description>
+      <exp>
+        <product>
+          <value>0.0012970983217951734</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup8">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.5951284686548762e-06, 'y2': 0.0012970983217951734}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>1.5951284686548762e-06</value>
+            <property>aerosim/mach/pow20</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow21">
+      <description>pow of {'y': 6.3135824114828525}</description>
+      <exp>
+        <product>
+          <value>6.3135824114828525</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub9">
+      <description>sub of {'m': 0.9785575645200784, 'eps': 1.8292783361187905, 'h1': 0.0, 'h2': 0.0, 'xi': 6.3135824114828525}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.8292783361187905</value>
+            <product>
+              <value>0.9785575645200784</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>1.8292783361187905</value>
+            <product>
+              <value>0.9785575645200784</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow21</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow21</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow22">
+      <description>pow of {'y': 5.999999999999999}</description>
+      <exp>
+        <product>
+          <value>5.999999999999999</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup9">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.019739434218627, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.019739434218627</value>
+            <property>aerosim/mach/pow22</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow23">
+      <description>pow of {'y': 0.5000000000000001}</description>
+      <exp>
+        <product>
+          <value>0.5000000000000001</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub10">
+      <description>sub of {'m': 1.3671055529829237, 'eps': 1.143368155109957, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000000000000001}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>1.143368155109957</value>
+            <product>
+              <value>1.3671055529829237</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>1.143368155109957</value>
+            <product>
+              <value>1.3671055529829237</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow23</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow23</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow24">
+      <description>pow of {'y': 5.997754007930912}</description>
+      <exp>
+        <product>
+          <value>5.997754007930912</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup10">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 5.8460233738890125e-33, 'y2': 5.997754007930912}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>5.8460233738890125e-33</value>
+            <property>aerosim/mach/pow24</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow25">
+      <description>pow of {'y': 0.7912080992997088}</description>
+      <exp>
+        <product>
+          <value>0.7912080992997088</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub11">
+      <description>sub of {'m': 3.392501470643117e-11, 'eps': 6.946736681453596, 'h1': 0.0, 'h2': 0.0, 'xi': 0.7912080992997088}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>6.946736681453596</value>
+            <product>
+              <value>3.392501470643117e-11</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>6.946736681453596</value>
+            <product>
+              <value>3.392501470643117e-11</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow25</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow25</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/pow26">
+      <description>pow of {'y': 0.17152511228136524}</description>
+      <exp>
+        <product>
+          <value>0.17152511228136524</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup11">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 5.465679843500992e-11, 'y2': 0.17152511228136524}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>5.465679843500992e-11</value>
+            <property>aerosim/mach/pow26</property>
+          </product>
+        </sum>
+      </quotient>
+    </function>
+    <function name="aerosim/mach/pow27">
+      <description>pow of {'y': 5.693613493468727}</description>
+      <exp>
+        <product>
+          <value>5.693613493468727</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub12">
+      <description>sub of {'m': 1.380992740827101, 'eps': 2.7062882163430007, 'h1': 0.0, 'h2': 0.0, 'xi': 5.693613493468727}</description>
+      <sqrt>
+        <quotient>
+          <sum>
+            <value>2.7062882163430007</value>
+            <product>
+              <value>1.380992740827101</value>
+              <value>1.0</value>
+            </product>
+          </sum>
+          <sum>
+            <value>2.7062882163430007</value>
+            <product>
+              <value>1.380992740827101</value>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow27</property>
+              </difference>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/pow27</property>
+              </difference>
+            </product>
+          </sum>
+        </quotient>
+      </sqrt>
+    </function>
+    <function name="aerosim/mach/sup12">
+      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04256854943061394, 'y2': 5.999999999999999}</description>
+      <quotient>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.0</value>
+            <property>velocities/mach</property>
+          </product>
+        </sum>
+        <sum>
+          <value>1.0</value>
+          <product>
+            <value>0.04256854943061394</value>
+            <property>aerosim/mach/pow22</property>
           </product>
         </sum>
       </quotient>
@@ -808,810 +1403,16 @@
         <property>aerosim/mach/hsub4</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub4">
-      <description>sub of {'m': 1.846034550581007e-08, 'eps': 9.950215674813414, 'h1': 0.0, 'h2': 0.0, 'xi': 1.3448435606733125}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>9.950215674813414</value>
-            <product>
-              <value>1.846034550581007e-08</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>9.950215674813414</value>
-            <product>
-              <value>1.846034550581007e-08</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>1.3448435606733125</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>1.3448435606733125</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup4">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 8.659539751348823e-09, 'y2': 0.8548278632207323}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>8.659539751348823e-09</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.8548278632207323</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub5">
-      <description>sub of {'m': 2.9711408288782076e-11, 'eps': 7.967909769758995, 'h1': 0.0, 'h2': 0.0, 'xi': 0.859367416085929}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>7.967909769758995</value>
-            <product>
-              <value>2.9711408288782076e-11</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>7.967909769758995</value>
-            <product>
-              <value>2.9711408288782076e-11</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.859367416085929</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.859367416085929</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup5">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.31531022704362177, 'y2': 1.74634994589067}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.31531022704362177</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>1.74634994589067</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub6">
-      <description>sub of {'m': 2.178080618562755e-10, 'eps': 5.750345691686712, 'h1': 0.0, 'h2': 0.0, 'xi': 9.091628031752215}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>5.750345691686712</value>
-            <product>
-              <value>2.178080618562755e-10</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>5.750345691686712</value>
-            <product>
-              <value>2.178080618562755e-10</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>9.091628031752215</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>9.091628031752215</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup6">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 6.553270651411673e-10, 'y2': 0.7841873022373856}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>6.553270651411673e-10</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.7841873022373856</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub7">
-      <description>sub of {'m': 4.6819168127544884e-15, 'eps': 5.723393234601734, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000579540031997}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>5.723393234601734</value>
-            <product>
-              <value>4.6819168127544884e-15</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>5.723393234601734</value>
-            <product>
-              <value>4.6819168127544884e-15</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000579540031997</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000579540031997</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup7">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.697507522316589e-10, 'y2': 4.437640127295713}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>4.697507522316589e-10</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>4.437640127295713</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub8">
-      <description>sub of {'m': 0.0002311072640310731, 'eps': 6.967339307286415, 'h1': 0.0, 'h2': 0.0, 'xi': 1.418639457420519}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>6.967339307286415</value>
-            <product>
-              <value>0.0002311072640310731</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>6.967339307286415</value>
-            <product>
-              <value>0.0002311072640310731</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>1.418639457420519</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>1.418639457420519</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup8">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.5951284686548762e-06, 'y2': 0.0012970983217951734}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>1.5951284686548762e-06</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.0012970983217951734</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub9">
-      <description>sub of {'m': 0.9785575645200784, 'eps': 1.8292783361187905, 'h1': 0.0, 'h2': 0.0, 'xi': 6.3135824114828525}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>1.8292783361187905</value>
-            <product>
-              <value>0.9785575645200784</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>1.8292783361187905</value>
-            <product>
-              <value>0.9785575645200784</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.3135824114828525</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.3135824114828525</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup9">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.019739434218627, 'y2': 5.999999999999999}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.019739434218627</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub10">
-      <description>sub of {'m': 1.3671055529829237, 'eps': 1.143368155109957, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000000000000001}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>1.143368155109957</value>
-            <product>
-              <value>1.3671055529829237</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>1.143368155109957</value>
-            <product>
-              <value>1.3671055529829237</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000000000000001</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000000000000001</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup10">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 5.8460233738890125e-33, 'y2': 5.997754007930912}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>5.8460233738890125e-33</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.997754007930912</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub11">
-      <description>sub of {'m': 3.392501470643117e-11, 'eps': 6.946736681453596, 'h1': 0.0, 'h2': 0.0, 'xi': 0.7912080992997088}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>6.946736681453596</value>
-            <product>
-              <value>3.392501470643117e-11</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>6.946736681453596</value>
-            <product>
-              <value>3.392501470643117e-11</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.7912080992997088</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.7912080992997088</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup11">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 5.465679843500992e-11, 'y2': 0.17152511228136524}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>5.465679843500992e-11</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.17152511228136524</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub12">
-      <description>sub of {'m': 2.9679787683703514, 'eps': 0.4160603336282722, 'h1': 0.0, 'h2': 0.0, 'xi': 4.816053675251113}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>0.4160603336282722</value>
-            <product>
-              <value>2.9679787683703514</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>0.4160603336282722</value>
-            <product>
-              <value>2.9679787683703514</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>4.816053675251113</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>4.816053675251113</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup12">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.932888558479822, 'y2': 4.168474538466865}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>3.932888558479822</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>4.168474538466865</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
+    <function name="aerosim/mach/pow28">
+      <description>pow of {'y': 6.441579660260648}</description>
+      <exp>
+        <product>
+          <value>6.441579660260648</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
     <function name="aerosim/mach/sub13">
-      <description>sub of {'m': 3.077582891722142, 'eps': 0.42816704472439326, 'h1': 0.0, 'h2': 0.0, 'xi': 3.59352829852568}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>0.42816704472439326</value>
-            <product>
-              <value>3.077582891722142</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>0.42816704472439326</value>
-            <product>
-              <value>3.077582891722142</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>3.59352829852568</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>3.59352829852568</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup13">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.6258216708341514e-11, 'y2': 1.023159544537719}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>4.6258216708341514e-11</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>1.023159544537719</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub14">
-      <description>sub of {'m': 1.380992740827101, 'eps': 2.7062882163430007, 'h1': 0.0, 'h2': 0.0, 'xi': 5.693613493468727}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>2.7062882163430007</value>
-            <product>
-              <value>1.380992740827101</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>2.7062882163430007</value>
-            <product>
-              <value>1.380992740827101</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.693613493468727</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.693613493468727</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup14">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04256854943061394, 'y2': 5.999999999999999}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.04256854943061394</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub15">
       <description>sub of {'m': 3.7744924778712075, 'eps': 0.005000000000000001, 'h1': 0.0, 'h2': 0.0, 'xi': 6.441579660260648}</description>
       <sqrt>
         <quotient>
@@ -1619,24 +1420,7 @@
             <value>0.005000000000000001</value>
             <product>
               <value>3.7744924778712075</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -1645,24 +1429,27 @@
               <value>3.7744924778712075</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.441579660260648</value>
-                </pow>
+                <property>aerosim/mach/pow28</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.441579660260648</value>
-                </pow>
+                <property>aerosim/mach/pow28</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup15">
+    <function name="aerosim/mach/pow29">
+      <description>pow of {'y': 5.718743256866407}</description>
+      <exp>
+        <product>
+          <value>5.718743256866407</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup13">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.57010984792395, 'y2': 5.718743256866407}</description>
       <quotient>
         <sum>
@@ -1676,15 +1463,21 @@
           <value>1.0</value>
           <product>
             <value>3.57010984792395</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.718743256866407</value>
-            </pow>
+            <property>aerosim/mach/pow29</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub16">
+    <function name="aerosim/mach/pow30">
+      <description>pow of {'y': 6.3347914951414905}</description>
+      <exp>
+        <product>
+          <value>6.3347914951414905</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub14">
       <description>sub of {'m': 0.2641054397307058, 'eps': 3.5007677256629584, 'h1': 0.0, 'h2': 0.0, 'xi': 6.3347914951414905}</description>
       <sqrt>
         <quotient>
@@ -1692,24 +1485,7 @@
             <value>3.5007677256629584</value>
             <product>
               <value>0.2641054397307058</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -1718,24 +1494,27 @@
               <value>0.2641054397307058</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.3347914951414905</value>
-                </pow>
+                <property>aerosim/mach/pow30</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.3347914951414905</value>
-                </pow>
+                <property>aerosim/mach/pow30</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup16">
+    <function name="aerosim/mach/pow31">
+      <description>pow of {'y': 5.942730953901236}</description>
+      <exp>
+        <product>
+          <value>5.942730953901236</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup14">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.683022635874429, 'y2': 5.942730953901236}</description>
       <quotient>
         <sum>
@@ -1749,10 +1528,7 @@
           <value>1.0</value>
           <product>
             <value>3.683022635874429</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.942730953901236</value>
-            </pow>
+            <property>aerosim/mach/pow31</property>
           </product>
         </sum>
       </quotient>
@@ -1789,7 +1565,16 @@
         <property>aerosim/mach/hsub5</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub17">
+    <function name="aerosim/mach/pow32">
+      <description>pow of {'y': 5.532015505579735}</description>
+      <exp>
+        <product>
+          <value>5.532015505579735</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub15">
       <description>sub of {'m': 0.12727567535109663, 'eps': 2.9868828285134557, 'h1': 0.0014578714413836032, 'h2': 0.04883343755033284, 'xi': 5.532015505579735}</description>
       <sqrt>
         <quotient>
@@ -1801,18 +1586,11 @@
                 <value>1.0</value>
                 <product>
                   <value>0.0014578714413836032</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>0.04883343755033284</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -1823,44 +1601,50 @@
               <value>0.12727567535109663</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.532015505579735</value>
-                </pow>
+                <property>aerosim/mach/pow32</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.532015505579735</value>
-                </pow>
+                <property>aerosim/mach/pow32</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup17">
+    <function name="aerosim/mach/pow33">
+      <description>pow of {'y': 0.15937777072158493}</description>
+      <exp>
+        <product>
+          <value>0.15937777072158493</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow34">
+      <description>pow of {'y': 1.2201420891321626}</description>
+      <exp>
+        <product>
+          <value>1.2201420891321626</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup15">
       <description>sup of {'g1': -0.4612268350257285, 'y1': 0.15937777072158493, 'g2': 2.1275200883078775, 'y2': 1.2201420891321626}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
             <value>-0.4612268350257285</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.15937777072158493</value>
-            </pow>
+            <property>aerosim/mach/pow33</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>2.1275200883078775</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>1.2201420891321626</value>
-            </pow>
+            <property>aerosim/mach/pow34</property>
           </product>
         </sum>
       </quotient>
@@ -1897,7 +1681,16 @@
         <property>aerosim/mach/hsub6</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub18">
+    <function name="aerosim/mach/pow35">
+      <description>pow of {'y': 6.667862090926545}</description>
+      <exp>
+        <product>
+          <value>6.667862090926545</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub16">
       <description>sub of {'m': 0.29621949070660414, 'eps': 1.243374019900366, 'h1': 2.3375770528684394, 'h2': 2.9999841544134767, 'xi': 6.667862090926545}</description>
       <sqrt>
         <quotient>
@@ -1909,18 +1702,11 @@
                 <value>1.0</value>
                 <product>
                   <value>2.3375770528684394</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>2.9999841544134767</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -1931,44 +1717,50 @@
               <value>0.29621949070660414</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.667862090926545</value>
-                </pow>
+                <property>aerosim/mach/pow35</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.667862090926545</value>
-                </pow>
+                <property>aerosim/mach/pow35</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup18">
+    <function name="aerosim/mach/pow36">
+      <description>pow of {'y': 3.557085460688586}</description>
+      <exp>
+        <product>
+          <value>3.557085460688586</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow37">
+      <description>pow of {'y': 3.4893553932930343}</description>
+      <exp>
+        <product>
+          <value>3.4893553932930343</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup16">
       <description>sup of {'g1': 0.6656784298735422, 'y1': 3.557085460688586, 'g2': 3.054414527078765, 'y2': 3.4893553932930343}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
             <value>0.6656784298735422</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>3.557085460688586</value>
-            </pow>
+            <property>aerosim/mach/pow36</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>3.054414527078765</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>3.4893553932930343</value>
-            </pow>
+            <property>aerosim/mach/pow37</property>
           </product>
         </sum>
       </quotient>
@@ -2005,7 +1797,16 @@
         <property>aerosim/mach/hsub7</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub19">
+    <function name="aerosim/mach/pow38">
+      <description>pow of {'y': 11.999999999947024}</description>
+      <exp>
+        <product>
+          <value>11.999999999947024</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub17">
       <description>sub of {'m': 4.55202006080403, 'eps': 0.07847032127781585, 'h1': 2.312571840695249e-06, 'h2': 1.3007782682698258e-06, 'xi': 11.999999999947024}</description>
       <sqrt>
         <quotient>
@@ -2017,18 +1818,11 @@
                 <value>1.0</value>
                 <product>
                   <value>2.312571840695249e-06</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>1.3007782682698258e-06</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -2039,49 +1833,64 @@
               <value>4.55202006080403</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999999947024</value>
-                </pow>
+                <property>aerosim/mach/pow38</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999999947024</value>
-                </pow>
+                <property>aerosim/mach/pow38</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup19">
+    <function name="aerosim/mach/pow39">
+      <description>pow of {'y': 0.8430033848743566}</description>
+      <exp>
+        <product>
+          <value>0.8430033848743566</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow40">
+      <description>pow of {'y': 5.999999992215148}</description>
+      <exp>
+        <product>
+          <value>5.999999992215148</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup17">
       <description>sup of {'g1': -0.9351771064722305, 'y1': 0.8430033848743566, 'g2': 2.771610012277791, 'y2': 5.999999992215148}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
             <value>-0.9351771064722305</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.8430033848743566</value>
-            </pow>
+            <property>aerosim/mach/pow39</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>2.771610012277791</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999992215148</value>
-            </pow>
+            <property>aerosim/mach/pow40</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub20">
+    <function name="aerosim/mach/pow41">
+      <description>pow of {'y': 0.500022666241222}</description>
+      <exp>
+        <product>
+          <value>0.500022666241222</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub18">
       <description>sub of {'m': 7.08445136699644e-29, 'eps': 9.260715588439043, 'h1': 0.0, 'h2': 0.0, 'xi': 0.500022666241222}</description>
       <sqrt>
         <quotient>
@@ -2089,24 +1898,7 @@
             <value>9.260715588439043</value>
             <product>
               <value>7.08445136699644e-29</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2115,24 +1907,18 @@
               <value>7.08445136699644e-29</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.500022666241222</value>
-                </pow>
+                <property>aerosim/mach/pow41</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.500022666241222</value>
-                </pow>
+                <property>aerosim/mach/pow41</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup20">
+    <function name="aerosim/mach/sup18">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.06169722427541477, 'y2': 5.999999999999999}</description>
       <quotient>
         <sum>
@@ -2146,15 +1932,12 @@
           <value>1.0</value>
           <product>
             <value>0.06169722427541477</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
+            <property>aerosim/mach/pow22</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sup21">
+    <function name="aerosim/mach/sup19">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.55, 'y2': 2.0}</description>
       <quotient>
         <sum>
@@ -2168,15 +1951,21 @@
           <value>1.0</value>
           <product>
             <value>0.55</value>
-            <product>
-              <property>velocities/mach</property>
-              <property>velocities/mach</property>
-            </product>
+            <property>aerosim/mach/m2_0</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub21">
+    <function name="aerosim/mach/pow42">
+      <description>pow of {'y': 5.819263431704208}</description>
+      <exp>
+        <product>
+          <value>5.819263431704208</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub19">
       <description>sub of {'m': 1.071932743191052, 'eps': 2.0843822506773426, 'h1': 0.0, 'h2': 0.0, 'xi': 5.819263431704208}</description>
       <sqrt>
         <quotient>
@@ -2184,24 +1973,7 @@
             <value>2.0843822506773426</value>
             <product>
               <value>1.071932743191052</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2210,24 +1982,27 @@
               <value>1.071932743191052</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.819263431704208</value>
-                </pow>
+                <property>aerosim/mach/pow42</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.819263431704208</value>
-                </pow>
+                <property>aerosim/mach/pow42</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup22">
+    <function name="aerosim/mach/pow43">
+      <description>pow of {'y': 5.999999999654714}</description>
+      <exp>
+        <product>
+          <value>5.999999999654714</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup20">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04214991835457349, 'y2': 5.999999999654714}</description>
       <quotient>
         <sum>
@@ -2241,15 +2016,21 @@
           <value>1.0</value>
           <product>
             <value>0.04214991835457349</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999654714</value>
-            </pow>
+            <property>aerosim/mach/pow43</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub22">
+    <function name="aerosim/mach/pow44">
+      <description>pow of {'y': 5.997024170047017}</description>
+      <exp>
+        <product>
+          <value>5.997024170047017</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub20">
       <description>sub of {'m': 1.2732322559928915, 'eps': 2.9786457434786544, 'h1': 0.0, 'h2': 0.0, 'xi': 5.997024170047017}</description>
       <sqrt>
         <quotient>
@@ -2257,24 +2038,7 @@
             <value>2.9786457434786544</value>
             <product>
               <value>1.2732322559928915</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2283,24 +2047,27 @@
               <value>1.2732322559928915</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.997024170047017</value>
-                </pow>
+                <property>aerosim/mach/pow44</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.997024170047017</value>
-                </pow>
+                <property>aerosim/mach/pow44</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup23">
+    <function name="aerosim/mach/pow45">
+      <description>pow of {'y': 1.2623857312357158}</description>
+      <exp>
+        <product>
+          <value>1.2623857312357158</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup21">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.5036241066724896, 'y2': 1.2623857312357158}</description>
       <quotient>
         <sum>
@@ -2314,15 +2081,21 @@
           <value>1.0</value>
           <product>
             <value>1.5036241066724896</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>1.2623857312357158</value>
-            </pow>
+            <property>aerosim/mach/pow45</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub23">
+    <function name="aerosim/mach/pow46">
+      <description>pow of {'y': 11.999885238086101}</description>
+      <exp>
+        <product>
+          <value>11.999885238086101</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub21">
       <description>sub of {'m': 0.26908941743434234, 'eps': 6.2044875906844785, 'h1': 0.0, 'h2': 0.0, 'xi': 11.999885238086101}</description>
       <sqrt>
         <quotient>
@@ -2330,24 +2103,7 @@
             <value>6.2044875906844785</value>
             <product>
               <value>0.26908941743434234</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2356,24 +2112,27 @@
               <value>0.26908941743434234</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999885238086101</value>
-                </pow>
+                <property>aerosim/mach/pow46</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999885238086101</value>
-                </pow>
+                <property>aerosim/mach/pow46</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup24">
+    <function name="aerosim/mach/pow47">
+      <description>pow of {'y': 5.3724777581073955}</description>
+      <exp>
+        <product>
+          <value>5.3724777581073955</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup22">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 2.9920715964714186, 'y2': 5.3724777581073955}</description>
       <quotient>
         <sum>
@@ -2387,15 +2146,21 @@
           <value>1.0</value>
           <product>
             <value>2.9920715964714186</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.3724777581073955</value>
-            </pow>
+            <property>aerosim/mach/pow47</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub24">
+    <function name="aerosim/mach/pow48">
+      <description>pow of {'y': 0.5023280165418191}</description>
+      <exp>
+        <product>
+          <value>0.5023280165418191</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub22">
       <description>sub of {'m': 1.2749679738264535e-13, 'eps': 9.988322294389796, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5023280165418191}</description>
       <sqrt>
         <quotient>
@@ -2403,24 +2168,7 @@
             <value>9.988322294389796</value>
             <product>
               <value>1.2749679738264535e-13</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2429,24 +2177,27 @@
               <value>1.2749679738264535e-13</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5023280165418191</value>
-                </pow>
+                <property>aerosim/mach/pow48</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5023280165418191</value>
-                </pow>
+                <property>aerosim/mach/pow48</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup25">
+    <function name="aerosim/mach/pow49">
+      <description>pow of {'y': 0.0011686338460777602}</description>
+      <exp>
+        <product>
+          <value>0.0011686338460777602</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup23">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.8217721878572603e-23, 'y2': 0.0011686338460777602}</description>
       <quotient>
         <sum>
@@ -2460,88 +2211,21 @@
           <value>1.0</value>
           <product>
             <value>1.8217721878572603e-23</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.0011686338460777602</value>
-            </pow>
+            <property>aerosim/mach/pow49</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub25">
-      <description>sub of {'m': 3.594992996806456, 'eps': 2.4986177884015834, 'h1': 0.0, 'h2': 0.0, 'xi': 2.916379680685229}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>2.4986177884015834</value>
-            <product>
-              <value>3.594992996806456</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>2.4986177884015834</value>
-            <product>
-              <value>3.594992996806456</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.916379680685229</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.916379680685229</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
+    <function name="aerosim/mach/pow50">
+      <description>pow of {'y': 6.324420833161967}</description>
+      <exp>
+        <product>
+          <value>6.324420833161967</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
-    <function name="aerosim/mach/sup26">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.8273453201123881, 'y2': 2.5619550890583858}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>1.8273453201123881</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>2.5619550890583858</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub26">
+    <function name="aerosim/mach/sub23">
       <description>sub of {'m': 1.0008948583046766, 'eps': 1.8741557102686197, 'h1': 0.0, 'h2': 0.0, 'xi': 6.324420833161967}</description>
       <sqrt>
         <quotient>
@@ -2549,24 +2233,7 @@
             <value>1.8741557102686197</value>
             <product>
               <value>1.0008948583046766</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2575,24 +2242,18 @@
               <value>1.0008948583046766</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.324420833161967</value>
-                </pow>
+                <property>aerosim/mach/pow50</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.324420833161967</value>
-                </pow>
+                <property>aerosim/mach/pow50</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup27">
+    <function name="aerosim/mach/sup24">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.019746500614526468, 'y2': 5.999999999999999}</description>
       <quotient>
         <sum>
@@ -2606,15 +2267,12 @@
           <value>1.0</value>
           <product>
             <value>0.019746500614526468</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
+            <property>aerosim/mach/pow22</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub27">
+    <function name="aerosim/mach/sub24">
       <description>sub of {'m': 0.897862182277834, 'eps': 2.3254690739602903, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000000000000001}</description>
       <sqrt>
         <quotient>
@@ -2622,24 +2280,7 @@
             <value>2.3254690739602903</value>
             <product>
               <value>0.897862182277834</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2648,24 +2289,27 @@
               <value>0.897862182277834</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000000000000001</value>
-                </pow>
+                <property>aerosim/mach/pow23</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000000000000001</value>
-                </pow>
+                <property>aerosim/mach/pow23</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup28">
+    <function name="aerosim/mach/pow51">
+      <description>pow of {'y': 5.923094289356147}</description>
+      <exp>
+        <product>
+          <value>5.923094289356147</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup25">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.127718194845435e-34, 'y2': 5.923094289356147}</description>
       <quotient>
         <sum>
@@ -2679,15 +2323,21 @@
           <value>1.0</value>
           <product>
             <value>3.127718194845435e-34</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.923094289356147</value>
-            </pow>
+            <property>aerosim/mach/pow51</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub28">
+    <function name="aerosim/mach/pow52">
+      <description>pow of {'y': 5.849576928810436}</description>
+      <exp>
+        <product>
+          <value>5.849576928810436</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub25">
       <description>sub of {'m': 1.4446033685804747, 'eps': 2.7282978529570894, 'h1': 0.0, 'h2': 0.0, 'xi': 5.849576928810436}</description>
       <sqrt>
         <quotient>
@@ -2695,24 +2345,7 @@
             <value>2.7282978529570894</value>
             <product>
               <value>1.4446033685804747</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2721,24 +2354,18 @@
               <value>1.4446033685804747</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.849576928810436</value>
-                </pow>
+                <property>aerosim/mach/pow52</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.849576928810436</value>
-                </pow>
+                <property>aerosim/mach/pow52</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup29">
+    <function name="aerosim/mach/sup26">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.047863342653496226, 'y2': 5.999999999999999}</description>
       <quotient>
         <sum>
@@ -2752,15 +2379,21 @@
           <value>1.0</value>
           <product>
             <value>0.047863342653496226</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
+            <property>aerosim/mach/pow22</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub29">
+    <function name="aerosim/mach/pow53">
+      <description>pow of {'y': 5.829575799722297}</description>
+      <exp>
+        <product>
+          <value>5.829575799722297</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub26">
       <description>sub of {'m': 0.7200034639516458, 'eps': 1.5750756446338916, 'h1': 0.0, 'h2': 0.0, 'xi': 5.829575799722297}</description>
       <sqrt>
         <quotient>
@@ -2768,24 +2401,7 @@
             <value>1.5750756446338916</value>
             <product>
               <value>0.7200034639516458</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2794,24 +2410,27 @@
               <value>0.7200034639516458</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.829575799722297</value>
-                </pow>
+                <property>aerosim/mach/pow53</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.829575799722297</value>
-                </pow>
+                <property>aerosim/mach/pow53</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup30">
+    <function name="aerosim/mach/pow54">
+      <description>pow of {'y': 0.9222448914439249}</description>
+      <exp>
+        <product>
+          <value>0.9222448914439249</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup27">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.9477676313948575, 'y2': 0.9222448914439249}</description>
       <quotient>
         <sum>
@@ -2825,15 +2444,21 @@
           <value>1.0</value>
           <product>
             <value>1.9477676313948575</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.9222448914439249</value>
-            </pow>
+            <property>aerosim/mach/pow54</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub30">
+    <function name="aerosim/mach/pow55">
+      <description>pow of {'y': 11.999999999999998}</description>
+      <exp>
+        <product>
+          <value>11.999999999999998</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub27">
       <description>sub of {'m': 0.36325733135933513, 'eps': 7.7906062163949015, 'h1': 0.0, 'h2': 0.0, 'xi': 11.999999999999998}</description>
       <sqrt>
         <quotient>
@@ -2841,24 +2466,7 @@
             <value>7.7906062163949015</value>
             <product>
               <value>0.36325733135933513</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2867,24 +2475,27 @@
               <value>0.36325733135933513</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999999999998</value>
-                </pow>
+                <property>aerosim/mach/pow55</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999999999998</value>
-                </pow>
+                <property>aerosim/mach/pow55</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup31">
+    <function name="aerosim/mach/pow56">
+      <description>pow of {'y': 2.2758332106089587}</description>
+      <exp>
+        <product>
+          <value>2.2758332106089587</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup28">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.4851056083221446, 'y2': 2.2758332106089587}</description>
       <quotient>
         <sum>
@@ -2898,15 +2509,21 @@
           <value>1.0</value>
           <product>
             <value>3.4851056083221446</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>2.2758332106089587</value>
-            </pow>
+            <property>aerosim/mach/pow56</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub31">
+    <function name="aerosim/mach/pow57">
+      <description>pow of {'y': 1.6970910964144656}</description>
+      <exp>
+        <product>
+          <value>1.6970910964144656</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub28">
       <description>sub of {'m': 0.00037546604876748444, 'eps': 5.514028793094845, 'h1': 0.0, 'h2': 0.0, 'xi': 1.6970910964144656}</description>
       <sqrt>
         <quotient>
@@ -2914,24 +2531,7 @@
             <value>5.514028793094845</value>
             <product>
               <value>0.00037546604876748444</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -2940,24 +2540,27 @@
               <value>0.00037546604876748444</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>1.6970910964144656</value>
-                </pow>
+                <property>aerosim/mach/pow57</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>1.6970910964144656</value>
-                </pow>
+                <property>aerosim/mach/pow57</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup32">
+    <function name="aerosim/mach/pow58">
+      <description>pow of {'y': 0.0021320749147730506}</description>
+      <exp>
+        <product>
+          <value>0.0021320749147730506</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup29">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.00058261988592421, 'y2': 0.0021320749147730506}</description>
       <quotient>
         <sum>
@@ -2971,156 +2574,7 @@
           <value>1.0</value>
           <product>
             <value>0.00058261988592421</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.0021320749147730506</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub32">
-      <description>sub of {'m': 1.8078448575382149, 'eps': 0.44451228861226216, 'h1': 0.0, 'h2': 0.0, 'xi': 2.208656103324641}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>0.44451228861226216</value>
-            <product>
-              <value>1.8078448575382149</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>0.44451228861226216</value>
-            <product>
-              <value>1.8078448575382149</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.208656103324641</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.208656103324641</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup33">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 1.2527967641611781e-05, 'y2': 0.39794853362011995}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>1.2527967641611781e-05</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.39794853362011995</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub33">
-      <description>sub of {'m': 1.6561883282195837, 'eps': 0.656780542662051, 'h1': 0.0, 'h2': 0.0, 'xi': 2.453930505299997}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>0.656780542662051</value>
-            <product>
-              <value>1.6561883282195837</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>0.656780542662051</value>
-            <product>
-              <value>1.6561883282195837</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.453930505299997</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.453930505299997</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup34">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.0025630522416139564, 'y2': 0.6827178607967924}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0025630522416139564</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.6827178607967924</value>
-            </pow>
+            <property>aerosim/mach/pow58</property>
           </product>
         </sum>
       </quotient>
@@ -3157,7 +2611,16 @@
         <property>aerosim/mach/hsub8</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub34">
+    <function name="aerosim/mach/pow59">
+      <description>pow of {'y': 0.5045315158716156}</description>
+      <exp>
+        <product>
+          <value>0.5045315158716156</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub29">
       <description>sub of {'m': 0.0002547986252337225, 'eps': 3.838949517660713, 'h1': 0.09222894163737425, 'h2': 0.11347496795150487, 'xi': 0.5045315158716156}</description>
       <sqrt>
         <quotient>
@@ -3169,18 +2632,11 @@
                 <value>1.0</value>
                 <product>
                   <value>0.09222894163737425</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>0.11347496795150487</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -3191,44 +2647,50 @@
               <value>0.0002547986252337225</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5045315158716156</value>
-                </pow>
+                <property>aerosim/mach/pow59</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5045315158716156</value>
-                </pow>
+                <property>aerosim/mach/pow59</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup35">
+    <function name="aerosim/mach/pow60">
+      <description>pow of {'y': 0.46333300488457}</description>
+      <exp>
+        <product>
+          <value>0.46333300488457</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow61">
+      <description>pow of {'y': 0.00014329175558536758}</description>
+      <exp>
+        <product>
+          <value>0.00014329175558536758</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup30">
       <description>sup of {'g1': 1.1239120243255312, 'y1': 0.46333300488457, 'g2': 1.2658221243140593, 'y2': 0.00014329175558536758}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
             <value>1.1239120243255312</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.46333300488457</value>
-            </pow>
+            <property>aerosim/mach/pow60</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>1.2658221243140593</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.00014329175558536758</value>
-            </pow>
+            <property>aerosim/mach/pow61</property>
           </product>
         </sum>
       </quotient>
@@ -3265,7 +2727,16 @@
         <property>aerosim/mach/hsub9</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub35">
+    <function name="aerosim/mach/pow62">
+      <description>pow of {'y': 2.7513945739120684}</description>
+      <exp>
+        <product>
+          <value>2.7513945739120684</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub30">
       <description>sub of {'m': 0.5153249827470325, 'eps': 0.5187731009191181, 'h1': 0.0030994592761050504, 'h2': 0.14750837644072137, 'xi': 2.7513945739120684}</description>
       <sqrt>
         <quotient>
@@ -3277,18 +2748,11 @@
                 <value>1.0</value>
                 <product>
                   <value>0.0030994592761050504</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>0.14750837644072137</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -3299,44 +2763,50 @@
               <value>0.5153249827470325</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.7513945739120684</value>
-                </pow>
+                <property>aerosim/mach/pow62</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>2.7513945739120684</value>
-                </pow>
+                <property>aerosim/mach/pow62</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup36">
+    <function name="aerosim/mach/pow63">
+      <description>pow of {'y': 0.0004411127993229144}</description>
+      <exp>
+        <product>
+          <value>0.0004411127993229144</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow64">
+      <description>pow of {'y': 2.0352290287710986}</description>
+      <exp>
+        <product>
+          <value>2.0352290287710986</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup31">
       <description>sup of {'g1': 0.6711085288608043, 'y1': 0.0004411127993229144, 'g2': 0.37336201842039707, 'y2': 2.0352290287710986}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
             <value>0.6711085288608043</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.0004411127993229144</value>
-            </pow>
+            <property>aerosim/mach/pow63</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>0.37336201842039707</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>2.0352290287710986</value>
-            </pow>
+            <property>aerosim/mach/pow64</property>
           </product>
         </sum>
       </quotient>
@@ -3373,7 +2843,16 @@
         <property>aerosim/mach/hsub10</property>
       </product>
     </function>
-    <function name="aerosim/mach/sub36">
+    <function name="aerosim/mach/pow65">
+      <description>pow of {'y': 11.99999999922407}</description>
+      <exp>
+        <product>
+          <value>11.99999999922407</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub31">
       <description>sub of {'m': 2.4871415085188255, 'eps': 0.5609319690836113, 'h1': 8.400824645371301e-08, 'h2': 5.646214042531517e-09, 'xi': 11.99999999922407}</description>
       <sqrt>
         <quotient>
@@ -3385,18 +2864,11 @@
                 <value>1.0</value>
                 <product>
                   <value>8.400824645371301e-08</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m2_0</property>
                 </product>
                 <product>
                   <value>5.646214042531517e-09</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
+                  <property>aerosim/mach/m3_0</property>
                 </product>
               </sum>
             </product>
@@ -3407,49 +2879,64 @@
               <value>2.4871415085188255</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.99999999922407</value>
-                </pow>
+                <property>aerosim/mach/pow65</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.99999999922407</value>
-                </pow>
+                <property>aerosim/mach/pow65</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup37">
+    <function name="aerosim/mach/pow66">
+      <description>pow of {'y': 2.4337826868219485}</description>
+      <exp>
+        <product>
+          <value>2.4337826868219485</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/pow67">
+      <description>pow of {'y': 0.023742192287553303}</description>
+      <exp>
+        <product>
+          <value>0.023742192287553303</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup32">
       <description>sup of {'g1': 4.999307077896278, 'y1': 2.4337826868219485, 'g2': 0.8944191084070076, 'y2': 0.023742192287553303}</description>
       <quotient>
         <sum>
           <value>1.0</value>
           <product>
             <value>4.999307077896278</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>2.4337826868219485</value>
-            </pow>
+            <property>aerosim/mach/pow66</property>
           </product>
         </sum>
         <sum>
           <value>1.0</value>
           <product>
             <value>0.8944191084070076</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.023742192287553303</value>
-            </pow>
+            <property>aerosim/mach/pow67</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub37">
+    <function name="aerosim/mach/pow68">
+      <description>pow of {'y': 0.5008731799630638}</description>
+      <exp>
+        <product>
+          <value>0.5008731799630638</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub32">
       <description>sub of {'m': 7.675586517226764e-14, 'eps': 9.765446284641701, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5008731799630638}</description>
       <sqrt>
         <quotient>
@@ -3457,24 +2944,7 @@
             <value>9.765446284641701</value>
             <product>
               <value>7.675586517226764e-14</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3483,24 +2953,27 @@
               <value>7.675586517226764e-14</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5008731799630638</value>
-                </pow>
+                <property>aerosim/mach/pow68</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5008731799630638</value>
-                </pow>
+                <property>aerosim/mach/pow68</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup38">
+    <function name="aerosim/mach/pow69">
+      <description>pow of {'y': 0.009633670932186698}</description>
+      <exp>
+        <product>
+          <value>0.009633670932186698</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup33">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.047345938961456e-10, 'y2': 0.009633670932186698}</description>
       <quotient>
         <sum>
@@ -3514,15 +2987,21 @@
           <value>1.0</value>
           <product>
             <value>4.047345938961456e-10</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.009633670932186698</value>
-            </pow>
+            <property>aerosim/mach/pow69</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub38">
+    <function name="aerosim/mach/pow70">
+      <description>pow of {'y': 5.813828885836524}</description>
+      <exp>
+        <product>
+          <value>5.813828885836524</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub33">
       <description>sub of {'m': 1.180714292918197, 'eps': 2.281266668799387, 'h1': 0.0, 'h2': 0.0, 'xi': 5.813828885836524}</description>
       <sqrt>
         <quotient>
@@ -3530,24 +3009,7 @@
             <value>2.281266668799387</value>
             <product>
               <value>1.180714292918197</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3556,24 +3018,27 @@
               <value>1.180714292918197</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.813828885836524</value>
-                </pow>
+                <property>aerosim/mach/pow70</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.813828885836524</value>
-                </pow>
+                <property>aerosim/mach/pow70</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup39">
+    <function name="aerosim/mach/pow71">
+      <description>pow of {'y': 5.999999999855036}</description>
+      <exp>
+        <product>
+          <value>5.999999999855036</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup34">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04218533109371782, 'y2': 5.999999999855036}</description>
       <quotient>
         <sum>
@@ -3587,15 +3052,21 @@
           <value>1.0</value>
           <product>
             <value>0.04218533109371782</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999855036</value>
-            </pow>
+            <property>aerosim/mach/pow71</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub39">
+    <function name="aerosim/mach/pow72">
+      <description>pow of {'y': 7.567149314051423}</description>
+      <exp>
+        <product>
+          <value>7.567149314051423</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub34">
       <description>sub of {'m': 0.565984707920455, 'eps': 3.5711027653199228, 'h1': 0.0, 'h2': 0.0, 'xi': 7.567149314051423}</description>
       <sqrt>
         <quotient>
@@ -3603,24 +3074,7 @@
             <value>3.5711027653199228</value>
             <product>
               <value>0.565984707920455</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3629,24 +3083,27 @@
               <value>0.565984707920455</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>7.567149314051423</value>
-                </pow>
+                <property>aerosim/mach/pow72</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>7.567149314051423</value>
-                </pow>
+                <property>aerosim/mach/pow72</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup40">
+    <function name="aerosim/mach/pow73">
+      <description>pow of {'y': 0.5087702788674051}</description>
+      <exp>
+        <product>
+          <value>0.5087702788674051</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup35">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.5223580514579066, 'y2': 0.5087702788674051}</description>
       <quotient>
         <sum>
@@ -3660,15 +3117,21 @@
           <value>1.0</value>
           <product>
             <value>0.5223580514579066</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.5087702788674051</value>
-            </pow>
+            <property>aerosim/mach/pow73</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub40">
+    <function name="aerosim/mach/pow74">
+      <description>pow of {'y': 0.5000873647540204}</description>
+      <exp>
+        <product>
+          <value>0.5000873647540204</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub35">
       <description>sub of {'m': 7.416405573713025e-10, 'eps': 4.589161710635558, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000873647540204}</description>
       <sqrt>
         <quotient>
@@ -3676,24 +3139,7 @@
             <value>4.589161710635558</value>
             <product>
               <value>7.416405573713025e-10</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3702,24 +3148,27 @@
               <value>7.416405573713025e-10</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000873647540204</value>
-                </pow>
+                <property>aerosim/mach/pow74</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000873647540204</value>
-                </pow>
+                <property>aerosim/mach/pow74</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup41">
+    <function name="aerosim/mach/pow75">
+      <description>pow of {'y': 5.765220074535413}</description>
+      <exp>
+        <product>
+          <value>5.765220074535413</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup36">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.7201666361457284, 'y2': 5.765220074535413}</description>
       <quotient>
         <sum>
@@ -3733,15 +3182,21 @@
           <value>1.0</value>
           <product>
             <value>3.7201666361457284</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.765220074535413</value>
-            </pow>
+            <property>aerosim/mach/pow75</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub41">
+    <function name="aerosim/mach/pow76">
+      <description>pow of {'y': 0.5000007712191329}</description>
+      <exp>
+        <product>
+          <value>0.5000007712191329</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub36">
       <description>sub of {'m': 0.010667545569023437, 'eps': 6.410041432267676, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000007712191329}</description>
       <sqrt>
         <quotient>
@@ -3749,24 +3204,7 @@
             <value>6.410041432267676</value>
             <product>
               <value>0.010667545569023437</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3775,24 +3213,27 @@
               <value>0.010667545569023437</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000007712191329</value>
-                </pow>
+                <property>aerosim/mach/pow76</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000007712191329</value>
-                </pow>
+                <property>aerosim/mach/pow76</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup42">
+    <function name="aerosim/mach/pow77">
+      <description>pow of {'y': 0.06998660543228381}</description>
+      <exp>
+        <product>
+          <value>0.06998660543228381</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup37">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.00031273937440316833, 'y2': 0.06998660543228381}</description>
       <quotient>
         <sum>
@@ -3806,88 +3247,21 @@
           <value>1.0</value>
           <product>
             <value>0.00031273937440316833</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.06998660543228381</value>
-            </pow>
+            <property>aerosim/mach/pow77</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub42">
-      <description>sub of {'m': 4.00850117942831, 'eps': 2.5629274112740115, 'h1': 0.0, 'h2': 0.0, 'xi': 5.731105865796946}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>2.5629274112740115</value>
-            <product>
-              <value>4.00850117942831</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>2.5629274112740115</value>
-            <product>
-              <value>4.00850117942831</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.731105865796946</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.731105865796946</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
+    <function name="aerosim/mach/pow78">
+      <description>pow of {'y': 6.224816590754622}</description>
+      <exp>
+        <product>
+          <value>6.224816590754622</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
-    <function name="aerosim/mach/sup43">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 4.9499461465031125, 'y2': 2.3773055491677106}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>4.9499461465031125</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>2.3773055491677106</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub43">
+    <function name="aerosim/mach/sub37">
       <description>sub of {'m': 1.039658166060975, 'eps': 1.912604507385516, 'h1': 0.0, 'h2': 0.0, 'xi': 6.224816590754622}</description>
       <sqrt>
         <quotient>
@@ -3895,24 +3269,7 @@
             <value>1.912604507385516</value>
             <product>
               <value>1.039658166060975</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3921,24 +3278,18 @@
               <value>1.039658166060975</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.224816590754622</value>
-                </pow>
+                <property>aerosim/mach/pow78</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>6.224816590754622</value>
-                </pow>
+                <property>aerosim/mach/pow78</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup44">
+    <function name="aerosim/mach/sup38">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.02102711465397334, 'y2': 5.999999999999999}</description>
       <quotient>
         <sum>
@@ -3952,15 +3303,21 @@
           <value>1.0</value>
           <product>
             <value>0.02102711465397334</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
+            <property>aerosim/mach/pow22</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub44">
+    <function name="aerosim/mach/pow79">
+      <description>pow of {'y': 0.5000019196783372}</description>
+      <exp>
+        <product>
+          <value>0.5000019196783372</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub38">
       <description>sub of {'m': 6.240090144455065e-34, 'eps': 4.530819211480338, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000019196783372}</description>
       <sqrt>
         <quotient>
@@ -3968,24 +3325,7 @@
             <value>4.530819211480338</value>
             <product>
               <value>6.240090144455065e-34</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -3994,24 +3334,27 @@
               <value>6.240090144455065e-34</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000019196783372</value>
-                </pow>
+                <property>aerosim/mach/pow79</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000019196783372</value>
-                </pow>
+                <property>aerosim/mach/pow79</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup45">
+    <function name="aerosim/mach/pow80">
+      <description>pow of {'y': 0.12752417910729708}</description>
+      <exp>
+        <product>
+          <value>0.12752417910729708</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup39">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 2.853880604109355, 'y2': 0.12752417910729708}</description>
       <quotient>
         <sum>
@@ -4025,15 +3368,21 @@
           <value>1.0</value>
           <product>
             <value>2.853880604109355</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.12752417910729708</value>
-            </pow>
+            <property>aerosim/mach/pow80</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub45">
+    <function name="aerosim/mach/pow81">
+      <description>pow of {'y': 0.5000291982524931}</description>
+      <exp>
+        <product>
+          <value>0.5000291982524931</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub39">
       <description>sub of {'m': 0.003906087772819504, 'eps': 6.700984994251779, 'h1': 0.0, 'h2': 0.0, 'xi': 0.5000291982524931}</description>
       <sqrt>
         <quotient>
@@ -4041,24 +3390,7 @@
             <value>6.700984994251779</value>
             <product>
               <value>0.003906087772819504</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -4067,24 +3399,27 @@
               <value>0.003906087772819504</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000291982524931</value>
-                </pow>
+                <property>aerosim/mach/pow81</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>0.5000291982524931</value>
-                </pow>
+                <property>aerosim/mach/pow81</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup46">
+    <function name="aerosim/mach/pow82">
+      <description>pow of {'y': 0.25511001793694615}</description>
+      <exp>
+        <product>
+          <value>0.25511001793694615</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup40">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.0001627480926181649, 'y2': 0.25511001793694615}</description>
       <quotient>
         <sum>
@@ -4098,161 +3433,21 @@
           <value>1.0</value>
           <product>
             <value>0.0001627480926181649</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.25511001793694615</value>
-            </pow>
+            <property>aerosim/mach/pow82</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub46">
-      <description>sub of {'m': 2.161154268511625, 'eps': 0.5626175626045262, 'h1': 0.0, 'h2': 0.0, 'xi': 3.8693210436627252}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>0.5626175626045262</value>
-            <product>
-              <value>2.161154268511625</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>0.5626175626045262</value>
-            <product>
-              <value>2.161154268511625</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>3.8693210436627252</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>3.8693210436627252</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
+    <function name="aerosim/mach/pow83">
+      <description>pow of {'y': 5.831451198832161}</description>
+      <exp>
+        <product>
+          <value>5.831451198832161</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
     </function>
-    <function name="aerosim/mach/sup47">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.8340829930731891, 'y2': 0.803664316713987}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.8340829930731891</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.803664316713987</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub47">
-      <description>sub of {'m': 1.4277744732132156, 'eps': 0.29663951695220453, 'h1': 0.0, 'h2': 0.0, 'xi': 5.565747705351754}</description>
-      <sqrt>
-        <quotient>
-          <sum>
-            <value>0.29663951695220453</value>
-            <product>
-              <value>1.4277744732132156</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
-            </product>
-          </sum>
-          <sum>
-            <value>0.29663951695220453</value>
-            <product>
-              <value>1.4277744732132156</value>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.565747705351754</value>
-                </pow>
-              </difference>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.565747705351754</value>
-                </pow>
-              </difference>
-            </product>
-          </sum>
-        </quotient>
-      </sqrt>
-    </function>
-    <function name="aerosim/mach/sup48">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.36686694645431234, 'y2': 0.7941648593920322}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
-          </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
-          <product>
-            <value>0.36686694645431234</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.7941648593920322</value>
-            </pow>
-          </product>
-        </sum>
-      </quotient>
-    </function>
-    <function name="aerosim/mach/sub48">
+    <function name="aerosim/mach/sub40">
       <description>sub of {'m': 1.3890827074763559, 'eps': 2.6517527540186827, 'h1': 0.0, 'h2': 0.0, 'xi': 5.831451198832161}</description>
       <sqrt>
         <quotient>
@@ -4260,24 +3455,7 @@
             <value>2.6517527540186827</value>
             <product>
               <value>1.3890827074763559</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -4286,24 +3464,18 @@
               <value>1.3890827074763559</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.831451198832161</value>
-                </pow>
+                <property>aerosim/mach/pow83</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>5.831451198832161</value>
-                </pow>
+                <property>aerosim/mach/pow83</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup49">
+    <function name="aerosim/mach/sup41">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.04698054108853307, 'y2': 5.999999999999999}</description>
       <quotient>
         <sum>
@@ -4317,15 +3489,21 @@
           <value>1.0</value>
           <product>
             <value>0.04698054108853307</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>5.999999999999999</value>
-            </pow>
+            <property>aerosim/mach/pow22</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub49">
+    <function name="aerosim/mach/pow84">
+      <description>pow of {'y': 3.4819623068073047}</description>
+      <exp>
+        <product>
+          <value>3.4819623068073047</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sub41">
       <description>sub of {'m': 1.4565871869472533, 'eps': 0.26191245318799034, 'h1': 0.0, 'h2': 0.0, 'xi': 3.4819623068073047}</description>
       <sqrt>
         <quotient>
@@ -4333,24 +3511,7 @@
             <value>0.26191245318799034</value>
             <product>
               <value>1.4565871869472533</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -4359,24 +3520,27 @@
               <value>1.4565871869472533</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>3.4819623068073047</value>
-                </pow>
+                <property>aerosim/mach/pow84</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>3.4819623068073047</value>
-                </pow>
+                <property>aerosim/mach/pow84</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup50">
+    <function name="aerosim/mach/pow85">
+      <description>pow of {'y': 0.00324871226626014}</description>
+      <exp>
+        <product>
+          <value>0.00324871226626014</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup42">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.0067196308915777395, 'y2': 0.00324871226626014}</description>
       <quotient>
         <sum>
@@ -4390,15 +3554,12 @@
           <value>1.0</value>
           <product>
             <value>0.0067196308915777395</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>0.00324871226626014</value>
-            </pow>
+            <property>aerosim/mach/pow85</property>
           </product>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/sub50">
+    <function name="aerosim/mach/sub42">
       <description>sub of {'m': 0.39875795816543635, 'eps': 9.382770061348385, 'h1': 0.0, 'h2': 0.0, 'xi': 11.999999999999998}</description>
       <sqrt>
         <quotient>
@@ -4406,24 +3567,7 @@
             <value>9.382770061348385</value>
             <product>
               <value>0.39875795816543635</value>
-              <sum>
-                <value>1.0</value>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-                <product>
-                  <value>0.0</value>
-                  <product>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                    <property>velocities/mach</property>
-                  </product>
-                </product>
-              </sum>
+              <value>1.0</value>
             </product>
           </sum>
           <sum>
@@ -4432,24 +3576,27 @@
               <value>0.39875795816543635</value>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999999999998</value>
-                </pow>
+                <property>aerosim/mach/pow55</property>
               </difference>
               <difference>
                 <value>1.0</value>
-                <pow>
-                  <property>velocities/mach</property>
-                  <value>11.999999999999998</value>
-                </pow>
+                <property>aerosim/mach/pow55</property>
               </difference>
             </product>
           </sum>
         </quotient>
       </sqrt>
     </function>
-    <function name="aerosim/mach/sup51">
+    <function name="aerosim/mach/pow86">
+      <description>pow of {'y': 1.982397754651307}</description>
+      <exp>
+        <product>
+          <value>1.982397754651307</value>
+          <property>aerosim/mach/lnmach0</property>
+        </product>
+      </exp>
+    </function>
+    <function name="aerosim/mach/sup43">
       <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 3.5448302960809994, 'y2': 1.982397754651307}</description>
       <quotient>
         <sum>
@@ -4463,10 +3610,7 @@
           <value>1.0</value>
           <product>
             <value>3.5448302960809994</value>
-            <pow>
-              <property>velocities/mach</property>
-              <value>1.982397754651307</value>
-            </pow>
+            <property>aerosim/mach/pow86</property>
           </product>
         </sum>
       </quotient>
@@ -4523,26 +3667,6 @@
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>2.3061724482728974e-20</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/basis/uq</property>
-        </product>
-        <product>
-          <value>-2.384751820581851e-19</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/basis/uq</property>
-        </product>
-        <product>
-          <value>-1.536618925858747e-20</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/basis/wq</property>
-        </product>
-        <product>
-          <value>1.147190562624249e-18</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/basis/wq</property>
-        </product>
-        <product>
           <value>0.0018642350478813728</value>
           <property>aerosim/mach/hsub3</property>
           <property>aerosim/mach/sub4</property>
@@ -4596,13 +3720,15 @@
           <value>0.18999762021816655</value>
           <property>aerosim/mach/hsub3</property>
           <property>aerosim/mach/sub8</property>
-          <property>aerosim/basis/dr2</property>
+          <property>aerosim/controls/dr-rad</property>
+          <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
           <value>0.19000003178823976</value>
           <property>aerosim/mach/hsup3</property>
           <property>aerosim/mach/sup8</property>
-          <property>aerosim/basis/dr2</property>
+          <property>aerosim/controls/dr-rad</property>
+          <property>aerosim/controls/dr-rad</property>
         </product>
       </sum>
     </function>
@@ -4664,16 +3790,6 @@
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>-1.6195332898070656e-11</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/basis/wr</property>
-        </product>
-        <product>
-          <value>-1.6195841861545905e-11</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/basis/wr</property>
-        </product>
-        <product>
           <value>0.018000000002267206</value>
           <property>aerosim/mach/hsub3</property>
           <property>aerosim/mach/sub11</property>
@@ -4686,63 +3802,39 @@
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>8.436489816107854e-16</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub12</property>
-          <property>aerosim/basis/da_alpha</property>
-        </product>
-        <product>
-          <value>-1.7176816151980835e-13</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup12</property>
-          <property>aerosim/basis/da_alpha</property>
-        </product>
-        <product>
-          <value>-7.555742684407176e-14</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub13</property>
-          <property>aerosim/basis/da_absda</property>
-        </product>
-        <product>
-          <value>3.541041827236144e-14</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup13</property>
-          <property>aerosim/basis/da_absda</property>
-        </product>
-        <product>
           <value>-0.26697531901354155</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub14</property>
+          <property>aerosim/mach/sub12</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
           <value>-0.19993983286178812</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup14</property>
+          <property>aerosim/mach/sup12</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
           <value>-0.0016190621151407887</value>
           <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub15</property>
+          <property>aerosim/mach/sub13</property>
           <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
           <value>0.04109034959144919</value>
           <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup15</property>
+          <property>aerosim/mach/sup13</property>
           <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
           <value>0.013937371598119816</value>
           <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub16</property>
+          <property>aerosim/mach/sub14</property>
           <property>aerosim/basis/dr_absdr</property>
         </product>
         <product>
           <value>0.13272900966314816</value>
           <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup16</property>
+          <property>aerosim/mach/sup14</property>
           <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>
@@ -4753,49 +3845,49 @@
         <product>
           <value>0.039995482298831944</value>
           <property>aerosim/mach/hsub5</property>
-          <property>aerosim/mach/sub17</property>
+          <property>aerosim/mach/sub15</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
           <value>-1.0194554232608142</value>
           <property>aerosim/mach/hsup5</property>
-          <property>aerosim/mach/sup17</property>
+          <property>aerosim/mach/sup15</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
           <value>4.569485238438813</value>
           <property>aerosim/mach/hsub6</property>
-          <property>aerosim/mach/sub18</property>
+          <property>aerosim/mach/sub16</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
           <value>12.82774030239449</value>
           <property>aerosim/mach/hsup6</property>
-          <property>aerosim/mach/sup18</property>
+          <property>aerosim/mach/sup16</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
           <value>0.30787829492984237</value>
           <property>aerosim/mach/hsub7</property>
-          <property>aerosim/mach/sub19</property>
+          <property>aerosim/mach/sub17</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
           <value>-30.548793312565206</value>
           <property>aerosim/mach/hsup7</property>
-          <property>aerosim/mach/sup19</property>
+          <property>aerosim/mach/sup17</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
           <value>-0.032727781955924365</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub20</property>
+          <property>aerosim/mach/sub18</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
           <value>-0.2882950312893844</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup20</property>
+          <property>aerosim/mach/sup18</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
@@ -4806,7 +3898,7 @@
         <product>
           <value>2.552087258039693</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup21</property>
+          <property>aerosim/mach/sup19</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
@@ -4822,37 +3914,37 @@
         <product>
           <value>1.6141605000837722</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub21</property>
+          <property>aerosim/mach/sub19</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
           <value>1.1954142569667903</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup22</property>
+          <property>aerosim/mach/sup20</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
           <value>-0.5143753073924994</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub22</property>
+          <property>aerosim/mach/sub20</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
           <value>-0.9645568395115215</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup23</property>
+          <property>aerosim/mach/sup21</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
           <value>-0.4193190516184899</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub23</property>
+          <property>aerosim/mach/sub21</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
           <value>-2.0189704418615593</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup24</property>
+          <property>aerosim/mach/sup22</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
@@ -4868,26 +3960,14 @@
         <product>
           <value>-0.18000000007109965</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub24</property>
+          <property>aerosim/mach/sub22</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
           <value>-0.18000000001098487</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup25</property>
+          <property>aerosim/mach/sup23</property>
           <property>aerosim/basis/da2</property>
-        </product>
-        <product>
-          <value>5.889406562960966e-18</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub25</property>
-          <property>aerosim/basis/dr2</property>
-        </product>
-        <product>
-          <value>1.48490005348788e-17</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup26</property>
-          <property>aerosim/basis/dr2</property>
         </product>
       </sum>
     </function>
@@ -4897,25 +3977,25 @@
         <product>
           <value>-0.042036444455661647</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub26</property>
+          <property>aerosim/mach/sub23</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
           <value>-0.020513042826207358</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup27</property>
+          <property>aerosim/mach/sup24</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
           <value>-0.03777866914539001</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub27</property>
+          <property>aerosim/mach/sub24</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
           <value>-0.043784203937300085</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup28</property>
+          <property>aerosim/mach/sup25</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
@@ -4961,74 +4041,58 @@
         <product>
           <value>-0.053242102192615576</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub28</property>
+          <property>aerosim/mach/sub25</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
           <value>-0.03999058097722108</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup29</property>
+          <property>aerosim/mach/sup26</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
           <value>0.04251718205993035</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub29</property>
-          <property>aerosim/basis/da_alpha</property>
+          <property>aerosim/mach/sub26</property>
+          <property>aerosim/controls/da-rad</property>
+          <property>aero/alpha-rad</property>
         </product>
         <product>
           <value>0.09167240460515746</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup30</property>
-          <property>aerosim/basis/da_alpha</property>
+          <property>aerosim/mach/sup27</property>
+          <property>aerosim/controls/da-rad</property>
+          <property>aero/alpha-rad</property>
         </product>
         <product>
           <value>0.018955131652561904</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub30</property>
-          <property>aerosim/basis/da_absda</property>
+          <property>aerosim/mach/sub27</property>
+          <property>aerosim/controls/da-rad</property>
+          <abs>
+            <property>aerosim/controls/da-rad</property>
+          </abs>
         </product>
         <product>
           <value>0.111021291191161</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup31</property>
-          <property>aerosim/basis/da_absda</property>
+          <property>aerosim/mach/sup28</property>
+          <property>aerosim/controls/da-rad</property>
+          <abs>
+            <property>aerosim/controls/da-rad</property>
+          </abs>
         </product>
         <product>
           <value>0.0027999799851641206</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub31</property>
+          <property>aerosim/mach/sub28</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
           <value>0.002801601292588224</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup32</property>
+          <property>aerosim/mach/sup29</property>
           <property>aerosim/controls/dr-rad</property>
-        </product>
-        <product>
-          <value>-1.6345716375726536e-08</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub32</property>
-          <property>aerosim/basis/dr_alpha</property>
-        </product>
-        <product>
-          <value>1.3155131633781666e-08</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup33</property>
-          <property>aerosim/basis/dr_alpha</property>
-        </product>
-        <product>
-          <value>-1.359740595966187e-07</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub33</property>
-          <property>aerosim/basis/dr_absdr</property>
-        </product>
-        <product>
-          <value>9.665924332591791e-08</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup34</property>
-          <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>
     </function>
@@ -5038,49 +4102,49 @@
         <product>
           <value>-0.019973766783818146</value>
           <property>aerosim/mach/hsub8</property>
-          <property>aerosim/mach/sub34</property>
+          <property>aerosim/mach/sub29</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
           <value>-0.05787737438352797</value>
           <property>aerosim/mach/hsup8</property>
-          <property>aerosim/mach/sup35</property>
+          <property>aerosim/mach/sup30</property>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
           <value>0.05034197427597861</value>
           <property>aerosim/mach/hsub9</property>
-          <property>aerosim/mach/sub35</property>
+          <property>aerosim/mach/sub30</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
           <value>-0.19585340399247902</value>
           <property>aerosim/mach/hsup9</property>
-          <property>aerosim/mach/sup36</property>
+          <property>aerosim/mach/sup31</property>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
           <value>-0.08428827004311654</value>
           <property>aerosim/mach/hsub10</property>
-          <property>aerosim/mach/sub36</property>
+          <property>aerosim/mach/sub31</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
           <value>-0.023437549839637226</value>
           <property>aerosim/mach/hsup10</property>
-          <property>aerosim/mach/sup37</property>
+          <property>aerosim/mach/sup32</property>
           <property>aerosim/basis/ww</property>
         </product>
         <product>
           <value>-0.015695631446878078</value>
           <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub37</property>
+          <property>aerosim/mach/sub32</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
           <value>-0.07882712155944493</value>
           <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup38</property>
+          <property>aerosim/mach/sup33</property>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
@@ -5091,7 +4155,7 @@
         <product>
           <value>-4.147141795056562</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup21</property>
+          <property>aerosim/mach/sup19</property>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
@@ -5107,37 +4171,37 @@
         <product>
           <value>-1.283895976620147</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub38</property>
+          <property>aerosim/mach/sub33</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
           <value>-0.950893203447109</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup39</property>
+          <property>aerosim/mach/sup34</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
           <value>0.4104085627967735</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub39</property>
+          <property>aerosim/mach/sub34</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
           <value>0.5768289988646687</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup40</property>
+          <property>aerosim/mach/sup35</property>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
           <value>0.3373293336745816</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub40</property>
+          <property>aerosim/mach/sub35</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
           <value>2.014233851908224</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup41</property>
+          <property>aerosim/mach/sup36</property>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
@@ -5153,26 +4217,14 @@
         <product>
           <value>0.04996089766919587</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub41</property>
+          <property>aerosim/mach/sub36</property>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
           <value>0.05001488332141869</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup42</property>
+          <property>aerosim/mach/sup37</property>
           <property>aerosim/basis/da2</property>
-        </product>
-        <product>
-          <value>-2.1712523849008292e-18</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub42</property>
-          <property>aerosim/basis/dr2</property>
-        </product>
-        <product>
-          <value>1.5476978938199505e-18</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup43</property>
-          <property>aerosim/basis/dr2</property>
         </product>
       </sum>
     </function>
@@ -5182,25 +4234,25 @@
         <product>
           <value>0.041941430992143744</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub43</property>
+          <property>aerosim/mach/sub37</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
           <value>0.02051507636566069</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup44</property>
+          <property>aerosim/mach/sup38</property>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
           <value>-0.047053868227420685</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub44</property>
+          <property>aerosim/mach/sub38</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
           <value>-0.1842364292072274</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup45</property>
+          <property>aerosim/mach/sup39</property>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
@@ -5246,73 +4298,49 @@
         <product>
           <value>0.002799308389175253</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub45</property>
+          <property>aerosim/mach/sub39</property>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
           <value>0.002800425960242325</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup46</property>
+          <property>aerosim/mach/sup40</property>
           <property>aerosim/controls/da-rad</property>
-        </product>
-        <product>
-          <value>-2.9060682937463355e-08</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub46</property>
-          <property>aerosim/basis/da_alpha</property>
-        </product>
-        <product>
-          <value>3.3586110515144675e-08</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup47</property>
-          <property>aerosim/basis/da_alpha</property>
-        </product>
-        <product>
-          <value>-3.4399371396910524e-07</value>
-          <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub47</property>
-          <property>aerosim/basis/da_absda</property>
-        </product>
-        <product>
-          <value>3.125404769605218e-07</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup48</property>
-          <property>aerosim/basis/da_absda</property>
         </product>
         <product>
           <value>-0.03700810364712737</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub48</property>
+          <property>aerosim/mach/sub40</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
           <value>-0.027750256066938716</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup49</property>
+          <property>aerosim/mach/sup41</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
           <value>-3.7165824985774594e-05</value>
           <property>aerosim/mach/hsub4</property>
-          <property>aerosim/mach/sub49</property>
+          <property>aerosim/mach/sub41</property>
           <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
           <value>4.598259826173719e-05</value>
           <property>aerosim/mach/hsup4</property>
-          <property>aerosim/mach/sup50</property>
+          <property>aerosim/mach/sup42</property>
           <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
           <value>0.010917536247238171</value>
           <property>aerosim/mach/hsub3</property>
-          <property>aerosim/mach/sub50</property>
+          <property>aerosim/mach/sub42</property>
           <property>aerosim/basis/dr_absdr</property>
         </product>
         <product>
           <value>0.05987761801689014</value>
           <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup51</property>
+          <property>aerosim/mach/sup43</property>
           <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>

@@ -1,0 +1,269 @@
+"""Open-loop replay driven by the measured surfaces, and the comparison with the flight.
+
+The paper validates the identified model the way flight-test engineers trust (its Fig. 15): an
+open-loop simulation, no control system, driven by the measured elevon and rudder deflections,
+compared with the flight measurements. :func:`replay` does that in JSBSim:
+
+* the initial state is the flight's at the start time — the measured channels (the alpha and beta
+  vanes corrected for the boom's rate-induced flow angles) or, when given, the step-1
+  reconstruction (:mod:`aerosim.ident.reconstruction`), which also removes the sensor biases;
+* the surfaces are the measured positions, interpolated to each step, the actuators switched off;
+* the simulated channels are sampled at the flight's times, the accelerations moved to the IMU.
+
+A **windowed** replay restarts from the flight's state every ``window`` seconds, so that the
+growth of the error can be read window by window — on a vehicle whose short period is unstable, one
+long open-loop run only shows the divergence. A run that leaves the flight envelope stops there
+and reports when, instead of failing the whole replay.
+
+:func:`compare` gives, per channel and window, the RMS and maximum error, the bias, the correlation
+and Theil's inequality coefficient TIC = rms(y_s - y_m) / (rms(y_s) + rms(y_m)).
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from .errors import AerosimError, JSBSimError
+from .flightdata import FlightData
+from .jsbsim.build import write_aircraft
+from .jsbsim.simulator import SimulationError, Simulator
+from .params import ParameterSet
+from .vehicle import Vehicle
+
+#: Display names of the channels in figures.
+LABELS = {"alpha_rad": "α", "beta_rad": "β", "p_rad_s": "p", "q_rad_s": "q", "r_rad_s": "r", "phi_rad": "φ",
+          "theta_rad": "θ", "mach": "Mach", "h_m": "h", "ax_m_s2": "a_x", "ay_m_s2": "a_y", "az_m_s2": "a_z"}
+#: The channels compared, with their display factor and unit.
+CHANNELS = {"alpha_rad": (180 / np.pi, "deg"), "beta_rad": (180 / np.pi, "deg"), "p_rad_s": (180 / np.pi, "deg/s"),
+            "q_rad_s": (180 / np.pi, "deg/s"), "r_rad_s": (180 / np.pi, "deg/s"), "phi_rad": (180 / np.pi, "deg"),
+            "theta_rad": (180 / np.pi, "deg"), "mach": (1.0, "-"), "h_m": (1e-3, "km"),
+            "ax_m_s2": (1.0, "m/s^2"), "ay_m_s2": (1.0, "m/s^2"), "az_m_s2": (1.0, "m/s^2")}
+#: Channels the replay needs from the flight data.
+REQUIRED = ("time_s", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "phi_rad", "theta_rad",
+            "psi_rad", "h_m", "mach")
+_EXTRA = {"pdot_rad_s2": ("accelerations/pdot-rad_sec2", 1.0), "qdot_rad_s2": ("accelerations/qdot-rad_sec2", 1.0),
+          "rdot_rad_s2": ("accelerations/rdot-rad_sec2", 1.0)}
+
+
+@dataclass
+class ReplayRun:
+    """One parameter set's replay: simulated channels at the flight's times over the windows."""
+
+    label: str
+    frame: pd.DataFrame
+    windows: list[tuple[float, float]]
+    diverged: list[dict] = field(default_factory=list)
+    seconds: float = 0.0        # the JSBSim runs (initial conditions, steps, recording)
+    steps: int = 0
+    build_seconds: float = 0.0  # generating and validating the aircraft file
+
+
+def check_flight(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> pd.DataFrame:
+    """The part of the flight a replay uses; clear errors for missing channels and time gaps."""
+    f = flight.frame
+    surf = [f"{s.name}_rad" for s in vehicle.surfaces]
+    missing = [c for c in REQUIRED + tuple(surf) if c not in f.columns]
+    if missing:
+        raise AerosimError(f"{flight.meta.get('source', 'flight data')}: the replay needs channel(s) "
+                           f"{', '.join(missing)}")
+    t = f["time_s"].to_numpy()
+    if start < t[0] - 1e-9 or end > t[-1] + 1e-9 or not end > start:
+        raise AerosimError(f"replay window [{start:g}, {end:g}] s is not inside the flight's "
+                           f"[{t[0]:g}, {t[-1]:g}] s")
+    sel = (t >= start - 1e-9) & (t <= end + 1e-9)
+    part = f[sel].reset_index(drop=True)
+    dt = np.diff(part["time_s"].to_numpy())
+    step = float(np.median(dt))
+    gaps = np.flatnonzero(dt > 3.5 * step)
+    if gaps.size:
+        k = gaps[0]
+        raise AerosimError(f"flight data: time gap of {dt[k]:.3f} s at t = {part['time_s'].iloc[k]:.3f} s "
+                           f"(more than a few samples of {step:.3f} s): replay each side separately")
+    bad = [c for c in REQUIRED + tuple(surf) if not np.all(np.isfinite(part[c]))]
+    if bad:
+        raise AerosimError(f"flight data: channel(s) {', '.join(bad)} not finite inside the replay window")
+    return part
+
+
+def initial_state(part: pd.DataFrame, t0: float, vehicle: Vehicle, reconstruction: pd.DataFrame | None) -> dict:
+    """The flight's state at ``t0`` for the simulator's initial conditions."""
+    if reconstruction is not None:
+        r = reconstruction
+        row = {c: float(np.interp(t0, r["time_s"], r[c])) for c in
+               ("alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "phi_rad", "theta_rad", "psi_rad",
+                "h_m", "mach")}
+    else:
+        row = {c: float(np.interp(t0, part["time_s"], part[c])) for c in REQUIRED[1:]}
+        boom = next((s for s in vehicle.sensors if s.name == "air_data"), None)
+        if boom is not None and "tas_m_s" in part.columns:
+            x = vehicle.to_body(boom.position_m)[0]
+            v = float(np.interp(t0, part["time_s"], part["tas_m_s"]))
+            row["alpha_rad"] += row["q_rad_s"] * x / v
+            row["beta_rad"] -= row["r_rad_s"] * x / v
+    for c in ("lat_rad", "lon_rad"):
+        if c in part.columns:
+            row[c] = float(np.interp(t0, part["time_s"], part[c]))
+    return row
+
+
+def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: float, end: float,
+           window: float | None = None, label: str | None = None, mode: str = "tabulated",
+           dt: float = 1.0 / 120.0, reconstruction: pd.DataFrame | None = None, aircraft_dir=None) -> ReplayRun:
+    """Replay ``flight`` from ``start`` to ``end`` with ``params`` (windowed when ``window`` is set)."""
+    part = check_flight(flight, vehicle, start, end)
+    surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+    edges = [start] if not window else list(np.arange(start, end - 1e-9, window))
+    windows = [(a, min(a + window, end) if window else end) for a in edges]
+    t_meas = part["time_s"].to_numpy()
+    r_imu = None
+    imu = next((s for s in vehicle.sensors if s.name == "imu"), None)
+    if imu is not None:
+        r_imu = vehicle.to_body(imu.position_m)
+    out, diverged, steps = [], [], 0
+    boom = next((s for s in vehicle.sensors if s.name == "air_data"), None)
+    x_boom = vehicle.to_body(boom.position_m)[0] if boom is not None else 0.0
+    t_build = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="aerosim-replay-") as tmp:
+        built = write_aircraft(vehicle, params, mode, aircraft_dir or tmp)
+        sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA, max_rate_rad_s=5.0)
+        build_seconds = time.perf_counter() - t_build
+        t_start = time.perf_counter()
+        for a, b in windows:
+            surfaces = part[["time_s"] + surf_cols].copy()
+            surfaces["time_s"] = surfaces["time_s"] - a
+            surfaces = surfaces[surfaces["time_s"] >= -1e-9]
+            ic = initial_state(part, a, vehicle, reconstruction)
+            try:
+                res = sim.run(ic, b - a, surfaces, surface_input="position")
+                sim_frame, stop = res.data.frame, res.stop_reason
+                steps += res.steps
+            except SimulationError as exc:
+                sim_frame = exc.partial.frame if exc.partial is not None else pd.DataFrame({"time_s": [0.0]})
+                diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
+                                 "message": str(exc)})
+                stop = "diverged"
+            except JSBSimError as exc:
+                raise AerosimError(f"replay from t = {a:g} s: {exc}") from None
+            if stop == "ground":
+                diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
+                                 "message": "ground contact"})
+            tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
+            ts = sim_frame["time_s"].to_numpy() + a
+            cols = {}
+            inside = tw <= ts[-1] + 1e-9
+            for c in CHANNELS:
+                y = np.interp(tw, ts, sim_frame[c]) if c in sim_frame else np.full(tw.size, np.nan)
+                y[~inside] = np.nan
+                cols[c] = y
+            if "tas_m_s" in sim_frame:  # the vanes see the rate-induced flow at the boom
+                v = np.interp(tw, ts, sim_frame["tas_m_s"])
+                cols["alpha_rad"] = cols["alpha_rad"] - np.interp(tw, ts, sim_frame["q_rad_s"]) * x_boom / v
+                cols["beta_rad"] = cols["beta_rad"] + np.interp(tw, ts, sim_frame["r_rad_s"]) * x_boom / v
+            if r_imu is not None and "pdot_rad_s2" in sim_frame:  # accelerations at the IMU
+                w = np.column_stack([np.interp(tw, ts, sim_frame[c]) for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
+                wd = np.column_stack([np.interp(tw, ts, sim_frame[c]) for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
+                lever = np.cross(wd, r_imu) + np.cross(w, np.cross(w, r_imu))
+                for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
+                    cols[c] = cols[c] + np.where(inside, lever[:, i], np.nan)
+            frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
+            out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])
+        seconds = time.perf_counter() - t_start
+    return ReplayRun(label or params.name or "parameters", pd.concat(out, ignore_index=True), windows,
+                     diverged, seconds, steps, build_seconds)
+
+
+def tic(sim: np.ndarray, meas: np.ndarray) -> float:
+    """Theil's inequality coefficient, 0 (perfect) to 1."""
+    ok = np.isfinite(sim) & np.isfinite(meas)
+    if not ok.any():
+        return float("nan")
+    s, m = sim[ok], meas[ok]
+    den = np.sqrt(np.mean(s ** 2)) + np.sqrt(np.mean(m ** 2))
+    return float(np.sqrt(np.mean((s - m) ** 2)) / den) if den > 0 else 0.0
+
+
+def compare(flight: FlightData, runs: list[ReplayRun], channels=tuple(CHANNELS),
+            per_window: bool = False) -> pd.DataFrame:
+    """Metrics per parameter set, channel (and window): rms, max, bias, correlation, TIC, coverage."""
+    f = flight.frame
+    rows = []
+    for run in runs:
+        groups = [(None, run.frame)] if not per_window else list(run.frame.groupby("window_start_s"))
+        for key, g in groups:
+            t = g["time_s"].to_numpy()
+            for c in channels:
+                if c not in f.columns or c not in g.columns:
+                    continue
+                m = np.interp(t, f["time_s"], f[c])
+                s = g[c].to_numpy()
+                ok = np.isfinite(s)
+                e = s[ok] - m[ok]
+                rows.append({"params": run.label, "channel": c, "window_start_s": key,
+                             "rms": float(np.sqrt(np.mean(e ** 2))) if e.size else np.nan,
+                             "max": float(np.max(np.abs(e))) if e.size else np.nan,
+                             "bias": float(np.mean(e)) if e.size else np.nan,
+                             "correlation": float(np.corrcoef(s[ok], m[ok])[0, 1]) if e.size > 2 and np.std(s[ok]) > 0 else np.nan,
+                             "tic": tic(s, m), "coverage": float(ok.mean())})
+    return pd.DataFrame(rows)
+
+
+def plot_replays(flight: FlightData, runs: list[ReplayRun], title: str = ""):
+    """Flight against replays, one panel per channel (the paper's Fig. 15), windows marked."""
+    from .report import _finish_grid, _pyplot
+
+    plt = _pyplot()
+    chans = [c for c in CHANNELS if c in flight.frame.columns]
+    ncol = 3
+    nrow = int(np.ceil(len(chans) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(13, 2.2 * nrow), sharex=True, squeeze=False)
+    f = flight.frame
+    t0 = min(r.frame["time_s"].iloc[0] for r in runs)
+    t1 = max(r.frame["time_s"].iloc[-1] for r in runs)
+    sel = (f["time_s"] >= t0) & (f["time_s"] <= t1)
+    for ax, c in zip(axes.ravel(), chans):
+        k, unit = CHANNELS[c]
+        ax.plot(f["time_s"][sel], f[c][sel] * k, color="k", lw=1.0, label="flight")
+        for run in runs:
+            for _, g in run.frame.groupby("window_start_s"):
+                ax.plot(g["time_s"], g[c] * k, lw=1.1, label=run.label, color=f"C{runs.index(run)}")
+        for a, _ in runs[0].windows[1:]:
+            ax.axvline(a, color="0.6", lw=0.6, ls=":")
+        ax.set_ylabel(f"{LABELS[c]} [{unit}]", fontsize=8)
+    _finish_grid(axes, len(chans), "time [s]")
+    handles, labels = axes.ravel()[0].get_legend_handles_labels()
+    uniq = dict(zip(labels, handles))
+    axes.ravel()[0].legend(uniq.values(), uniq.keys(), fontsize=7)
+    fig.suptitle(title or "Open-loop replay driven by the measured surfaces", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def plot_residuals(flight: FlightData, runs: list[ReplayRun], channels=("alpha_rad", "q_rad_s", "theta_rad", "az_m_s2")):
+    """Replay minus flight against time, windows marked."""
+    from .report import _finish_grid, _pyplot
+
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(channels), 1, figsize=(11, 1.9 * len(channels)), sharex=True, squeeze=False)
+    f = flight.frame
+    for ax, c in zip(axes[:, 0], channels):
+        k, unit = CHANNELS[c]
+        for i, run in enumerate(runs):
+            g = run.frame
+            m = np.interp(g["time_s"], f["time_s"], f[c])
+            ax.plot(g["time_s"], (g[c] - m) * k, lw=0.9, color=f"C{i}", label=run.label)
+        for a, _ in runs[0].windows[1:]:
+            ax.axvline(a, color="0.6", lw=0.6, ls=":")
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_ylabel(f"Δ{LABELS[c]} [{unit}]", fontsize=8)
+    _finish_grid(axes, len(channels), "time [s]")
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("Replay residuals (simulated − measured)", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+

@@ -1,0 +1,97 @@
+"""Open-loop replay driven by the measured surfaces, and its comparison with the flight."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from aerosim.errors import AerosimError
+from aerosim.flightdata import FlightData
+from aerosim.ident.postflight import identify_flight
+from aerosim.replay import compare, replay, tic
+from aerosim.vehicle import Vehicle
+from aerosim.world import fly, truth_parameters
+
+from conftest import FTB1
+
+KEY = ["alpha_rad", "q_rad_s", "theta_rad", "az_m_s2"]
+
+
+@pytest.fixture(scope="module")
+def vehicle():
+    return Vehicle.load(FTB1)
+
+
+@pytest.fixture(scope="module")
+def seeded():
+    return fly("dtft1", seed=11)
+
+
+def test_replay_with_the_truth_and_perfect_sensors_reproduces_the_flight(vehicle, preflight):
+    """Pins the alignment, the initial state and the surface mapping."""
+    f = fly("dtft1", noise=False)
+    run = replay(f.measured, vehicle, truth_parameters(preflight), 17.0, 44.0, label="truth", mode="analytic")
+    assert run.diverged == [] and run.steps == round(27 * 120)
+    m = compare(f.measured, [run]).set_index("channel")
+    assert m.loc["theta_rad", "rms"] < 1e-4
+    assert m.loc["q_rad_s", "rms"] < 1e-4
+    assert m.loc["alpha_rad", "rms"] < 3e-4
+    assert m.loc["h_m", "max"] < 5.0
+    assert m.loc["az_m_s2", "tic"] < 1e-3
+    assert np.all(m["coverage"] == 1.0)
+
+
+def test_identified_parameters_replay_dtft1_far_better_than_preflight(vehicle, preflight, seeded):
+    ident = identify_flight(seeded.measured, vehicle, preflight)
+    rec = ident.reconstruction.frame
+    runs = [replay(seeded.measured, vehicle, p, 17.0, 44.0, window=5.0, label=lab, reconstruction=rec)
+            for p, lab in ((preflight, "preflight"), (ident.params, "identified"))]
+    t = compare(seeded.measured, runs).pivot(index="channel", columns="params", values="tic")
+    assert np.all(t.loc[KEY, "identified"] < 0.1), t.loc[KEY]
+    assert (t.loc["alpha_rad", "preflight"] >= 3 * t.loc["alpha_rad", "identified"]
+            or t.loc["q_rad_s", "preflight"] >= 3 * t.loc["q_rad_s", "identified"])
+
+
+def test_a_diverging_replay_reports_when_it_left_the_envelope(vehicle, preflight, seeded):
+    run = replay(seeded.measured, vehicle, preflight, 17.0, 44.0, label="preflight")
+    assert len(run.diverged) == 1
+    d = run.diverged[0]
+    assert 17.0 < d["left_envelope_s"] < 44.0 and "diverged at t =" in d["message"]
+    assert np.isnan(run.frame["alpha_rad"].iloc[-1])       # nothing invented past the divergence
+    m = compare(seeded.measured, [run]).set_index("channel")
+    assert m.loc["alpha_rad", "coverage"] < 1.0
+
+
+def test_missing_channels_and_gaps_are_named(vehicle, preflight, seeded):
+    f = seeded.measured.frame
+    with pytest.raises(AerosimError, match="needs channel.*beta_rad.*rudder_rad"):
+        replay(FlightData(f.drop(columns=["beta_rad", "rudder_rad"])), vehicle, preflight, 17, 20)
+    gap = f[(f["time_s"] < 18.0) | (f["time_s"] > 18.2)]
+    with pytest.raises(AerosimError, match=r"time gap of 0\.2.* at t = 17\.99"):
+        replay(FlightData(gap), vehicle, preflight, 17, 20)
+    with pytest.raises(AerosimError, match="not inside the flight"):
+        replay(seeded.measured, vehicle, preflight, 50, 70)
+
+
+def test_tic_bounds():
+    x = np.linspace(0, 1, 100)
+    assert tic(x, x) == 0.0
+    assert tic(-x, x) == pytest.approx(1.0)
+
+
+def test_replay_cli(tmp_path, seeded):
+    from aerosim.cli import main
+
+    seeded.write(tmp_path / "flight")
+    out = tmp_path / "rp"
+    assert main(["replay", str(tmp_path / "flight"), "--params", str(FTB1 / "params" / "preflight.json"),
+                 "--start", "17", "--end", "30", "--window", "4", "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert set(s["metrics"]["preflight"]) >= {"alpha_rad", "q_rad_s", "theta_rad", "az_m_s2"}
+    assert (out / "replay.png").is_file() and (out / "residuals.png").is_file()
+    metrics = pd.read_csv(out / "metrics.csv")
+    assert {"rms", "max", "bias", "correlation", "tic"} <= set(metrics.columns)
+    assert metrics["window_start_s"].dropna().nunique() == 4
