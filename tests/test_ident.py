@@ -132,7 +132,7 @@ def test_identified_parameters_move_towards_the_truth(identified, preflight):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="bounds still optimistic: 2-sigma coverage measured 62 % over 8 "
+@pytest.mark.xfail(strict=True, reason="bounds still optimistic: 2-sigma coverage measured 76 % over these 20 "
                                        "seeds; surface-noise bias on collinear C_m gains (see the note)")
 def test_two_sigma_coverage_over_twenty_seeds(vehicle, preflight):
     truth = truth_parameters(preflight)

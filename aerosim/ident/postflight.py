@@ -47,7 +47,7 @@ from ..params import ParameterSet, split_name
 from ..vehicle import Vehicle
 from .reconstruction import FlightPathReconstruction, Reconstruction, ReconstructionSettings
 
-SURFACE_CUTOFF_HZ = 4.0
+SURFACE_CUTOFF_HZ = 2.0
 DEFAULT_WINDOWS = {"subsonic": (17.0, 36.0, "F0"), "supersonic": (38.0, 44.0, "Fsup")}
 
 
@@ -126,6 +126,25 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     return state, y, sig, t
 
 
+def bias_modes(rec: Reconstruction, vehicle: Vehicle, t_start: float, t_end: float) -> np.ndarray:
+    """(N, 6, 3) common-mode errors of the coefficient histories from the accelerometer biases:
+    step 1 infers the force coefficients from a = F/m + b, so a bias error db shifts C_X, C_Y, C_Z
+    by -m db / (qbar S) over the whole window at once (times its step-1 1 sigma)."""
+    from .reconstruction import atmosphere
+
+    f = rec.frame
+    f = f[(f["time_s"] >= t_start - 1e-9) & (f["time_s"] <= t_end + 1e-9)]
+    qs = 0.5 * atmosphere().density(f["h_m"].to_numpy()) * f["tas_m_s"].to_numpy() ** 2 * vehicle.area_m2
+    a, b = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy()
+    ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
+    Lwb = np.stack([np.stack([-ca * cb, -sb, -sa * cb], -1), np.stack([ca * sb, -cb, sa * sb], -1),
+                    np.stack([sa, np.zeros_like(sa), -ca], -1)], 1)              # body -> wind (Eq. 9)
+    sig_b = np.array([float(f[f"sigma_b_a{k}"].mean()) for k in "xyz"])
+    out = np.zeros((len(f), 6, 3))
+    out[:, :3, :] = Lwb * (-vehicle.mass_kg / qs)[:, None, None] * sig_b[None, None, :]
+    return out
+
+
 def coloured_covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Conventional and residual-autocorrelation-corrected covariance of a linear LS estimate.
 
@@ -152,8 +171,12 @@ def coloured_covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.nd
     return conv, corr
 
 
-def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str]):
-    """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear)."""
+def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str],
+                     modes: np.ndarray | None = None):
+    """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear).
+
+    ``modes`` (N, K): common-mode errors of the data (1 sigma each, e.g. from the estimated sensor
+    biases), whose effect on the estimate is added to both covariances."""
     jac = model.jacobian(state, names)
     J = jac.values
     ci = int(jac.coefficient_index[0])
@@ -163,18 +186,23 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     theta = lstsq(J, target)[0]
     r = target - J @ theta
     conv, corr = coloured_covariance(J, r)
+    if modes is not None and modes.size:
+        A = np.linalg.pinv(J.T @ J) @ J.T
+        Am = A @ modes
+        conv, corr = conv + Am @ Am.T, corr + Am @ Am.T
     return theta, conv, corr, r
 
 
 def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma: np.ndarray,
                     candidates: list[str], max_relative_bound: float, max_correlation: float,
-                    prior: ParameterSet, min_excitation: float):
+                    prior: ParameterSet, min_excitation: float, modes: np.ndarray | None = None):
     rejected: dict[str, str] = {}
     model = StructuredAeroModel(params)
     # excitation first: a term whose contribution theta_prior * dC/dtheta stays below the
     # coefficient's step-1 uncertainty cannot be told from the reconstruction's own errors
     jac = model.jacobian(state, candidates) if candidates else None
     active = []
+    weak: dict[str, float] = {}
     for k, n in enumerate(candidates):
         col = jac.values[:, k]
         ci = int(jac.coefficient_index[k])
@@ -188,6 +216,8 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
                            f"{COEFFICIENTS[ci]} (< {min_excitation:g})")
         else:
             active.append(n)
+            if ratio < 1.0:  # in the joint fit (so it cannot bias the others), but not identifiable
+                weak[n] = ratio
     # every excited parameter of a coefficient is estimated jointly, so that a poorly determined
     # one cannot bias the others by being held at its preflight value; the marginal corrected
     # bounds of that joint fit then decide which are identifiable
@@ -196,7 +226,8 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
         names = [n for n in active if split_name(n)[0] in _GAINS_OF[c]]
         if not names:
             continue
-        theta, conv, corr, r = _fit_coefficient(model, state, y[:, ci], names)
+        theta, conv, corr, r = _fit_coefficient(model, state, y[:, ci], names,
+                                                None if modes is None else modes[:, ci, :])
         sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
         d = np.where(sd > 0, sd, 1e-300)
         rho = corr / np.outer(d, d)
@@ -206,6 +237,11 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
             est[n], conv_sd[n], corr_sd[n] = float(theta[k]), float(np.sqrt(max(conv[k, k], 0))), float(sd[k])
         ok = list(range(len(names)))
         rel = {k: sd[k] / max(abs(prior.value(names[k])), 1e-6) for k in ok}
+        for k in list(ok):
+            if names[k] in weak:
+                rejected[names[k]] = (f"weakly excited: its term contributes {weak[names[k]]:.2g} x the step-1 "
+                                      f"uncertainty of {c} (< 1); estimated jointly, not identifiable")
+                ok.remove(k)
         for k in sorted(ok, key=lambda k: -rel[k]):
             if rel[k] > max_relative_bound:
                 rejected[names[k]] = f"relative Cramér-Rao bound {rel[k]:.3g} > {max_relative_bound:g}"
@@ -247,12 +283,13 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data]) for k in AeroState.__dataclass_fields__})
     y = np.concatenate([d[1] for d in data])
     sig = np.concatenate([d[2] for d in data])
+    modes = np.concatenate([bias_modes(rec, vehicle, a, b) for (a, b, _) in windows.values()])
     params = prior.copy()
     params.name = f"postflight update of {prior.name or 'preflight'}"
     which_of = {name: which for name, (_, _, which) in windows.items()}
     cands = [c for name in windows for c in candidates_for(prior, which_of[name])]
     active, rejected, est, conv_sd, corr_sd, corr_mat, res_rms = _select_and_fit(
-        params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation)
+        params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation, modes)
     # identifiable parameters take their estimates; with ``carry_joint`` the excited but not
     # identifiable ones keep their joint-fit values too (the coefficient model then matches the
     # flight it was fitted to), otherwise they return to the prior, as in the paper
