@@ -62,3 +62,19 @@ def random_params() -> ParameterSet:
 @pytest.fixture(scope="session")
 def random_model(random_params) -> StructuredAeroModel:
     return StructuredAeroModel(random_params)
+
+
+@pytest.fixture(scope="session")
+def vehicle():
+    """The shipped FTB1 vehicle description."""
+    from aerosim.vehicle import Vehicle
+
+    return Vehicle.load(FTB1)
+
+
+@pytest.fixture(scope="session")
+def seeded_dtft1():
+    """One seeded synthetic DTFT1 flight (no withheld effect), shared by the slower tests."""
+    from aerosim.world import fly
+
+    return fly("dtft1", seed=11)

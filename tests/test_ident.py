@@ -16,20 +16,14 @@ from aerosim.ident.postflight import coloured_covariance, identify_flight
 from aerosim.ident.preflight import fit_errors, fit_preflight
 from aerosim.ident.reconstruction import FlightPathReconstruction
 from aerosim.ukf import CovarianceRepairWarning, repair_covariance
-from aerosim.vehicle import Vehicle
 from aerosim.world import fly, truth_parameters
 
 from conftest import FTB1
 
 
 @pytest.fixture(scope="module")
-def vehicle():
-    return Vehicle.load(FTB1)
-
-
-@pytest.fixture(scope="module")
-def flight():
-    return fly("dtft1", seed=11)
+def flight(seeded_dtft1):
+    return seeded_dtft1
 
 
 @pytest.fixture(scope="module")

@@ -27,11 +27,6 @@ from conftest import FTB1, ROOT
 SCENARIO = FTB1 / "scenarios"
 
 
-@pytest.fixture(scope="module")
-def vehicle() -> Vehicle:
-    return Vehicle.load(FTB1)
-
-
 def _vehicle_with(**mass) -> Vehicle:
     data = tomllib.loads((FTB1 / "vehicle.toml").read_text())
     data = copy.deepcopy(data)

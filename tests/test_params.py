@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from aerosim import ParameterSet, StructuredAeroModel, AeroState
+from aerosim import ParameterSet, AeroState
 from aerosim.catalog import table1_gain, term
 from aerosim.errors import ParameterError
 

@@ -12,7 +12,6 @@ from aerosim.errors import AerosimError
 from aerosim.flightdata import FlightData
 from aerosim.ident.postflight import identify_flight
 from aerosim.replay import compare, replay, tic
-from aerosim.vehicle import Vehicle
 from aerosim.world import fly, truth_parameters
 
 from conftest import FTB1
@@ -21,13 +20,8 @@ KEY = ["alpha_rad", "q_rad_s", "theta_rad", "az_m_s2"]
 
 
 @pytest.fixture(scope="module")
-def vehicle():
-    return Vehicle.load(FTB1)
-
-
-@pytest.fixture(scope="module")
-def seeded():
-    return fly("dtft1", seed=11)
+def seeded(seeded_dtft1):
+    return seeded_dtft1
 
 
 def test_replay_with_the_truth_and_perfect_sensors_reproduces_the_flight(vehicle, preflight):

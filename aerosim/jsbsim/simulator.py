@@ -32,7 +32,7 @@ from ..vehicle import Vehicle
 from .loader import check_loads_in_subprocess, load_fdm
 from .units import FT, LBF, LBF_FT, PSF, SLUG
 from .xmlwriter import (FCS_EXECUTE_PROP, COEFF_PROPS, CONTROL_PROPS, EXTERNAL_FORCE, EXTERNAL_MOMENT,
-                        STATE_PROPS, surface_cmd_prop, surface_pos_prop)
+                        surface_cmd_prop, surface_pos_prop)
 
 #: Initial-condition channel -> (JSBSim ic property, factor SI -> JSBSim unit).
 _IC_PROPS = {
