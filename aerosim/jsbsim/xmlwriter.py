@@ -141,14 +141,30 @@ class MachPieces:
     def __init__(self):
         self.functions: list[ET.Element] = []
         self._index: dict[tuple, str] = {}
+        self._bodies: dict[str, ET.Element] = {}
+        self._uses: dict[str, int] = {}
 
     def _get(self, kind: str, key: tuple, build) -> str:
         full = (kind,) + key
         if full not in self._index:
             name = f"aerosim/mach/{kind}{sum(1 for k in self._index if k[0] == kind)}"
             self._index[full] = name
-            self.functions.append(_function(name, build(), f"{kind} of {dict(zip(_PIECE_KEYS[kind], key))}"))
+            self._bodies[name] = build()
+            self.functions.append(_function(name, self._bodies[name],
+                                            f"{kind} of {dict(zip(_PIECE_KEYS[kind], key))}"))
+        self._uses[self._index[full]] = self._uses.get(self._index[full], 0) + 1
         return self._index[full]
+
+    def inline_single_use(self, *roots: ET.Element) -> None:
+        """Write the gain factors (sub, sup) that one term alone uses into that term, and drop their
+        functions: a JSBSim function costs more than the operations it holds."""
+        single = {n for n, k in self._uses.items() if k == 1 and n.rsplit("/", 1)[1].startswith(("sub", "sup"))}
+        for root in roots:
+            for parent in root.iter():
+                for i, child in enumerate(list(parent)):
+                    if child.tag == "property" and child.text in single:
+                        parent[i] = ET.fromstring(ET.tostring(self._bodies[child.text]))
+        self.functions = [f for f in self.functions if f.get("name") not in single]
 
     def power(self, y: float) -> ET.Element:
         """M**y: M, M*M, M*M*M for y = 1, 2, 3, else exp(y ln M) over one shared ln M (cheaper
@@ -431,13 +447,14 @@ def _external_reactions(root: ET.Element, v: Vehicle) -> None:
 
 
 def _flight_control(root: ET.Element, v: Vehicle) -> None:
-    """One actuator per surface, command -> position; the channel runs while fcs-execute = 1.
+    """One actuator per surface, command -> position; the channel runs while fcs-execute = 1
+    (0 as loaded: the simulator switches it on for command inputs).
 
     For replays driven by measured positions the simulator sets fcs-execute = 0 and writes the
     positions itself (no actuator between), which also keeps the channel out of the step's cost.
     """
     fcs = ET.SubElement(root, "flight_control", name="aerosim surfaces")
-    ET.SubElement(fcs, "property", value="1.0").text = FCS_EXECUTE_PROP
+    ET.SubElement(fcs, "property", value="0.0").text = FCS_EXECUTE_PROP  # on for command inputs
     for s in v.surfaces:  # declared, so that they exist however the channel is switched
         ET.SubElement(fcs, "property", value="0.0").text = surface_cmd_prop(s.name)
         ET.SubElement(fcs, "property", value="0.0").text = surface_pos_prop(s.name)
@@ -507,8 +524,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                 return list(ET.fromstring(ET.tostring(basis[key][0])))  # the product's factors
             return [P(basis_source(key))]
 
-        if mode == "analytic":
-            aero.extend(pieces.functions)
+        coefficient_functions = []
         for c in COEFFICIENTS:
             # Eq. 31 with each gain inline (analytic: over the shared Mach pieces; tabulated: its
             # table, which as a named table is still the property aerosim/gain/<gain>): one
@@ -522,7 +538,11 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                     else:
                         terms.append(OP("product", g, *factors(t.basis)))
             body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
-            aero.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
+            coefficient_functions.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
+        if mode == "analytic":
+            pieces.inline_single_use(*coefficient_functions)
+            aero.extend(pieces.functions)
+        aero.extend(coefficient_functions)
     scale = {"DRAG": ("CD", S_ft2), "SIDE": ("CS", -S_ft2), "LIFT": ("CL", S_ft2),
              "ROLL": ("Cl", S_ft2 * L_ft), "PITCH": ("Cm", S_ft2 * L_ft), "YAW": ("Cn", S_ft2 * L_ft)}
     for axis, (c, k) in scale.items():

@@ -59,7 +59,7 @@
     </moment>
   </external_reactions>
   <flight_control name="aerosim surfaces">
-    <property value="1.0">aerosim/fcs-execute</property>
+    <property value="0.0">aerosim/fcs-execute</property>
     <property value="0.0">aerosim/surfaces/elevon_left-cmd-rad</property>
     <property value="0.0">aerosim/surfaces/elevon_left-pos-rad</property>
     <property value="0.0">aerosim/surfaces/elevon_right-cmd-rad</property>
