@@ -179,7 +179,9 @@ class SensorSuite:
         for c, off in zip(("vn_m_s", "ve_m_s", "vd_m_s"), (*ground_velocity_offset, 0.0)):
             out[c] = noisy(sample(c, gps.rate_hz) + off, "gps", c, "gps")
         for s in v.surfaces:
-            out[f"{s.name}_rad"] = noisy(sample(f"{s.name}_rad", self.rate_hz), "surfaces", "surface_rad",
+            ch = f"{s.name}_rad" if "surfaces" in self.sensors and f"{s.name}_rad" in self.sensors["surfaces"].noise \
+                else "surface_rad"
+            out[f"{s.name}_rad"] = noisy(sample(f"{s.name}_rad", self.rate_hz), "surfaces", ch,
                                          "surface", _QUANTUM["surface"])
         frame = pd.DataFrame(out)
         return FlightData(frame, {"source": "synthetic sensors"})
