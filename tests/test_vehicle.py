@@ -21,7 +21,7 @@ def test_ftb1_loads():
     # structural (x aft, z up) -> body (x fwd, z down) offset from the CG
     np.testing.assert_allclose(v.to_body(v.cg_m + np.array([1.0, 0.5, 0.2])), [-1.0, 0.5, -0.2])
     assert v.inertia_kg_m2[0, 2] == -v.ixz_kg_m2
-    assert {s.name for s in v.sensors} == {"imu", "air_data", "gps"}
+    assert {s.name for s in v.sensors} == {"imu", "air_data", "gps", "surfaces"}
 
 
 def _write(tmp_path, text):
