@@ -126,8 +126,8 @@ def test_identified_parameters_move_towards_the_truth(identified, preflight):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="bounds still optimistic: 2-sigma coverage measured 76 % over these 20 "
-                                       "seeds; surface-noise bias on collinear C_m gains (see the note)")
+@pytest.mark.xfail(strict=True, reason="bounds still optimistic: 2-sigma coverage measured 72 % over these 20 "
+                                       "seeds; step-1 coefficient errors at the 39-s transient (see the note)")
 def test_two_sigma_coverage_over_twenty_seeds(vehicle, preflight):
     truth = truth_parameters(preflight)
     z = []
@@ -173,3 +173,35 @@ def test_identify_cli_commands(tmp_path, flight):
     bad = tmp_path / "bad.csv"
     pd.DataFrame({"time_s": [0, 1], "q_rad_s": [0, 0]}).to_csv(bad, index=False)
     assert main(["identify", "flight", str(bad), "--out", str(tmp_path / "x")]) == 2
+
+
+def test_corrected_least_squares_removes_the_surface_noise_bias(preflight):
+    """Errors in variables: noisy elevator readings on a near-trim flight bias plain least squares."""
+    import dataclasses
+
+    from aerosim.aero import AeroState
+    from aerosim.ident.postflight import _fit_coefficient
+
+    n = 3000
+    mach = np.linspace(0.6, 1.0, n)
+    alpha = np.radians(7.0 + 0.2 * np.sin(np.linspace(0, 9, n)))
+    de_true = np.radians(-0.7 - 0.6 * (mach - 0.6) + 0.15 * np.sin(np.linspace(0, 23, n)))
+    truth = StructuredAeroModel(preflight)
+    state = AeroState.from_mapping({"mach": mach, "alpha": alpha, "de": de_true})
+    y = truth.coefficients(state).Cm
+    names = ["Cm.F_uu.F0", "Cm.F_uw.F0", "Cm.F_e1.F0"]
+    start = preflight.copy()
+    for name in names:
+        start.set(name, preflight.value(name) * 1.3)
+    model = StructuredAeroModel(start)
+    sigma = np.radians(0.05)
+    plain, corrected = [], []
+    for seed in range(12):
+        noisy = dataclasses.replace(state, de=de_true + np.random.default_rng(seed).normal(0, sigma, n))
+        plain.append(_fit_coefficient(model, noisy, y, names)[0])
+        corrected.append(_fit_coefficient(model, noisy, y, names, control_var={"de": sigma ** 2})[0])
+    true = np.array([preflight.value(nm) for nm in names])
+    bias_plain = np.abs(np.mean(plain, axis=0) - true)
+    bias_corr = np.abs(np.mean(corrected, axis=0) - true)
+    assert bias_plain[2] > 0.05 * abs(true[2])       # the elevator gain is attenuated
+    assert np.all(bias_corr < bias_plain / 3)

@@ -126,6 +126,23 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     return state, y, sig, t
 
 
+def control_noise_variance(vehicle: Vehicle, flight: FlightData) -> dict[str, float]:
+    """Noise variance of the low-passed pseudo-controls (de, da, dr): the surface sensors' noise
+    (vehicle.toml sensor ``surfaces``), through the mixing and the low-pass used on them."""
+    from scipy.signal import butter, filtfilt
+
+    sensor = next((s for s in vehicle.sensors if s.name == "surfaces"), None)
+    if sensor is None:
+        return {}
+    tm = flight.frame["time_s"].to_numpy()
+    fs = 1.0 / float(np.median(np.diff(tm)))
+    b, a = butter(4, min(SURFACE_CUTOFF_HZ / (0.5 * fs), 0.99))
+    white = np.random.default_rng(0).normal(0.0, 1.0, 40000)
+    gain = float(np.var(filtfilt(b, a, white)[1000:-1000]))  # variance ratio of the filter
+    return {c: gain * sum(w ** 2 * float(sensor.noise.get(f"{s}_rad", 0.0)) ** 2
+                          for s, w in vehicle.mixing.get(c, {}).items()) for c in ("de", "da", "dr")}
+
+
 def bias_modes(rec: Reconstruction, vehicle: Vehicle, t_start: float, t_end: float) -> np.ndarray:
     """(N, 6, 3) common-mode errors of the coefficient histories from the accelerometer biases:
     step 1 infers the force coefficients from a = F/m + b, so a bias error db shifts C_X, C_Y, C_Z
@@ -171,12 +188,53 @@ def coloured_covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.nd
     return conv, corr
 
 
+#: d(basis)/d(control) of the basis functions that hold a control: the noise of a measured
+#: deflection (errors in variables) enters a regressor column through this factor.
+_CONTROL_BASIS = {"de": ("de", lambda s: 1.0), "de_alpha": ("de", lambda s: s.alpha),
+                  "de2": ("de", lambda s: 2 * s.de), "de3": ("de", lambda s: 3 * s.de ** 2),
+                  "da": ("da", lambda s: 1.0), "da_alpha": ("da", lambda s: s.alpha),
+                  "da2": ("da", lambda s: 2 * s.da), "da_absda": ("da", lambda s: 2 * np.abs(s.da)),
+                  "dr": ("dr", lambda s: 1.0), "dr_alpha": ("dr", lambda s: s.alpha),
+                  "dr2": ("dr", lambda s: 2 * s.dr), "dr_absdr": ("dr", lambda s: 2 * np.abs(s.dr))}
+
+
+def regressor_noise(model: StructuredAeroModel, state: AeroState, names: list[str],
+                    control_var: dict[str, float] | None) -> np.ndarray | None:
+    """E[dJ^T dJ]: what the measured controls' noise adds to J^T J for the columns ``names``
+    (first order in the noise; zero between different controls)."""
+    if not control_var:
+        return None
+    from ..mach import mach_function_jacobian
+
+    cols = []
+    for n in names:
+        gi, pi = split_name(n)
+        basis = CATALOG[gi].basis
+        if basis not in _CONTROL_BASIS:
+            cols.append(None)
+            continue
+        ctrl, dphi = _CONTROL_BASIS[basis]
+        _, dF = mach_function_jacobian(state.mach, model.params.values[gi][None, :])
+        cols.append((ctrl, dF[:, 0, pi] * dphi(state)))
+    if all(c is None for c in cols):
+        return None
+    S = np.zeros((len(names), len(names)))
+    for i, ci in enumerate(cols):
+        for j, cj in enumerate(cols):
+            if ci is not None and cj is not None and ci[0] == cj[0]:
+                S[i, j] = float(np.sum(ci[1] * cj[1])) * control_var.get(ci[0], 0.0)
+    return S
+
+
 def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str],
-                     modes: np.ndarray | None = None):
+                     modes: np.ndarray | None = None, control_var: dict[str, float] | None = None):
     """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear).
 
     ``modes`` (N, K): common-mode errors of the data (1 sigma each, e.g. from the estimated sensor
-    biases), whose effect on the estimate is added to both covariances."""
+    biases), whose effect on the estimate is added to both covariances. ``control_var``: noise
+    variance of the measured controls, taken out of J^T J (corrected least squares): on a
+    constant-alpha flight the control terms are nearly collinear with the static ones, and plain
+    least squares is biased by several sigma by 0.05 deg of surface-sensor noise."""
     jac = model.jacobian(state, names)
     J = jac.values
     ci = int(jac.coefficient_index[0])
@@ -184,6 +242,14 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     theta0 = np.array([model.params.value(n) for n in names])
     target = y_c - pred + J @ theta0          # exact for parameters that enter linearly
     theta = lstsq(J, target)[0]
+    S = regressor_noise(model, state, names, control_var)
+    if S is not None:
+        JtJ = J.T @ J
+        try:
+            np.linalg.cholesky(JtJ - S)
+            theta = np.linalg.solve(JtJ - S, J.T @ target)
+        except np.linalg.LinAlgError:
+            pass  # the correction would leave no positive definite system: plain least squares
     r = target - J @ theta
     conv, corr = coloured_covariance(J, r)
     if modes is not None and modes.size:
@@ -195,7 +261,8 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
 
 def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma: np.ndarray,
                     candidates: list[str], max_relative_bound: float, max_correlation: float,
-                    prior: ParameterSet, min_excitation: float, modes: np.ndarray | None = None):
+                    prior: ParameterSet, min_excitation: float, modes: np.ndarray | None = None,
+                    control_var: dict[str, float] | None = None):
     rejected: dict[str, str] = {}
     model = StructuredAeroModel(params)
     # excitation first: a term whose contribution theta_prior * dC/dtheta stays below the
@@ -227,7 +294,7 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
         if not names:
             continue
         theta, conv, corr, r = _fit_coefficient(model, state, y[:, ci], names,
-                                                None if modes is None else modes[:, ci, :])
+                                                None if modes is None else modes[:, ci, :], control_var)
         sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
         d = np.where(sd > 0, sd, 1e-300)
         rho = corr / np.outer(d, d)
@@ -289,7 +356,8 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     which_of = {name: which for name, (_, _, which) in windows.items()}
     cands = [c for name in windows for c in candidates_for(prior, which_of[name])]
     active, rejected, est, conv_sd, corr_sd, corr_mat, res_rms = _select_and_fit(
-        params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation, modes)
+        params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation, modes,
+        control_noise_variance(vehicle, flight))
     # identifiable parameters take their estimates; with ``carry_joint`` the excited but not
     # identifiable ones keep their joint-fit values too (the coefficient model then matches the
     # flight it was fitted to), otherwise they return to the prior, as in the paper
