@@ -234,7 +234,7 @@ def cmd_identify_flight(args) -> dict:
     path = Path(args.flight)
     flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
     res = identify_flight(flight, vehicle, prior, max_relative_bound=args.max_relative_bound,
-                          max_correlation=args.max_correlation)
+                          max_correlation=args.max_correlation, carry_joint=not args.hold_unidentified)
     out = args.out
     res.params.save(out / "params.json")
     table = res.table()
@@ -431,6 +431,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-relative-bound", type=_positive, default=0.2,
                    help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
     p.add_argument("--max-correlation", type=_positive, default=0.9, help="largest |correlation| kept")
+    p.add_argument("--hold-unidentified", action="store_true",
+                   help="keep the excited but not identifiable parameters at their prior values, as the "
+                        "paper does (default: their joint-fit values, which replay the flight better)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_identify_flight, command="identify flight")
 
