@@ -158,6 +158,16 @@ def wind_to_body(CD, CS, CL, alpha, beta):
     return CX, CY, CZ
 
 
+def body_to_wind_matrix(alpha, beta) -> np.ndarray:
+    """(N, 3, 3) matrix taking body force coefficients (C_X, C_Y, C_Z) to (C_D, C_S, C_L):
+    the inverse of :func:`wind_to_body`, i.e. -L_BW^T of Eq. 9."""
+    alpha, beta = np.atleast_1d(alpha), np.atleast_1d(beta)
+    ca, sa, cb, sb = np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta)
+    return np.stack([np.stack([-ca * cb, -sb, -sa * cb], -1),
+                     np.stack([ca * sb, -cb, sa * sb], -1),
+                     np.stack([sa, np.zeros_like(sa), -ca], -1)], 1)
+
+
 @dataclass
 class AeroCoefficients:
     """The six coefficients of Eq. 31 at N states (arrays of shape (N,)).
@@ -354,4 +364,5 @@ class StructuredAeroModel:
 
 
 __all__ = ["AeroState", "AeroCoefficients", "ModelJacobian", "StructuredAeroModel", "wind_to_body",
+           "body_to_wind_matrix",
            "STATE_FIELDS"]

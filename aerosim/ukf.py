@@ -63,7 +63,7 @@ class BatchUKF(UnscentedKalmanFilter):
     fx_batch : callable(sigmas (2n+1, n), dt) -> (2n+1, n)
     Q : (n, n) process noise per step
     alpha, beta, kappa : Merwe sigma-point parameters
-    residual_x : callable(a, b) for states with angles (default a - b)
+    residual_x : callable(a, b) for states with angles (default a - b); must broadcast over rows
     """
 
     def __init__(self, dim_x: int, fx_batch, Q: np.ndarray, dt: float, alpha: float = 1e-3,
@@ -95,8 +95,8 @@ class BatchUKF(UnscentedKalmanFilter):
         x0 = self.x.copy()
         self.x, self.P = unscented_transform(self.sigmas_f, self.Wm, self.Wc, self.Q,
                                              self.x_mean, self.residual_x)
-        dx0 = self._resx(sigmas, x0[None, :]) if self._resx is not np.subtract else sigmas - x0
-        dx1 = self._resx(self.sigmas_f, self.x[None, :]) if self._resx is not np.subtract else self.sigmas_f - self.x
+        dx0 = self._resx(sigmas, x0[None, :])
+        dx1 = self._resx(self.sigmas_f, self.x[None, :])
         C = (self.Wc[:, None] * dx0).T @ dx1
         self.x_prior, self.P_prior = self.x.copy(), self.P.copy()
         return C
@@ -107,7 +107,7 @@ class BatchUKF(UnscentedKalmanFilter):
         sigmas_h = np.atleast_2d(hx_batch(self.sigmas_f))
         zp, S = unscented_transform(sigmas_h, self.Wm, self.Wc, R, None, residual_z)
         S = self._repaired(S, " (innovation)")
-        dx = self._resx(self.sigmas_f, self.x[None, :]) if self._resx is not np.subtract else self.sigmas_f - self.x
+        dx = self._resx(self.sigmas_f, self.x[None, :])
         dz = residual_z(sigmas_h, zp[None, :])
         Pxz = (self.Wc[:, None] * dx).T @ dz
         K = np.linalg.solve(S, Pxz.T).T

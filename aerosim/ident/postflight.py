@@ -39,7 +39,8 @@ import numpy as np
 import pandas as pd
 from scipy.linalg import lstsq, toeplitz
 
-from ..aero import AeroState, StructuredAeroModel
+from ..aero import AeroState, StructuredAeroModel, body_to_wind_matrix
+from ..atmosphere import standard_atmosphere
 from ..catalog import CATALOG, COEFFICIENTS
 from ..errors import AerosimError
 from ..flightdata import FlightData
@@ -105,12 +106,9 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     # the surface sensors' noise, entering the regressors, biases least squares (errors in
     # variables, amplified by the near-collinear trim deflections of a constant-alpha flight):
     # the positions are low-passed without phase lag below the actuators' bandwidth first
-    from scipy.signal import butter, filtfilt
-
     tm = m["time_s"].to_numpy()
-    fs = 1.0 / float(np.median(np.diff(tm)))
-    b, a = butter(4, min(SURFACE_CUTOFF_HZ / (0.5 * fs), 0.99))
-    surf = {s.name: np.interp(t, tm, filtfilt(b, a, m[f"{s.name}_rad"].to_numpy()))
+    lowpass = surface_lowpass(tm)
+    surf = {s.name: np.interp(t, tm, lowpass(m[f"{s.name}_rad"].to_numpy()))
             for s in vehicle.surfaces if f"{s.name}_rad" in m.columns}
     missing = [s.name for s in vehicle.surfaces if s.name not in surf]
     if missing:
@@ -126,19 +124,25 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     return state, y, sig, t
 
 
+def surface_lowpass(time_s: np.ndarray):
+    """The zero-phase low-pass (4th-order Butterworth at SURFACE_CUTOFF_HZ, forward-backward)
+    applied to measured surface positions sampled at ``time_s``."""
+    from scipy.signal import butter, filtfilt
+
+    fs = 1.0 / float(np.median(np.diff(time_s)))
+    b, a = butter(4, min(SURFACE_CUTOFF_HZ / (0.5 * fs), 0.99))
+    return lambda x: filtfilt(b, a, x)
+
+
 def control_noise_variance(vehicle: Vehicle, flight: FlightData) -> dict[str, float]:
     """Noise variance of the low-passed pseudo-controls (de, da, dr): the surface sensors' noise
     (vehicle.toml sensor ``surfaces``), through the mixing and the low-pass used on them."""
-    from scipy.signal import butter, filtfilt
-
     sensor = next((s for s in vehicle.sensors if s.name == "surfaces"), None)
     if sensor is None:
         return {}
-    tm = flight.frame["time_s"].to_numpy()
-    fs = 1.0 / float(np.median(np.diff(tm)))
-    b, a = butter(4, min(SURFACE_CUTOFF_HZ / (0.5 * fs), 0.99))
+    lowpass = surface_lowpass(flight.frame["time_s"].to_numpy())
     white = np.random.default_rng(0).normal(0.0, 1.0, 40000)
-    gain = float(np.var(filtfilt(b, a, white)[1000:-1000]))  # variance ratio of the filter
+    gain = float(np.var(lowpass(white)[1000:-1000]))  # variance ratio of the filter
     return {c: gain * sum(w ** 2 * float(sensor.noise.get(f"{s}_rad", 0.0)) ** 2
                           for s, w in vehicle.mixing.get(c, {}).items()) for c in ("de", "da", "dr")}
 
@@ -147,15 +151,10 @@ def bias_modes(rec: Reconstruction, vehicle: Vehicle, t_start: float, t_end: flo
     """(N, 6, 3) common-mode errors of the coefficient histories from the accelerometer biases:
     step 1 infers the force coefficients from a = F/m + b, so a bias error db shifts C_X, C_Y, C_Z
     by -m db / (qbar S) over the whole window at once (times its step-1 1 sigma)."""
-    from .reconstruction import atmosphere
-
     f = rec.frame
     f = f[(f["time_s"] >= t_start - 1e-9) & (f["time_s"] <= t_end + 1e-9)]
-    qs = 0.5 * atmosphere().density(f["h_m"].to_numpy()) * f["tas_m_s"].to_numpy() ** 2 * vehicle.area_m2
-    a, b = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy()
-    ca, sa, cb, sb = np.cos(a), np.sin(a), np.cos(b), np.sin(b)
-    Lwb = np.stack([np.stack([-ca * cb, -sb, -sa * cb], -1), np.stack([ca * sb, -cb, sa * sb], -1),
-                    np.stack([sa, np.zeros_like(sa), -ca], -1)], 1)              # body -> wind (Eq. 9)
+    qs = 0.5 * standard_atmosphere().density(f["h_m"].to_numpy()) * f["tas_m_s"].to_numpy() ** 2 * vehicle.area_m2
+    Lwb = body_to_wind_matrix(f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy())
     sig_b = np.array([float(f[f"sigma_b_a{k}"].mean()) for k in "xyz"])
     out = np.zeros((len(f), 6, 3))
     out[:, :3, :] = Lwb * (-vehicle.mass_kg / qs)[:, None, None] * sig_b[None, None, :]
@@ -227,7 +226,8 @@ def regressor_noise(model: StructuredAeroModel, state: AeroState, names: list[st
 
 
 def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str],
-                     modes: np.ndarray | None = None, control_var: dict[str, float] | None = None):
+                     modes: np.ndarray | None = None, control_var: dict[str, float] | None = None,
+                     pred: np.ndarray | None = None):
     """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear).
 
     ``modes`` (N, K): common-mode errors of the data (1 sigma each, e.g. from the estimated sensor
@@ -238,7 +238,7 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     jac = model.jacobian(state, names)
     J = jac.values
     ci = int(jac.coefficient_index[0])
-    pred = model.coefficients(state).as_array()[:, ci]
+    pred = (model.coefficients(state).as_array() if pred is None else pred)[:, ci]
     theta0 = np.array([model.params.value(n) for n in names])
     target = y_c - pred + J @ theta0          # exact for parameters that enter linearly
     theta = lstsq(J, target)[0]
@@ -289,12 +289,13 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
     # one cannot bias the others by being held at its preflight value; the marginal corrected
     # bounds of that joint fit then decide which are identifiable
     est, conv_sd, corr_sd, corr_mat, res_rms = {}, {}, {}, {}, {}
+    pred = model.coefficients(state).as_array()
     for ci, c in enumerate(COEFFICIENTS):
         names = [n for n in active if split_name(n)[0] in _GAINS_OF[c]]
         if not names:
             continue
         theta, conv, corr, r = _fit_coefficient(model, state, y[:, ci], names,
-                                                None if modes is None else modes[:, ci, :], control_var)
+                                                None if modes is None else modes[:, ci, :], control_var, pred)
         sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
         d = np.where(sd > 0, sd, 1e-300)
         rho = corr / np.outer(d, d)

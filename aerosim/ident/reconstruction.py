@@ -30,6 +30,8 @@ import pandas as pd
 
 from ..errors import AerosimError
 from ..flightdata import FlightData
+from ..aero import body_to_wind_matrix
+from ..atmosphere import standard_atmosphere
 from ..ukf import BatchUKF, ForwardPass
 from ..vehicle import Vehicle
 
@@ -55,32 +57,6 @@ def _dcm_body_to_ned(phi, th, psi) -> np.ndarray:
         np.stack([-sth, sphi * cth, cphi * cth], -1)], 1)
 
 
-class _Density:
-    """Standard-atmosphere density and speed of sound on a 5-m table (ambiance), interpolated."""
-
-    def __init__(self):
-        from ambiance import Atmosphere
-
-        self.h = np.arange(-1000.0, 40000.0, 5.0)
-        atm = Atmosphere(self.h)
-        self.rho = atm.density
-        self.a = atm.speed_of_sound
-
-    def density(self, h):
-        return np.interp(h, self.h, self.rho)
-
-    def sound(self, h):
-        return np.interp(h, self.h, self.a)
-
-
-_ATM = None
-
-
-def atmosphere() -> _Density:
-    global _ATM
-    if _ATM is None:
-        _ATM = _Density()
-    return _ATM
 
 
 @dataclass
@@ -131,7 +107,7 @@ class FlightPathReconstruction:
         self.r_mrp = vehicle.to_body(vehicle.mrp_m)
         self.r_imu = vehicle.to_body(self.sensors["imu"].position_m)
         self.x_boom = vehicle.to_body(self.sensors["air_data"].position_m)[0]
-        self.atm = atmosphere()
+        self.atm = standard_atmosphere()
         self.lat = 0.0
 
     # ------------------------------------------------------------------ model
@@ -318,18 +294,13 @@ class FlightPathReconstruction:
                "mach": V / self.atm.sound(X[:, 9]), "h_m": X[:, 9],
                "p_rad_s": X[:, 3], "q_rad_s": X[:, 4], "r_rad_s": X[:, 5],
                "phi_rad": X[:, 6], "theta_rad": X[:, 7], "psi_rad": X[:, 8]}
-        # wind-axis force coefficients from the body ones (inverse of Eq. 9's L_BW)
-        CX, CY, CZ = X[:, 10], X[:, 11], X[:, 12]
-        ca, sa, cb, sb = np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta)
-        CD = -(ca * cb * CX + sb * CY + sa * cb * CZ)
-        CS = -(-ca * sb * CX + cb * CY - sa * sb * CZ)
-        CL = -(-sa * CX + ca * CZ)
-        out.update(CD=CD, CS=CS, CL=CL, Cl=X[:, 13], Cm=X[:, 14], Cn=X[:, 15], CX=CX, CY=CY, CZ=CZ)
-        # 1-sigma of the wind-axis force coefficients (the angles' own uncertainty neglected)
-        Pf = P[:, 10:13, 10:13]
-        Lwb = np.stack([np.stack([-ca * cb, -sb, -sa * cb], -1), np.stack([ca * sb, -cb, sa * sb], -1),
-                        np.stack([sa, np.zeros_like(sa), -ca], -1)], 1)
-        Pw = np.einsum("kij,kjl,kml->kim", Lwb, Pf, Lwb)
+        # wind-axis force coefficients from the body ones, and their 1 sigma (the angles' own
+        # uncertainty neglected)
+        Lwb = body_to_wind_matrix(alpha, beta)
+        CD, CS, CL = np.einsum("kij,kj->ik", Lwb, X[:, 10:13])
+        out.update(CD=CD, CS=CS, CL=CL, Cl=X[:, 13], Cm=X[:, 14], Cn=X[:, 15],
+                   CX=X[:, 10], CY=X[:, 11], CZ=X[:, 12])
+        Pw = np.einsum("kij,kjl,kml->kim", Lwb, P[:, 10:13, 10:13], Lwb)
         for i, c in enumerate(("CD", "CS", "CL")):
             out[f"sigma_{c}"] = np.sqrt(np.maximum(Pw[:, i, i], 0.0))
         for name in STATE_NAMES[10:]:

@@ -27,7 +27,7 @@ from ..fileio import atomic_write_json
 from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import Simulator, StepContext
-from ..jsbsim.units import FT
+from ..jsbsim.units import FT, PSF
 from ..params import ParameterSet
 from ..vehicle import Vehicle
 from .actuators import Actuator, ActuatorModel
@@ -45,7 +45,7 @@ G0 = 9.80665
 #: Clean channels recorded beyond the simulator's standard ones (the sensors need them).
 EXTRA_CHANNELS = {
     "pdot_rad_s2": ("accelerations/pdot-rad_sec2", 1.0), "qdot_rad_s2": ("accelerations/qdot-rad_sec2", 1.0),
-    "rdot_rad_s2": ("accelerations/rdot-rad_sec2", 1.0), "p_static_pa": ("atmosphere/P-psf", 47.88025898033584),
+    "rdot_rad_s2": ("accelerations/rdot-rad_sec2", 1.0), "p_static_pa": ("atmosphere/P-psf", PSF),
     "vn_m_s": ("velocities/v-north-fps", FT), "ve_m_s": ("velocities/v-east-fps", FT),
     "vd_m_s": ("velocities/v-down-fps", FT),
 }
@@ -186,7 +186,7 @@ class _Loop:
         cmd = self.mission.commands(t)
         nz = -ctx.get("forces/fbz-total-lbs") / max(ctx.get("inertia/weight-lbs"), 1e-9)
         de, da, dr = self.fcs.update(
-            self.dt * self.every, cmd, ctx.get("velocities/mach"), ctx.get("aero/qbar-psf") * 47.88025898033584,
+            self.dt * self.every, cmd, ctx.get("velocities/mach"), ctx.get("aero/qbar-psf") * PSF,
             ctx.get("aero/alpha-rad"), ctx.get("aero/beta-rad"), ctx.get("velocities/p-rad_sec"),
             ctx.get("velocities/q-rad_sec"), ctx.get("velocities/r-rad_sec"), ctx.get("attitude/phi-rad"), nz,
             ctx.get("attitude/theta-rad"))

@@ -24,6 +24,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..atmosphere import standard_atmosphere
 from ..errors import AerosimError
 from ..vehicle import Vehicle
 from .effects import EffectSet
@@ -37,15 +38,6 @@ _NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("gps", "vn_
 _QUANTUM = {"rate": math.radians(0.005), "accel": 0.002, "vane": math.radians(0.02),
             "surface": math.radians(0.01)}
 _BIAS_SIGMA = {"rate": math.radians(0.02), "accel": 0.01, "vane": math.radians(0.05)}
-
-
-def _pressure_altitude(p_pa: np.ndarray) -> np.ndarray:
-    """Geopotential pressure altitude [m] of static pressure in the standard atmosphere (ambiance)."""
-    from ambiance import Atmosphere
-
-    h = np.linspace(-1000.0, 40000.0, 41001)
-    p = Atmosphere(h).pressure
-    return np.interp(p_pa, p[::-1], h[::-1])
 
 
 def _mach_from_pressures(pt_over_p: np.ndarray) -> np.ndarray:
@@ -167,7 +159,7 @@ class SensorSuite:
         m_ = np.maximum(mach_true, 0.3)
         sig_t = self._sigma("air_data", "mach") * GAMMA * m_ / (1 + 0.2 * m_ ** 2)
         p_t = p_total * (1.0 + rng["pressure"].normal(0.0, 1.0, t.shape) * sig_t) * p_s / p_static
-        out["h_m"] = _pressure_altitude(p_s)
+        out["h_m"] = standard_atmosphere().pressure_altitude(p_s)
         out["mach"] = _mach_from_pressures(p_t / p_s)
         out["tas_m_s"] = noisy(vt, "air_data", "tas_m_s", "pressure")
         out["qbar_pa"] = 0.5 * GAMMA * p_s * out["mach"] ** 2
