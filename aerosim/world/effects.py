@@ -9,7 +9,8 @@ constant; a transonic break localised in Mach and growing with alpha).
 Categories and where they act:
 
 * ``aero``        — added to the truth's coefficients in :class:`aerosim.world.aero.TruthAero`;
-* ``actuator``    — the surface actuators (:mod:`aerosim.world.actuators`);
+* ``actuator``    — the surface actuators (:mod:`aerosim.world.actuators`) and the linkage
+  between what the position sensors measure and what the flow sees;
 * ``air_data``    — the alpha/beta vanes (:mod:`aerosim.world.sensors`);
 * ``vehicle``     — the truth's mass properties (the model keeps vehicle.toml's);
 * ``environment`` — wind, gusts, turbulence (JSBSim's winds model);
@@ -79,7 +80,13 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "omega_rad_s": _p(22.0, "rad/s", "natural frequency (nominal: 2/tau = 40)"),
         "zeta": _p(0.55, "1", "damping ratio (nominal: 1)"),
         "rate_limit_deg_s": _p(60.0, "deg/s", "rate limit (nominal: vehicle.toml)")},
-        "slower, underdamped, delayed and more rate-limited surfaces than vehicle.toml says"),
+        "slower, underdamped, delayed and more rate-limited surfaces than vehicle.toml says "
+        "(behind the position sensors: invisible to a replay driven by the measured positions)"),
+    Effect("surface_lag", "actuator", "delay_s", {
+        "delay_s": _p(0.05, "s", "transport delay from the measured (ram) position to the effective deflection"),
+        "tau_s": _p(0.03, "s", "first-order lag after the delay (linkage compliance, flow over the surface)")},
+        "the aerodynamically effective deflection lags the position the sensors on the actuator rams "
+        "measure"),
     Effect("air_data", "air_data", "alpha_bias_deg", {
         "alpha_bias_deg": _p(0.6, "deg", "alpha vane bias"),
         "alpha_scale": _p(1.06, "1", "alpha vane scale factor (upwash)"),

@@ -14,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import tempfile
+from collections import deque
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -124,6 +125,11 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed)
         result = sim.run(mission.initial, duration, surface_input="position", hook=loop)
     clean = result.data.frame
+    if loop.linkage is not None:  # the sensors measure the rams; the flow saw the lagged deflections
+        rams = np.array([loop.ram[k] for k in range(len(clean))])
+        for i, name in enumerate(loop.names):
+            clean[f"{name}_effective_rad"] = clean[f"{name}_rad"]
+            clean[f"{name}_rad"] = rams[:, i]
     if result.stop_reason != "end_time":
         raise AerosimError(f"{scenario}: the synthetic flight hit the ground at t = {clean['time_s'].iloc[-1]:.2f} s")
     suite = SensorSuite(vehicle, fx, seed, rate_hz, noise=noise)
@@ -148,6 +154,25 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
                   truth_doc, clean)
 
 
+class _Linkage:
+    """Transport delay then first-order lag from a ram position to the effective deflection."""
+
+    def __init__(self, delay_s: float, tau_s: float, dt: float):
+        self.queue = deque([0.0] * max(int(round(delay_s / dt)), 0))
+        self.a = dt / (tau_s + dt) if tau_s > 0 else 1.0
+        self.y = None
+
+    def step(self, x: float, advance: bool) -> float:
+        if self.y is None:
+            self.queue = deque([x] * len(self.queue))
+            self.y = x
+        if advance:
+            self.queue.append(x)
+            u = self.queue.popleft()
+            self.y += self.a * (u - self.y)
+        return self.y
+
+
 class _Loop:
     """The closed loop, called by the simulator before every step (see StepContext)."""
 
@@ -170,6 +195,9 @@ class _Loop:
             self.actuators.append(Actuator(m, dt))
         self.commands = np.zeros(len(names))
         self.fx = fx
+        lag = fx.get("surface_lag")
+        self.linkage = [_Linkage(lag["delay_s"], lag["tau_s"], dt) for _ in names] if lag is not None else None
+        self.ram: dict[int, list[float]] = {}
         self.seed = seed
 
     def __call__(self, ctx: StepContext) -> None:
@@ -177,8 +205,12 @@ class _Loop:
             self._environment_start(ctx)
         if ctx.k % self.every == 0:
             self._fcs(ctx)
-        for name, act, u in zip(self.names, self.actuators, self.commands):
-            ctx.surface(name, act.step(u) if ctx.k > 0 else act.x)
+        positions = [act.step(u) if ctx.k > 0 else act.x for act, u in zip(self.actuators, self.commands)]
+        if self.linkage is not None:
+            self.ram[ctx.k] = positions
+            positions = [lk.step(x, ctx.k > 0) for lk, x in zip(self.linkage, positions)]
+        for name, x in zip(self.names, positions):
+            ctx.surface(name, x)
         self._events(ctx)
 
     def _fcs(self, ctx: StepContext) -> None:

@@ -1,0 +1,438 @@
+"""The library of candidate unmodelled effects: hypotheses, each with its augmentation of the chain.
+
+A candidate is a *model of a hypothesis*, written from the physics a flight-test engineer would
+suspect, not from how the synthetic world happens to implement its effects (the diagnosis never
+sees :mod:`aerosim.world`). Each has parameters with a starting value, physical bounds and a
+finite-difference step, and builds an :class:`~.engine.Augmentation` of the replay:
+
+===================== ======================= ==============================================================
+name                  acts on                 hypothesis (parameters)
+===================== ======================= ==============================================================
+unsteady_aero         aerodynamics            added dC/d(alphadot L/V) on C_L, C_m and dC/d(betadot L/V) on C_S, C_n
+wake_lag              aerodynamics            part of C_L, C_m follows a first-order lag of alpha,
+                                              time constant ``lag_lengths`` L/V (Theodorsen/Wagner-like)
+transonic_break       aerodynamics            a local change of the C_L and C_m slopes, Gaussian in Mach
+control_nonlinearity  aerodynamics            effective deflection s tanh(d/s) (``curvature`` = 1/s)
+actuator_lag          actuation chain         effective deflection = first-order lag of the measured one, delayed
+air_data_bias_scale   measurement chain       vane alpha/beta = (1 + k) x true + b
+air_data_delay        measurement chain       the vanes (and Mach) lag the motion by a time delay
+cg_offset             vehicle                 the CG is not where the mass properties say (body x, z)
+mass_error            vehicle                 mass and inertias off by a ratio (all loads scale by 1/ratio)
+wind_shear            environment             a horizontal wind changing linearly with altitude
+vertical_gust         environment             one 1-cosine vertical gust (amplitude, start, length)
+external_event        event                   a body-axis force pulse (fx, fz, start, duration)
+none                  —                       nothing is missing
+===================== ======================= ==============================================================
+
+The base parameters of the structured model are held while a candidate's are fitted.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+from scipy.signal import lfilter
+
+from ..jsbsim.units import FT
+from ..vehicle import Vehicle
+from .engine import Augmentation, coefficient_hook
+
+@dataclass(frozen=True)
+class CandidateParameter:
+    name: str
+    start: float
+    lower: float
+    upper: float
+    step: float
+    unit: str
+
+
+@dataclass
+class Context:
+    """What a candidate may look at to start its fit: the vehicle and the base residuals."""
+
+    vehicle: Vehicle
+    times: np.ndarray                 # residual rows: time
+    channels: np.ndarray              # residual rows: channel
+    residual: np.ndarray              # base residual (scaled)
+    segment: tuple[float, float]
+    mach_of_time: Callable[[np.ndarray], np.ndarray]
+
+    def peak(self, channel: str, smooth_s: float = 0.5) -> tuple[float, float, float]:
+        """Time of the largest smoothed |residual| of a channel, and the span above half of it."""
+        sel = self.channels == channel
+        t, r = self.times[sel], np.abs(self.residual[sel])
+        order = np.argsort(t)
+        t, r = t[order], r[order]
+        grid = np.arange(self.segment[0], self.segment[1], 0.05)
+        y = np.interp(grid, t, r)
+        n = max(int(smooth_s / 0.05), 1)
+        y = np.convolve(y, np.ones(n) / n, mode="same")
+        k = int(np.argmax(y))
+        above = np.flatnonzero(y >= 0.5 * y[k])
+        lo, hi = k, k
+        while lo - 1 in set(above):
+            lo -= 1
+        while hi + 1 in set(above):
+            hi += 1
+        return float(grid[k]), float(grid[lo]), float(grid[hi])
+
+
+@dataclass
+class Candidate:
+    """One hypothesis: name, what it acts on, parameters, and its augmentation builder."""
+
+    name: str
+    acts_on: str
+    description: str
+    parameters: tuple[CandidateParameter, ...]
+    build: Callable[[np.ndarray, Vehicle], Augmentation | None]
+    start: Callable[["Candidate", Context], np.ndarray] | None = None
+    notes: str = ""
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def names(self) -> list[str]:
+        return [p.name for p in self.parameters]
+
+    def x0(self, ctx: Context) -> np.ndarray:
+        return self.start(self, ctx) if self.start is not None else np.array([p.start for p in self.parameters])
+
+    @property
+    def lower(self) -> np.ndarray:
+        return np.array([p.lower for p in self.parameters])
+
+    @property
+    def upper(self) -> np.ndarray:
+        return np.array([p.upper for p in self.parameters])
+
+    @property
+    def steps(self) -> np.ndarray:
+        return np.array([p.step for p in self.parameters])
+
+    def augmentation(self, theta, vehicle: Vehicle) -> Augmentation | None:
+        return self.build(np.asarray(theta, float), vehicle)
+
+
+# ---------------------------------------------------------------------- aerodynamic increments
+_aero_hook = coefficient_hook
+
+
+def _unsteady(theta, vehicle):
+    cl_ad, cm_ad, cs_bd, cn_bd = theta
+    L = vehicle.length_m
+
+    def make():
+        def delta(s, dt):
+            k = L / s["vt_m_s"]
+            ad, bd = s["adot"] * k, s["bdot"] * k
+            return 0.0, cs_bd * bd, cl_ad * ad, 0.0, cm_ad * ad, cn_bd * bd
+        return delta
+
+    return Augmentation(hook=_aero_hook(vehicle, make))
+
+
+def _wake_lag(theta, vehicle):
+    n_lengths, g_cl, g_cm = theta
+    L = vehicle.length_m
+
+    def make():
+        lag = [None]
+
+        def delta(s, dt):
+            a = s["alpha"]
+            if lag[0] is None:
+                lag[0] = a
+            tau = max(n_lengths * L / s["vt_m_s"], 1e-4)
+            lag[0] += (a - lag[0]) * dt / (tau + dt)
+            d = lag[0] - a
+            return 0.0, 0.0, g_cl * d, 0.0, g_cm * d, 0.0
+        return delta
+
+    return Augmentation(hook=_aero_hook(vehicle, make))
+
+
+def _transonic(theta, vehicle):
+    a_cm, a_cl, m0, width = theta
+
+    def make():
+        def delta(s, dt):
+            g = math.exp(-0.5 * ((s["mach"] - m0) / width) ** 2) * s["alpha"]
+            return 0.0, 0.0, a_cl * g, 0.0, a_cm * g, 0.0
+        return delta
+
+    return Augmentation(hook=_aero_hook(vehicle, make))
+
+
+def _transonic_start(cand, ctx: Context):
+    """Centre the break where the pitch-rate residual is largest inside Mach 0.85-1.15."""
+    sel = ctx.channels == "q_rad_s"
+    t, r = ctx.times[sel], ctx.residual[sel]
+    m = ctx.mach_of_time(t)
+    edges = np.arange(0.85, 1.151, 0.025)
+    best, m0 = -1.0, 1.0
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        k = (m >= lo) & (m < hi)
+        if k.sum() > 5:
+            v = float(np.sqrt(np.mean(r[k] ** 2)))
+            if v > best:
+                best, m0 = v, 0.5 * (lo + hi)
+    x = np.array([p.start for p in cand.parameters])
+    x[2] = m0
+    return x
+
+
+def _surface_transform(fn):
+    def surfaces(frame: pd.DataFrame) -> pd.DataFrame:
+        t = frame["time_s"].to_numpy()
+        for c in frame.columns.drop("time_s"):
+            frame[c] = fn(t, frame[c].to_numpy())
+        return frame
+    return surfaces
+
+
+def _control_nonlinearity(theta, vehicle):
+    k = theta[0] / math.radians(1.0)  # curvature in 1/rad
+    if k < 1e-6:
+        return Augmentation(surfaces=lambda f: f)
+    return Augmentation(surfaces=_surface_transform(lambda t, d: np.tanh(k * d) / k))
+
+
+def _actuator_lag(theta, vehicle):
+    delay, tau = theta
+
+    def fn(t, d):
+        dt = float(np.median(np.diff(t)))
+        y = np.interp(t - delay, t, d)
+        if tau > 1e-4:
+            a = dt / (tau + dt)
+            y = lfilter([a], [1.0, a - 1.0], y, zi=[y[0] * (1 - a)])[0]
+        return y
+
+    return Augmentation(surfaces=_surface_transform(fn))
+
+
+def _air_data_bias_scale(theta, vehicle):
+    ka, ba, kb, bb = theta
+
+    def outputs(frame):
+        if "alpha_rad" in frame:
+            frame["alpha_rad"] = frame["alpha_rad"] * (1.0 + ka) + math.radians(ba)
+        if "beta_rad" in frame:
+            frame["beta_rad"] = frame["beta_rad"] * (1.0 + kb) + math.radians(bb)
+        return frame
+
+    return Augmentation(outputs=outputs)
+
+
+def _air_data_delay(theta, vehicle):
+    delay = float(theta[0])
+
+    def outputs(frame):
+        t = frame["time_s"].to_numpy()
+        for c in ("alpha_rad", "beta_rad", "mach"):
+            if c in frame:
+                y = frame[c].to_numpy()
+                ok = np.isfinite(y)
+                if ok.sum() > 2:
+                    frame[c] = np.where(ok, np.interp(t - delay, t[ok], y[ok]), np.nan)
+        return frame
+
+    return Augmentation(outputs=outputs)
+
+
+def _cg_offset(theta, vehicle):
+    dx, dz = theta  # body axes: x forward, z down
+    L, b = vehicle.length_m, vehicle.span_m
+
+    def make():
+        def delta(s, dt):
+            ca, sa, cb, sb = math.cos(s["alpha"]), math.sin(s["alpha"]), math.cos(s["beta"]), math.sin(s["beta"])
+            CD, CS, CL = s["CD"], s["CS"], s["CL"]
+            CX = -(ca * cb * CD - ca * sb * CS - sa * CL)
+            CY = -(sb * CD + cb * CS)
+            CZ = -(sa * cb * CD - sa * sb * CS + ca * CL)
+            # moment about the true CG: M + (r_nominal - r_true) x F, r_true - r_nominal = (dx, 0, dz)
+            return 0.0, 0.0, 0.0, dz * CY / b, (dx * CZ - dz * CX) / L, -dx * CY / b
+        return delta
+
+    return Augmentation(hook=_aero_hook(vehicle, make))
+
+
+def _mass_error(theta, vehicle):
+    f = 1.0 / float(theta[0]) - 1.0
+
+    def make():
+        def delta(s, dt):
+            return f * s["CD"], f * s["CS"], f * s["CL"], f * s["Cl"], f * s["Cm"], f * s["Cn"]
+        return delta
+
+    return Augmentation(hook=_aero_hook(vehicle, make))
+
+
+def _wind_shear(theta, vehicle):
+    gn, ge = theta  # m/s per km of altitude
+
+    def factory(t0):
+        h0 = [None]
+
+        def hook(ctx):
+            if ctx.k == 0:
+                return
+            h = ctx.get("position/h-sl-meters")
+            if h0[0] is None:
+                h0[0] = h
+            dh = (h - h0[0]) / 1000.0
+            ctx.set("atmosphere/wind-north-fps", gn * dh / FT)
+            ctx.set("atmosphere/wind-east-fps", ge * dh / FT)
+        return hook
+
+    return Augmentation(hook=factory)
+
+
+def _gust(theta, vehicle):
+    amp, t0, length = theta
+    length = max(length, 0.05)
+
+    def factory(start):
+        def hook(ctx):
+            if ctx.k == 0:  # the initial state is the reconstruction's, gust included
+                return
+            t = ctx.t + start
+            x = (t - t0) / length
+            w = 0.5 * amp * (1.0 - math.cos(2.0 * math.pi * x)) if 0.0 <= x <= 1.0 else 0.0
+            ctx.set("atmosphere/gust-down-fps", w / FT)
+        return hook
+
+    return Augmentation(hook=factory, windows=lambda a, b: a < t0 + length and b > t0)
+
+
+def _gust_start(cand, ctx: Context):
+    t_peak, lo, hi = ctx.peak("alpha_rad")
+    length = float(np.clip(hi - lo, 0.5, 3.0))
+    return np.array([0.0, max(t_peak - 0.5 * length, ctx.segment[0]), length])
+
+
+def _event(theta, vehicle):
+    fx, fz, t0, duration = theta
+    ramp = 0.1
+
+    def external(a, b):
+        if not (a < t0 + duration + 2 * ramp and b > t0):
+            return None
+        t = np.array([t0, t0 + ramp, t0 + ramp + duration, t0 + 2 * ramp + duration]) - a
+        grid = np.concatenate([[min(t[0], 0.0) - 1.0], t, [max(t[-1], b - a) + 1.0]])
+        shape = np.array([0.0, 0.0, 1.0, 1.0, 0.0, 0.0])
+        return pd.DataFrame({"time_s": grid, "fx_n": fx * shape, "fz_n": fz * shape})
+
+    return Augmentation(external=external, windows=lambda a, b: a < t0 + duration + 0.2 and b > t0)
+
+
+def _event_start(cand, ctx: Context):
+    t_peak, lo, hi = ctx.peak("ax_m_s2", smooth_s=0.3)
+    return np.array([0.0, 0.0, lo, float(np.clip(hi - lo, 0.3, 4.0))])
+
+
+_LATERAL = (("dCS_dbeta", 0.3, 0.02), ("dCl_dbeta", 0.1, 0.002), ("dCn_dbeta", 0.1, 0.002),
+            ("dCl_dp_hat", 2.0, 0.05), ("dCn_dr_hat", 2.0, 0.05), ("dCl_dda", 0.2, 0.005), ("dCn_ddr", 0.2, 0.005))
+_LONGITUDINAL = (("dCL0", 0.05, 0.01), ("dCL_dalpha", 0.5, 0.05), ("dCm0", 0.01, 0.001), ("dCm_dalpha", 0.1, 0.01),
+                 ("dCm_dq_hat", 2.0, 0.2), ("dCm_dde", 0.1, 0.01))
+
+
+def derivative_corrections(params, vehicle: Vehicle) -> Candidate | None:
+    """Linear corrections of the classical derivatives of the axes the flight did not identify.
+
+    Parameters the postflight update left at their preflight values are the first suspects of a
+    gap; they are refitted (as constant derivative increments) as part of the base model before
+    any unmodelled effect is considered, so that a parameter error is not taken for an effect.
+    Returns None when every axis had identified parameters.
+    """
+    from ..catalog import CATALOG
+    from ..params import split_name
+
+    identified = {CATALOG[split_name(n)[0]].coefficient for n in params.free_names}
+    groups = []
+    if not identified & {"CS", "Cl", "Cn"}:
+        groups.append(_LATERAL)
+    if not identified & {"CL", "Cm"}:
+        groups.append(_LONGITUDINAL)
+    if not groups:
+        return None
+    spec = [item for g in groups for item in g]
+    names = [n for n, _, _ in spec]
+    L = vehicle.length_m
+
+    def build(theta, v):
+        k = dict(zip(names, theta))
+        g = k.get
+
+        def make():
+            def delta(s, dt):
+                h = L / s["vt_m_s"]
+                b, a = s["beta"], s["alpha"]
+                return (0.0, g("dCS_dbeta", 0.0) * b, g("dCL0", 0.0) + g("dCL_dalpha", 0.0) * a,
+                        g("dCl_dbeta", 0.0) * b + g("dCl_dp_hat", 0.0) * s["p"] * h + g("dCl_dda", 0.0) * s["da"],
+                        g("dCm0", 0.0) + g("dCm_dalpha", 0.0) * a + g("dCm_dq_hat", 0.0) * s["q"] * h
+                        + g("dCm_dde", 0.0) * s["de"],
+                        g("dCn_dbeta", 0.0) * b + g("dCn_dr_hat", 0.0) * s["r"] * h + g("dCn_ddr", 0.0) * s["dr"])
+            return delta
+
+        return Augmentation(hook=coefficient_hook(v, make))
+
+    params_ = tuple(_p(n, 0.0, -bound, bound, step, "1/rad" if "dbeta" in n or "dalpha" in n or "dd" in n else "1")
+                    for n, bound, step in spec)
+    return Candidate("derivative_corrections", "base model", "constant increments of the unidentified axes' "
+                     "derivatives", params_, build)
+
+
+def _none(theta, vehicle):
+    return None
+
+
+def _p(name, start, lower, upper, step, unit):
+    return CandidateParameter(name, float(start), float(lower), float(upper), float(step), unit)
+
+
+CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
+    Candidate("unsteady_aero", "aerodynamics", "alpha-dot and beta-dot terms beyond the model's",
+              (_p("dCL_dalphadot_hat", 0, -40, 40, 2.0, "1"), _p("dCm_dalphadot_hat", 0, -40, 40, 1.0, "1"),
+               _p("dCS_dbetadot_hat", 0, -10, 10, 0.5, "1"), _p("dCn_dbetadot_hat", 0, -5, 5, 0.2, "1")),
+              _unsteady),
+    Candidate("wake_lag", "aerodynamics", "part of C_L and C_m follows a first-order lag of alpha",
+              (_p("lag_lengths", 3.0, 0.3, 20.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
+               _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag),
+    Candidate("transonic_break", "aerodynamics", "a local change of the C_L and C_m slopes near Mach 1",
+              (_p("dCm_dalpha_peak", 0, -3, 3, 0.1, "1/rad"), _p("dCL_dalpha_peak", 0, -8, 8, 0.3, "1/rad"),
+               _p("mach_center", 1.0, 0.85, 1.2, 0.01, "-"), _p("mach_width", 0.05, 0.015, 0.15, 0.01, "-")),
+              _transonic, _transonic_start),
+    Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
+              (_p("curvature_per_deg", 0.02, 0.0, 0.4, 0.01, "1/deg"),), _control_nonlinearity),
+    Candidate("actuator_lag", "actuation chain", "the effective deflection lags the measured one",
+              (_p("delay_s", 0.02, 0.0, 0.25, 0.01, "s"), _p("tau_s", 0.02, 0.0, 0.2, 0.01, "s")), _actuator_lag),
+    Candidate("air_data_bias_scale", "measurement chain", "vane bias and scale factor (upwash, sidewash)",
+              (_p("alpha_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("alpha_bias_deg", 0, -3, 3, 0.1, "deg"),
+               _p("beta_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("beta_bias_deg", 0, -3, 3, 0.1, "deg")),
+              _air_data_bias_scale),
+    Candidate("air_data_delay", "measurement chain", "the air data lag the motion by a time delay",
+              (_p("delay_s", 0.02, 0.0, 0.4, 0.01, "s"),), _air_data_delay),
+    Candidate("cg_offset", "vehicle", "the CG is not where the mass properties say",
+              (_p("dx_m", 0, -0.6, 0.6, 0.02, "m"), _p("dz_m", 0, -0.3, 0.3, 0.02, "m")), _cg_offset),
+    Candidate("mass_error", "vehicle", "mass and inertias off by a ratio",
+              (_p("mass_ratio", 1.0, 0.7, 1.4, 0.01, "1"),), _mass_error),
+    Candidate("wind_shear", "environment", "a horizontal wind changing linearly with altitude",
+              (_p("north_m_s_per_km", 0, -20, 20, 0.5, "m/s/km"), _p("east_m_s_per_km", 0, -20, 20, 0.5, "m/s/km")),
+              _wind_shear),
+    Candidate("vertical_gust", "environment", "one 1-cosine vertical gust",
+              (_p("amplitude_m_s", 0, -30, 30, 0.5, "m/s"), _p("start_s", 0, -1e9, 1e9, 0.05, "s"),
+               _p("length_s", 1.0, 0.2, 5.0, 0.1, "s")), _gust, _gust_start),
+    Candidate("external_event", "event", "a body-axis force pulse",
+              (_p("fx_n", 0, -1e5, 1e5, 200.0, "N"), _p("fz_n", 0, -1e5, 1e5, 200.0, "N"),
+               _p("start_s", 0, -1e9, 1e9, 0.05, "s"), _p("duration_s", 1.0, 0.1, 6.0, 0.05, "s")),
+              _event, _event_start),
+)}
+
+NONE = Candidate("none", "—", "nothing is missing: the gap is what the noise and the parameters explain", (), _none)

@@ -1,0 +1,202 @@
+"""The diagnosis: where the gap lies, which unmodelled effect causes it, how far it shrinks.
+
+:func:`diagnose` sees what a flight test gives — flight data, the vehicle, a parameter set — and
+nothing else (the synthetic world's truth cannot be passed in). Steps:
+
+0. step-1 reconstruction (:mod:`aerosim.ident.reconstruction`) for the replay's initial states and
+   the coefficient residuals; the base replay; the derivative corrections of the axes the
+   parameter set did not identify, refitted into the base (a parameter error is not an effect);
+1. **where** (:mod:`.where`): residuals by time and regime, ranked gap regions, Mach x alpha map;
+2. **which** (:mod:`.which`): every candidate of :mod:`.candidates` fitted and scored on held-out
+   data; "none" when nothing is significant;
+3. **how far**: the winner joins the base model, the held-out gap is measured before and after
+   (TIC and RMS per channel), and the remaining candidates are tried again, up to ``max_effects``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from ..errors import AerosimError
+from ..flightdata import FlightData
+from ..ident.reconstruction import FlightPathReconstruction
+from ..params import ParameterSet
+from ..replay import tic
+from ..vehicle import Vehicle
+from .candidates import CANDIDATES, NONE, Context, derivative_corrections
+from .engine import GapReplay, compose
+from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
+from .which import Problem, Score, fit_candidate, make_folds, score_candidate
+
+
+@dataclass
+class Diagnosis:
+    """What :func:`diagnose` found. ``summary()`` is the machine-readable form."""
+
+    segment: tuple[float, float]
+    folds: str
+    regions: list[dict]
+    residual_map: pd.DataFrame
+    coefficient_residuals: pd.DataFrame
+    replay_residuals: pd.DataFrame
+    corrections: Score | None
+    rounds: list[list[Score]]
+    accepted: list[Score]
+    gap_model: dict[str, dict[str, float]]      # the parameter set as given
+    gap_before: dict[str, dict[str, float]]
+    gap_after: dict[str, dict[str, float]]
+    heldout: pd.DataFrame = field(repr=False)   # time, channel, measured, before, after on held-out rows
+    seconds: float = 0.0
+    replays: int = 0
+
+    @property
+    def ranking(self) -> list[Score]:
+        return self.rounds[0] if self.rounds else []
+
+    @property
+    def top(self) -> str:
+        """The first round's answer: the best significant candidate, or ``none``."""
+        return self.accepted[0].name if self.accepted else "none"
+
+    def summary(self) -> dict:
+        return {
+            "segment_s": list(self.segment), "folds": self.folds, "top": self.top,
+            "accepted": [s.name for s in self.accepted],
+            "regions": self.regions,
+            "ranking": [s.as_dict() for s in self.ranking],
+            "rounds": [[s.as_dict() for s in r] for r in self.rounds],
+            "corrections": self.corrections.as_dict() if self.corrections is not None else None,
+            "gap_model": self.gap_model, "gap_before": self.gap_before, "gap_after": self.gap_after,
+            "seconds": round(self.seconds, 2), "replay_windows_run": self.replays,
+        }
+
+
+def default_segment(flight: FlightData) -> tuple[float, float]:
+    """The part of the flight with at least 30 % of the peak dynamic pressure."""
+    f = flight.frame
+    if "qbar_pa" not in f.columns:
+        t = f["time_s"].to_numpy()
+        return float(t[0] + 1.0), float(t[-1] - 0.5)
+    q = f["qbar_pa"].to_numpy()
+    t = f["time_s"].to_numpy()
+    ok = np.flatnonzero(q >= 0.3 * np.nanmax(q))
+    return float(t[ok[0]] + 1.0), float(t[ok[-1]] - 0.5)
+
+
+def _reconstruct(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> pd.DataFrame:
+    t = flight.frame["time_s"]
+    return FlightPathReconstruction(vehicle).run(flight, max(start - 1.0, float(t.iloc[0])),
+                                                 min(end + 0.5, float(t.iloc[-1]))).frame
+
+
+def _gap(problem: Problem, sim: np.ndarray, rows: np.ndarray) -> dict[str, dict[str, float]]:
+    """TIC and RMS per channel of simulated values ``sim`` (SI) on ``rows``."""
+    out = {}
+    meas = problem.measured
+    for c in dict.fromkeys(problem.channel):
+        sel = rows & (problem.channel == c)
+        e = sim[sel] - meas[sel]
+        out[c] = {"tic": tic(sim[sel], meas[sel]), "rms": float(np.sqrt(np.mean(e ** 2))) if e.size else float("nan")}
+    return out
+
+
+def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, holdout: FlightData | None = None,
+             split_s: float | None = None, start: float | None = None, end: float | None = None,
+             candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
+             block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.1,
+             reconstruction: pd.DataFrame | None = None, progress=None) -> Diagnosis:
+    """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
+
+    holdout : a second flight: candidates are fitted on ``flight`` and scored on it
+    split_s : fit before this time, score after (default: 2-fold CV over ``block_s`` blocks)
+    candidates : names from :data:`CANDIDATES` (default: all)
+    progress : callable(message) for a line per stage
+    """
+    t_start = time.perf_counter()
+    say = progress or (lambda msg: None)
+    names = list(candidates or CANDIDATES)
+    unknown = [n for n in names if n not in CANDIDATES]
+    if unknown:
+        raise AerosimError(f"unknown candidate effect(s) {', '.join(unknown)}; candidates are {', '.join(CANDIDATES)}")
+    seg0 = default_segment(flight)
+    seg = (float(start if start is not None else seg0[0]), float(end if end is not None else seg0[1]))
+    if split_s is not None and not seg[0] + window_s <= split_s <= seg[1] - window_s:
+        raise AerosimError(f"--split {split_s:g} s must leave a window either side inside [{seg[0]:g}, {seg[1]:g}] s")
+    say(f"step-1 reconstruction over {seg[0]:.1f}-{seg[1]:.1f} s")
+    rec = reconstruction if reconstruction is not None else _reconstruct(flight, vehicle, *seg)
+    engines = [GapReplay(flight, vehicle, params, seg[0], seg[1], rec, window_s)]
+    if holdout is not None:
+        hseg = default_segment(holdout) if start is None else seg
+        engines.append(GapReplay(holdout, vehicle, params, hseg[0], hseg[1], _reconstruct(holdout, vehicle, *hseg),
+                                 window_s))
+    try:
+        problem = Problem(engines)
+        folds = make_folds(problem, seg, split_s, block_s)
+        held = folds.heldout
+        sim_model = problem.simulated(problem.residual(None))
+        corrections = None
+        corr = derivative_corrections(params, vehicle)
+        base_augs = []
+        if corr is not None:
+            say(f"refitting the derivatives of the axes the parameters did not identify ({len(corr.names)})")
+            fit = fit_candidate(problem, corr, np.zeros(len(corr.names)), np.ones_like(held), corr.lower, corr.upper,
+                                max_iter=3)
+            corrections = Score(corr.name, corr.acts_on, dict(zip(corr.names, fit.theta.tolist())),
+                                dict(zip(corr.names, fit.std.tolist())), {p.name: p.unit for p in corr.parameters})
+            base_augs.append(corr.augmentation(fit.theta, vehicle))
+            problem.set_base(compose(base_augs))
+        say("where: residuals by time and regime")
+        coef = coefficient_residuals(rec, flight, vehicle, params, *seg)
+        rep = replay_residuals(engines[0])
+        regions = gap_regions(coef, rep)
+        rmap = residual_map(coef)
+        r_base = problem.residual(None)
+        sim_base = problem.simulated(r_base)
+        mach = lambda t: np.interp(t, flight.frame["time_s"], flight.frame["mach"])  # noqa: E731
+        rounds, accepted, sim_after = [], [], sim_base
+        pool = names
+        for round_ in range(max(max_effects, 1)):
+            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach)
+            scores = []
+            for i, n in enumerate(pool):
+                say(f"which (round {round_ + 1}): {n} [{i + 1}/{len(pool)}]")
+                s = score_candidate(problem, CANDIDATES[n], r_base, folds, ctx, seg, len(names), alpha, min_score)
+                s.heldout_simulated = problem.simulated(s.heldout_residual)
+                scores.append(s)
+            scores.sort(key=lambda s: (s.significant, s.score), reverse=True)
+            rounds.append(_with_none(scores, Score("none", NONE.acts_on,
+                                                   significant=not any(s.significant for s in scores))))
+            best = scores[0] if scores and scores[0].significant else None
+            if best is None:
+                break
+            accepted.append(best)
+            sim_after = best.heldout_simulated
+            say(f"how far: {best.name} joins the base model")
+            base_augs.append(CANDIDATES[best.name].augmentation(list(best.parameters.values()), vehicle))
+            pool = [s.name for s in scores if s.name != best.name and s.score >= 0.5 * min_score]
+            if round_ + 1 >= max_effects or not pool:
+                break
+            problem.set_base(compose(base_augs))
+            r_base = problem.residual(None)
+        gap_model = _gap(problem, sim_model, held)
+        gap_before = _gap(problem, sim_base, held)
+        gap_after = _gap(problem, sim_after, held)
+        heldout = pd.DataFrame({"time_s": problem.time, "channel": problem.channel, "heldout": held,
+                                "measured": problem.measured, "model": sim_model, "before": sim_base,
+                                "after": sim_after})
+        replays = sum(e.runs for e in engines)
+    finally:
+        for e in engines:
+            e.close()
+    return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted, gap_model,
+                     gap_before, gap_after, heldout, time.perf_counter() - t_start, replays)
+
+
+def _with_none(scores: list[Score], none: Score) -> list[Score]:
+    """The ranking with ``none`` placed after the significant candidates."""
+    k = sum(1 for s in scores if s.significant)
+    return scores[:k] + [none] + scores[k:]

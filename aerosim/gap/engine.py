@@ -1,0 +1,374 @@
+"""The replay the diagnosis runs many times: one aircraft file, restart windows, a residual vector.
+
+:class:`GapReplay` builds the tabulated aircraft of the parameter set once and replays the flight in
+restart windows (each from the step-1 reconstruction's state at its start, driven by the measured
+surfaces, as :func:`aerosim.replay.replay`), with an :class:`Augmentation` — the way a candidate
+effect changes the chain: the surface inputs, a per-step hook (loads, winds), external loads, or the
+simulated outputs as the sensors would see them. Windows an augmentation leaves untouched reuse the
+base run, and an augmentation of the outputs alone needs no new simulation at all.
+
+The residual vector stacks, per window and channel, (simulated - measured) / scale at the measured
+times (decimated to ``rate_hz``); each row carries its time, window and channel, which is what the
+cross-validation folds and the per-channel figures select on.
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+import pandas as pd
+
+from ..errors import AerosimError, JSBSimError
+from ..flightdata import FlightData
+from ..jsbsim.build import write_aircraft
+from ..jsbsim.simulator import SimulationError, Simulator, StepContext
+from ..jsbsim.units import FT, PSF
+from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS
+from ..params import ParameterSet
+from ..replay import _EXTRA, check_flight, initial_state
+from ..vehicle import Vehicle
+
+#: Channels the diagnosis compares, with the display factor and unit.
+GAP_CHANNELS = {"alpha_rad": (180 / np.pi, "deg"), "beta_rad": (180 / np.pi, "deg"),
+                "p_rad_s": (180 / np.pi, "deg/s"), "q_rad_s": (180 / np.pi, "deg/s"),
+                "r_rad_s": (180 / np.pi, "deg/s"), "phi_rad": (180 / np.pi, "deg"),
+                "theta_rad": (180 / np.pi, "deg"), "ax_m_s2": (1.0, "m/s^2"), "ay_m_s2": (1.0, "m/s^2"),
+                "az_m_s2": (1.0, "m/s^2"), "mach": (1.0, "-")}
+
+
+_PROPS = {"alpha": "aero/alpha-rad", "beta": "aero/beta-rad", "mach": "velocities/mach",
+          "qbar_psf": "aero/qbar-psf", "vt_fps": "velocities/vt-fps", "adot": "aero/alphadot-rad_sec",
+          "bdot": "aero/betadot-rad_sec", "h_m": "position/h-sl-meters", "p": "velocities/p-rad_sec",
+          "q": "velocities/q-rad_sec", "r": "velocities/r-rad_sec",
+          **{c: p for c, p in COEFF_PROPS.items()}, **{c: p for c, p in CONTROL_PROPS.items()}}
+
+
+#: Wind and gust properties a hook may set, reset before every window.
+_CALM = ("atmosphere/wind-north-fps", "atmosphere/wind-east-fps", "atmosphere/wind-down-fps",
+         "atmosphere/gust-north-fps", "atmosphere/gust-east-fps", "atmosphere/gust-down-fps")
+
+
+@dataclass
+class Augmentation:
+    """How a hypothesis changes the replay. Every part is optional.
+
+    surfaces : f(frame) -> frame — the measured surface positions (absolute ``time_s``) to the
+        effective deflections the simulation is driven with
+    hook : f(t0) -> (StepContext -> None) — a fresh step hook for the window starting at t0
+    external : f(t0, t1) -> DataFrame | None — external body loads for the window, time from t0
+    outputs : f(frame) -> frame — simulated channels (absolute ``time_s``) to what the sensors see
+    windows : f(t0, t1) -> bool — whether the window is changed at all (default: every window)
+    """
+
+    surfaces: Callable[[pd.DataFrame], pd.DataFrame] | None = None
+    hook: Callable[[float], Callable[[StepContext], None]] | None = None
+    external: Callable[[float, float], pd.DataFrame | None] | None = None
+    outputs: Callable[[pd.DataFrame], pd.DataFrame] | None = None
+    windows: Callable[[float, float], bool] | None = None
+
+    @property
+    def simulates(self) -> bool:
+        return self.surfaces is not None or self.hook is not None or self.external is not None
+
+
+class _Loads:
+    """A step context whose external loads add up over several hooks (the last would win)."""
+
+    def __init__(self, ctx: StepContext):
+        self.ctx, self.loads = ctx, {}
+
+    def __getattr__(self, name):
+        return getattr(self.ctx, name)
+
+    def external(self, **loads: float) -> None:
+        for k, v in loads.items():
+            self.loads[k] = self.loads.get(k, 0.0) + v
+
+
+def compose(augs: list[Augmentation]) -> Augmentation:
+    """Several augmentations at once (inputs chained, hooks and loads combined, outputs chained)."""
+    augs = [a for a in augs if a is not None]
+    if not augs:
+        return Augmentation()
+    if len(augs) == 1:
+        return augs[0]
+    surf = [a.surfaces for a in augs if a.surfaces]
+    hooks = [a.hook for a in augs if a.hook]
+    ext = [a.external for a in augs if a.external]
+    outs = [a.outputs for a in augs if a.outputs]
+    wins = [a for a in augs if a.simulates]
+
+    def surfaces(frame):
+        for f in surf:
+            frame = f(frame)
+        return frame
+
+    def hook(t0):
+        made = [h(t0) for h in hooks]
+
+        def step(ctx):
+            acc = _Loads(ctx)
+            for h in made:
+                h(acc)
+            if acc.loads:
+                ctx.external(**acc.loads)
+        return step
+
+    def external(t0, t1):
+        parts = [e(t0, t1) for e in ext]
+        parts = [p for p in parts if p is not None]
+        if not parts:
+            return None
+        grid = np.unique(np.concatenate([p["time_s"].to_numpy() for p in parts]))
+        out = pd.DataFrame({"time_s": grid})
+        for p in parts:
+            for c in p.columns.drop("time_s"):
+                out[c] = out.get(c, 0.0) + np.interp(grid, p["time_s"], p[c])
+        return out
+
+    def outputs(frame):
+        for f in outs:
+            frame = f(frame)
+        return frame
+
+    def windows(t0, t1):
+        return any(a.windows is None or a.windows(t0, t1) for a in wins)
+
+    return Augmentation(surfaces if surf else None, hook if hooks else None, external if ext else None,
+                        outputs if outs else None, windows if wins else None)
+
+
+def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, float], tuple]]) -> Callable:
+    """A hook factory applying coefficient increments (dCD, dCS, dCL, dCl, dCm, dCn) as loads."""
+    S, L, b = vehicle.area_m2, vehicle.length_m, vehicle.span_m
+
+    def factory(t0):
+        delta = make_delta()
+
+        def hook(ctx):
+            if ctx.k == 0:
+                return
+            s = {k: ctx.get(p) for k, p in _PROPS.items()}
+            s["qbar_pa"] = s["qbar_psf"] * PSF
+            s["vt_m_s"] = max(s["vt_fps"] * FT, 1.0)
+            dCD, dCS, dCL, dCl, dCm, dCn = delta(s, ctx.sim.dt)
+            ca, sa, cb, sb = math.cos(s["alpha"]), math.sin(s["alpha"]), math.cos(s["beta"]), math.sin(s["beta"])
+            qs = s["qbar_pa"] * S
+            fx = -qs * (ca * cb * dCD - ca * sb * dCS - sa * dCL)
+            fy = -qs * (sb * dCD + cb * dCS)
+            fz = -qs * (sa * cb * dCD - sa * sb * dCS + ca * dCL)
+            ctx.external(fx_n=fx, fy_n=fy, fz_n=fz, mx_nm=qs * b * dCl, my_nm=qs * L * dCm, mz_nm=qs * b * dCn)
+
+        return hook
+
+    return factory
+
+
+@dataclass
+class ReplayOutputs:
+    """Simulated channels at the measured (decimated) times, one frame per window."""
+
+    frames: list[pd.DataFrame]
+    diverged: list[float] = field(default_factory=list)  # window starts that left the envelope
+
+    def frame(self) -> pd.DataFrame:
+        return pd.concat(self.frames, ignore_index=True)
+
+
+class GapReplay:
+    """Windowed replays of one flight with one parameter set, under augmentations."""
+
+    def __init__(self, flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: float, end: float,
+                 reconstruction: pd.DataFrame, window_s: float = 4.0, dt: float = 1.0 / 120.0,
+                 rate_hz: float = 20.0, channels=tuple(GAP_CHANNELS)):
+        self.vehicle, self.params = vehicle, params
+        self.part = check_flight(flight, vehicle, start, end)
+        self.reconstruction = reconstruction
+        self.channels = [c for c in channels if c in self.part.columns]
+        self.surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+        edges = np.arange(start, end - 0.5 * window_s + 1e-9, window_s)
+        self.windows = [(float(a), float(min(a + window_s, end)) if i < len(edges) - 1 else float(end))
+                        for i, a in enumerate(edges)]
+        t = self.part["time_s"].to_numpy()
+        step = max(int(round(1.0 / (rate_hz * np.median(np.diff(t))))), 1)
+        self.times = [t[(t >= a - 1e-9) & (t <= b + 1e-9)][::step] for a, b in self.windows]
+        self.measured = [pd.DataFrame({c: np.interp(tw, t, self.part[c]) for c in self.channels}) for tw in self.times]
+        self.ics = [initial_state(self.part, a, vehicle, reconstruction) for a, _ in self.windows]
+        boom = next((s for s in vehicle.sensors if s.name == "air_data"), None)
+        self.x_boom = vehicle.to_body(boom.position_m)[0] if boom is not None else 0.0
+        imu = next((s for s in vehicle.sensors if s.name == "imu"), None)
+        self.r_imu = vehicle.to_body(imu.position_m) if imu is not None else None
+        self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
+        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name)
+        self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
+                             max_rate_rad_s=5.0)
+        self.dt = dt
+        self.runs = 0
+        self.base_aug = Augmentation()
+        self.base_raw = self._simulate(Augmentation())
+        self.base = self.base_raw
+        rows = [(w, c, self.times[w]) for w in range(len(self.times)) for c in self.channels]
+        self.row_time = np.concatenate([tw for _, _, tw in rows])
+        self.row_window = np.concatenate([np.full(tw.size, w) for w, _, tw in rows])
+        self.row_channel = np.concatenate([np.full(tw.size, c, dtype=object) for _, c, tw in rows])
+        self.meas_vector = np.concatenate([self.measured[w][c].to_numpy() for w, c, _ in rows])
+        self._rows = rows
+        self.sigma_parameters = self._parameter_sigma(flight)
+        self.noise = {c: max((s.noise.get(c, 0.0) for s in vehicle.sensors), default=0.0) for c in self.channels}
+        self._set_scale()
+
+    def _set_scale(self) -> None:
+        """Each channel's residual scale: the base replay's RMS (at least the sensor noise)."""
+        raw = self.vector(self.base, scale=False)
+        self.scale = {}
+        for c in self.channels:
+            sel = self.row_channel == c
+            self.scale[c] = max(float(np.sqrt(np.nanmean(raw[sel] ** 2))), self.noise[c], 1e-9)
+        self.row_scale = np.array([self.scale[c] for c in self.row_channel])
+
+    def set_base(self, aug: Augmentation) -> None:
+        """Make ``aug`` part of the base model (a correction or an accepted effect); rescale."""
+        self.base_aug = aug
+        self.base_raw = self._simulate(aug) if aug.simulates else self._simulate(Augmentation())
+        self.base = self._post(self.base_raw, None)
+        self._set_scale()
+
+    def _parameter_sigma(self, flight: FlightData) -> np.ndarray:
+        """Per residual row, the 1 sigma of the replay that the parameters' uncertainty explains.
+
+        The coefficients' 1 sigma along the flight (Eq. 16 Jacobian times the parameter std, the
+        parameters taken independent) is taken constant over each window, and carried to the
+        channels by the replay's response to a unit increment of each coefficient.
+        """
+        from ..aero import StructuredAeroModel
+        from ..catalog import COEFFICIENTS
+        from ..ident.postflight import aero_states
+        from ..ident.reconstruction import Reconstruction
+
+        model = StructuredAeroModel(self.params)
+        names = [n for n, sd in zip(self.params.names(), self.params.std.ravel()) if sd > 0]
+        std = np.array([self.params.std.ravel()[i] for i, sd in enumerate(self.params.std.ravel()) if sd > 0])
+        a0, b1 = self.windows[0][0], self.windows[-1][1]
+        state, _, _, t = aero_states(Reconstruction(self.reconstruction, 0.0, 0), flight, self.vehicle, a0, b1)
+        jac = model.jacobian(state, names)
+        sig_c = np.zeros((t.size, len(COEFFICIENTS)))
+        for k, c in enumerate(COEFFICIENTS):
+            J, cn = jac.of(c)
+            if cn:
+                sd = np.array([std[names.index(n)] for n in cn])
+                sig_c[:, k] = np.sqrt(np.sum((J * sd) ** 2, axis=1))
+        per_window = np.array([np.sqrt(np.mean(sig_c[(t >= a) & (t <= b)] ** 2, axis=0)) for a, b in self.windows])
+        var = np.zeros(self.row_time.size)
+        unit = 1e-3
+        for k in range(len(COEFFICIENTS)):
+            if not np.any(per_window[:, k] > 0):
+                continue
+            inc = [0.0] * 6
+            inc[k] = unit
+            aug = Augmentation(hook=coefficient_hook(self.vehicle, lambda inc=inc: (lambda s, dt: inc)))
+            dy = (self.vector(self._simulate(aug), scale=False) - self.vector(self.base_raw, scale=False)) / unit
+            var += np.nan_to_num(dy * per_window[self.row_window, k]) ** 2
+        return np.sqrt(var)
+
+    def close(self):
+        self._tmp.cleanup()
+
+    # ------------------------------------------------------------------ simulation
+    def _simulate(self, aug: Augmentation, changed=None) -> ReplayOutputs:
+        """Raw simulated channels; windows ``changed`` says are untouched reuse the base run."""
+        surfaces = self.part[["time_s"] + self.surf_cols]
+        if aug.surfaces is not None:
+            surfaces = aug.surfaces(surfaces.copy())
+        frames, diverged = [], []
+        for w, (a, b) in enumerate(self.windows):
+            if changed is not None and not changed(a, b):
+                frames.append(self.base_raw.frames[w])
+                continue
+            s = surfaces.copy()
+            s["time_s"] = s["time_s"] - a
+            s = s[s["time_s"] >= -1e-9]
+            for prop in _CALM:  # what a hook set in the previous run must not carry over
+                self.sim.fdm[prop] = 0.0
+            ext = aug.external(a, b) if aug.external is not None else None
+            hook = aug.hook(a) if aug.hook is not None else None
+            try:
+                try:
+                    res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook)
+                except JSBSimError as exc:
+                    if "after run_ic" not in str(exc):
+                        raise
+                    # run_ic converges alpha-dot from the previous run's state: once more from this one
+                    hook = aug.hook(a) if aug.hook is not None else None
+                    res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook)
+                sim = res.data.frame
+            except SimulationError as exc:
+                sim = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
+                diverged.append(a)
+            except JSBSimError as exc:
+                raise AerosimError(f"diagnosis replay from t = {a:g} s: {exc}") from None
+            self.runs += 1
+            frames.append(self._sample(sim, a, self.times[w]))
+        return ReplayOutputs(frames, diverged)
+
+    def _sample(self, sim: pd.DataFrame | None, a: float, tw: np.ndarray) -> pd.DataFrame:
+        """Simulated channels at the measured times, as the vanes and the IMU see them."""
+        if sim is None:
+            return pd.DataFrame({"time_s": tw, **{c: np.full(tw.size, np.nan) for c in self.channels}})
+        ts = sim["time_s"].to_numpy() + a
+        inside = tw <= ts[-1] + 1e-9
+        col = {c: np.interp(tw, ts, sim[c]) for c in sim.columns if c != "time_s"}
+        v = col["tas_m_s"]
+        out = {c: col[c].copy() for c in self.channels}
+        if "alpha_rad" in out:
+            out["alpha_rad"] -= col["q_rad_s"] * self.x_boom / v
+        if "beta_rad" in out:
+            out["beta_rad"] += col["r_rad_s"] * self.x_boom / v
+        if self.r_imu is not None:
+            w = np.column_stack([col[c] for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
+            wd = np.column_stack([col[c] for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
+            lever = np.cross(wd, self.r_imu) + np.cross(w, np.cross(w, self.r_imu))
+            for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
+                if c in out:
+                    out[c] += lever[:, i]
+        for c in out:
+            out[c][~inside] = np.nan
+        return pd.DataFrame({"time_s": tw, **out})
+
+    def _post(self, raw: ReplayOutputs, aug: Augmentation | None) -> ReplayOutputs:
+        """The sensors' view: the base model's output transforms, then the candidate's."""
+        fns = [f for f in (self.base_aug.outputs, aug.outputs if aug is not None else None) if f is not None]
+        if not fns:
+            return raw
+        frames = []
+        for f in raw.frames:
+            f = f.copy()
+            for fn in fns:
+                f = fn(f)
+            frames.append(f)
+        return ReplayOutputs(frames, raw.diverged)
+
+    def run(self, aug: Augmentation | None) -> ReplayOutputs:
+        """The replay of the base model plus ``aug`` (None: the base model alone)."""
+        if aug is None:
+            return self.base
+        if aug.simulates:
+            raw = self._simulate(compose([self.base_aug, aug]), aug.windows)
+        else:
+            raw = self.base_raw
+        return self._post(raw, aug)
+
+    # ------------------------------------------------------------------ residuals
+    def vector(self, out: ReplayOutputs, scale: bool = True) -> np.ndarray:
+        """(simulated - measured) stacked per window and channel (/ scale); NaN where not simulated."""
+        sim = np.concatenate([out.frames[w][c].to_numpy() for w, c, _ in self._rows])
+        r = sim - self.meas_vector
+        return r / self.row_scale if scale else r
+
+    def residual(self, aug: Augmentation | None) -> np.ndarray:
+        """Scaled residual vector; rows a diverged window did not reach count as 10 scales."""
+        r = self.vector(self.run(aug))
+        return np.where(np.isfinite(r), r, 10.0)
