@@ -308,6 +308,58 @@ def cmd_replay(args) -> dict:
             "outputs": ["replay.png", "residuals.png", "metrics.csv", "summary.json"]}
 
 
+# --------------------------------------------------------------------------- diagnose
+def cmd_diagnose(args) -> dict:
+    """Diagnose the sim-to-real gap: where it lies, which unmodelled effect causes it, how far it
+    shrinks once added (held-out data). With --bench: the withheld-effect benchmark suite."""
+    import json
+
+    from .fileio import atomic_write_text
+    from .report import save_figure
+
+    out = args.out
+    if args.bench:
+        from .gap.bench import SCENARIOS, run_benchmark, table
+
+        unknown = [n for n in (args.scenario or []) if n not in SCENARIOS]
+        if unknown:
+            raise AerosimError(f"unknown benchmark scenario(s) {', '.join(unknown)}; scenarios are {', '.join(SCENARIOS)}")
+        summary = run_benchmark(out, seed=args.seed, scenarios=args.scenario, progress=print)
+        atomic_write_text(out / "benchmark.md", "# Gap-diagnosis benchmark\n\n" + table(summary))
+        summary = json.loads(json.dumps(summary, default=float))
+        return {"command": "diagnose --bench", **summary, "outputs": ["benchmark.md", "summary.json"]}
+    if args.flight is None:
+        raise AerosimError("diagnose: give a FLIGHT (folder or CSV), or --bench")
+    from .flightdata import FlightData
+    from .gap import diagnose
+    from .gap.report import markdown, plot_before_after, plot_ranking, plot_residual_map
+    from .params import ParameterSet
+    from .vehicle import Vehicle
+
+    aircraft, params_path = _resolve(args)
+    vehicle = Vehicle.load(aircraft)
+
+    def read(path: Path) -> FlightData:
+        return FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+
+    flight = read(Path(args.flight))
+    holdout = read(Path(args.holdout)) if args.holdout is not None else None
+    params = ParameterSet.load(params_path)
+    diag = diagnose(flight, vehicle, params, holdout=holdout, split_s=args.split, start=args.start, end=args.end,
+                    candidates=args.candidate, max_effects=args.max_effects,
+                    progress=lambda m: print(f"  {m}", flush=True))
+    save_figure(plot_residual_map(diag), out / "residual_map.png")
+    save_figure(plot_ranking(diag), out / "ranking.png")
+    save_figure(plot_before_after(diag), out / "before_after.png")
+    atomic_write_text(out / "report.md", markdown(diag, Path(args.flight).name))
+    atomic_write_text(out / "regions.csv", __import__("pandas").DataFrame(diag.regions).to_csv(index=False))
+    summary = json.loads(json.dumps(diag.summary(), default=lambda x: x.item() if hasattr(x, "item") else str(x)))
+    return {"command": "diagnose", "flight": str(args.flight), "params": str(params_path),
+            "holdout": str(args.holdout) if args.holdout else None, **summary,
+            "outputs": ["report.md", "residual_map.png", "ranking.png", "before_after.png", "regions.csv",
+                        "summary.json"]}
+
+
 # --------------------------------------------------------------------------- world
 def cmd_world_adb(args) -> dict:
     """Write the synthetic stand-in of the preflight aerodynamic database (aerosim.world)."""
@@ -451,6 +503,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", choices=("analytic", "tabulated"), default="tabulated")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_replay, command="replay")
+
+    p = sub.add_parser("diagnose", help="sim-to-real gap: where, which unmodelled effect, how far it shrinks",
+                       description=cmd_diagnose.__doc__)
+    p.add_argument("flight", type=Path, nargs="?", default=None, help="flight folder (flight.csv) or CSV file")
+    p.add_argument("--aircraft", type=_aircraft_dir, default=None,
+                   help="vehicle folder holding vehicle.toml and params/ (default: the shipped FTB1)")
+    p.add_argument("--params", type=Path, default=None,
+                   help="parameter set of the model (default <aircraft>/params/preflight.json)")
+    held = p.add_mutually_exclusive_group()
+    held.add_argument("--holdout", type=Path, default=None, help="a second flight to score the candidates on")
+    held.add_argument("--split", type=float, default=None, metavar="T",
+                      help="fit before T seconds, score after (default: 2-fold CV over interleaved 1-s blocks)")
+    p.add_argument("--start", type=float, default=None, help="start [s] (default: where qbar >= 30 %% of its peak)")
+    p.add_argument("--end", type=float, default=None, help="end [s]")
+    p.add_argument("--candidate", action="append", default=None, metavar="NAME",
+                   help="restrict to these candidate effects (repeatable; default: the whole library)")
+    p.add_argument("--max-effects", type=int, default=2, help="effects added one after the other at most (default 2)")
+    p.add_argument("--bench", action="store_true", help="run the withheld-effect benchmark instead")
+    p.add_argument("--scenario", action="append", default=None, help="--bench: only these scenarios (repeatable)")
+    p.add_argument("--seed", type=int, default=0, help="--bench: seed of the run (default 0)")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.set_defaults(func=cmd_diagnose, command="diagnose")
 
     world = sub.add_parser("world", help="the synthetic world: preflight database stand-in, DTFT flights",
                            description="The documented stand-in for CIRA's preflight database and the "

@@ -1,0 +1,155 @@
+"""The diagnosis benchmark: withheld-effect flights from the world, diagnosed, then scored.
+
+The only part of :mod:`aerosim.gap` that touches :mod:`aerosim.world`, and only to create flights
+and to score the answers afterwards. Protocol, per run (``seed``):
+
+1. the reference model: the two-step identification (:func:`aerosim.ident.identify_flight`) of a
+   DTFT1 flight with no effect but light turbulence (seed + 1000) — a model that is as good as
+   the structured model and the flight test allow, and knows nothing of the effects;
+2. one DTFT1 flight per scenario, each effect present in the truth and absent from the model,
+   sensor noise and light turbulence on, its own seed (seed + scenario index), plus a null
+   scenario with no effect;
+3. :func:`aerosim.gap.diagnose` of each flight with the reference model (it never sees the truth);
+4. scoring: the top-ranked answer against the effect each scenario withheld.
+
+The world's ``actuator`` effect (slower command-to-ram dynamics) sits behind the surface
+position sensors, so a replay driven by the measured positions cannot see it: its right answer is
+"none", and it is in the suite to show that. The held-out TIC shrink of a scenario is taken on the
+channel its effect disturbs most (largest held-out TIC relative to the null scenario's).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+#: scenario -> (world effect specs, candidate names that are a right answer)
+SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "null": ((), ("none",)),
+    "unsteady": (("unsteady",), ("unsteady_aero",)),
+    "wake_lag": (("wake_lag",), ("wake_lag",)),
+    "transonic_break": (("transonic_break",), ("transonic_break",)),
+    "control_nonlinearity": (("control_nonlinearity",), ("control_nonlinearity",)),
+    "surface_lag": (("surface_lag",), ("actuator_lag",)),
+    "air_data": (("air_data",), ("air_data_bias_scale", "air_data_delay")),
+    "cg_offset": (("cg_offset",), ("cg_offset",)),
+    "mass_error": (("mass_error",), ("mass_error",)),
+    "wind": (("wind",), ("wind_shear",)),
+    "gust": (("gust",), ("vertical_gust",)),
+    "parachute": (("parachute",), ("external_event",)),
+    "actuator_behind_sensors": (("actuator",), ("none",)),
+}
+BACKGROUND = ("turbulence=1",)
+SEGMENT = (17.0, 45.0)
+
+
+def reference_model(seed: int, out: Path):
+    """The identified reference parameter set (cached in ``out``)."""
+    from ..ident.postflight import identify_flight
+    from ..params import ParameterSet
+    from ..vehicle import Vehicle
+    from ..world.flight import FTB1, fly
+
+    path = out / f"reference_seed{seed}.json"
+    if path.exists():
+        return ParameterSet.load(path)
+    vehicle = Vehicle.load(FTB1)
+    prior = ParameterSet.load(Path(FTB1) / "params" / "preflight.json")
+    flight = fly("dtft1", BACKGROUND, seed=seed + 1000)
+    params = identify_flight(flight.measured, vehicle, prior).params
+    params.name = f"identified on a clean DTFT1 flight (seed {seed + 1000})"
+    params.save(path)
+    return params
+
+
+def _run_scenario(args) -> dict:
+    name, index, seed, ref_path = args
+    from ..params import ParameterSet
+    from ..vehicle import Vehicle
+    from ..world.flight import FTB1, fly
+    from .diagnose import diagnose
+
+    effects, right = SCENARIOS[name]
+    t0 = time.perf_counter()
+    flight = fly("dtft1", effects + BACKGROUND, seed=seed + index)
+    d = diagnose(flight.measured, Vehicle.load(FTB1), ParameterSet.load(ref_path), start=SEGMENT[0], end=SEGMENT[1],
+                 max_effects=1)
+    top = d.ranking[0] if d.ranking else None
+    return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
+            "top": d.top, "correct": d.top in right,
+            "top_score": top.score if top is not None else 0.0,
+            "top_significant": bool(top.significant) if top is not None else False,
+            "top_parameters": top.parameters if top is not None else {},
+            "ranking": [(s.name, round(s.score, 4), s.significant) for s in d.ranking[:5]],
+            "gap_before": d.gap_before, "gap_after": d.gap_after,
+            "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0}
+
+
+def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = None, progress=None) -> dict:
+    """Run the suite and return the summary (also written to ``out_dir``)."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    say = progress or (lambda msg: None)
+    names = list(scenarios or SCENARIOS)
+    t0 = time.perf_counter()
+    say("reference model: identifying a clean DTFT1 flight")
+    ref = reference_model(seed, out)
+    with tempfile.TemporaryDirectory() as tmp:
+        ref_path = Path(tmp) / "reference.json"
+        ref.save(ref_path)
+        jobs = [(n, i, seed, str(ref_path)) for i, n in enumerate(names)]
+        workers = workers or min(len(jobs), os.cpu_count() or 1)
+        rows = []
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            for row in pool.map(_run_scenario, jobs):
+                rows.append(row)
+                say(f"{row['scenario']:24s} top {row['top']:22s} score {row['top_score']:.3f} "
+                    f"{'right' if row['correct'] else 'WRONG'} ({row['seconds']:.0f} s)")
+    null = next((r for r in rows if r["scenario"] == "null"), None)
+    for r in rows:
+        r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, null)
+    effect_rows = [r for r in rows if r["right_answers"] != ["none"]]
+    shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
+    summary = {
+        "seed": seed, "scenarios": len(rows), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
+        "top1_accuracy": float(np.mean([r["correct"] for r in rows])) if rows else None,
+        "null_false_alarm": bool(null["top"] != "none") if null is not None else None,
+        "median_tic_shrink": float(np.median(shrinks)) if shrinks else None,
+        "wall_seconds": time.perf_counter() - t0,
+        "median_diagnosis_seconds": float(np.median([r["diagnosis_seconds"] for r in rows])) if rows else None,
+        "rows": rows,
+    }
+    return summary
+
+
+def _shrink(row: dict, null: dict | None):
+    before, after = row["gap_before"], row["gap_after"]
+    ref = null["gap_before"] if null is not None else {c: {"tic": 1.0} for c in before}
+    chans = [c for c in before if before[c]["tic"] is not None and np.isfinite(before[c]["tic"])]
+    if not chans:
+        return None, None, None, None
+    c = max(chans, key=lambda c: before[c]["tic"] / max(ref.get(c, {"tic": 1e-9})["tic"] or 1e-9, 1e-9))
+    b, a = before[c]["tic"], after[c]["tic"]
+    return c, b, a, (1.0 - a / b) if b > 0 else None
+
+
+def table(summary: dict) -> str:
+    """The benchmark as a Markdown table."""
+    lines = ["| scenario | withheld | top-ranked | score | right | TIC channel | held-out TIC before → after | shrink |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in summary["rows"]:
+        shrink = f"{100 * r['tic_shrink']:.0f} %" if r["tic_shrink"] is not None else "—"
+        lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {r['top']} | {r['top_score']:.3f} | "
+                     f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel']} | "
+                     f"{r['tic_before']:.4f} → {r['tic_after']:.4f} | {shrink} |")
+    acc = summary["top1_accuracy"]
+    lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios; "
+              f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "
+              f"median held-out TIC shrink {100 * (summary['median_tic_shrink'] or 0):.0f} %; "
+              f"wall time {summary['wall_seconds']:.0f} s"]
+    return "\n".join(lines) + "\n"

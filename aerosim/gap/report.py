@@ -1,0 +1,124 @@
+"""The diagnosis report: figures (residual map, ranking chart, before/after replay) and a page
+a flight-test engineer reads top to bottom — where, which, how far."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..catalog import COEFFICIENTS
+from .engine import GAP_CHANNELS
+from .where import LABEL
+
+
+def plot_residual_map(diag):
+    """Mean coefficient residual over Mach x alpha, in explained 1 sigma (one panel per coefficient)."""
+    from ..report import _pyplot
+
+    plt = _pyplot()
+    m = diag.residual_map
+    fig, axes = plt.subplots(2, 3, figsize=(12, 6), sharex=True, sharey=True)
+    for ax, c in zip(axes.ravel(), COEFFICIENTS):
+        if m.empty:
+            continue
+        lim = max(float(np.nanmax(np.abs(m[c]))), 1e-9)
+        sc = ax.scatter(m["mach"], m["alpha_deg"], c=m[c], cmap="RdBu_r", vmin=-lim, vmax=lim, s=60, marker="s")
+        fig.colorbar(sc, ax=ax, fraction=0.046, pad=0.02)
+        ax.set_title(f"{LABEL[c]} residual / explained σ", fontsize=9)
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("Mach")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("α [deg]")
+    fig.suptitle("Where: reconstructed minus modelled coefficients over Mach × α", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def plot_ranking(diag):
+    """Held-out score of every candidate, significant ones filled."""
+    from ..report import _pyplot
+
+    plt = _pyplot()
+    ranking = [s for s in diag.ranking if s.name != "none"]
+    fig, ax = plt.subplots(figsize=(8, 0.35 * len(ranking) + 1.2))
+    y = np.arange(len(ranking))[::-1]
+    scores = [s.score for s in ranking]
+    colors = ["C3" if s.significant else "0.75" for s in ranking]
+    ax.barh(y, scores, color=colors)
+    ax.set_yticks(y, [s.name for s in ranking], fontsize=8)
+    ax.axvline(0, color="k", lw=0.6)
+    ax.set_xlabel("held-out score: share of the held-out gap removed")
+    ax.set_title("Which: candidate effects, fitted and scored on held-out data (red: significant)", fontsize=10)
+    ax.grid(alpha=0.3, axis="x")
+    fig.tight_layout()
+    return fig
+
+
+def plot_before_after(diag, channels=("alpha_rad", "q_rad_s", "theta_rad", "az_m_s2", "ax_m_s2", "p_rad_s")):
+    """Measured, base model and base model + accepted effects on the held-out rows."""
+    from ..report import _pyplot
+
+    plt = _pyplot()
+    h = diag.heldout
+    chans = [c for c in channels if c in set(h["channel"])]
+    fig, axes = plt.subplots(len(chans), 1, figsize=(11, 1.8 * len(chans) + 0.6), sharex=True, squeeze=False)
+    effect = " + ".join(s.name for s in diag.accepted) or "no effect"
+    for ax, c in zip(axes[:, 0], chans):
+        g = h[h["channel"] == c].sort_values("time_s")
+        k, unit = GAP_CHANNELS[c]
+        held = g["heldout"].to_numpy()
+        ax.plot(g["time_s"], g["measured"] * k, ".", ms=1.5, color="k", label="flight")
+        ax.plot(g["time_s"], np.where(held, g["before"], np.nan) * k, lw=0.9, color="C0", label="model (held-out)")
+        ax.plot(g["time_s"], np.where(held, g["after"], np.nan) * k, lw=0.9, color="C3",
+                label=f"model + {effect} (held-out)")
+        ax.set_ylabel(f"{LABEL.get(c, c)} [{unit}]", fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[0, 0].legend(fontsize=7, ncol=3)
+    fig.suptitle("How far: held-out replay before and after adding the effect", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def markdown(diag, flight_label: str) -> str:
+    """The report text: where, which, how far."""
+    lines = [f"# Gap diagnosis of {flight_label}", "",
+             f"Segment {diag.segment[0]:g}-{diag.segment[1]:g} s; held-out data: {diag.folds}; "
+             f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
+    answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
+    lines += [f"**Answer:** {answer}.", ""]
+    if diag.corrections is not None:
+        lines += ["The parameter set left some axes unidentified; their derivatives were refitted into the base "
+                  "model first (a parameter error is not an unmodelled effect): "
+                  + ", ".join(f"{k} = {v:+.4g}" for k, v in diag.corrections.parameters.items()) + ".", ""]
+    lines += ["## Where", "", "| signal | region | concentration | RMS / explained | runs p | whiteness p |",
+              "|---|---|---|---|---|---|"]
+    for r in diag.regions:
+        lines.append(f"| {LABEL.get(r['signal'], r['signal'])} ({r['kind']}) | {r['description']} | "
+                     f"{r['concentration']:.2f} | {r['ratio_to_explained']:.2f} | {r['p_runs']:.1e} | "
+                     f"{r['p_whiteness']:.1e} |")
+    if not diag.regions:
+        lines.append("| — | no region stands out | | | | |")
+    lines += ["", "![residual map](residual_map.png)", "", "## Which", "",
+              "| rank | effect | acts on | held-out score | p (F test) | significant | fitted parameters (1σ) |",
+              "|---|---|---|---|---|---|---|"]
+    for i, s in enumerate(diag.ranking, 1):
+        pars = ", ".join(f"{k} = {v:.4g} ± {diag_std(s, k):.2g} {s.units.get(k, '')}".rstrip()
+                         for k, v in s.parameters.items())
+        lines.append(f"| {i} | {s.name} | {s.acts_on} | {s.score:.3f} | {s.p_value:.1e} | "
+                     f"{'yes' if s.significant else 'no'} | {pars} |")
+    lines += ["", "![ranking](ranking.png)", "", "## How far", "",
+              "| channel | held-out TIC before | after | RMS before | after |", "|---|---|---|---|---|"]
+    for c, b in diag.gap_before.items():
+        a = diag.gap_after[c]
+        k, unit = GAP_CHANNELS[c]
+        lines.append(f"| {LABEL.get(c, c)} | {b['tic']:.4f} | {a['tic']:.4f} | {b['rms'] * k:.4g} {unit} | "
+                     f"{a['rms'] * k:.4g} {unit} |")
+    lines += ["", "![before and after](before_after.png)", ""]
+    return "\n".join(lines)
+
+
+def diag_std(score, name: str) -> float:
+    v = score.std.get(name)
+    return float(v) if v is not None and np.isfinite(v) else float("nan")

@@ -1,0 +1,104 @@
+"""Sim-to-real gap diagnosis (aerosim.gap): the wall to the truth, the statistics, seeded scenarios."""
+
+from __future__ import annotations
+
+import inspect
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from aerosim.cli import main
+from aerosim.gap import CANDIDATES, diagnose
+from aerosim.gap.bench import BACKGROUND, reference_model
+from aerosim.gap.where import ljung_box, runs_test
+from aerosim.world import fly
+
+SEGMENT = (17.0, 41.0)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The benchmark's reference model: identified on a clean DTFT1 flight, knows no effect."""
+    return reference_model(0, tmp_path_factory.mktemp("reference"))
+
+
+def test_the_diagnosis_cannot_be_given_a_truth():
+    params = inspect.signature(diagnose).parameters
+    positional = [n for n, p in params.items() if p.kind is p.POSITIONAL_OR_KEYWORD]
+    assert positional == ["flight", "vehicle", "params"]
+    assert not any("truth" in n or "world" in n or "effect" in n for n in params)
+    code = ("import sys, aerosim.gap, aerosim.gap.diagnose, aerosim.gap.candidates; "
+            "print(any(m.startswith('aerosim.world') for m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False", "aerosim.gap imports aerosim.world"
+
+
+def test_the_library_holds_every_hypothesis_the_issue_names():
+    needed = {"unsteady_aero", "wake_lag", "actuator_lag", "air_data_bias_scale", "air_data_delay", "cg_offset",
+              "transonic_break", "control_nonlinearity", "wind_shear", "vertical_gust", "mass_error",
+              "external_event"}
+    assert needed <= set(CANDIDATES)
+    for c in CANDIDATES.values():
+        assert np.all(c.lower < c.upper) and np.all(c.steps > 0), c.name
+
+
+def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():
+    rng = np.random.default_rng(3)
+    noise = rng.normal(size=400)
+    drift = np.sin(np.linspace(0, 3 * np.pi, 400)) + 0.2 * noise
+    assert runs_test(noise) > 0.01 and ljung_box(noise) > 0.01
+    assert runs_test(drift) < 1e-6 and ljung_box(drift) < 1e-6
+
+
+@pytest.mark.parametrize("effects, right", [
+    ((), {"none"}),
+    (("unsteady",), {"unsteady_aero"}),
+    (("surface_lag",), {"actuator_lag"}),
+    (("air_data:alpha_bias_deg=0.6,alpha_scale=1.0,beta_bias_deg=0,beta_scale=1.0,delay_s=0",),
+     {"air_data_bias_scale"}),
+])
+def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
+    flight = fly("dtft1", effects + BACKGROUND, seed=21, duration_s=SEGMENT[1] + 1.0)
+    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1)
+    assert d.top in right, [(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]]
+    summary = d.summary()
+    assert {"regions", "ranking", "gap_before", "gap_after"} <= set(summary)
+    if right != {"none"}:
+        best = d.accepted[0]
+        assert best.score > 0.2
+        before = sum(v["tic"] for v in d.gap_before.values())
+        after = sum(v["tic"] for v in d.gap_after.values())
+        assert after < before
+    else:
+        assert d.gap_after == d.gap_before
+
+
+def test_diagnose_cli_writes_the_report(tmp_path, reference):
+    flight = fly("dtft1", ("unsteady",) + BACKGROUND, seed=5, duration_s=35.0)
+    flight.write(tmp_path / "flight")
+    reference.save(tmp_path / "reference.json")
+    out = tmp_path / "diag"
+    code = main(["diagnose", str(tmp_path / "flight"), "--params", str(tmp_path / "reference.json"),
+                 "--start", "17", "--end", "33", "--candidate", "unsteady_aero", "--candidate", "air_data_delay",
+                 "--max-effects", "1", "--out", str(out)])
+    assert code == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["top"] == "unsteady_aero"
+    assert {r["effect"] for r in s["ranking"]} == {"unsteady_aero", "air_data_delay", "none"}
+    for name in ("report.md", "residual_map.png", "ranking.png", "before_after.png", "regions.csv"):
+        assert (out / name).stat().st_size > 0, name
+    assert s["gap_after"]["q_rad_s"]["tic"] < s["gap_before"]["q_rad_s"]["tic"]
+
+
+def test_diagnose_cli_refuses_a_split_outside_the_segment(tmp_path, capsys, reference):
+    flight = fly("dtft1", BACKGROUND, seed=5, duration_s=30.0)
+    flight.write(tmp_path / "flight")
+    reference.save(tmp_path / "reference.json")
+    code = main(["diagnose", str(tmp_path / "flight"), "--params", str(tmp_path / "reference.json"),
+                 "--start", "17", "--end", "29", "--split", "28", "--out", str(tmp_path / "d")])
+    assert code == 2
+    assert "--split 28" in capsys.readouterr().err
+    assert not (tmp_path / "d" / "summary.json").exists()
