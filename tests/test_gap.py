@@ -37,7 +37,7 @@ def test_the_diagnosis_cannot_be_given_a_truth():
 
 
 def test_the_library_holds_every_hypothesis_the_issue_names():
-    needed = {"unsteady_aero", "wake_lag", "actuator_lag", "air_data_bias_scale", "air_data_delay", "cg_offset",
+    needed = {"unsteady_alphadot", "unsteady_betadot", "wake_lag", "actuator_lag", "alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay", "cg_offset",
               "transonic_break", "control_nonlinearity", "wind_shear", "vertical_gust", "mass_error",
               "external_event"}
     assert needed <= set(CANDIDATES)
@@ -55,10 +55,10 @@ def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():
 
 @pytest.mark.parametrize("effects, right", [
     ((), {"none"}),
-    (("unsteady",), {"unsteady_aero"}),
+    (("unsteady",), {"unsteady_alphadot"}),
     (("surface_lag",), {"actuator_lag"}),
     (("air_data:alpha_bias_deg=0.6,alpha_scale=1.0,beta_bias_deg=0,beta_scale=1.0,delay_s=0",),
-     {"air_data_bias_scale"}),
+     {"alpha_vane_bias_scale"}),
 ])
 def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
     flight = fly("dtft1", effects + BACKGROUND, seed=21, duration_s=SEGMENT[1] + 1.0)
@@ -82,12 +82,12 @@ def test_diagnose_cli_writes_the_report(tmp_path, reference):
     reference.save(tmp_path / "reference.json")
     out = tmp_path / "diag"
     code = main(["diagnose", str(tmp_path / "flight"), "--params", str(tmp_path / "reference.json"),
-                 "--start", "17", "--end", "33", "--candidate", "unsteady_aero", "--candidate", "air_data_delay",
+                 "--start", "17", "--end", "33", "--candidate", "unsteady_alphadot", "--candidate", "air_data_delay",
                  "--max-effects", "1", "--out", str(out)])
     assert code == 0
     s = json.loads((out / "summary.json").read_text())
-    assert s["top"] == "unsteady_aero"
-    assert {r["effect"] for r in s["ranking"]} == {"unsteady_aero", "air_data_delay", "none"}
+    assert s["top"] == "unsteady_alphadot"
+    assert {r["effect"] for r in s["ranking"]} == {"unsteady_alphadot", "air_data_delay", "none"}
     for name in ("report.md", "residual_map.png", "ranking.png", "before_after.png", "regions.csv"):
         assert (out / name).stat().st_size > 0, name
     assert s["gap_after"]["q_rad_s"]["tic"] < s["gap_before"]["q_rad_s"]["tic"]

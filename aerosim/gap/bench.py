@@ -12,6 +12,10 @@ and to score the answers afterwards. Protocol, per run (``seed``):
 3. :func:`aerosim.gap.diagnose` of each flight with the reference model (it never sees the truth);
 4. scoring: the top-ranked answer against the effect each scenario withheld.
 
+Effects use the world's default parameters except ``control_nonlinearity``, whose default
+saturation scale (10 deg) changes the effectiveness by < 1 % at DTFT1's deflections (under 1.5 deg):
+the suite uses 2.5 deg, which an engineer would call a strongly non-linear control.
+
 The world's ``actuator`` effect (slower command-to-ram dynamics) sits behind the surface
 position sensors, so a replay driven by the measured positions cannot see it: its right answer is
 "none", and it is in the suite to show that. The held-out TIC shrink of a scenario is taken on the
@@ -31,12 +35,12 @@ import numpy as np
 #: scenario -> (world effect specs, candidate names that are a right answer)
 SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "null": ((), ("none",)),
-    "unsteady": (("unsteady",), ("unsteady_aero",)),
+    "unsteady": (("unsteady",), ("unsteady_alphadot", "unsteady_betadot")),
     "wake_lag": (("wake_lag",), ("wake_lag",)),
     "transonic_break": (("transonic_break",), ("transonic_break",)),
-    "control_nonlinearity": (("control_nonlinearity",), ("control_nonlinearity",)),
+    "control_nonlinearity": (("control_nonlinearity=2.5",), ("control_nonlinearity",)),
     "surface_lag": (("surface_lag",), ("actuator_lag",)),
-    "air_data": (("air_data",), ("air_data_bias_scale", "air_data_delay")),
+    "air_data": (("air_data",), ("alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
     "cg_offset": (("cg_offset",), ("cg_offset",)),
     "mass_error": (("mass_error",), ("mass_error",)),
     "wind": (("wind",), ("wind_shear",)),

@@ -8,13 +8,15 @@ finite-difference step, and builds an :class:`~.engine.Augmentation` of the repl
 ===================== ======================= ==============================================================
 name                  acts on                 hypothesis (parameters)
 ===================== ======================= ==============================================================
-unsteady_aero         aerodynamics            added dC/d(alphadot L/V) on C_L, C_m and dC/d(betadot L/V) on C_S, C_n
+unsteady_alphadot     aerodynamics            added dC/d(alphadot L/V) on C_L and C_m
+unsteady_betadot      aerodynamics            added dC/d(betadot L/V) on C_S, C_l and C_n
 wake_lag              aerodynamics            part of C_L, C_m follows a first-order lag of alpha,
                                               time constant ``lag_lengths`` L/V (Theodorsen/Wagner-like)
 transonic_break       aerodynamics            a local change of the C_L and C_m slopes, Gaussian in Mach
 control_nonlinearity  aerodynamics            effective deflection s tanh(d/s) (``curvature`` = 1/s)
 actuator_lag          actuation chain         effective deflection = first-order lag of the measured one, delayed
-air_data_bias_scale   measurement chain       vane alpha/beta = (1 + k) x true + b
+alpha_vane_bias_scale measurement chain       alpha vane = (1 + k) x alpha + b
+beta_vane_bias_scale  measurement chain       beta vane = (1 + k) x beta + b
 air_data_delay        measurement chain       the vanes (and Mach) lag the motion by a time delay
 cg_offset             vehicle                 the CG is not where the mass properties say (body x, z)
 mass_error            vehicle                 mass and inertias off by a ratio (all loads scale by 1/ratio)
@@ -30,7 +32,7 @@ The base parameters of the structured model are held while a candidate's are fit
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -61,6 +63,7 @@ class Context:
     residual: np.ndarray              # base residual (scaled)
     segment: tuple[float, float]
     mach_of_time: Callable[[np.ndarray], np.ndarray]
+    reconstruction: pd.DataFrame | None = None
 
     def peak(self, channel: str, smooth_s: float = 0.5) -> tuple[float, float, float]:
         """Time of the largest smoothed |residual| of a channel, and the span above half of it."""
@@ -92,8 +95,8 @@ class Candidate:
     parameters: tuple[CandidateParameter, ...]
     build: Callable[[np.ndarray, Vehicle], Augmentation | None]
     start: Callable[["Candidate", Context], np.ndarray] | None = None
-    notes: str = ""
-    extra: dict = field(default_factory=dict)
+    linear: tuple[str, ...] = ()      # amplitudes fitted first, the shape parameters held
+    grid: Callable[["Candidate", Context], list[np.ndarray]] | None = None  # alternative starts
 
     @property
     def names(self) -> list[str]:
@@ -101,6 +104,14 @@ class Candidate:
 
     def x0(self, ctx: Context) -> np.ndarray:
         return self.start(self, ctx) if self.start is not None else np.array([p.start for p in self.parameters])
+
+    def starts(self, ctx: Context) -> list[np.ndarray]:
+        """Starting points to try (the best after a fit of the amplitudes alone is kept)."""
+        return self.grid(self, ctx) if self.grid is not None else [self.x0(ctx)]
+
+    @property
+    def linear_mask(self) -> np.ndarray:
+        return np.array([p.name in self.linear for p in self.parameters])
 
     @property
     def lower(self) -> np.ndarray:
@@ -122,15 +133,27 @@ class Candidate:
 _aero_hook = coefficient_hook
 
 
-def _unsteady(theta, vehicle):
-    cl_ad, cm_ad, cs_bd, cn_bd = theta
+def _unsteady_alphadot(theta, vehicle):
+    cl_ad, cm_ad = theta
     L = vehicle.length_m
 
     def make():
         def delta(s, dt):
-            k = L / s["vt_m_s"]
-            ad, bd = s["adot"] * k, s["bdot"] * k
-            return 0.0, cs_bd * bd, cl_ad * ad, 0.0, cm_ad * ad, cn_bd * bd
+            ad = s["adot"] * L / s["vt_m_s"]
+            return 0.0, 0.0, cl_ad * ad, 0.0, cm_ad * ad, 0.0
+        return delta
+
+    return Augmentation(hook=_aero_hook(vehicle, make))
+
+
+def _unsteady_betadot(theta, vehicle):
+    cs_bd, cl_bd, cn_bd = theta
+    L = vehicle.length_m
+
+    def make():
+        def delta(s, dt):
+            bd = s["bdot"] * L / s["vt_m_s"]
+            return 0.0, cs_bd * bd, 0.0, cl_bd * bd, 0.0, cn_bd * bd
         return delta
 
     return Augmentation(hook=_aero_hook(vehicle, make))
@@ -216,17 +239,18 @@ def _actuator_lag(theta, vehicle):
     return Augmentation(surfaces=_surface_transform(fn))
 
 
-def _air_data_bias_scale(theta, vehicle):
-    ka, ba, kb, bb = theta
+def _vane(channel: str):
+    """Vane reading = (1 + k) x flow angle + b, for one vane."""
+    def build(theta, vehicle):
+        k, b = float(theta[0]), math.radians(float(theta[1]))
 
-    def outputs(frame):
-        if "alpha_rad" in frame:
-            frame["alpha_rad"] = frame["alpha_rad"] * (1.0 + ka) + math.radians(ba)
-        if "beta_rad" in frame:
-            frame["beta_rad"] = frame["beta_rad"] * (1.0 + kb) + math.radians(bb)
-        return frame
+        def outputs(frame):
+            if channel in frame:
+                frame[channel] = frame[channel] * (1.0 + k) + b
+            return frame
 
-    return Augmentation(outputs=outputs)
+        return Augmentation(outputs=outputs)
+    return build
 
 
 def _air_data_delay(theta, vehicle):
@@ -294,6 +318,18 @@ def _wind_shear(theta, vehicle):
     return Augmentation(hook=factory)
 
 
+def _wind_start(cand, ctx: Context):
+    """The step-1 reconstruction's wind against altitude: its slope, m/s per km."""
+    r = ctx.reconstruction
+    if r is None or "w_n" not in r or "h_m" not in r:
+        return np.zeros(2)
+    sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
+    h = r.loc[sel, "h_m"].to_numpy() / 1000.0
+    if np.ptp(h) < 0.2:
+        return np.zeros(2)
+    return np.array([np.polyfit(h, r.loc[sel, c].to_numpy(), 1)[0] for c in ("w_n", "w_e")])
+
+
 def _gust(theta, vehicle):
     amp, t0, length = theta
     length = max(length, 0.05)
@@ -315,6 +351,16 @@ def _gust_start(cand, ctx: Context):
     t_peak, lo, hi = ctx.peak("alpha_rad")
     length = float(np.clip(hi - lo, 0.5, 3.0))
     return np.array([0.0, max(t_peak - 0.5 * length, ctx.segment[0]), length])
+
+
+def _gust_grid(cand, ctx: Context):
+    t_peak, _, _ = ctx.peak("alpha_rad")
+    return [np.array([0.0, max(t_peak - dt, ctx.segment[0]), length])
+            for dt in (0.0, 0.4, 0.8, 1.2, 1.6) for length in (0.75, 1.5, 3.0)]
+
+
+def _wake_grid(cand, ctx: Context):
+    return [np.array([n, 0.0, 0.0]) for n in (1.0, 3.0, 8.0)]
 
 
 def _event(theta, vehicle):
@@ -389,6 +435,11 @@ def derivative_corrections(params, vehicle: Vehicle) -> Candidate | None:
                      "derivatives", params_, build)
 
 
+def _event_grid(cand, ctx: Context):
+    _, lo, hi = ctx.peak("ax_m_s2", smooth_s=0.3)
+    return [np.array([0.0, 0.0, max(lo - dt, ctx.segment[0]), d]) for dt in (0.0, 0.3, 0.6) for d in (0.5, 1.0, 2.0)]
+
+
 def _none(theta, vehicle):
     return None
 
@@ -398,25 +449,30 @@ def _p(name, start, lower, upper, step, unit):
 
 
 CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
-    Candidate("unsteady_aero", "aerodynamics", "alpha-dot and beta-dot terms beyond the model's",
-              (_p("dCL_dalphadot_hat", 0, -40, 40, 2.0, "1"), _p("dCm_dalphadot_hat", 0, -40, 40, 1.0, "1"),
-               _p("dCS_dbetadot_hat", 0, -10, 10, 0.5, "1"), _p("dCn_dbetadot_hat", 0, -5, 5, 0.2, "1")),
-              _unsteady),
+    Candidate("unsteady_alphadot", "aerodynamics", "alpha-dot terms of C_L and C_m beyond the model's",
+              (_p("dCL_dalphadot_hat", 0, -40, 40, 2.0, "1"), _p("dCm_dalphadot_hat", 0, -40, 40, 1.0, "1")),
+              _unsteady_alphadot),
+    Candidate("unsteady_betadot", "aerodynamics", "beta-dot terms of C_S, C_l and C_n beyond the model's",
+              (_p("dCS_dbetadot_hat", 0, -3, 3, 0.2, "1"), _p("dCl_dbetadot_hat", 0, -0.5, 0.5, 0.02, "1"),
+               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady_betadot),
     Candidate("wake_lag", "aerodynamics", "part of C_L and C_m follows a first-order lag of alpha",
               (_p("lag_lengths", 3.0, 0.3, 20.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
-               _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag),
+               _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag,
+              linear=("dCL_dalpha_lagged", "dCm_dalpha_lagged"), grid=_wake_grid),
     Candidate("transonic_break", "aerodynamics", "a local change of the C_L and C_m slopes near Mach 1",
               (_p("dCm_dalpha_peak", 0, -3, 3, 0.1, "1/rad"), _p("dCL_dalpha_peak", 0, -8, 8, 0.3, "1/rad"),
                _p("mach_center", 1.0, 0.85, 1.2, 0.01, "-"), _p("mach_width", 0.05, 0.015, 0.15, 0.01, "-")),
-              _transonic, _transonic_start),
+              _transonic, _transonic_start, linear=("dCm_dalpha_peak", "dCL_dalpha_peak")),
     Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
-              (_p("curvature_per_deg", 0.02, 0.0, 0.4, 0.01, "1/deg"),), _control_nonlinearity),
+              (_p("curvature_per_deg", 0.02, 0.0, 1.0, 0.01, "1/deg"),), _control_nonlinearity),
     Candidate("actuator_lag", "actuation chain", "the effective deflection lags the measured one",
               (_p("delay_s", 0.02, 0.0, 0.25, 0.01, "s"), _p("tau_s", 0.02, 0.0, 0.2, 0.01, "s")), _actuator_lag),
-    Candidate("air_data_bias_scale", "measurement chain", "vane bias and scale factor (upwash, sidewash)",
-              (_p("alpha_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("alpha_bias_deg", 0, -3, 3, 0.1, "deg"),
-               _p("beta_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("beta_bias_deg", 0, -3, 3, 0.1, "deg")),
-              _air_data_bias_scale),
+    Candidate("alpha_vane_bias_scale", "measurement chain", "alpha vane bias and scale factor (upwash)",
+              (_p("alpha_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("alpha_bias_deg", 0, -3, 3, 0.1, "deg")),
+              _vane("alpha_rad")),
+    Candidate("beta_vane_bias_scale", "measurement chain", "beta vane bias and scale factor (sidewash)",
+              (_p("beta_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("beta_bias_deg", 0, -3, 3, 0.1, "deg")),
+              _vane("beta_rad")),
     Candidate("air_data_delay", "measurement chain", "the air data lag the motion by a time delay",
               (_p("delay_s", 0.02, 0.0, 0.4, 0.01, "s"),), _air_data_delay),
     Candidate("cg_offset", "vehicle", "the CG is not where the mass properties say",
@@ -425,14 +481,15 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               (_p("mass_ratio", 1.0, 0.7, 1.4, 0.01, "1"),), _mass_error),
     Candidate("wind_shear", "environment", "a horizontal wind changing linearly with altitude",
               (_p("north_m_s_per_km", 0, -20, 20, 0.5, "m/s/km"), _p("east_m_s_per_km", 0, -20, 20, 0.5, "m/s/km")),
-              _wind_shear),
+              _wind_shear, _wind_start),
     Candidate("vertical_gust", "environment", "one 1-cosine vertical gust",
               (_p("amplitude_m_s", 0, -30, 30, 0.5, "m/s"), _p("start_s", 0, -1e9, 1e9, 0.05, "s"),
-               _p("length_s", 1.0, 0.2, 5.0, 0.1, "s")), _gust, _gust_start),
+               _p("length_s", 1.0, 0.2, 5.0, 0.1, "s")), _gust, _gust_start, linear=("amplitude_m_s",),
+              grid=_gust_grid),
     Candidate("external_event", "event", "a body-axis force pulse",
               (_p("fx_n", 0, -1e5, 1e5, 200.0, "N"), _p("fz_n", 0, -1e5, 1e5, 200.0, "N"),
                _p("start_s", 0, -1e9, 1e9, 0.05, "s"), _p("duration_s", 1.0, 0.1, 6.0, 0.05, "s")),
-              _event, _event_start),
+              _event, _event_start, linear=("fx_n", "fz_n"), grid=_event_grid),
 )}
 
 NONE = Candidate("none", "—", "nothing is missing: the gap is what the noise and the parameters explain", (), _none)

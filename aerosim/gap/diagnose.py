@@ -160,7 +160,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         rounds, accepted, sim_after = [], [], sim_base
         pool = names
         for round_ in range(max(max_effects, 1)):
-            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach)
+            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec)
             scores = []
             for i, n in enumerate(pool):
                 say(f"which (round {round_ + 1}): {n} [{i + 1}/{len(pool)}]")

@@ -36,7 +36,8 @@ from ..vehicle import Vehicle
 GAP_CHANNELS = {"alpha_rad": (180 / np.pi, "deg"), "beta_rad": (180 / np.pi, "deg"),
                 "p_rad_s": (180 / np.pi, "deg/s"), "q_rad_s": (180 / np.pi, "deg/s"),
                 "r_rad_s": (180 / np.pi, "deg/s"), "phi_rad": (180 / np.pi, "deg"),
-                "theta_rad": (180 / np.pi, "deg"), "ax_m_s2": (1.0, "m/s^2"), "ay_m_s2": (1.0, "m/s^2"),
+                "theta_rad": (180 / np.pi, "deg"), "psi_rad": (180 / np.pi, "deg"), "ax_m_s2": (1.0, "m/s^2"),
+                "ay_m_s2": (1.0, "m/s^2"),
                 "az_m_s2": (1.0, "m/s^2"), "mach": (1.0, "-")}
 
 
@@ -87,6 +88,20 @@ class _Loads:
     def external(self, **loads: float) -> None:
         for k, v in loads.items():
             self.loads[k] = self.loads.get(k, 0.0) + v
+
+
+def _with_loads(hook, external: pd.DataFrame):
+    """``hook`` plus prescribed external loads (time from the window start), added per step."""
+    te = external["time_s"].to_numpy()
+    cols = {c: external[c].to_numpy() for c in external.columns if c != "time_s"}
+
+    def step(ctx):
+        acc = _Loads(ctx)
+        hook(acc)
+        for c, y in cols.items():
+            acc.loads[c] = acc.loads.get(c, 0.0) + float(np.interp(ctx.t, te, y))
+        ctx.external(**acc.loads)
+    return step
 
 
 def compose(augs: list[Augmentation]) -> Augmentation:
@@ -294,7 +309,16 @@ class GapReplay:
             for prop in _CALM:  # what a hook set in the previous run must not carry over
                 self.sim.fdm[prop] = 0.0
             ext = aug.external(a, b) if aug.external is not None else None
-            hook = aug.hook(a) if aug.hook is not None else None
+
+            def make_hook(a=a, ext=ext):
+                hook = aug.hook(a) if aug.hook is not None else None
+                if hook is not None and ext is not None:  # a hook's loads override the histories: add them
+                    return _with_loads(hook, ext)
+                return hook
+
+            hook = make_hook()
+            if aug.hook is not None:
+                ext = None
             try:
                 try:
                     res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook)
@@ -302,7 +326,7 @@ class GapReplay:
                     if "after run_ic" not in str(exc):
                         raise
                     # run_ic converges alpha-dot from the previous run's state: once more from this one
-                    hook = aug.hook(a) if aug.hook is not None else None
+                    hook = make_hook()
                     res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook)
                 sim = res.data.frame
             except SimulationError as exc:

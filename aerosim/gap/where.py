@@ -32,7 +32,7 @@ from ..params import ParameterSet
 from ..vehicle import Vehicle
 
 LABEL = {"alpha_rad": "α", "beta_rad": "β", "p_rad_s": "p", "q_rad_s": "q", "r_rad_s": "r", "phi_rad": "φ",
-         "theta_rad": "θ", "ax_m_s2": "a_x", "ay_m_s2": "a_y", "az_m_s2": "a_z", "mach": "Mach",
+         "theta_rad": "θ", "psi_rad": "ψ", "ax_m_s2": "a_x", "ay_m_s2": "a_y", "az_m_s2": "a_z", "mach": "Mach",
          "CD": "C_D", "CS": "C_S", "CL": "C_L", "Cl": "C_l", "Cm": "C_m", "Cn": "C_n"}
 
 

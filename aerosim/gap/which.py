@@ -15,7 +15,9 @@ uses the first and the score the second.
 and significance is a partial F test on the held-out residuals with the number of independent
 samples reduced for their colour (N_eff = sum over runs of n (1 - rho) / (1 + rho), rho the lag-1
 autocorrelation of the base residual), at level ``alpha`` divided by the number of candidates
-(Bonferroni); a candidate must also remove at least ``min_score`` of the held-out gap to count.
+(Bonferroni); a candidate must also remove at least ``min_score`` of the held-out gap to count, and
+none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
+taken as absorbing something else).
 """
 
 from __future__ import annotations
@@ -117,8 +119,8 @@ class Fit:
 
 def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
                   rows: np.ndarray, lower: np.ndarray, upper: np.ndarray, max_iter: int = 5,
-                  r0: np.ndarray | None = None) -> Fit:
-    """Bounded Gauss-Newton on the scaled replay residuals of ``rows``."""
+                  r0: np.ndarray | None = None, active: np.ndarray | None = None) -> Fit:
+    """Bounded Gauss-Newton on the scaled replay residuals of ``rows`` (``active``: which vary)."""
     v = problem.vehicle
 
     def res(theta):
@@ -128,9 +130,14 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     r = res(theta) if r0 is None else r0
     cost = float(np.sum(r[rows] ** 2))
     S = np.zeros((r.size, theta.size))
+    active = np.ones(theta.size, bool) if active is None else np.asarray(active, bool)
+    lo_step = np.where(active, lower, theta)
+    hi_step = np.where(active, upper, theta)
     converged, it = False, 0
     for it in range(1, max_iter + 1):
         for j, h in enumerate(cand.steps):
+            if not active[j]:
+                continue
             hj = h if theta[j] + h <= upper[j] else -h
             t2 = theta.copy()
             t2[j] += hj
@@ -138,7 +145,9 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
         A, b = S[rows], -r[rows]
         norms = np.linalg.norm(A, axis=0)
         norms[norms == 0] = 1.0
-        sol = lsq_linear(A / norms, b, bounds=((lower - theta) * norms, (upper - theta) * norms), method="bvls")
+        lb, ub = (lo_step - theta) * norms, (hi_step - theta) * norms
+        ub = np.where(ub <= lb, lb + 1e-12, ub)
+        sol = lsq_linear(A / norms, b, bounds=(lb, ub), method="bvls")
         d = sol.x / norms
         lam, accepted = 1.0, False
         for _ in range(4):
@@ -168,6 +177,16 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     return Fit(theta, r, cost, std, it, converged)
 
 
+def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
+    """The candidate's starting point: of its alternatives, the best once its amplitudes are fitted."""
+    starts = [np.clip(x, lower, upper) for x in cand.starts(ctx)]
+    mask = cand.linear_mask
+    if not mask.any():
+        return starts[0]
+    fits = [fit_candidate(problem, cand, x, rows, lower, upper, max_iter=1, active=mask) for x in starts]
+    return min(fits, key=lambda f: f.cost).theta
+
+
 @dataclass
 class Score:
     """One candidate's fitted values, held-out score and significance."""
@@ -189,6 +208,7 @@ class Score:
     heldout_simulated: np.ndarray | None = field(default=None, repr=False)
     evaluations: int = 0
     seconds: float = 0.0
+    at_bound: list[str] = field(default_factory=list)   # fitted at a physical bound: not credible
 
     def as_dict(self) -> dict:
         return {"effect": self.name, "acts_on": self.acts_on, "score": _f(self.score),
@@ -197,7 +217,7 @@ class Score:
                 "parameters": {k: _f(v) for k, v in self.parameters.items()},
                 "std": {k: _f(v) for k, v in self.std.items()}, "units": dict(self.units),
                 "fold_parameters": [{k: _f(v) for k, v in d.items()} for d in self.fold_parameters],
-                "evaluations": self.evaluations, "seconds": round(self.seconds, 3)}
+                "at_bound": list(self.at_bound), "evaluations": self.evaluations, "seconds": round(self.seconds, 3)}
 
 
 def _f(x) -> float | None:
@@ -217,12 +237,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     for j, name in enumerate(cand.names):
         if name == "start_s":
             lower[j], upper[j] = segment[0] - 1.0, segment[1]
-    x0 = np.clip(cand.x0(ctx), lower, upper)
     held = folds.heldout
     r_held = r_base.copy()
     fold_fits = []
-    start = x0
+    start = None
     for fit_rows, test_rows in folds.pairs:
+        if start is None:
+            start = _best_start(problem, cand, ctx, fit_rows, lower, upper)
         fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter)
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]
@@ -242,9 +263,12 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
         pv = float(f_dist.sf(F, p, n_eff - p))
     else:
         F, pv = 0.0, 1.0
-    significant = bool(pv < alpha / max(n_tests, 1) and score >= min_score)
+    span = upper - lower
+    pinned = [n for n, x, lo, hi, w in zip(cand.names, final.theta, lower, upper, span)
+              if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w) and not (lo < 0 < hi and x == 0)]
+    significant = bool(pv < alpha / max(n_tests, 1) and score >= min_score and not pinned)
     return Score(cand.name, cand.acts_on, dict(zip(cand.names, final.theta.tolist())),
                  dict(zip(cand.names, final.std.tolist())), {q.name: q.unit for q in cand.parameters},
                  score, float(F), pv, significant, J1, J0, n_eff,
-                 [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held,
-                 problem.evaluations - ev0, time.perf_counter() - t_start)
+                 [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
+                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned)
