@@ -90,6 +90,7 @@ def _run_scenario(args) -> dict:
             "top_significant": bool(top.significant) if top is not None else False,
             "top_parameters": top.parameters if top is not None else {},
             "ranking": [(s.name, round(s.score, 4), s.significant) for s in d.ranking[:5]],
+            "scores": [s.as_dict() for s in d.ranking],
             "gap_before": d.gap_before, "gap_after": d.gap_after,
             "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0}
 

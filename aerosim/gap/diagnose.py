@@ -108,12 +108,14 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
              split_s: float | None = None, start: float | None = None, end: float | None = None,
              candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
              block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.1,
-             reconstruction: pd.DataFrame | None = None, progress=None) -> Diagnosis:
+             reconstruction: pd.DataFrame | None = None, refit_unidentified: bool = True,
+             progress=None) -> Diagnosis:
     """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
 
     holdout : a second flight: candidates are fitted on ``flight`` and scored on it
     split_s : fit before this time, score after (default: 2-fold CV over ``block_s`` blocks)
     candidates : names from :data:`CANDIDATES` (default: all)
+    refit_unidentified : refit the derivatives of the axes ``params`` did not identify into the base first
     progress : callable(message) for a line per stage
     """
     t_start = time.perf_counter()
@@ -139,7 +141,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         held = folds.heldout
         sim_model = problem.simulated(problem.residual(None))
         corrections = None
-        corr = derivative_corrections(params, vehicle)
+        corr = derivative_corrections(params, vehicle) if refit_unidentified else None
         base_augs = []
         if corr is not None:
             say(f"refitting the derivatives of the axes the parameters did not identify ({len(corr.names)})")

@@ -209,6 +209,7 @@ class Score:
     evaluations: int = 0
     seconds: float = 0.0
     at_bound: list[str] = field(default_factory=list)   # fitted at a physical bound: not credible
+    channel_scores: dict[str, float] = field(default_factory=dict)  # share of each channel's held-out gap removed
 
     def as_dict(self) -> dict:
         return {"effect": self.name, "acts_on": self.acts_on, "score": _f(self.score),
@@ -217,7 +218,8 @@ class Score:
                 "parameters": {k: _f(v) for k, v in self.parameters.items()},
                 "std": {k: _f(v) for k, v in self.std.items()}, "units": dict(self.units),
                 "fold_parameters": [{k: _f(v) for k, v in d.items()} for d in self.fold_parameters],
-                "at_bound": list(self.at_bound), "evaluations": self.evaluations, "seconds": round(self.seconds, 3)}
+                "at_bound": list(self.at_bound),
+                "channel_scores": {k: _f(v) for k, v in self.channel_scores.items()}, "evaluations": self.evaluations, "seconds": round(self.seconds, 3)}
 
 
 def _f(x) -> float | None:
@@ -267,8 +269,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     pinned = [n for n, x, lo, hi, w in zip(cand.names, final.theta, lower, upper, span)
               if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w) and not (lo < 0 < hi and x == 0)]
     significant = bool(pv < alpha / max(n_tests, 1) and score >= min_score and not pinned)
+    channel_scores = {}
+    for c in dict.fromkeys(problem.channel):
+        sel = held & (problem.channel == c)
+        j0 = float(np.sum(r_base[sel] ** 2))
+        channel_scores[c] = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0 if j0 > 0 else 0.0
     return Score(cand.name, cand.acts_on, dict(zip(cand.names, final.theta.tolist())),
                  dict(zip(cand.names, final.std.tolist())), {q.name: q.unit for q in cand.parameters},
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
-                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned)
+                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores)
