@@ -319,13 +319,16 @@ def _wind_shear(theta, vehicle):
 
 
 def _wind_start(cand, ctx: Context):
-    """The step-1 reconstruction's wind against altitude: its slope, m/s per km."""
+    """The step-1 reconstruction's wind gradient (its g_n, g_e states, or the slope of its wind
+    against altitude), in m/s per km."""
     r = ctx.reconstruction
-    if r is None or "w_n" not in r or "h_m" not in r:
+    if r is None or "h_m" not in r:
         return np.zeros(2)
     sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
+    if "g_n" in r:
+        return 1000.0 * np.array([float(np.mean(r.loc[sel, c])) for c in ("g_n", "g_e")])
     h = r.loc[sel, "h_m"].to_numpy() / 1000.0
-    if np.ptp(h) < 0.2:
+    if "w_n" not in r or np.ptp(h) < 0.2:
         return np.zeros(2)
     return np.array([np.polyfit(h, r.loc[sel, c].to_numpy(), 1)[0] for c in ("w_n", "w_e")])
 

@@ -23,7 +23,7 @@ import pandas as pd
 
 from ..errors import AerosimError
 from ..flightdata import FlightData
-from ..ident.reconstruction import FlightPathReconstruction
+from ..ident.reconstruction import FlightPathReconstruction, ReconstructionSettings
 from ..params import ParameterSet
 from ..replay import tic
 from ..vehicle import Vehicle
@@ -88,9 +88,11 @@ def default_segment(flight: FlightData) -> tuple[float, float]:
 
 
 def _reconstruct(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> pd.DataFrame:
+    """Step 1 with a sheared wind: a replay started from a reconstruction whose wind lags the shear
+    starts with the wrong sideslip (the vane bias takes up the difference)."""
     t = flight.frame["time_s"]
-    return FlightPathReconstruction(vehicle).run(flight, max(start - 1.0, float(t.iloc[0])),
-                                                 min(end + 0.5, float(t.iloc[-1]))).frame
+    rec = FlightPathReconstruction(vehicle, ReconstructionSettings(wind_shear=True))
+    return rec.run(flight, max(start - 1.0, float(t.iloc[0])), min(end + 0.5, float(t.iloc[-1]))).frame
 
 
 def _gap(problem: Problem, sim: np.ndarray, rows: np.ndarray) -> dict[str, dict[str, float]]:

@@ -9,7 +9,9 @@ the six global aerodynamic coefficients as random walks, the sensor biases and t
 (u, v, w air-relative body velocity; C_X, C_Y, C_Z body-axis force coefficients,
 F = qbar S [C_X, C_Y, C_Z]; C_l, C_m, C_n about the moment reference point). The process model is
 the 6-DoF rigid body of the vehicle description (mass, inertia with Ixz, CG, MRP) in a steady wind
-over a rotating Earth — WGS84 gravity with J2, centrifugal and Coriolis accelerations at the
+over a rotating Earth (optionally a wind sheared with altitude: two more states, the wind's
+gradients dW_N/dh and dW_E/dh, and the wind then changes as the vehicle climbs or descends, which
+the air-relative dynamics feel) — WGS84 gravity with J2, centrifugal and Coriolis accelerations at the
 flight's latitude (from GPS), which matter at the accelerometers' resolution — integrated with
 Heun's method; the density is the standard atmosphere (ambiance).
 Measurements, each at its sensor's rate (vehicle.toml): gyros and accelerometers at the IMU
@@ -67,12 +69,14 @@ class ReconstructionSettings:
     state_noise: tuple[float, ...] = (0.05, 0.05, 0.05, 0.01, 0.01, 0.01)   # u v w [m/s/sqrt(s)], p q r
     bias_walk: float = 1e-5
     wind_walk: float = 0.1
+    wind_shear: bool = False          # estimate dW/dh too (states g_n, g_e) [(m/s)/m]
+    shear_walk: float = 1e-5
     initial_sigma: dict = field(default_factory=lambda: {
         "u": 2.0, "v": 1.0, "w": 1.0, "p": 0.01, "q": 0.01, "r": 0.01, "phi": 0.01, "theta": 0.01,
         "psi": 0.01, "h": 10.0, "CX": 0.05, "CY": 0.05, "CZ": 0.2, "Cl": 0.01, "Cm": 0.05, "Cn": 0.01,
         "b_p": math.radians(0.05), "b_q": math.radians(0.05), "b_r": math.radians(0.05),
         "b_ax": 0.03, "b_ay": 0.03, "b_az": 0.03, "b_alpha": math.radians(0.2), "b_beta": math.radians(0.2),
-        "w_n": 20.0, "w_e": 20.0})
+        "w_n": 20.0, "w_e": 20.0, "g_n": 5e-3, "g_e": 5e-3})
 
 
 @dataclass
@@ -109,6 +113,8 @@ class FlightPathReconstruction:
         self.x_boom = vehicle.to_body(self.sensors["air_data"].position_m)[0]
         self.atm = standard_atmosphere()
         self.lat = 0.0
+        self.names = STATE_NAMES + (("g_n", "g_e") if self.s.wind_shear else ())
+        self.n = len(self.names)
 
     # ------------------------------------------------------------------ model
     def _derivatives(self, X: np.ndarray):
@@ -128,7 +134,11 @@ class FlightPathReconstruction:
         sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(th), np.cos(th)
         m = v.mass_kg
         Rbn = _dcm_body_to_ned(phi, th, X[:, 8])
+        hdot = u * sth - vv * sphi * cth - w * cphi * cth
         a_ned = self._earth_acceleration(h, np.einsum("kij,kj->ki", Rbn, X[:, 0:3]) + self._wind3(X))
+        if self.n > N_STATE:  # the air's own acceleration along a sheared wind: d(v_air)/dt = a - dW/dt
+            wind_rate = X[:, 26:28] * hdot[:, None]
+            a_ned[:, 0:2] -= wind_rate
         a_b = np.einsum("kji,kj->ki", Rbn, a_ned)  # NED -> body (transpose)
         udot = r * vv - q * w + a_b[:, 0] + F[:, 0] / m
         vdot = p * w - r * u + a_b[:, 1] + F[:, 1] / m
@@ -137,11 +147,12 @@ class FlightPathReconstruction:
         phidot = p + (q * sphi + r * cphi) * tth
         thdot = q * cphi - r * sphi
         psidot = (q * sphi + r * cphi) / cth
-        hdot = u * sth - vv * sphi * cth - w * cphi * cth
         D = np.zeros_like(X)
         D[:, 0], D[:, 1], D[:, 2] = udot, vdot, wdotb
         D[:, 3:6] = wdot
         D[:, 6], D[:, 7], D[:, 8], D[:, 9] = phidot, thdot, psidot, hdot
+        if self.n > N_STATE:
+            D[:, 24:26] = wind_rate
         return D, F, wdot
 
     @staticmethod
@@ -213,7 +224,7 @@ class FlightPathReconstruction:
         gps = "gps" in self.sensors and all(c in f.columns for c in ("h_gps_m", "vn_m_s", "ve_m_s", "vd_m_s"))
         gps_every = max(1, int(round(1.0 / (self.sensors["gps"].rate_hz * dt)))) if gps else 0
         t0 = time.perf_counter()
-        ukf = BatchUKF(N_STATE, self.fx, self._Q(dt), dt)
+        ukf = BatchUKF(self.n, self.fx, self._Q(dt), dt)
         ukf.x, ukf.P = self._initial(f)
         Z_imu = f[["p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad",
                    "psi_rad"]].to_numpy()
@@ -221,8 +232,8 @@ class FlightPathReconstruction:
         Z_gps = f[["h_gps_m", "vn_m_s", "ve_m_s", "vd_m_s"]].to_numpy() if gps else None
         R_imu, R_air, R_gps = np.diag(noise["imu"] ** 2), np.diag(noise["air"] ** 2), np.diag(noise["gps"] ** 2)
         N = len(f)
-        xs = np.zeros((N, N_STATE))
-        Ps = np.zeros((N, N_STATE, N_STATE))
+        xs = np.zeros((N, self.n))
+        Ps = np.zeros((N, self.n, self.n))
         xp, Pp, C = np.zeros_like(xs), np.zeros_like(Ps), np.zeros_like(Ps)
         for k in range(N):
             if k == 0:
@@ -262,17 +273,18 @@ class FlightPathReconstruction:
 
     def _Q(self, dt: float) -> np.ndarray:
         s = self.s
-        q = np.zeros(N_STATE)
+        q = np.zeros(self.n)
         q[0:6] = s.state_noise
         q[10:16] = s.coefficient_walk
         q[16:24] = s.bias_walk
         q[24:26] = s.wind_walk
+        q[26:28] = s.shear_walk
         return np.diag((q ** 2) * dt)
 
     def _initial(self, f: pd.DataFrame):
         r0 = f.iloc[0]
         V, a, b = r0["tas_m_s"], r0["alpha_rad"], r0["beta_rad"]
-        x = np.zeros(N_STATE)
+        x = np.zeros(self.n)
         x[0:3] = V * math.cos(a) * math.cos(b), V * math.sin(b), V * math.sin(a) * math.cos(b)
         x[3:6] = r0["p_rad_s"], r0["q_rad_s"], r0["r_rad_s"]
         x[6:9] = r0["phi_rad"], r0["theta_rad"], r0["psi_rad"]
@@ -282,7 +294,7 @@ class FlightPathReconstruction:
         if "vn_m_s" in f.columns:
             vned = self.h_gps(np.concatenate([x[None, :]]))[0, 1:3]
             x[24], x[25] = r0["vn_m_s"] - vned[0], r0["ve_m_s"] - vned[1]
-        P = np.diag([self.s.initial_sigma[n] ** 2 for n in STATE_NAMES])
+        P = np.diag([self.s.initial_sigma[n] ** 2 for n in self.names])
         return x, P
 
     def _frame(self, t, X, P) -> pd.DataFrame:
@@ -303,8 +315,8 @@ class FlightPathReconstruction:
         Pw = np.einsum("kij,kjl,kml->kim", Lwb, P[:, 10:13, 10:13], Lwb)
         for i, c in enumerate(("CD", "CS", "CL")):
             out[f"sigma_{c}"] = np.sqrt(np.maximum(Pw[:, i, i], 0.0))
-        for name in STATE_NAMES[10:]:
+        for i, name in enumerate(self.names[10:], start=10):
             if name not in out:
-                out[name] = X[:, IX[name]]
-            out[f"sigma_{name}"] = sd[:, IX[name]]
+                out[name] = X[:, i]
+            out[f"sigma_{name}"] = sd[:, i]
         return pd.DataFrame(out)
