@@ -50,6 +50,7 @@ def _jsbsim_baseline(name: str, dt: float):
         fdm.set_debug_level(0)
         fdm.set_dt(dt)
         assert fdm.load_model(name)
+        fdm.disable_output()  # the ball's <output> would write BallOut.csv into the working directory
     for prop in INTEGRATOR_PROPS:
         fdm[prop] = 5
     for prop, v in (("ic/h-sl-ft", 50000.0), ("ic/mach", 0.8), ("ic/alpha-rad", 0.08), ("ic/theta-rad", -0.2)):

@@ -1,8 +1,8 @@
 """Which effect: fit each candidate, score it on held-out data, test it against the noise.
 
 Each candidate's parameters are fitted by output error — the windowed replay's scaled residuals,
-all channels at once — with Gauss-Newton steps on finite-difference sensitivities, bounded
-(scipy's ``lsq_linear``) and with step halving; the base parameters are held.
+all channels at once — with scipy's bounded trust-region least squares on finite-difference
+sensitivities; the base parameters are held.
 
 Scores are out-of-sample. With one flight and no split time the folds are interleaved time blocks
 (``block_s``, alternating A/B across the whole segment): the candidate is fitted on A and predicts
@@ -15,7 +15,9 @@ uses the first and the score the second.
 and significance is a partial F test on the held-out residuals with the number of independent
 samples reduced for their colour (N_eff = sum over runs of n (1 - rho) / (1 + rho), rho the lag-1
 autocorrelation of the base residual), at level ``alpha`` divided by the number of candidates
-(Bonferroni); a candidate must also remove at least ``min_score`` of the held-out gap to count, and
+(Bonferroni); a candidate must also be material — remove at least ``min_score`` (10 %) of the whole
+held-out gap, or half of that and at least ``min_channel_score`` (50 %) of one channel's (an
+effect of one sensor, such as a vane bias, touches one channel of twelve) — and
 none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
 taken as absorbing something else).
 """
@@ -25,7 +27,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import lsq_linear
+from scipy.optimize import least_squares
 from scipy.stats import f as f_dist
 
 from .candidates import Candidate, Context
@@ -119,62 +121,46 @@ class Fit:
 
 def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
                   rows: np.ndarray, lower: np.ndarray, upper: np.ndarray, max_iter: int = 5,
-                  r0: np.ndarray | None = None, active: np.ndarray | None = None) -> Fit:
-    """Bounded Gauss-Newton on the scaled replay residuals of ``rows`` (``active``: which vary)."""
+                  active: np.ndarray | None = None) -> Fit:
+    """Output-error fit of the candidate's parameters on the scaled residuals of ``rows``.
+
+    scipy's trust-region reflective least squares (bounded), in units of each parameter's
+    finite-difference step (so that the Jacobian's columns are comparable); ``active`` selects the
+    parameters that vary, the others stay at ``x0``.
+    """
     v = problem.vehicle
+    theta0 = np.clip(np.asarray(x0, float), lower, upper)
+    act = np.ones(theta0.size, bool) if active is None else np.asarray(active, bool)
+    step = cand.steps[act]
+    seen: dict[bytes, np.ndarray] = {}
 
-    def res(theta):
-        return problem.residual(cand.augmentation(theta, v))
+    def theta_of(z):
+        th = theta0.copy()
+        th[act] = np.clip(theta0[act] + z * step, lower[act], upper[act])
+        return th
 
-    theta = np.clip(np.asarray(x0, float), lower, upper)
-    r = res(theta) if r0 is None else r0
+    def full(z):
+        key = np.asarray(z, float).tobytes()
+        if key not in seen:
+            seen[key] = problem.residual(cand.augmentation(theta_of(z), v))
+        return seen[key]
+
+    lb = (lower[act] - theta0[act]) / step
+    ub = (upper[act] - theta0[act]) / step
+    ub = np.where(ub <= lb, lb + 1e-9, ub)
+    z0 = np.clip(np.zeros(act.sum()), lb, ub)
+    sol = least_squares(lambda z: full(z)[rows], z0, bounds=(lb, ub), method="trf", diff_step=1.0,
+                        x_scale=1.0, max_nfev=max_iter + 1, xtol=1e-3, ftol=1e-3)
+    theta = theta_of(sol.x)
+    r = full(sol.x)
     cost = float(np.sum(r[rows] ** 2))
-    S = np.zeros((r.size, theta.size))
-    active = np.ones(theta.size, bool) if active is None else np.asarray(active, bool)
-    lo_step = np.where(active, lower, theta)
-    hi_step = np.where(active, upper, theta)
-    converged, it = False, 0
-    for it in range(1, max_iter + 1):
-        for j, h in enumerate(cand.steps):
-            if not active[j]:
-                continue
-            hj = h if theta[j] + h <= upper[j] else -h
-            t2 = theta.copy()
-            t2[j] += hj
-            S[:, j] = (res(t2) - r) / hj
-        A, b = S[rows], -r[rows]
-        norms = np.linalg.norm(A, axis=0)
-        norms[norms == 0] = 1.0
-        lb, ub = (lo_step - theta) * norms, (hi_step - theta) * norms
-        ub = np.where(ub <= lb, lb + 1e-12, ub)
-        sol = lsq_linear(A / norms, b, bounds=(lb, ub), method="bvls")
-        d = sol.x / norms
-        lam, accepted = 1.0, False
-        for _ in range(4):
-            tn = np.clip(theta + lam * d, lower, upper)
-            rn = res(tn)
-            cn = float(np.sum(rn[rows] ** 2))
-            if cn < cost:
-                accepted = True
-                break
-            lam *= 0.5
-        if not accepted:
-            converged = True
-            break
-        gain = (cost - cn) / max(cost, 1e-12)
-        theta, r, cost = tn, rn, cn
-        if gain < 2e-3:
-            converged = True
-            break
-    A = S[rows]
+    A = sol.jac / step
     n = int(rows.sum())
     n_eff = problem.effective_samples(r, rows)
-    try:
-        cov = np.linalg.pinv(A.T @ A) * cost / max(n - theta.size, 1) * n / n_eff
-        std = np.sqrt(np.clip(np.diag(cov), 0, None))
-    except np.linalg.LinAlgError:
-        std = np.full(theta.size, np.nan)
-    return Fit(theta, r, cost, std, it, converged)
+    std_act = np.sqrt(np.clip(np.diag(np.linalg.pinv(A.T @ A)), 0, None) * cost / max(n - act.sum(), 1) * n / n_eff)
+    std = np.zeros(theta.size)
+    std[act] = std_act
+    return Fit(theta, r, cost, std, int(sol.nfev), bool(sol.status > 0))
 
 
 def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
@@ -229,7 +215,8 @@ def _f(x) -> float | None:
 
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
-                    alpha: float = 0.01, min_score: float = 0.1, max_iter: int = 5) -> Score:
+                    alpha: float = 0.01, min_score: float = 0.1, min_channel_score: float = 0.5,
+                    max_iter: int = 5) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement."""
     import time
 
@@ -268,12 +255,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     span = upper - lower
     pinned = [n for n, x, lo, hi, w in zip(cand.names, final.theta, lower, upper, span)
               if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w) and not (lo < 0 < hi and x == 0)]
-    significant = bool(pv < alpha / max(n_tests, 1) and score >= min_score and not pinned)
     channel_scores = {}
     for c in dict.fromkeys(problem.channel):
         sel = held & (problem.channel == c)
         j0 = float(np.sum(r_base[sel] ** 2))
         channel_scores[c] = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0 if j0 > 0 else 0.0
+    material = score >= min_score or (score >= 0.5 * min_score and max(channel_scores.values()) >= min_channel_score)
+    significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
     return Score(cand.name, cand.acts_on, dict(zip(cand.names, final.theta.tolist())),
                  dict(zip(cand.names, final.std.tolist())), {q.name: q.unit for q in cand.parameters},
                  score, float(F), pv, significant, J1, J0, n_eff,
