@@ -68,7 +68,7 @@ def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
     assert {"regions", "ranking", "gap_before", "gap_after"} <= set(summary)
     if right != {"none"}:
         best = d.accepted[0]
-        assert best.score > 0.2
+        assert max(best.channel_scores.values()) > 0.5
         before = sum(v["tic"] for v in d.gap_before.values())
         after = sum(v["tic"] for v in d.gap_after.values())
         assert after < before

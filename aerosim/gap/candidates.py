@@ -143,7 +143,7 @@ def _unsteady_alphadot(theta, vehicle):
             return 0.0, 0.0, cl_ad * ad, 0.0, cm_ad * ad, 0.0
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make))
+    return Augmentation(hook=_aero_hook(vehicle, make, ("adot",)))
 
 
 def _unsteady_betadot(theta, vehicle):
@@ -156,7 +156,7 @@ def _unsteady_betadot(theta, vehicle):
             return 0.0, cs_bd * bd, 0.0, cl_bd * bd, 0.0, cn_bd * bd
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make))
+    return Augmentation(hook=_aero_hook(vehicle, make, ("bdot",)))
 
 
 def _wake_lag(theta, vehicle):
@@ -176,7 +176,7 @@ def _wake_lag(theta, vehicle):
             return 0.0, 0.0, g_cl * d, 0.0, g_cm * d, 0.0
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make))
+    return Augmentation(hook=_aero_hook(vehicle, make, ()))
 
 
 def _transonic(theta, vehicle):
@@ -188,7 +188,7 @@ def _transonic(theta, vehicle):
             return 0.0, 0.0, a_cl * g, 0.0, a_cm * g, 0.0
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make))
+    return Augmentation(hook=_aero_hook(vehicle, make, ("mach",)))
 
 
 def _transonic_start(cand, ctx: Context):
@@ -284,7 +284,7 @@ def _cg_offset(theta, vehicle):
             return 0.0, 0.0, 0.0, dz * CY / b, (dx * CZ - dz * CX) / L, -dx * CY / b
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make))
+    return Augmentation(hook=_aero_hook(vehicle, make, ("CD", "CS", "CL")))
 
 
 def _mass_error(theta, vehicle):
@@ -295,7 +295,7 @@ def _mass_error(theta, vehicle):
             return f * s["CD"], f * s["CS"], f * s["CL"], f * s["Cl"], f * s["Cm"], f * s["Cn"]
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make))
+    return Augmentation(hook=_aero_hook(vehicle, make, ("CD", "CS", "CL", "Cl", "Cm", "Cn")))
 
 
 def _wind_shear(theta, vehicle):
@@ -430,7 +430,7 @@ def derivative_corrections(params, vehicle: Vehicle) -> Candidate | None:
                         g("dCn_dbeta", 0.0) * b + g("dCn_dr_hat", 0.0) * s["r"] * h + g("dCn_ddr", 0.0) * s["dr"])
             return delta
 
-        return Augmentation(hook=coefficient_hook(v, make))
+        return Augmentation(hook=coefficient_hook(v, make, ("p", "q", "r", "de", "da", "dr")))
 
     params_ = tuple(_p(n, 0.0, -bound, bound, step, "1/rad" if "dbeta" in n or "dalpha" in n or "dd" in n else "1")
                     for n, bound, step in spec)

@@ -33,6 +33,10 @@ from .where import coefficient_residuals, gap_regions, replay_residuals, residua
 from .which import Problem, Score, fit_candidate, make_folds, score_candidate
 
 
+#: Held-out score charged per fitted parameter when ranking (not when testing significance).
+PARSIMONY = 0.005
+
+
 @dataclass
 class Diagnosis:
     """What :func:`diagnose` found. ``summary()`` is the machine-readable form."""
@@ -171,7 +175,9 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 s = score_candidate(problem, CANDIDATES[n], r_base, folds, ctx, seg, len(names), alpha, min_score)
                 s.heldout_simulated = problem.simulated(s.heldout_residual)
                 scores.append(s)
-            scores.sort(key=lambda s: (s.significant, s.score), reverse=True)
+            # ranking: significant first, then the score less a small parsimony charge per parameter
+            # (two hypotheses that predict equally well: the simpler one first)
+            scores.sort(key=lambda s: (s.significant, s.score - PARSIMONY * len(s.parameters)), reverse=True)
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
             best = scores[0] if scores and scores[0].significant else None

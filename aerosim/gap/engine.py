@@ -157,9 +157,22 @@ def compose(augs: list[Augmentation]) -> Augmentation:
                         outputs if outs else None, windows if wins else None)
 
 
-def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, float], tuple]]) -> Callable:
-    """A hook factory applying coefficient increments (dCD, dCS, dCL, dCl, dCm, dCn) as loads."""
+_ALWAYS = ("alpha", "beta", "qbar_psf", "vt_fps")
+
+
+def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, float], tuple]],
+                     needs: tuple[str, ...] = ()) -> Callable:
+    """A hook factory applying coefficient increments (dCD, dCS, dCL, dCl, dCm, dCn) as loads.
+
+    ``make_delta()`` gives a fresh (stateful) increment function per window; it is called with the
+    state (alpha, beta, qbar_pa, vt_m_s and the ``needs`` of :data:`_PROPS`) and the time step.
+    """
     S, L, b = vehicle.area_m2, vehicle.length_m, vehicle.span_m
+    keys = tuple(dict.fromkeys(_ALWAYS + tuple(needs)))
+    unknown = [k for k in keys if k not in _PROPS]
+    if unknown:
+        raise AerosimError(f"coefficient hook: unknown state(s) {', '.join(unknown)}")
+    nodes: dict[int, list] = {}
 
     def factory(t0):
         delta = make_delta()
@@ -167,7 +180,10 @@ def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, 
         def hook(ctx):
             if ctx.k == 0:
                 return
-            s = {k: ctx.get(p) for k, p in _PROPS.items()}
+            got = nodes.get(id(ctx.sim))
+            if got is None:
+                got = nodes[id(ctx.sim)] = [ctx.sim._node(_PROPS[k]) for k in keys]
+            s = {k: n.get_double_value() for k, n in zip(keys, got)}
             s["qbar_pa"] = s["qbar_psf"] * PSF
             s["vt_m_s"] = max(s["vt_fps"] * FT, 1.0)
             dCD, dCS, dCL, dCl, dCm, dCn = delta(s, ctx.sim.dt)
@@ -198,7 +214,7 @@ class GapReplay:
     """Windowed replays of one flight with one parameter set, under augmentations."""
 
     def __init__(self, flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: float, end: float,
-                 reconstruction: pd.DataFrame, window_s: float = 4.0, dt: float = 1.0 / 120.0,
+                 reconstruction: pd.DataFrame, window_s: float = 4.0, dt: float = 1.0 / 60.0,
                  rate_hz: float = 20.0, channels=tuple(GAP_CHANNELS)):
         self.vehicle, self.params = vehicle, params
         self.part = check_flight(flight, vehicle, start, end)
@@ -284,7 +300,7 @@ class GapReplay:
                 continue
             inc = [0.0] * 6
             inc[k] = unit
-            aug = Augmentation(hook=coefficient_hook(self.vehicle, lambda inc=inc: (lambda s, dt: inc)))
+            aug = Augmentation(hook=coefficient_hook(self.vehicle, lambda inc=inc: (lambda s, dt: inc)))  # noqa: B023
             dy = (self.vector(self._simulate(aug), scale=False) - self.vector(self.base_raw, scale=False)) / unit
             var += np.nan_to_num(dy * per_window[self.row_window, k]) ** 2
         return np.sqrt(var)

@@ -237,11 +237,11 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]
         start = fit.theta
-    if folds.kind == "blocks":
-        mid = np.mean([f.theta for f in fold_fits], axis=0)
-        final = fit_candidate(problem, cand, mid, np.ones_like(held), lower, upper, max_iter=2)
-    else:
-        final = fold_fits[0]
+    # the reported values: the folds' mean, their 1 sigma widened to the folds' spread
+    thetas = np.array([f.theta for f in fold_fits])
+    theta = thetas.mean(axis=0)
+    spread = 0.5 * np.ptp(thetas, axis=0) if len(fold_fits) > 1 else np.zeros(theta.size)
+    std = np.maximum(np.sqrt(np.mean([f.std ** 2 for f in fold_fits], axis=0) / len(fold_fits)), spread)
     J0 = float(np.sum(r_base[held] ** 2))
     J1 = float(np.sum(r_held[held] ** 2))
     n_eff = problem.effective_samples(r_base, held)
@@ -253,7 +253,7 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     else:
         F, pv = 0.0, 1.0
     span = upper - lower
-    pinned = [n for n, x, lo, hi, w in zip(cand.names, final.theta, lower, upper, span)
+    pinned = [n for n, x, lo, hi, w in zip(cand.names, theta, lower, upper, span)
               if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w) and not (lo < 0 < hi and x == 0)]
     channel_scores = {}
     for c in dict.fromkeys(problem.channel):
@@ -262,8 +262,8 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
         channel_scores[c] = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0 if j0 > 0 else 0.0
     material = score >= min_score or (score >= 0.5 * min_score and max(channel_scores.values()) >= min_channel_score)
     significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
-    return Score(cand.name, cand.acts_on, dict(zip(cand.names, final.theta.tolist())),
-                 dict(zip(cand.names, final.std.tolist())), {q.name: q.unit for q in cand.parameters},
+    return Score(cand.name, cand.acts_on, dict(zip(cand.names, theta.tolist())),
+                 dict(zip(cand.names, std.tolist())), {q.name: q.unit for q in cand.parameters},
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
                  problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores)

@@ -324,7 +324,9 @@ class Simulator:
             step()
             self._record(rec, k)
             row = rec[k]
-            if not np.all(np.isfinite(row)) or np.any(np.abs(row[self._rate_cols]) > self.max_rate):
+            total = float(row.sum())  # one reduction: NaN or inf anywhere shows in the sum
+            i, j, m = self._rate_cols
+            if not math.isfinite(total) or max(abs(row[i]), abs(row[j]), abs(row[m])) > self.max_rate:
                 self._diverged(rec, k)
             if self._agl.get_double_value() < 0.0:
                 stop = "ground"
