@@ -214,7 +214,7 @@ class GapReplay:
     """Windowed replays of one flight with one parameter set, under augmentations."""
 
     def __init__(self, flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: float, end: float,
-                 reconstruction: pd.DataFrame, window_s: float = 4.0, dt: float = 1.0 / 60.0,
+                 reconstruction: pd.DataFrame, window_s: float = 4.0, dt: float = 1.0 / 120.0,
                  rate_hz: float = 20.0, channels=tuple(GAP_CHANNELS)):
         self.vehicle, self.params = vehicle, params
         self.part = check_flight(flight, vehicle, start, end)
