@@ -96,6 +96,7 @@ class Candidate:
     build: Callable[[np.ndarray, Vehicle], Augmentation | None]
     start: Callable[["Candidate", Context], np.ndarray] | None = None
     linear: tuple[str, ...] = ()      # amplitudes fitted first, the shape parameters held
+    sensor_channels: tuple[str, ...] = ()  # a sensor's error: the only channels it can change
     grid: Callable[["Candidate", Context], list[np.ndarray]] | None = None  # alternative starts
 
     @property
@@ -459,7 +460,7 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               (_p("dCS_dbetadot_hat", 0, -3, 3, 0.2, "1"), _p("dCl_dbetadot_hat", 0, -0.5, 0.5, 0.02, "1"),
                _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady_betadot),
     Candidate("wake_lag", "aerodynamics", "part of C_L and C_m follows a first-order lag of alpha",
-              (_p("lag_lengths", 3.0, 0.3, 20.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
+              (_p("lag_lengths", 3.0, 0.3, 10.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
                _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag,
               linear=("dCL_dalpha_lagged", "dCm_dalpha_lagged"), grid=_wake_grid),
     Candidate("transonic_break", "aerodynamics", "a local change of the C_L and C_m slopes near Mach 1",
@@ -472,12 +473,13 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               (_p("delay_s", 0.02, 0.0, 0.25, 0.01, "s"), _p("tau_s", 0.02, 0.0, 0.2, 0.01, "s")), _actuator_lag),
     Candidate("alpha_vane_bias_scale", "measurement chain", "alpha vane bias and scale factor (upwash)",
               (_p("alpha_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("alpha_bias_deg", 0, -3, 3, 0.1, "deg")),
-              _vane("alpha_rad")),
+              _vane("alpha_rad"), sensor_channels=("alpha_rad",)),
     Candidate("beta_vane_bias_scale", "measurement chain", "beta vane bias and scale factor (sidewash)",
               (_p("beta_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("beta_bias_deg", 0, -3, 3, 0.1, "deg")),
-              _vane("beta_rad")),
+              _vane("beta_rad"), sensor_channels=("beta_rad",)),
     Candidate("air_data_delay", "measurement chain", "the air data lag the motion by a time delay",
-              (_p("delay_s", 0.02, 0.0, 0.4, 0.01, "s"),), _air_data_delay),
+              (_p("delay_s", 0.02, 0.0, 0.4, 0.01, "s"),), _air_data_delay,
+              sensor_channels=("alpha_rad", "beta_rad", "mach")),
     Candidate("cg_offset", "vehicle", "the CG is not where the mass properties say",
               (_p("dx_m", 0, -0.6, 0.6, 0.02, "m"), _p("dz_m", 0, -0.3, 0.3, 0.02, "m")), _cg_offset),
     Candidate("mass_error", "vehicle", "mass and inertias off by a ratio",

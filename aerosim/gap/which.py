@@ -16,8 +16,8 @@ and significance is a partial F test on the held-out residuals with the number o
 samples reduced for their colour (N_eff = sum over runs of n (1 - rho) / (1 + rho), rho the lag-1
 autocorrelation of the base residual), at level ``alpha`` divided by the number of candidates
 (Bonferroni); a candidate must also be material — remove at least ``min_score`` (10 %) of the whole
-held-out gap, or half of that and at least ``min_channel_score`` (50 %) of one channel's (an
-effect of one sensor, such as a vane bias, touches one channel of twelve) — and
+held-out gap; or, for a sensor's error (which touches only its own channels: a vane bias one of
+twelve), half of that and at least ``min_channel_score`` (50 %) of the gap of one of its channels —
 none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
 taken as absorbing something else).
 """
@@ -216,7 +216,7 @@ def _f(x) -> float | None:
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.1, min_channel_score: float = 0.5,
-                    max_iter: int = 5) -> Score:
+                    max_iter: int = 6) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement."""
     import time
 
@@ -260,7 +260,8 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
         sel = held & (problem.channel == c)
         j0 = float(np.sum(r_base[sel] ** 2))
         channel_scores[c] = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0 if j0 > 0 else 0.0
-    material = score >= min_score or (score >= 0.5 * min_score and max(channel_scores.values()) >= min_channel_score)
+    own = [channel_scores[c] for c in cand.sensor_channels if c in channel_scores]
+    material = score >= min_score or bool(own and score >= 0.5 * min_score and max(own) >= min_channel_score)
     significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
     return Score(cand.name, cand.acts_on, dict(zip(cand.names, theta.tolist())),
                  dict(zip(cand.names, std.tolist())), {q.name: q.unit for q in cand.parameters},
