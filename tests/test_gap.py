@@ -102,3 +102,15 @@ def test_diagnose_cli_refuses_a_split_outside_the_segment(tmp_path, capsys, refe
     assert code == 2
     assert "--split 28" in capsys.readouterr().err
     assert not (tmp_path / "d" / "summary.json").exists()
+
+
+@pytest.mark.slow
+def test_the_full_benchmark_meets_its_targets(tmp_path):
+    """aerosim diagnose --bench: every scenario, seeds drawn from the run's seed."""
+    from aerosim.gap.bench import run_benchmark, table
+
+    summary = run_benchmark(tmp_path, seed=2)
+    print(table(summary))
+    assert not summary["null_false_alarm"]
+    assert summary["top1_accuracy"] >= 0.9
+    assert summary["median_tic_shrink"] >= 0.7

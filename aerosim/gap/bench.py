@@ -19,7 +19,9 @@ the suite uses 2.5 deg, which an engineer would call a strongly non-linear contr
 The world's ``actuator`` effect (slower command-to-ram dynamics) sits behind the surface
 position sensors, so a replay driven by the measured positions cannot see it: its right answer is
 "none", and it is in the suite to show that. The held-out TIC shrink of a scenario is taken on the
-channel its effect disturbs most (largest held-out TIC relative to the null scenario's).
+channel its effect disturbs most (largest held-out TIC relative to the null scenario's, among the
+channels whose TIC is informative: below 0.3 in the null flight — a channel that hovers about zero,
+such as sideslip or heading here, has a TIC near 1 whatever the model).
 """
 
 from __future__ import annotations
@@ -135,7 +137,9 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
 def _shrink(row: dict, null: dict | None):
     before, after = row["gap_before"], row["gap_after"]
     ref = null["gap_before"] if null is not None else {c: {"tic": 1.0} for c in before}
-    chans = [c for c in before if before[c]["tic"] is not None and np.isfinite(before[c]["tic"])]
+    # channels whose TIC means something: not those near zero in the null flight already (TIC ~ 1)
+    chans = [c for c in before if before[c]["tic"] is not None and np.isfinite(before[c]["tic"])
+             and (ref.get(c, {"tic": 0.0})["tic"] or 0.0) < 0.3]
     if not chans:
         return None, None, None, None
     c = max(chans, key=lambda c: before[c]["tic"] / max(ref.get(c, {"tic": 1e-9})["tic"] or 1e-9, 1e-9))

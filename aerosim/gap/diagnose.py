@@ -34,7 +34,7 @@ from .which import Problem, Score, fit_candidate, make_folds, score_candidate
 
 
 #: Held-out score charged per fitted parameter when ranking (not when testing significance).
-PARSIMONY = 0.005
+PARSIMONY = 0.002
 
 
 @dataclass
@@ -113,7 +113,7 @@ def _gap(problem: Problem, sim: np.ndarray, rows: np.ndarray) -> dict[str, dict[
 def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, holdout: FlightData | None = None,
              split_s: float | None = None, start: float | None = None, end: float | None = None,
              candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
-             block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.1,
+             block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.07,
              reconstruction: pd.DataFrame | None = None, refit_unidentified: bool = True,
              progress=None) -> Diagnosis:
     """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
@@ -175,9 +175,10 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 s = score_candidate(problem, CANDIDATES[n], r_base, folds, ctx, seg, len(names), alpha, min_score)
                 s.heldout_simulated = problem.simulated(s.heldout_residual)
                 scores.append(s)
-            # ranking: significant first, then the score less a small parsimony charge per parameter
+            # ranking: significant first, then the share of the gap removed on the channels the
+            # hypothesis can change, less a small parsimony charge per parameter
             # (two hypotheses that predict equally well: the simpler one first)
-            scores.sort(key=lambda s: (s.significant, s.score - PARSIMONY * len(s.parameters)), reverse=True)
+            scores.sort(key=lambda s: (s.significant, s.rank_score - PARSIMONY * len(s.parameters)), reverse=True)
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
             best = scores[0] if scores and scores[0].significant else None

@@ -15,7 +15,7 @@ uses the first and the score the second.
 and significance is a partial F test on the held-out residuals with the number of independent
 samples reduced for their colour (N_eff = sum over runs of n (1 - rho) / (1 + rho), rho the lag-1
 autocorrelation of the base residual), at level ``alpha`` divided by the number of candidates
-(Bonferroni); a candidate must also be material — remove at least ``min_score`` (10 %) of the whole
+(Bonferroni); a candidate must also be material — remove at least ``min_score`` (7 %) of the whole
 held-out gap; or, for a sensor's error (which touches only its own channels: a vane bias one of
 twelve), half of that and at least ``min_channel_score`` (50 %) of the gap of one of its channels —
 none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
@@ -196,9 +196,11 @@ class Score:
     seconds: float = 0.0
     at_bound: list[str] = field(default_factory=list)   # fitted at a physical bound: not credible
     channel_scores: dict[str, float] = field(default_factory=dict)  # share of each channel's held-out gap removed
+    rank_score: float = 0.0      # share removed on the channels the hypothesis can change
 
     def as_dict(self) -> dict:
         return {"effect": self.name, "acts_on": self.acts_on, "score": _f(self.score),
+                "rank_score": _f(self.rank_score),
                 "significant": bool(self.significant), "p_value": _f(self.p_value),
                 "f_statistic": _f(self.f_statistic), "n_effective": _f(self.n_effective),
                 "parameters": {k: _f(v) for k, v in self.parameters.items()},
@@ -215,7 +217,7 @@ def _f(x) -> float | None:
 
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
-                    alpha: float = 0.01, min_score: float = 0.1, min_channel_score: float = 0.5,
+                    alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
                     max_iter: int = 6) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement."""
     import time
@@ -263,8 +265,16 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     own = [channel_scores[c] for c in cand.sensor_channels if c in channel_scores]
     material = score >= min_score or bool(own and score >= 0.5 * min_score and max(own) >= min_channel_score)
     significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
+    # the ranking key: the share of the held-out gap removed on the channels the hypothesis can
+    # change (all of them, but for a sensor's error: its own)
+    if cand.sensor_channels:
+        sel = held & np.isin(problem.channel, list(cand.sensor_channels))
+        j0c = float(np.sum(r_base[sel] ** 2))
+        rank = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0c if j0c > 0 else 0.0
+    else:
+        rank = score
     return Score(cand.name, cand.acts_on, dict(zip(cand.names, theta.tolist())),
                  dict(zip(cand.names, std.tolist())), {q.name: q.unit for q in cand.parameters},
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
-                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores)
+                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores, rank)
