@@ -19,9 +19,9 @@ the suite uses 2.5 deg, which an engineer would call a strongly non-linear contr
 The world's ``actuator`` effect (slower command-to-ram dynamics) sits behind the surface
 position sensors, so a replay driven by the measured positions cannot see it: its right answer is
 "none", and it is in the suite to show that. The held-out TIC shrink of a scenario is taken on the
-channel its effect disturbs most (largest held-out TIC relative to the null scenario's, among the
-channels whose TIC is informative: below 0.3 in the null flight — a channel that hovers about zero,
-such as sideslip or heading here, has a TIC near 1 whatever the model).
+TIC its effect added (over the null flight's) that the accepted effect removes, summed over the
+channels the model predicts well in the null flight (TIC < 0.1) and the effect clearly degrades
+(TIC above 1.5 times the null's): sum(before - after) / sum(before - null).
 """
 
 from __future__ import annotations
@@ -135,27 +135,38 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
 
 
 def _shrink(row: dict, null: dict | None):
+    """How much of the TIC its effect added the accepted effect removes:
+    sum(before - after) / sum(before - null) over the channels the model predicts well in the null
+    flight (TIC < 0.1) that the effect clearly degrades (TIC above 1.5 times the null's).
+    Also the channel it disturbed most, with its TIC before and after."""
     before, after = row["gap_before"], row["gap_after"]
-    ref = null["gap_before"] if null is not None else {c: {"tic": 1.0} for c in before}
-    # channels whose TIC means something: not those near zero in the null flight already (TIC ~ 1)
-    chans = [c for c in before if before[c]["tic"] is not None and np.isfinite(before[c]["tic"])
-             and (ref.get(c, {"tic": 0.0})["tic"] or 0.0) < 0.3]
-    if not chans:
+    ref = null["gap_before"] if null is not None else {c: {"tic": 0.0} for c in before}
+    num = den = 0.0
+    worst, excess = None, 0.0
+    for c in before:
+        b, a, n0 = before[c]["tic"], after[c]["tic"], ref.get(c, {}).get("tic")
+        # the channels the model predicts well in the null flight, which the effect clearly degrades
+        if None in (b, a, n0) or not all(np.isfinite([b, a, n0])) or n0 >= 0.1 or b <= 1.5 * n0:
+            continue
+        num += b - a
+        den += b - n0
+        if b - n0 > excess:
+            worst, excess = c, b - n0
+    if worst is None or den <= 0:
         return None, None, None, None
-    c = max(chans, key=lambda c: before[c]["tic"] / max(ref.get(c, {"tic": 1e-9})["tic"] or 1e-9, 1e-9))
-    b, a = before[c]["tic"], after[c]["tic"]
-    return c, b, a, (1.0 - a / b) if b > 0 else None
+    return worst, before[worst]["tic"], after[worst]["tic"], num / den
 
 
 def table(summary: dict) -> str:
     """The benchmark as a Markdown table."""
-    lines = ["| scenario | withheld | top-ranked | score | right | TIC channel | held-out TIC before → after | shrink |",
+    lines = ["| scenario | withheld | top-ranked | score | right | most disturbed channel | its held-out TIC before → after "
+             "| TIC shrink (all channels) |",
              "|---|---|---|---|---|---|---|---|"]
     for r in summary["rows"]:
         shrink = f"{100 * r['tic_shrink']:.0f} %" if r["tic_shrink"] is not None else "—"
+        tics = f"{r['tic_before']:.4f} → {r['tic_after']:.4f}" if r["tic_before"] is not None else "—"
         lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {r['top']} | {r['top_score']:.3f} | "
-                     f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel']} | "
-                     f"{r['tic_before']:.4f} → {r['tic_after']:.4f} | {shrink} |")
+                     f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel'] or '—'} | {tics} | {shrink} |")
     acc = summary["top1_accuracy"]
     lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios; "
               f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "

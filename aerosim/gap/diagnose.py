@@ -35,6 +35,8 @@ from .which import Problem, Score, fit_candidate, make_folds, score_candidate
 
 #: Held-out score charged per fitted parameter when ranking (not when testing significance).
 PARSIMONY = 0.002
+#: How much better a sensor hypothesis must explain its own channels than a model one ahead of it.
+SENSOR_MARGIN = 0.3
 
 
 @dataclass
@@ -175,10 +177,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 s = score_candidate(problem, CANDIDATES[n], r_base, folds, ctx, seg, len(names), alpha, min_score)
                 s.heldout_simulated = problem.simulated(s.heldout_residual)
                 scores.append(s)
-            # ranking: significant first, then the share of the gap removed on the channels the
-            # hypothesis can change, less a small parsimony charge per parameter
-            # (two hypotheses that predict equally well: the simpler one first)
-            scores.sort(key=lambda s: (s.significant, s.rank_score - PARSIMONY * len(s.parameters)), reverse=True)
+            scores = rank(scores)
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
             best = scores[0] if scores and scores[0].significant else None
@@ -205,6 +204,34 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted, gap_model,
                      gap_before, gap_after, heldout, time.perf_counter() - t_start, replays)
+
+
+def rank(scores: list[Score]) -> list[Score]:
+    """Significant candidates first, by held-out score less a small parsimony charge per parameter
+    (of two that predict equally well, the simpler first); then the others by score.
+
+    A sensor's error can only explain its own channels, and does so when it is the cause: a model
+    hypothesis stays ahead of a significant sensor hypothesis only if it explains that sensor's
+    channels nearly as well (within ``SENSOR_MARGIN``) — one that improves the other channels while
+    leaving the sensor's gap is not the explanation of what the sensor shows.
+    """
+    key = lambda s: s.score - PARSIMONY * len(s.parameters)  # noqa: E731
+    sig = sorted([s for s in scores if s.significant], key=key, reverse=True)
+    rest = sorted([s for s in scores if not s.significant], key=lambda s: s.score, reverse=True)
+    sensors = {n: CANDIDATES[n].sensor_channels for n in CANDIDATES}
+    moved = True
+    while moved:
+        moved = False
+        for i in range(len(sig) - 1):
+            m, s = sig[i], sig[i + 1]
+            chans = sensors.get(s.name, ())
+            if chans and not sensors.get(m.name, ()):
+                own = max(s.channel_scores.get(c, 0.0) for c in chans)
+                theirs = max(m.channel_scores.get(c, 0.0) for c in chans)
+                if own - theirs > SENSOR_MARGIN:
+                    sig[i], sig[i + 1] = s, m
+                    moved = True
+    return sig + rest
 
 
 def _with_none(scores: list[Score], none: Score) -> list[Score]:

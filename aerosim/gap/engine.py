@@ -248,6 +248,7 @@ class GapReplay:
         self.row_channel = np.concatenate([np.full(tw.size, c, dtype=object) for _, c, tw in rows])
         self.meas_vector = np.concatenate([self.measured[w][c].to_numpy() for w, c, _ in rows])
         self._rows = rows
+        self._heading = self.row_channel == "psi_rad"
         self.sigma_parameters = self._parameter_sigma(flight)
         self.noise = {c: max((s.noise.get(c, 0.0) for s in vehicle.sensors), default=0.0) for c in self.channels}
         self._set_scale()
@@ -406,6 +407,7 @@ class GapReplay:
         """(simulated - measured) stacked per window and channel (/ scale); NaN where not simulated."""
         sim = np.concatenate([out.frames[w][c].to_numpy() for w, c, _ in self._rows])
         r = sim - self.meas_vector
+        r[self._heading] = (r[self._heading] + np.pi) % (2 * np.pi) - np.pi  # headings wrap at 2 pi
         return r / self.row_scale if scale else r
 
     def residual(self, aug: Augmentation | None) -> np.ndarray:
