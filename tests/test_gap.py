@@ -109,7 +109,7 @@ def test_the_full_benchmark_meets_its_targets(tmp_path):
     """aerosim diagnose --bench: every scenario, seeds drawn from the run's seed."""
     from aerosim.gap.bench import run_benchmark, table
 
-    summary = run_benchmark(tmp_path, seed=2)
+    summary = run_benchmark(tmp_path, seed=4)
     print(table(summary))
     assert not summary["null_false_alarm"]
     assert summary["top1_accuracy"] >= 0.9

@@ -358,9 +358,9 @@ def _gust_start(cand, ctx: Context):
 
 
 def _gust_grid(cand, ctx: Context):
-    t_peak, _, _ = ctx.peak("alpha_rad")
-    return [np.array([0.0, max(t_peak - dt, ctx.segment[0]), length])
-            for dt in (0.0, 0.4, 0.8, 1.2, 1.6) for length in (0.75, 1.5, 3.0)]
+    """Starts every 0.5 s over the whole segment, two lengths: the gust may be anywhere."""
+    starts = np.arange(ctx.segment[0], ctx.segment[1] - 0.5, 0.5)
+    return [np.array([0.0, t0, length]) for t0 in starts for length in (1.0, 2.0)]
 
 
 def _wake_grid(cand, ctx: Context):
@@ -465,7 +465,7 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               linear=("dCL_dalpha_lagged", "dCm_dalpha_lagged"), grid=_wake_grid),
     Candidate("transonic_break", "aerodynamics", "a local change of the C_L and C_m slopes near Mach 1",
               (_p("dCm_dalpha_peak", 0, -3, 3, 0.1, "1/rad"), _p("dCL_dalpha_peak", 0, -8, 8, 0.3, "1/rad"),
-               _p("mach_center", 1.0, 0.85, 1.2, 0.01, "-"), _p("mach_width", 0.05, 0.015, 0.15, 0.01, "-")),
+               _p("mach_center", 1.0, 0.85, 1.2, 0.01, "-"), _p("mach_width", 0.04, 0.015, 0.08, 0.005, "-")),
               _transonic, _transonic_start, linear=("dCm_dalpha_peak", "dCL_dalpha_peak")),
     Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
               (_p("curvature_per_deg", 0.02, 0.0, 1.0, 0.01, "1/deg"),), _control_nonlinearity),

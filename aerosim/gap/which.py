@@ -167,8 +167,25 @@ def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
     """The candidate's starting point: of its alternatives, the best once its amplitudes are fitted."""
     starts = [np.clip(x, lower, upper) for x in cand.starts(ctx)]
     mask = cand.linear_mask
-    if not mask.any():
+    if not mask.any() or len(starts) == 1:
         return starts[0]
+    if mask.sum() == 1:  # one amplitude: its best value at each start by projection (one replay each)
+        j = int(np.flatnonzero(mask)[0])
+        r0 = problem.residual(None)[rows]
+        best, best_gain = starts[0], 0.0
+        for x in starts:
+            x1 = x.copy()
+            x1[j] = cand.steps[j]
+            d = (problem.residual(cand.augmentation(x1, problem.vehicle))[rows] - r0) / cand.steps[j]
+            dd = float(d @ d)
+            if dd <= 0:
+                continue
+            a = float(np.clip(-(d @ r0) / dd, lower[j], upper[j]))
+            gain = -(2 * a * float(d @ r0) + a * a * dd)
+            if gain > best_gain:
+                best, best_gain = x.copy(), gain
+                best[j] = a
+        return best
     fits = [fit_candidate(problem, cand, x, rows, lower, upper, max_iter=1, active=mask) for x in starts]
     return min(fits, key=lambda f: f.cost).theta
 
