@@ -515,7 +515,7 @@ def build_parser() -> argparse.ArgumentParser:
     held.add_argument("--holdout", type=Path, default=None, help="a second flight to score the candidates on")
     held.add_argument("--split", type=float, default=None, metavar="T",
                       help="fit before T seconds, score after (default: 2-fold CV over interleaved 1-s blocks)")
-    p.add_argument("--start", type=float, default=None, help="start [s] (default: where qbar >= 30 %% of its peak)")
+    p.add_argument("--start", type=float, default=None, help="start [s] (default: where qbar >= 10 %% of its peak)")
     p.add_argument("--end", type=float, default=None, help="end [s]")
     p.add_argument("--candidate", action="append", default=None, metavar="NAME",
                    help="restrict to these candidate effects (repeatable; default: the whole library)")

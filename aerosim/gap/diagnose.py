@@ -82,14 +82,14 @@ class Diagnosis:
 
 
 def default_segment(flight: FlightData) -> tuple[float, float]:
-    """The part of the flight with at least 30 % of the peak dynamic pressure."""
+    """The part of the flight with at least 10 % of the peak dynamic pressure."""
     f = flight.frame
     if "qbar_pa" not in f.columns:
         t = f["time_s"].to_numpy()
         return float(t[0] + 1.0), float(t[-1] - 0.5)
     q = f["qbar_pa"].to_numpy()
     t = f["time_s"].to_numpy()
-    ok = np.flatnonzero(q >= 0.3 * np.nanmax(q))
+    ok = np.flatnonzero(q >= 0.1 * np.nanmax(q))
     return float(t[ok[0]] + 1.0), float(t[ok[-1]] - 0.5)
 
 
