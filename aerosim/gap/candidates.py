@@ -134,30 +134,25 @@ class Candidate:
 _aero_hook = coefficient_hook
 
 
-def _unsteady_alphadot(theta, vehicle):
-    cl_ad, cm_ad = theta
-    L = vehicle.length_m
+def _unsteady(rate: str):
+    """Added dC/d(alphadot L/V) on C_L, C_m (``rate="alpha"``), or dC/d(betadot L/V) on C_S, C_l, C_n."""
+    key = "adot" if rate == "alpha" else "bdot"
 
-    def make():
-        def delta(s, dt):
-            ad = s["adot"] * L / s["vt_m_s"]
-            return 0.0, 0.0, cl_ad * ad, 0.0, cm_ad * ad, 0.0
-        return delta
+    def build(theta, vehicle):
+        k = [float(x) for x in theta]
+        L = vehicle.length_m
 
-    return Augmentation(hook=_aero_hook(vehicle, make, ("adot",)))
+        def make():
+            def delta(s, dt):
+                x = s[key] * L / s["vt_m_s"]
+                if rate == "alpha":
+                    return 0.0, 0.0, k[0] * x, 0.0, k[1] * x, 0.0
+                return 0.0, k[0] * x, 0.0, k[1] * x, 0.0, k[2] * x
+            return delta
 
+        return Augmentation(hook=_aero_hook(vehicle, make, (key,)))
 
-def _unsteady_betadot(theta, vehicle):
-    cs_bd, cl_bd, cn_bd = theta
-    L = vehicle.length_m
-
-    def make():
-        def delta(s, dt):
-            bd = s["bdot"] * L / s["vt_m_s"]
-            return 0.0, cs_bd * bd, 0.0, cl_bd * bd, 0.0, cn_bd * bd
-        return delta
-
-    return Augmentation(hook=_aero_hook(vehicle, make, ("bdot",)))
+    return build
 
 
 def _wake_lag(theta, vehicle):
@@ -455,10 +450,10 @@ def _p(name, start, lower, upper, step, unit):
 CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("unsteady_alphadot", "aerodynamics", "alpha-dot terms of C_L and C_m beyond the model's",
               (_p("dCL_dalphadot_hat", 0, -40, 40, 2.0, "1"), _p("dCm_dalphadot_hat", 0, -40, 40, 1.0, "1")),
-              _unsteady_alphadot),
+              _unsteady("alpha")),
     Candidate("unsteady_betadot", "aerodynamics", "beta-dot terms of C_S, C_l and C_n beyond the model's",
               (_p("dCS_dbetadot_hat", 0, -3, 3, 0.2, "1"), _p("dCl_dbetadot_hat", 0, -0.5, 0.5, 0.02, "1"),
-               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady_betadot),
+               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady("beta")),
     Candidate("wake_lag", "aerodynamics", "part of C_L and C_m follows a first-order lag of alpha",
               (_p("lag_lengths", 3.0, 0.3, 10.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
                _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag,
