@@ -50,6 +50,48 @@ _EXTRA = {"pdot_rad_s2": ("accelerations/pdot-rad_sec2", 1.0), "qdot_rad_s2": ("
           "rdot_rad_s2": ("accelerations/rdot-rad_sec2", 1.0)}
 
 
+@dataclass(frozen=True)
+class SensorView:
+    """Where the vanes and the IMU sit: from the simulated CG states to what those sensors read."""
+
+    x_boom: float                 # body x of the air-data boom [m]
+    r_imu: np.ndarray | None      # body position of the IMU [m]
+
+    @classmethod
+    def of(cls, vehicle: Vehicle) -> "SensorView":
+        sensors = {s.name: s for s in vehicle.sensors}
+        boom, imu = sensors.get("air_data"), sensors.get("imu")
+        return cls(float(vehicle.to_body(boom.position_m)[0]) if boom is not None else 0.0,
+                   vehicle.to_body(imu.position_m) if imu is not None else None)
+
+    def sample(self, sim: pd.DataFrame, t0: float, tw: np.ndarray, channels) -> dict[str, np.ndarray]:
+        """``channels`` of a run started at ``t0`` at the absolute times ``tw``: the vanes with the
+        rate-induced flow at the boom, the accelerations at the IMU; NaN after the run ended."""
+        ts = sim["time_s"].to_numpy() + t0
+        inside = tw <= ts[-1] + 1e-9
+
+        def at(c):
+            return np.interp(tw, ts, sim[c])
+
+        out = {c: at(c) if c in sim else np.full(tw.size, np.nan) for c in channels}
+        if "tas_m_s" in sim:
+            v = at("tas_m_s")
+            if "alpha_rad" in out:
+                out["alpha_rad"] -= at("q_rad_s") * self.x_boom / v
+            if "beta_rad" in out:
+                out["beta_rad"] += at("r_rad_s") * self.x_boom / v
+        if self.r_imu is not None and "pdot_rad_s2" in sim:
+            w = np.column_stack([at(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
+            wd = np.column_stack([at(c) for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
+            lever = np.cross(wd, self.r_imu) + np.cross(w, np.cross(w, self.r_imu))
+            for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
+                if c in out:
+                    out[c] += lever[:, i]
+        for y in out.values():
+            y[~inside] = np.nan
+        return out
+
+
 @dataclass
 class ReplayRun:
     """One parameter set's replay: simulated channels at the flight's times over the windows."""
@@ -99,9 +141,8 @@ def initial_state(part: pd.DataFrame, t0: float, vehicle: Vehicle, reconstructio
                 "h_m", "mach")}
     else:
         row = {c: float(np.interp(t0, part["time_s"], part[c])) for c in REQUIRED[1:]}
-        boom = next((s for s in vehicle.sensors if s.name == "air_data"), None)
-        if boom is not None and "tas_m_s" in part.columns:
-            x = vehicle.to_body(boom.position_m)[0]
+        x = SensorView.of(vehicle).x_boom
+        if x != 0.0 and "tas_m_s" in part.columns:
             v = float(np.interp(t0, part["time_s"], part["tas_m_s"]))
             row["alpha_rad"] += row["q_rad_s"] * x / v
             row["beta_rad"] -= row["r_rad_s"] * x / v
@@ -120,13 +161,8 @@ def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: fl
     edges = [start] if not window else list(np.arange(start, end - 1e-9, window))
     windows = [(a, min(a + window, end) if window else end) for a in edges]
     t_meas = part["time_s"].to_numpy()
-    r_imu = None
-    imu = next((s for s in vehicle.sensors if s.name == "imu"), None)
-    if imu is not None:
-        r_imu = vehicle.to_body(imu.position_m)
+    view = SensorView.of(vehicle)
     out, diverged, steps = [], [], 0
-    boom = next((s for s in vehicle.sensors if s.name == "air_data"), None)
-    x_boom = vehicle.to_body(boom.position_m)[0] if boom is not None else 0.0
     t_build = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="aerosim-replay-") as tmp:
         built = write_aircraft(vehicle, params, mode, aircraft_dir or tmp)
@@ -153,23 +189,7 @@ def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: fl
                 diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
                                  "message": "ground contact"})
             tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
-            ts = sim_frame["time_s"].to_numpy() + a
-            cols = {}
-            inside = tw <= ts[-1] + 1e-9
-            for c in CHANNELS:
-                y = np.interp(tw, ts, sim_frame[c]) if c in sim_frame else np.full(tw.size, np.nan)
-                y[~inside] = np.nan
-                cols[c] = y
-            if "tas_m_s" in sim_frame:  # the vanes see the rate-induced flow at the boom
-                v = np.interp(tw, ts, sim_frame["tas_m_s"])
-                cols["alpha_rad"] = cols["alpha_rad"] - np.interp(tw, ts, sim_frame["q_rad_s"]) * x_boom / v
-                cols["beta_rad"] = cols["beta_rad"] + np.interp(tw, ts, sim_frame["r_rad_s"]) * x_boom / v
-            if r_imu is not None and "pdot_rad_s2" in sim_frame:  # accelerations at the IMU
-                w = np.column_stack([np.interp(tw, ts, sim_frame[c]) for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
-                wd = np.column_stack([np.interp(tw, ts, sim_frame[c]) for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
-                lever = np.cross(wd, r_imu) + np.cross(w, np.cross(w, r_imu))
-                for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
-                    cols[c] = cols[c] + np.where(inside, lever[:, i], np.nan)
+            cols = view.sample(sim_frame, a, tw, CHANNELS)
             frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
             out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])
         seconds = time.perf_counter() - t_start

@@ -76,12 +76,9 @@ class Context:
         n = max(int(smooth_s / 0.05), 1)
         y = np.convolve(y, np.ones(n) / n, mode="same")
         k = int(np.argmax(y))
-        above = np.flatnonzero(y >= 0.5 * y[k])
-        lo, hi = k, k
-        while lo - 1 in set(above):
-            lo -= 1
-        while hi + 1 in set(above):
-            hi += 1
+        below = y < 0.5 * y[k]  # the contiguous span around the peak above half of it
+        lo = k - int(np.argmax(below[k::-1])) + 1 if below[:k + 1].any() else 0
+        hi = k + int(np.argmax(below[k:])) - 1 if below[k:].any() else y.size - 1
         return float(grid[k]), float(grid[lo]), float(grid[hi])
 
 
@@ -130,10 +127,6 @@ class Candidate:
         return self.build(np.asarray(theta, float), vehicle)
 
 
-# ---------------------------------------------------------------------- aerodynamic increments
-_aero_hook = coefficient_hook
-
-
 def _unsteady(rate: str):
     """Added dC/d(alphadot L/V) on C_L, C_m (``rate="alpha"``), or dC/d(betadot L/V) on C_S, C_l, C_n."""
     key = "adot" if rate == "alpha" else "bdot"
@@ -150,7 +143,7 @@ def _unsteady(rate: str):
                 return 0.0, k[0] * x, 0.0, k[1] * x, 0.0, k[2] * x
             return delta
 
-        return Augmentation(hook=_aero_hook(vehicle, make, (key,)))
+        return Augmentation(hook=coefficient_hook(vehicle, make, (key,)))
 
     return build
 
@@ -172,7 +165,7 @@ def _wake_lag(theta, vehicle):
             return 0.0, 0.0, g_cl * d, 0.0, g_cm * d, 0.0
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make, ()))
+    return Augmentation(hook=coefficient_hook(vehicle, make, ()))
 
 
 def _transonic(theta, vehicle):
@@ -184,7 +177,7 @@ def _transonic(theta, vehicle):
             return 0.0, 0.0, a_cl * g, 0.0, a_cm * g, 0.0
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make, ("mach",)))
+    return Augmentation(hook=coefficient_hook(vehicle, make, ("mach",)))
 
 
 def _transonic_start(cand, ctx: Context):
@@ -280,7 +273,7 @@ def _cg_offset(theta, vehicle):
             return 0.0, 0.0, 0.0, dz * CY / b, (dx * CZ - dz * CX) / L, -dx * CY / b
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make, ("CD", "CS", "CL")))
+    return Augmentation(hook=coefficient_hook(vehicle, make, ("CD", "CS", "CL")))
 
 
 def _mass_error(theta, vehicle):
@@ -291,7 +284,7 @@ def _mass_error(theta, vehicle):
             return f * s["CD"], f * s["CS"], f * s["CL"], f * s["Cl"], f * s["Cm"], f * s["Cn"]
         return delta
 
-    return Augmentation(hook=_aero_hook(vehicle, make, ("CD", "CS", "CL", "Cl", "Cm", "Cn")))
+    return Augmentation(hook=coefficient_hook(vehicle, make, ("CD", "CS", "CL", "Cl", "Cm", "Cn")))
 
 
 def _wind_shear(theta, vehicle):

@@ -29,7 +29,7 @@ from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
 from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS
 from ..params import ParameterSet
-from ..replay import _EXTRA, check_flight, initial_state
+from ..replay import _EXTRA, SensorView, check_flight, initial_state
 from ..vehicle import Vehicle
 
 #: Channels the diagnosis compares, with the display factor and unit.
@@ -229,10 +229,7 @@ class GapReplay:
         self.times = [t[(t >= a - 1e-9) & (t <= b + 1e-9)][::step] for a, b in self.windows]
         self.measured = [pd.DataFrame({c: np.interp(tw, t, self.part[c]) for c in self.channels}) for tw in self.times]
         self.ics = [initial_state(self.part, a, vehicle, reconstruction) for a, _ in self.windows]
-        boom = next((s for s in vehicle.sensors if s.name == "air_data"), None)
-        self.x_boom = vehicle.to_body(boom.position_m)[0] if boom is not None else 0.0
-        imu = next((s for s in vehicle.sensors if s.name == "imu"), None)
-        self.r_imu = vehicle.to_body(imu.position_m) if imu is not None else None
+        self.view = SensorView.of(vehicle)
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
         built = write_aircraft(vehicle, params, "tabulated", self._tmp.name)
         self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
@@ -359,25 +356,7 @@ class GapReplay:
         """Simulated channels at the measured times, as the vanes and the IMU see them."""
         if sim is None:
             return pd.DataFrame({"time_s": tw, **{c: np.full(tw.size, np.nan) for c in self.channels}})
-        ts = sim["time_s"].to_numpy() + a
-        inside = tw <= ts[-1] + 1e-9
-        col = {c: np.interp(tw, ts, sim[c]) for c in sim.columns if c != "time_s"}
-        v = col["tas_m_s"]
-        out = {c: col[c].copy() for c in self.channels}
-        if "alpha_rad" in out:
-            out["alpha_rad"] -= col["q_rad_s"] * self.x_boom / v
-        if "beta_rad" in out:
-            out["beta_rad"] += col["r_rad_s"] * self.x_boom / v
-        if self.r_imu is not None:
-            w = np.column_stack([col[c] for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
-            wd = np.column_stack([col[c] for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
-            lever = np.cross(wd, self.r_imu) + np.cross(w, np.cross(w, self.r_imu))
-            for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
-                if c in out:
-                    out[c] += lever[:, i]
-        for c in out:
-            out[c][~inside] = np.nan
-        return pd.DataFrame({"time_s": tw, **out})
+        return pd.DataFrame({"time_s": tw, **self.view.sample(sim, a, tw, self.channels)})
 
     def _post(self, raw: ReplayOutputs, aug: Augmentation | None) -> ReplayOutputs:
         """The sensors' view: the base model's output transforms, then the candidate's."""
