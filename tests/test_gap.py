@@ -65,15 +65,34 @@ def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
     d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1)
     assert d.top in right, [(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]]
     summary = d.summary()
-    assert {"regions", "ranking", "gap_before", "gap_after"} <= set(summary)
+    assert {"regions", "ranking", "gap_before", "gap_after", "gap_after_effect", "reidentified"} <= set(summary)
     if right != {"none"}:
         best = d.accepted[0]
+        assert [r.name for r in d.reidentified] == [f"{best.name}+reidentified"]
+        kept = d.reidentified[0].significant
+        assert (d.gap_after == d.gap_after_effect) != kept
         assert max(best.channel_scores.values()) > 0.5
         before = sum(v["tic"] for v in d.gap_before.values())
         after = sum(v["tic"] for v in d.gap_after.values())
         assert after < before
     else:
         assert d.gap_after == d.gap_before
+
+
+def test_reidentification_refits_the_axes_the_effect_acts_on(reference, vehicle):
+    from aerosim.gap.candidates import derivative_corrections, with_reidentification
+
+    effect = CANDIDATES["unsteady_alphadot"]
+    corr = derivative_corrections(reference, vehicle, axes=effect.axes)
+    joint = with_reidentification(effect, np.array([1.5, -2.0]), corr)
+    assert joint.names[:2] == effect.names
+    assert {"dCm_dq_hat", "dCm_dde", "dCL_dalpha"} <= set(joint.names[2:])
+    assert not {"dCn_dbeta", "dCl_dp_hat"} & set(joint.names)
+    np.testing.assert_allclose(joint.x0(None), [1.5, -2.0] + [0.0] * len(corr.names))
+    lateral = derivative_corrections(reference, vehicle, axes=CANDIDATES["beta_vane_bias_scale"].axes)
+    assert "dCn_dbeta" in lateral.names and "dCm_dq_hat" not in lateral.names
+    with pytest.raises(ValueError, match="unknown axes"):
+        derivative_corrections(reference, vehicle, axes=("pitch",))
 
 
 def test_diagnose_cli_writes_the_report(tmp_path, reference):

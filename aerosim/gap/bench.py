@@ -93,7 +93,7 @@ def _run_scenario(args) -> dict:
             "top_parameters": top.parameters if top is not None else {},
             "ranking": [(s.name, round(s.score, 4), s.significant) for s in d.ranking[:5]],
             "scores": [s.as_dict() for s in d.ranking],
-            "gap_before": d.gap_before, "gap_after": d.gap_after,
+            "gap_before": d.gap_before, "gap_after": d.gap_after, "gap_after_effect": d.gap_after_effect,
             "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0}
 
 
@@ -120,13 +120,16 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     null = next((r for r in rows if r["scenario"] == "null"), None)
     for r in rows:
         r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, null)
+        r["tic_shrink_effect"] = _shrink(r, null, "gap_after_effect")[3]
     effect_rows = [r for r in rows if r["right_answers"] != ["none"]]
     shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
+    shrinks_effect = [r["tic_shrink_effect"] for r in effect_rows if r["tic_shrink_effect"] is not None]
     summary = {
         "seed": seed, "scenarios": len(rows), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
         "top1_accuracy": float(np.mean([r["correct"] for r in rows])) if rows else None,
         "null_false_alarm": bool(null["top"] != "none") if null is not None else None,
         "median_tic_shrink": float(np.median(shrinks)) if shrinks else None,
+        "median_tic_shrink_effect_only": float(np.median(shrinks_effect)) if shrinks_effect else None,
         "wall_seconds": time.perf_counter() - t0,
         "median_diagnosis_seconds": float(np.median([r["diagnosis_seconds"] for r in rows])) if rows else None,
         "rows": rows,
@@ -134,12 +137,12 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     return summary
 
 
-def _shrink(row: dict, null: dict | None):
+def _shrink(row: dict, null: dict | None, after_key: str = "gap_after"):
     """How much of the TIC its effect added the accepted effect removes:
     sum(before - after) / sum(before - null) over the channels the model predicts well in the null
     flight (TIC < 0.1) that the effect clearly degrades (TIC above 1.5 times the null's).
     Also the channel it disturbed most, with its TIC before and after."""
-    before, after = row["gap_before"], row["gap_after"]
+    before, after = row["gap_before"], row[after_key]
     ref = null["gap_before"] if null is not None else {c: {"tic": 0.0} for c in before}
     num = den = 0.0
     worst, excess = None, 0.0
@@ -160,16 +163,18 @@ def _shrink(row: dict, null: dict | None):
 def table(summary: dict) -> str:
     """The benchmark as a Markdown table."""
     lines = ["| scenario | withheld | top-ranked | score | right | most disturbed channel | its held-out TIC before → after "
-             "| TIC shrink (all channels) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| TIC shrink, effect added | re-identified |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in summary["rows"]:
         shrink = f"{100 * r['tic_shrink']:.0f} %" if r["tic_shrink"] is not None else "—"
+        shrink_e = f"{100 * r['tic_shrink_effect']:.0f} %" if r.get("tic_shrink_effect") is not None else "—"
         tics = f"{r['tic_before']:.4f} → {r['tic_after']:.4f}" if r["tic_before"] is not None else "—"
         lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {r['top']} | {r['top_score']:.3f} | "
-                     f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel'] or '—'} | {tics} | {shrink} |")
+                     f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel'] or '—'} | {tics} | {shrink_e} | {shrink} |")
     acc = summary["top1_accuracy"]
     lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios; "
               f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "
-              f"median held-out TIC shrink {100 * (summary['median_tic_shrink'] or 0):.0f} %; "
+              f"median held-out TIC shrink {100 * (summary['median_tic_shrink'] or 0):.0f} % re-identified "
+              f"({100 * (summary.get('median_tic_shrink_effect_only') or 0):.0f} % with the effect alone); "
               f"wall time {summary['wall_seconds']:.0f} s"]
     return "\n".join(lines) + "\n"

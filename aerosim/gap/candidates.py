@@ -26,7 +26,10 @@ external_event        event                   a body-axis force pulse (fx, fz, s
 none                  —                       nothing is missing
 ===================== ======================= ==============================================================
 
-The base parameters of the structured model are held while a candidate's are fitted.
+The base parameters of the structured model are held while a candidate's are fitted (the
+ranking compares hypotheses, not re-identifications); the winner is then re-identified with the
+base: :func:`with_reidentification` fits it together with constant increments of the main
+derivatives (:func:`derivative_corrections`) of the axes it acts on (``Candidate.axes``).
 """
 
 from __future__ import annotations
@@ -41,7 +44,7 @@ from scipy.signal import lfilter
 
 from ..jsbsim.units import FT
 from ..vehicle import Vehicle
-from .engine import Augmentation, coefficient_hook
+from .engine import Augmentation, coefficient_hook, compose
 
 @dataclass(frozen=True)
 class CandidateParameter:
@@ -95,6 +98,7 @@ class Candidate:
     linear: tuple[str, ...] = ()      # amplitudes fitted first, the shape parameters held
     sensor_channels: tuple[str, ...] = ()  # a sensor's error: the only channels it can change
     grid: Callable[["Candidate", Context], list[np.ndarray]] | None = None  # alternative starts
+    axes: tuple[str, ...] = ("longitudinal", "lateral")  # whose derivatives absorb it while it is missing
 
     @property
     def names(self) -> list[str]:
@@ -375,29 +379,37 @@ def _event_start(cand, ctx: Context):
     return np.array([0.0, 0.0, lo, float(np.clip(hi - lo, 0.3, 4.0))])
 
 
+#: The coefficients of each axis.
+AXES = {"longitudinal": {"CD", "CL", "Cm"}, "lateral": {"CS", "Cl", "Cn"}}
+
 _LATERAL = (("dCS_dbeta", 0.3, 0.02), ("dCl_dbeta", 0.1, 0.002), ("dCn_dbeta", 0.1, 0.002),
             ("dCl_dp_hat", 2.0, 0.05), ("dCn_dr_hat", 2.0, 0.05), ("dCl_dda", 0.2, 0.005), ("dCn_ddr", 0.2, 0.005))
 _LONGITUDINAL = (("dCL0", 0.05, 0.01), ("dCL_dalpha", 0.5, 0.05), ("dCm0", 0.01, 0.001), ("dCm_dalpha", 0.1, 0.01),
                  ("dCm_dq_hat", 2.0, 0.2), ("dCm_dde", 0.1, 0.01))
 
 
-def derivative_corrections(params, vehicle: Vehicle) -> Candidate | None:
-    """Linear corrections of the classical derivatives of the axes the flight did not identify.
+def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | None = None) -> Candidate | None:
+    """Linear corrections of the classical derivatives, as constant increments.
 
-    Parameters the postflight update left at their preflight values are the first suspects of a
-    gap; they are refitted (as constant derivative increments) as part of the base model before
-    any unmodelled effect is considered, so that a parameter error is not taken for an effect.
-    Returns None when every axis had identified parameters.
+    ``axes=None``: the axes the flight did not identify. Parameters the postflight update left at
+    their preflight values are the first suspects of a gap; they are refitted as part of the base
+    model before any unmodelled effect is considered, so that a parameter error is not taken for an
+    effect. Returns None when every axis had identified parameters.
+
+    ``axes=("longitudinal", "lateral")`` or one of them: those axes — the re-identification of the
+    base model once an effect acting on them has joined it (the identified derivatives absorbed the
+    effect while it was missing).
     """
     from ..catalog import CATALOG
     from ..params import split_name
 
-    identified = {CATALOG[split_name(n)[0]].coefficient for n in params.free_names}
-    groups = []
-    if not identified & {"CS", "Cl", "Cn"}:
-        groups.append(_LATERAL)
-    if not identified & {"CL", "Cm"}:
-        groups.append(_LONGITUDINAL)
+    if axes is None:
+        identified = {CATALOG[split_name(n)[0]].coefficient for n in params.free_names}
+        axes = tuple(a for a, coeffs in AXES.items() if not identified & coeffs)
+    unknown = set(axes) - set(AXES)
+    if unknown:
+        raise ValueError(f"unknown axes {sorted(unknown)}; axes are {', '.join(AXES)}")
+    groups = [g for a, g in (("lateral", _LATERAL), ("longitudinal", _LONGITUDINAL)) if a in axes]
     if not groups:
         return None
     spec = [item for g in groups for item in g]
@@ -423,8 +435,26 @@ def derivative_corrections(params, vehicle: Vehicle) -> Candidate | None:
 
     params_ = tuple(_p(n, 0.0, -bound, bound, step, "1/rad" if "dbeta" in n or "dalpha" in n or "dd" in n else "1")
                     for n, bound, step in spec)
-    return Candidate("derivative_corrections", "base model", "constant increments of the unidentified axes' "
-                     "derivatives", params_, build)
+    return Candidate("derivative_corrections", "base model",
+                     f"constant increments of the {' and '.join(axes)} derivatives", params_, build)
+
+
+def with_reidentification(effect: Candidate, theta: np.ndarray, corrections: Candidate) -> Candidate:
+    """The effect and the base model's derivative corrections as one hypothesis, to be fitted
+    together (the re-identification), starting from the effect's own fit and no correction."""
+    n = len(effect.parameters)
+    x0 = np.concatenate([np.asarray(theta, float), [p.start for p in corrections.parameters]])
+    clash = set(effect.names) & set(corrections.names)
+    if clash:
+        raise ValueError(f"parameter names shared by {effect.name} and the corrections: {sorted(clash)}")
+
+    def build(th, v):
+        augs = [a for a in (effect.augmentation(th[:n], v), corrections.augmentation(th[n:], v)) if a is not None]
+        return compose(augs)
+
+    return Candidate(f"{effect.name}+reidentified", effect.acts_on,
+                     f"{effect.description}, with the base derivatives refitted", effect.parameters
+                     + corrections.parameters, build, start=lambda c, ctx: x0.copy(), axes=effect.axes)
 
 
 def _event_grid(cand, ctx: Context):
@@ -443,28 +473,28 @@ def _p(name, start, lower, upper, step, unit):
 CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("unsteady_alphadot", "aerodynamics", "alpha-dot terms of C_L and C_m beyond the model's",
               (_p("dCL_dalphadot_hat", 0, -40, 40, 2.0, "1"), _p("dCm_dalphadot_hat", 0, -40, 40, 1.0, "1")),
-              _unsteady("alpha")),
+              _unsteady("alpha"), axes=("longitudinal",)),
     Candidate("unsteady_betadot", "aerodynamics", "beta-dot terms of C_S, C_l and C_n beyond the model's",
               (_p("dCS_dbetadot_hat", 0, -3, 3, 0.2, "1"), _p("dCl_dbetadot_hat", 0, -0.5, 0.5, 0.02, "1"),
-               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady("beta")),
+               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady("beta"), axes=("lateral",)),
     Candidate("wake_lag", "aerodynamics", "part of C_L and C_m follows a first-order lag of alpha",
               (_p("lag_lengths", 3.0, 0.3, 10.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
                _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag,
-              linear=("dCL_dalpha_lagged", "dCm_dalpha_lagged"), grid=_wake_grid),
+              linear=("dCL_dalpha_lagged", "dCm_dalpha_lagged"), grid=_wake_grid, axes=("longitudinal",)),
     Candidate("transonic_break", "aerodynamics", "a local change of the C_L and C_m slopes near Mach 1",
               (_p("dCm_dalpha_peak", 0, -3, 3, 0.1, "1/rad"), _p("dCL_dalpha_peak", 0, -8, 8, 0.3, "1/rad"),
                _p("mach_center", 1.0, 0.85, 1.2, 0.01, "-"), _p("mach_width", 0.04, 0.015, 0.08, 0.005, "-")),
-              _transonic, _transonic_start, linear=("dCm_dalpha_peak", "dCL_dalpha_peak")),
+              _transonic, _transonic_start, linear=("dCm_dalpha_peak", "dCL_dalpha_peak"), axes=("longitudinal",)),
     Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
               (_p("curvature_per_deg", 0.02, 0.0, 1.0, 0.01, "1/deg"),), _control_nonlinearity),
     Candidate("actuator_lag", "actuation chain", "the effective deflection lags the measured one",
               (_p("delay_s", 0.02, 0.0, 0.25, 0.01, "s"), _p("tau_s", 0.02, 0.0, 0.2, 0.01, "s")), _actuator_lag),
     Candidate("alpha_vane_bias_scale", "measurement chain", "alpha vane bias and scale factor (upwash)",
               (_p("alpha_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("alpha_bias_deg", 0, -3, 3, 0.1, "deg")),
-              _vane("alpha_rad"), sensor_channels=("alpha_rad",)),
+              _vane("alpha_rad"), sensor_channels=("alpha_rad",), axes=("longitudinal",)),
     Candidate("beta_vane_bias_scale", "measurement chain", "beta vane bias and scale factor (sidewash)",
               (_p("beta_scale_error", 0, -0.3, 0.3, 0.01, "1"), _p("beta_bias_deg", 0, -3, 3, 0.1, "deg")),
-              _vane("beta_rad"), sensor_channels=("beta_rad",)),
+              _vane("beta_rad"), sensor_channels=("beta_rad",), axes=("lateral",)),
     Candidate("air_data_delay", "measurement chain", "the air data lag the motion by a time delay",
               (_p("delay_s", 0.02, 0.0, 0.4, 0.01, "s"),), _air_data_delay,
               sensor_channels=("alpha_rad", "beta_rad", "mach")),
@@ -478,11 +508,11 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("vertical_gust", "environment", "one 1-cosine vertical gust",
               (_p("amplitude_m_s", 0, -30, 30, 0.5, "m/s"), _p("start_s", 0, -1e9, 1e9, 0.05, "s"),
                _p("length_s", 1.0, 0.2, 5.0, 0.1, "s")), _gust, _gust_start, linear=("amplitude_m_s",),
-              grid=_gust_grid),
+              grid=_gust_grid, axes=("longitudinal",)),
     Candidate("external_event", "event", "a body-axis force pulse",
               (_p("fx_n", 0, -1e5, 1e5, 200.0, "N"), _p("fz_n", 0, -1e5, 1e5, 200.0, "N"),
                _p("start_s", 0, -1e9, 1e9, 0.05, "s"), _p("duration_s", 1.0, 0.1, 6.0, 0.05, "s")),
-              _event, _event_start, linear=("fx_n", "fz_n"), grid=_event_grid),
+              _event, _event_start, linear=("fx_n", "fz_n"), grid=_event_grid, axes=("longitudinal",)),
 )}
 
 NONE = Candidate("none", "—", "nothing is missing: the gap is what the noise and the parameters explain", (), _none)

@@ -9,8 +9,13 @@ nothing else (the synthetic world's truth cannot be passed in). Steps:
 1. **where** (:mod:`.where`): residuals by time and regime, ranked gap regions, Mach x alpha map;
 2. **which** (:mod:`.which`): every candidate of :mod:`.candidates` fitted and scored on held-out
    data; "none" when nothing is significant;
-3. **how far**: the winner joins the base model, the held-out gap is measured before and after
-   (TIC and RMS per channel), and the remaining candidates are tried again, up to ``max_effects``.
+3. **how far**: the winner joins the base model and is re-identified with it — its parameters and
+   constant increments of the main derivatives of the axes it acts on fitted together on the same folds
+   (:func:`.candidates.with_reidentification`; the identified derivatives had absorbed the effect
+   while it was missing); the refitted base is kept if it predicts the held-out data significantly
+   better than the effect alone (partial F test), else the base parameters stand. The held-out gap
+   is measured before, with the effect alone and after re-identification (TIC and RMS per channel),
+   and the remaining candidates are tried again against the new base, up to ``max_effects``.
 """
 
 from __future__ import annotations
@@ -27,10 +32,10 @@ from ..ident.reconstruction import FlightPathReconstruction, ReconstructionSetti
 from ..params import ParameterSet
 from ..replay import tic
 from ..vehicle import Vehicle
-from .candidates import CANDIDATES, NONE, Context, derivative_corrections
+from .candidates import CANDIDATES, NONE, Context, derivative_corrections, with_reidentification
 from .engine import GapReplay, compose
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
-from .which import Problem, Score, fit_candidate, make_folds, score_candidate
+from .which import Problem, Score, fit_candidate, make_folds, partial_f, score_candidate
 
 
 #: Held-out score charged per fitted parameter when ranking (not when testing significance).
@@ -52,9 +57,11 @@ class Diagnosis:
     corrections: Score | None
     rounds: list[list[Score]]
     accepted: list[Score]
+    reidentified: list[Score]                   # per accepted effect: it and the base refitted together
     gap_model: dict[str, dict[str, float]]      # the parameter set as given
     gap_before: dict[str, dict[str, float]]
-    gap_after: dict[str, dict[str, float]]
+    gap_after: dict[str, dict[str, float]]      # effects added (and re-identified where significant)
+    gap_after_effect: dict[str, dict[str, float]]  # effects added, base held (before re-identification)
     heldout: pd.DataFrame = field(repr=False)   # time, channel, measured, before, after on held-out rows
     seconds: float = 0.0
     replays: int = 0
@@ -72,11 +79,13 @@ class Diagnosis:
         return {
             "segment_s": list(self.segment), "folds": self.folds, "top": self.top,
             "accepted": [s.name for s in self.accepted],
+            "reidentified": [s.as_dict() for s in self.reidentified],
             "regions": self.regions,
             "ranking": [s.as_dict() for s in self.ranking],
             "rounds": [[s.as_dict() for s in r] for r in self.rounds],
             "corrections": self.corrections.as_dict() if self.corrections is not None else None,
-            "gap_model": self.gap_model, "gap_before": self.gap_before, "gap_after": self.gap_after,
+            "gap_model": self.gap_model, "gap_before": self.gap_before,
+            "gap_after_effect": self.gap_after_effect, "gap_after": self.gap_after,
             "seconds": round(self.seconds, 2), "replay_windows_run": self.replays,
         }
 
@@ -117,13 +126,15 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
              candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
              block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.07,
              reconstruction: pd.DataFrame | None = None, refit_unidentified: bool = True,
-             progress=None) -> Diagnosis:
+             reidentify: bool = True, progress=None) -> Diagnosis:
     """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
 
     holdout : a second flight: candidates are fitted on ``flight`` and scored on it
     split_s : fit before this time, score after (default: 2-fold CV over ``block_s`` blocks)
     candidates : names from :data:`CANDIDATES` (default: all)
     refit_unidentified : refit the derivatives of the axes ``params`` did not identify into the base first
+    reidentify : refit the main derivatives of the axes an accepted effect acts on together with it (else the
+        effect joins the base with the base held)
     progress : callable(message) for a line per stage
     """
     t_start = time.perf_counter()
@@ -167,7 +178,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         r_base = problem.residual(None)
         sim_base = problem.simulated(r_base)
         mach = lambda t: np.interp(t, flight.frame["time_s"], flight.frame["mach"])  # noqa: E731
-        rounds, accepted, sim_after = [], [], sim_base
+        rounds, accepted, reidentified = [], [], []
+        sim_effect = sim_after = sim_base
         pool = names
         for round_ in range(max(max_effects, 1)):
             ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec)
@@ -184,9 +196,33 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             if best is None:
                 break
             accepted.append(best)
-            sim_after = best.heldout_simulated
-            say(f"how far: {best.name} joins the base model")
-            base_augs.append(CANDIDATES[best.name].augmentation(list(best.parameters.values()), vehicle))
+            effect = CANDIDATES[best.name]
+            sim_effect = best.heldout_simulated
+            if reidentify:
+                say(f"how far: {best.name} joins the base model, re-identified with it")
+                axes = derivative_corrections(params, vehicle, axes=effect.axes)
+                joint = with_reidentification(effect, np.array(list(best.parameters.values())), axes)
+                re = score_candidate(problem, joint, r_base, folds, ctx, seg, 1, alpha, 0.0)
+                re.heldout_simulated = problem.simulated(re.heldout_residual)
+                # the refitted derivatives must predict the held-out data significantly better than
+                # the effect alone on the base as given; else the base parameters stand
+                n_eff = problem.effective_samples(best.heldout_residual, held)
+                re.f_statistic, re.p_value = partial_f(best.heldout_cost, re.heldout_cost,
+                                                       len(joint.names) - len(effect.names), n_eff)
+                re.significant = re.p_value < alpha
+                reidentified.append(re)
+                if re.significant:
+                    base_augs.append(joint.augmentation(list(re.parameters.values()), vehicle))
+                    sim_after = re.heldout_simulated
+                else:
+                    say(f"how far: re-identifying with {best.name} does not predict better (p = {re.p_value:.2g}); "
+                        "the base parameters stand")
+                    base_augs.append(effect.augmentation(list(best.parameters.values()), vehicle))
+                    sim_after = sim_effect
+            else:
+                say(f"how far: {best.name} joins the base model")
+                base_augs.append(effect.augmentation(list(best.parameters.values()), vehicle))
+                sim_after = sim_effect
             pool = [s.name for s in scores if s.name != best.name and s.score >= 0.5 * min_score]
             if round_ + 1 >= max_effects or not pool:
                 break
@@ -195,15 +231,16 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         gap_model = _gap(problem, sim_model, held)
         gap_before = _gap(problem, sim_base, held)
         gap_after = _gap(problem, sim_after, held)
+        gap_after_effect = _gap(problem, sim_effect, held)
         heldout = pd.DataFrame({"time_s": problem.time, "channel": problem.channel, "heldout": held,
                                 "measured": problem.measured, "model": sim_model, "before": sim_base,
-                                "after": sim_after})
+                                "effect": sim_effect, "after": sim_after})
         replays = sum(e.runs for e in engines)
     finally:
         for e in engines:
             e.close()
-    return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted, gap_model,
-                     gap_before, gap_after, heldout, time.perf_counter() - t_start, replays)
+    return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
+                     reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays)
 
 
 def rank(scores: list[Score]) -> list[Score]:

@@ -69,13 +69,16 @@ def plot_before_after(diag, channels=("alpha_rad", "q_rad_s", "theta_rad", "az_m
         held = g["heldout"].to_numpy()
         ax.plot(g["time_s"], g["measured"] * k, ".", ms=1.5, color="k", label="flight")
         ax.plot(g["time_s"], np.where(held, g["before"], np.nan) * k, lw=0.9, color="C0", label="model (held-out)")
+        if any(s.significant for s in diag.reidentified):
+            ax.plot(g["time_s"], np.where(held, g["effect"], np.nan) * k, lw=0.7, color="C2", ls="--",
+                    label=f"model + {effect}, base held")
         ax.plot(g["time_s"], np.where(held, g["after"], np.nan) * k, lw=0.9, color="C3",
-                label=f"model + {effect} (held-out)")
+                label=f"model + {effect}" + (", re-identified" if any(s.significant for s in diag.reidentified) else "") + " (held-out)")
         ax.set_ylabel(f"{LABEL.get(c, c)} [{unit}]", fontsize=8)
         ax.grid(alpha=0.3)
         ax.tick_params(labelsize=8)
     axes[-1, 0].set_xlabel("time [s]")
-    axes[0, 0].legend(fontsize=7, ncol=3)
+    axes[0, 0].legend(fontsize=7, ncol=4)
     fig.suptitle("How far: held-out replay before and after adding the effect", fontsize=11)
     fig.tight_layout()
     return fig
@@ -108,13 +111,23 @@ def markdown(diag, flight_label: str) -> str:
                          for k, v in s.parameters.items())
         lines.append(f"| {i} | {s.name} | {s.acts_on} | {s.score:.3f} | {s.p_value:.1e} | "
                      f"{'yes' if s.significant else 'no'} | {pars} |")
-    lines += ["", "![ranking](ranking.png)", "", "## How far", "",
-              "| channel | held-out TIC before | after | RMS before | after |", "|---|---|---|---|---|"]
+    lines += ["", "![ranking](ranking.png)", "", "## How far", ""]
+    for s in diag.reidentified:
+        pars = ", ".join(f"{k} = {v:.4g} ± {diag_std(s, k):.2g} {s.units.get(k, '')}".rstrip()
+                         for k, v in s.parameters.items())
+        verdict = ("kept: it predicts the held-out data significantly better than the effect alone"
+                   if s.significant else "not kept: no significant held-out improvement over the effect "
+                   "alone, so the base parameters stand")
+        lines += [f"Re-identified with {s.name.split('+')[0]} in the model (its parameters and the main "
+                  f"derivatives of the axes it acts on refitted together, same folds): held-out score "
+                  f"{s.score:.3f}, p = {s.p_value:.1e} against the effect alone — {verdict}. {pars}.", ""]
+    lines += ["| channel | held-out TIC before | effect added, base held | final model | RMS before | final |",
+              "|---|---|---|---|---|---|"]
     for c, b in diag.gap_before.items():
-        a = diag.gap_after[c]
+        a, e = diag.gap_after[c], diag.gap_after_effect[c]
         k, unit = GAP_CHANNELS[c]
-        lines.append(f"| {LABEL.get(c, c)} | {b['tic']:.4f} | {a['tic']:.4f} | {b['rms'] * k:.4g} {unit} | "
-                     f"{a['rms'] * k:.4g} {unit} |")
+        lines.append(f"| {LABEL.get(c, c)} | {b['tic']:.4f} | {e['tic']:.4f} | {a['tic']:.4f} | "
+                     f"{b['rms'] * k:.4g} {unit} | {a['rms'] * k:.4g} {unit} |")
     lines += ["", "![before and after](before_after.png)", ""]
     return "\n".join(lines)
 

@@ -232,6 +232,15 @@ def _f(x) -> float | None:
     return x if np.isfinite(x) else None
 
 
+def partial_f(J0: float, J1: float, p: int, n_eff: float) -> tuple[float, float]:
+    """Partial F statistic and p-value of ``p`` added parameters lowering the cost from J0 to J1
+    over ``n_eff`` independent samples (0, 1 when it does not lower it)."""
+    if J1 < J0 and n_eff > p + 1 and J1 > 0:
+        F = ((J0 - J1) / p) / (J1 / (n_eff - p))
+        return float(F), float(f_dist.sf(F, p, n_eff - p))
+    return 0.0, 1.0
+
+
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
@@ -266,11 +275,7 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     n_eff = problem.effective_samples(r_base, held)
     p = len(cand.names)
     score = 1.0 - J1 / J0 if J0 > 0 else 0.0
-    if J1 < J0 and n_eff > p + 1:
-        F = ((J0 - J1) / p) / (J1 / (n_eff - p))
-        pv = float(f_dist.sf(F, p, n_eff - p))
-    else:
-        F, pv = 0.0, 1.0
+    F, pv = partial_f(J0, J1, p, n_eff)
     span = upper - lower
     pinned = [n for n, x, lo, hi, w in zip(cand.names, theta, lower, upper, span)
               if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w) and not (lo < 0 < hi and x == 0)]
