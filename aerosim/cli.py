@@ -360,6 +360,39 @@ def cmd_diagnose(args) -> dict:
                         "summary.json"]}
 
 
+# --------------------------------------------------------------------------- study
+def cmd_study(args) -> dict:
+    """The paper's whole chain on the shipped data: preflight database and fit, synthetic DTFT1 and
+    DTFT2, Cramér-Rao selection and two-step update on DTFT1, replays, DTFT2 prediction, and the
+    gap diagnosis of a DTFT1 flight with a withheld effect; one HTML report. Stages whose inputs
+    are unchanged come from the cache in <out>/.cache."""
+    import json
+
+    from .study import StudyConfig, run_study
+    from .study.report import write_report
+    from .world.effects import EFFECTS, parse_effect
+
+    aircraft, _ = _resolve(args)
+    name, _ = parse_effect(args.effect)
+    if name not in EFFECTS:
+        raise AerosimError(f"--effect {args.effect}: unknown effect; effects are {', '.join(EFFECTS)}")
+    config = StudyConfig.reduced(aircraft) if args.reduced else StudyConfig(aircraft)
+    config.effect = args.effect
+    out = args.out
+    result = run_study(config, None if args.no_cache else out / ".cache",
+                       progress=lambda m: print(f"  {m}", flush=True))
+    print("  report         writing figures, report.html ...", flush=True)
+    summary = write_report(result, out, browser_check=not args.no_browser_check)
+    check = summary.get("browser_check", {})
+    if check.get("ran"):
+        print(f"  browser check  {'ok' if check.get('ok') else 'PROBLEM'}: {check.get('images')} figures, "
+              f"{check.get('broken')} broken, overflow {check.get('page_overflow_px')} px")
+    summary = json.loads(json.dumps(summary, default=lambda x: x.item() if hasattr(x, "item") else str(x)))
+    summary["outputs"] = ["report.html", "report.md", "summary.json", "table1.csv", "preflight_fit.csv",
+                          "replay_dtft1_tic.csv", "predict_dtft2_tic.csv", "*.png"]
+    return summary
+
+
 # --------------------------------------------------------------------------- world
 def cmd_world_adb(args) -> dict:
     """Write the synthetic stand-in of the preflight aerodynamic database (aerosim.world)."""
@@ -525,6 +558,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="--bench: seed of the run (default 0)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_diagnose, command="diagnose")
+
+    p = sub.add_parser("study", help="the whole chain on the shipped data, with an HTML report (the main job)",
+                       description=cmd_study.__doc__)
+    _add_aircraft(p, params=False)
+    p.add_argument("--out", type=Path, default=Path("out/study"), help="output folder (default out/study)")
+    p.add_argument("--effect", default="unsteady",
+                   help="the effect withheld from the model in the diagnosed flight (default unsteady; "
+                        "see aerosim world effects)")
+    p.add_argument("--reduced", action="store_true",
+                   help="short DTFT2, coarse database grids, two candidate effects (a quick check)")
+    p.add_argument("--no-cache", action="store_true", help="recompute every stage")
+    p.add_argument("--no-browser-check", action="store_true", help="skip the headless-Chromium rendering check")
+    p.set_defaults(func=cmd_study)
 
     world = sub.add_parser("world", help="the synthetic world: preflight database stand-in, DTFT flights",
                            description="The documented stand-in for CIRA's preflight database and the "
