@@ -210,7 +210,7 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
         f"- gap diagnosis of a DTFT1 flight with **{c.effect}** withheld from the model: answer **{answer}**.", "",
         "## 1. Preflight fit to the aerodynamic database (Eq. 32)", "",
         "Error of the structured model against the database, per coefficient, in % of the coefficient's range:", "",
-        _md_table(fit.reset_index() if fit.index.name else fit, {}), "",
+        _md_table(fit.rename_axis("coefficient"), {}, index=True), "",
         "![database fit](database_fit.png)", "",
         "## 2. Characteristic functions against Mach (Figs. 5–8)", "",
         "Preflight (fit to the database) and identified from DTFT1, each with its 1σ band; the world's truth dashed "
