@@ -360,6 +360,39 @@ def cmd_diagnose(args) -> dict:
                         "summary.json"]}
 
 
+# --------------------------------------------------------------------------- montecarlo
+def cmd_montecarlo(args) -> dict:
+    """Monte Carlo dispersion: replay the flight with N parameter sets drawn from the parameters'
+    1 sigma; percentile bands of every channel and the share of the flight inside the 95 % band.
+    A local process pool by default, a Dask cluster with --scheduler ADDRESS; same bands for the
+    same seed either way."""
+    from .fileio import atomic_write_text
+    from .flightdata import FlightData
+    from .montecarlo import plot_bands, run_montecarlo
+    from .params import ParameterSet
+    from .report import save_figure
+    from .vehicle import Vehicle
+
+    aircraft, params_path = _resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    params = ParameterSet.load(params_path)
+    path = Path(args.flight)
+    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+    t = flight.time_s
+    start = args.start if args.start is not None else float(t[0])
+    end = args.end if args.end is not None else float(t[-1])
+    recon = FlightData.read_csv(args.reconstruction).frame if args.reconstruction is not None else None
+    out = args.out
+    res = run_montecarlo(flight, vehicle, params, args.n, out, start, end, window=args.window,
+                         reconstruction=recon, seed=args.seed, scheduler=args.scheduler, workers=args.workers,
+                         progress=True)
+    atomic_write_text(out / "bands.csv", res.bands_frame().to_csv(index=False, float_format="%.7g"))
+    save_figure(plot_bands(res), out / "bands.png")
+    return {"command": "montecarlo", "flight": str(path), "params": str(params_path), "seed": args.seed,
+            "start_s": start, "end_s": end, "window_s": args.window, **res.summary(),
+            "outputs": ["bands.png", "bands.csv", "draws.npy", "summary.json"]}
+
+
 # --------------------------------------------------------------------------- study
 def cmd_study(args) -> dict:
     """The paper's whole chain on the shipped data: preflight database and fit, synthetic DTFT1 and
@@ -370,12 +403,8 @@ def cmd_study(args) -> dict:
 
     from .study import StudyConfig, run_study
     from .study.report import write_report
-    from .world.effects import EFFECTS, parse_effect
 
     aircraft, _ = _resolve(args)
-    name, _ = parse_effect(args.effect)
-    if name not in EFFECTS:
-        raise AerosimError(f"--effect {args.effect}: unknown effect; effects are {', '.join(EFFECTS)}")
     config = StudyConfig.reduced(aircraft) if args.reduced else StudyConfig(aircraft)
     config.effect = args.effect
     out = args.out
@@ -558,6 +587,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="--bench: seed of the run (default 0)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_diagnose, command="diagnose")
+
+    p = sub.add_parser("montecarlo", help="dispersion: replays with parameters drawn from their 1 sigma, bands",
+                       description=cmd_montecarlo.__doc__)
+    p.add_argument("flight", type=Path, help="flight folder (with flight.csv) or CSV")
+    _add_aircraft(p)
+    p.add_argument("-n", type=int, default=200, help="number of draws (default 200)")
+    p.add_argument("--start", type=float, default=None)
+    p.add_argument("--end", type=float, default=None)
+    p.add_argument("--window", type=_positive, default=None, help="restart every WINDOW s from the flight's state")
+    p.add_argument("--reconstruction", type=Path, default=None,
+                   help="step-1 reconstruction CSV for the restarts' initial states")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a local process pool)")
+    p.add_argument("--workers", type=int, default=None, help="local pool size (default: all cores)")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.set_defaults(func=cmd_montecarlo)
 
     p = sub.add_parser("study", help="the whole chain on the shipped data, with an HTML report (the main job)",
                        description=cmd_study.__doc__)

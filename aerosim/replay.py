@@ -157,44 +157,56 @@ def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: fl
            dt: float = 1.0 / 120.0, reconstruction: pd.DataFrame | None = None, aircraft_dir=None) -> ReplayRun:
     """Replay ``flight`` from ``start`` to ``end`` with ``params`` (windowed when ``window`` is set)."""
     part = check_flight(flight, vehicle, start, end)
-    surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
-    edges = [start] if not window else list(np.arange(start, end - 1e-9, window))
-    windows = [(a, min(a + window, end) if window else end) for a in edges]
-    t_meas = part["time_s"].to_numpy()
-    view = SensorView.of(vehicle)
-    out, diverged, steps = [], [], 0
+    windows = replay_windows(start, end, window)
     t_build = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="aerosim-replay-") as tmp:
         built = write_aircraft(vehicle, params, mode, aircraft_dir or tmp)
         sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA, max_rate_rad_s=5.0)
         build_seconds = time.perf_counter() - t_build
         t_start = time.perf_counter()
-        for a, b in windows:
-            surfaces = part[["time_s"] + surf_cols].copy()
-            surfaces["time_s"] = surfaces["time_s"] - a
-            surfaces = surfaces[surfaces["time_s"] >= -1e-9]
-            ic = initial_state(part, a, vehicle, reconstruction)
-            try:
-                res = sim.run(ic, b - a, surfaces, surface_input="position")
-                sim_frame, stop = res.data.frame, res.stop_reason
-                steps += res.steps
-            except SimulationError as exc:
-                sim_frame = exc.partial.frame if exc.partial is not None else pd.DataFrame({"time_s": [0.0]})
-                diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
-                                 "message": str(exc)})
-                stop = "diverged"
-            except JSBSimError as exc:
-                raise AerosimError(f"replay from t = {a:g} s: {exc}") from None
-            if stop == "ground":
-                diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
-                                 "message": "ground contact"})
-            tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
-            cols = view.sample(sim_frame, a, tw, CHANNELS)
-            frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
-            out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])
+        frame, diverged, steps = run_windows(sim, part, vehicle, windows, reconstruction)
         seconds = time.perf_counter() - t_start
-    return ReplayRun(label or params.name or "parameters", pd.concat(out, ignore_index=True), windows,
-                     diverged, seconds, steps, build_seconds)
+    return ReplayRun(label or params.name or "parameters", frame, windows, diverged, seconds, steps, build_seconds)
+
+
+def replay_windows(start: float, end: float, window: float | None) -> list[tuple[float, float]]:
+    """The (start, end) of each restart window (one window when ``window`` is None)."""
+    edges = [start] if not window else list(np.arange(start, end - 1e-9, window))
+    return [(a, min(a + window, end) if window else end) for a in edges]
+
+
+def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: list[tuple[float, float]],
+                reconstruction: pd.DataFrame | None = None) -> tuple[pd.DataFrame, list[dict], int]:
+    """Run ``sim`` over each window from the flight's state, driven by the measured surfaces; the
+    simulated channels at the flight's times (``part``, from :func:`check_flight`)."""
+    surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+    t_meas = part["time_s"].to_numpy()
+    view = SensorView.of(vehicle)
+    out, diverged, steps = [], [], 0
+    for a, b in windows:
+        surfaces = part[["time_s"] + surf_cols].copy()
+        surfaces["time_s"] = surfaces["time_s"] - a
+        surfaces = surfaces[surfaces["time_s"] >= -1e-9]
+        ic = initial_state(part, a, vehicle, reconstruction)
+        try:
+            res = sim.run(ic, b - a, surfaces, surface_input="position")
+            sim_frame, stop = res.data.frame, res.stop_reason
+            steps += res.steps
+        except SimulationError as exc:
+            sim_frame = exc.partial.frame if exc.partial is not None else pd.DataFrame({"time_s": [0.0]})
+            diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
+                             "message": str(exc)})
+            stop = "diverged"
+        except JSBSimError as exc:
+            raise AerosimError(f"replay from t = {a:g} s: {exc}") from None
+        if stop == "ground":
+            diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
+                             "message": "ground contact"})
+        tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
+        cols = view.sample(sim_frame, a, tw, CHANNELS)
+        frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
+        out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])
+    return pd.concat(out, ignore_index=True), diverged, steps
 
 
 def tic(sim: np.ndarray, meas: np.ndarray) -> float:

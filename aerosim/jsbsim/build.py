@@ -47,13 +47,15 @@ class AircraftFile:
 
 
 def write_aircraft(vehicle: Vehicle, params: ParameterSet | None, mode: str, out_dir,
-                   tol: float = 1e-4, validate: bool = True, n_states: int = 64) -> AircraftFile:
+                   tol: float = 1e-4, validate: bool = True, n_states: int = 64,
+                   dispersion: tuple[str, ...] = ()) -> AircraftFile:
     """Generate, validate and publish the aircraft file of ``mode`` in ``out_dir``.
 
     ``params`` is validated first (a bad parameter set never reaches JSBSim). A callback-mode file
-    has no parameters in it, but its validation feeds it from ``params`` when given.
+    has no parameters in it, but its validation feeds it from ``params`` when given. ``dispersion``:
+    gains whose F0, Fsup can be changed at run time (see :func:`~.xmlwriter.generate`).
     """
-    gen = generate(vehicle, params, mode, tol)
+    gen = generate(vehicle, params, mode, tol, dispersion)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     final = out_dir / f"{gen.name}.xml"

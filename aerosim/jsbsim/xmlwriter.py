@@ -75,6 +75,11 @@ def gain_prop(name: str) -> str:
     return "aerosim/gain/" + name.replace(".", "_")
 
 
+def dispersion_prop(gain: str, which: str) -> str:
+    """Increment of a gain's F0 or Fsup set at run time (``generate(..., dispersion=...)``)."""
+    return f"aerosim/dispersion/{gain.replace('.', '_')}/{which}"
+
+
 def basis_prop(key: str) -> str:
     return f"aerosim/basis/{key}"
 
@@ -372,8 +377,15 @@ class GeneratedAircraft:
 
 
 def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analytic",
-             tol: float = 1e-4) -> GeneratedAircraft:
-    """Build the aircraft XML text for a vehicle and a parameter set (None in callback mode)."""
+             tol: float = 1e-4, dispersion: tuple[str, ...] = ()) -> GeneratedAircraft:
+    """Build the aircraft XML text for a vehicle and a parameter set (None in callback mode).
+
+    ``dispersion`` (tabulated mode): gains whose F0 and Fsup may be changed at run time without
+    reloading. Eq. 16 is linear in both, F = F0 S(M) + Fsup P(M), so such a gain is written as its
+    table plus ``dF0 S(M) + dFsup P(M)`` with S and P tabulated to the same tolerance and dF0,
+    dFsup the properties :func:`dispersion_prop` (0 as loaded): one loaded aircraft serves every
+    draw of a Monte Carlo dispersion.
+    """
     if mode not in MODES:
         raise AerosimError(f"unknown aerodynamics mode {mode!r}; expected one of {', '.join(MODES)}")
     if mode != "callback":
@@ -382,6 +394,12 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
         params.validate(params.source or "parameter set")
     if mode == "tabulated" and not (0 < tol < 0.1):
         raise AerosimError(f"tabulation tolerance must be in (0, 0.1), got {tol!r}")
+    dispersion = tuple(dispersion)
+    if dispersion and mode != "tabulated":
+        raise AerosimError(f"dispersion gains need the tabulated mode, not {mode!r}")
+    unknown = [g for g in dispersion if g not in {t.name for t in CATALOG}]
+    if unknown:
+        raise AerosimError(f"dispersion: unknown gain(s) {', '.join(unknown)}")
     name = model_name(vehicle, mode)
     root = ET.Element("fdm_config", name=name, version="2.0", release="ALPHA")
     header = ET.SubElement(root, "fileheader")
@@ -396,7 +414,7 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     _external_reactions(root, vehicle)
     _flight_control(root, vehicle)
     aero = ET.SubElement(root, "aerodynamics")
-    active, tabs = _aerodynamics(aero, vehicle, params, mode, tol)
+    active, tabs = _aerodynamics(aero, vehicle, params, mode, tol, dispersion)
     ET.indent(root, space="  ")
     text = '<?xml version="1.0"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
     return GeneratedAircraft(name, mode, text, active, tabs, tol if mode == "tabulated" else None)
@@ -473,12 +491,15 @@ def _flight_control(root: ET.Element, v: Vehicle) -> None:
 
 
 def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mode: str,
-                  tol: float) -> tuple[list[str], dict[str, Tabulation]]:
+                  tol: float, dispersion: tuple[str, ...] = ()) -> tuple[list[str], dict[str, Tabulation]]:
     L_ft = v.length_m / FT
     S_ft2 = v.area_m2 / FT**2
     if mode == "callback":
         for c in COEFFICIENTS:
             ET.SubElement(aero, "property", value="0.0").text = COEFF_PROPS[c]
+    for g in dispersion:
+        for which in ("F0", "Fsup"):
+            ET.SubElement(aero, "property", value="0.0").text = dispersion_prop(g, which)
     # Eq. 10, 25: rates made non-dimensional with L / V (air-relative rates, true airspeed)
     aero.append(_function(L_OVER_V_PROP, OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))))
     for key, src in (("phat", "velocities/p-aero-rad_sec"), ("qhat", "velocities/q-aero-rad_sec"),
@@ -500,10 +521,21 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         pieces = MachPieces()
         for gi, t in enumerate(CATALOG):
             theta = params.values[gi]
-            if theta[I_F0] == 0.0 and theta[I_FSUP] == 0.0:
+            if theta[I_F0] == 0.0 and theta[I_FSUP] == 0.0 and t.name not in dispersion:
                 continue  # identically zero gain (Eq. 16 with F0 = Fsup = 0)
             if mode == "analytic":
                 gains[t.name] = pieces.gain(theta)
+            elif t.name in dispersion:
+                parts = []
+                if theta[I_F0] != 0.0 or theta[I_FSUP] != 0.0:
+                    tabs[t.name] = tabulate_gain(theta, tol)
+                    parts.append(_table(tabs[t.name]))
+                for which, k in (("F0", I_F0), ("Fsup", I_FSUP)):
+                    unit = theta.copy()
+                    unit[I_F0] = unit[I_FSUP] = 0.0
+                    unit[k] = 1.0
+                    parts.append(OP("product", P(dispersion_prop(t.name, which)), _table(tabulate_gain(unit, tol))))
+                gains[t.name] = OP("sum", *parts)
             else:
                 tabs[t.name] = tabulate_gain(theta, tol)
                 gains[t.name] = _table(tabs[t.name], gain_prop(t.name))

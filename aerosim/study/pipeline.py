@@ -121,8 +121,13 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
     from ..replay import replay
     from ..world import fly
     from ..world.adb_standin import build_database
+    from ..world.effects import EffectSet
 
     t_all = time.perf_counter()
+    try:
+        EffectSet.from_specs((config.effect,) + tuple(config.background))
+    except AerosimError as exc:
+        raise AerosimError(f"--effect {config.effect}: {exc}") from None
     cache = StageCache(cache_dir, progress)
     aircraft = Path(config.aircraft)
     vehicle = Vehicle.load(aircraft)
