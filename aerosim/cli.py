@@ -360,6 +360,25 @@ def cmd_diagnose(args) -> dict:
                         "summary.json"]}
 
 
+# --------------------------------------------------------------------------- bench
+def cmd_bench(args) -> dict:
+    """The speed benchmark: JSBSim steps/s of the FTB1 files against x24b and ball, model
+    evaluation, replay against a bare JSBSim loop, the step-1 UKF against a plain filterpy loop,
+    the preflight fit, one diagnosis, and a Monte Carlo on one and two workers — side by side in
+    one run, as ratios."""
+    import json
+
+    from .bench import run_bench, table
+    from .fileio import atomic_write_text
+
+    res = run_bench(args.out, quick=args.quick, progress=lambda m: print(f"  {m}", flush=True))
+    md = table(res)
+    atomic_write_text(args.out / "bench.md", "# aerosim bench\n\n" + md)
+    print(md)
+    res = json.loads(json.dumps(res, default=lambda x: x.item() if hasattr(x, "item") else str(x)))
+    return {"command": "bench", **res, "outputs": ["bench.md", "summary.json"]}
+
+
 # --------------------------------------------------------------------------- montecarlo
 def cmd_montecarlo(args) -> dict:
     """Monte Carlo dispersion: replay the flight with N parameter sets drawn from the parameters'
@@ -587,6 +606,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="--bench: seed of the run (default 0)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_diagnose, command="diagnose")
+
+    p = sub.add_parser("bench", help="the speed benchmark, side by side as ratios", description=cmd_bench.__doc__)
+    p.add_argument("--quick", action="store_true", help="coarse preflight fit and 100 Monte Carlo draws")
+    p.add_argument("--out", type=Path, required=True, help="output folder")
+    p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("montecarlo", help="dispersion: replays with parameters drawn from their 1 sigma, bands",
                        description=cmd_montecarlo.__doc__)

@@ -1,107 +1,30 @@
-"""Benchmarks for the closing notes (``pytest -m benchmark -s``); they measure, they do not assert speed."""
+"""Benchmarks for the closing notes (``pytest -m benchmark -s``); they measure, they do not assert
+speed. The measurements are :mod:`aerosim.bench`'s (``aerosim bench`` runs them all in one go)."""
 
 from __future__ import annotations
 
-import time
+import json
 
 import numpy as np
 import pytest
 
-from aerosim import AeroState
-from aerosim.aero import STATE_FIELDS
-
-
-def _best(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return min(times)
+from aerosim import bench
 
 
 @pytest.mark.benchmark
-def test_model_throughput(preflight_model, random_model):
-    rng = np.random.default_rng(0)
-    n = 100_000
-    s = AeroState(**{f: rng.uniform(0.0, 0.2, n) for f in STATE_FIELDS})
-    s.mach[:] = rng.uniform(0.3, 1.5, n)
-    batch = _best(lambda: preflight_model.coefficients(s), 5)
-    batch_full = _best(lambda: random_model.coefficients(s), 5)
-    args = s.row(0)
-    k = 5000
-    one = _best(lambda: [preflight_model.coefficients_one(**args) for _ in range(k)], 3) / k
-    jac = _best(lambda: preflight_model.jacobian(AeroState(**{f: getattr(s, f)[:10_000] for f in STATE_FIELDS})), 3)
-    print(f"\nmodel batch: {n / batch:,.0f} states/s (target >= 200,000)"
-          f"\nmodel batch, every gain non-zero: {n / batch_full:,.0f} states/s"
-          f"\nmodel single state: {one * 1e6:.1f} us/state (target <= 50 us)"
-          f"\njacobian, {len(preflight_model.params.free_names)} free parameters: {10_000 / jac:,.0f} states/s")
-    assert np.isfinite(batch) and np.isfinite(one)
-
-
-def _jsbsim_baseline(name: str, dt: float):
-    """One of JSBSim's own shipped aircraft (a speed baseline only), at a flying condition."""
-    import jsbsim
-
-    from aerosim.jsbsim.loader import INTEGRATOR_PROPS, captured_output
-
-    with captured_output():
-        fdm = jsbsim.FGFDMExec(None)
-        fdm.set_debug_level(0)
-        fdm.set_dt(dt)
-        assert fdm.load_model(name)
-        fdm.disable_output()  # the ball's <output> would write BallOut.csv into the working directory
-    for prop in INTEGRATOR_PROPS:
-        fdm[prop] = 5
-    for prop, v in (("ic/h-sl-ft", 50000.0), ("ic/mach", 0.8), ("ic/alpha-rad", 0.08), ("ic/theta-rad", -0.2)):
-        fdm[prop] = v
-    fdm.run_ic()
-    return fdm
+def test_model_throughput(preflight):
+    r = bench.model_evaluation(preflight)
+    print(f"\nmodel batch: {r['batch_states_per_s']:,.0f} states/s (target >= 200,000)"
+          f"\nmodel single state: {r['single_state_us']:.1f} us/state (target <= 50 us)")
+    assert r["batch_states_per_s"] > 0 and r["single_state_us"] > 0
 
 
 @pytest.mark.benchmark
-def test_jsbsim_steps_per_second(tmp_path, preflight):
+def test_jsbsim_steps_per_second(vehicle, preflight):
     """Bare JSBSim step loops side by side, rounds interleaved; ratios to x24b (issue 3 targets)."""
-    from aerosim.jsbsim.build import write_aircraft
-    from aerosim.jsbsim.callback import CallbackCoupling
-    from aerosim.jsbsim.simulator import Simulator
-    from aerosim.vehicle import Vehicle
-
-    from conftest import FTB1
-
-    dt, n, rounds = 0.005, 2000, 7
-    vehicle = Vehicle.load(FTB1)
-    model = __import__("aerosim").StructuredAeroModel(preflight)
-    ic = {"h_m": 15000.0, "mach": 0.8, "alpha_rad": 0.087, "theta_rad": -0.26}
-    loops = {}
-    for mode in ("analytic", "tabulated", "callback"):
-        built = write_aircraft(vehicle, preflight, mode, tmp_path / mode)
-        sim = Simulator(built.path, vehicle, model=model, dt=dt, check_load=False)
-        sim.set_initial_conditions(ic)
-        loops[f"FTB1 {mode}"] = sim._callback.step if mode == "callback" else sim.fdm.run
-        if mode == "callback":
-            assert isinstance(sim._callback, CallbackCoupling)
-    for name in ("x24b", "ball"):
-        loops[name] = _jsbsim_baseline(name, dt).run
-
-    def run(step):
-        for _ in range(n):
-            step()
-
-    best = {k: np.inf for k in loops}
-    for _ in range(rounds):
-        for k, step in loops.items():
-            t = time.perf_counter()
-            run(step)
-            best[k] = min(best[k], time.perf_counter() - t)
-    rate = {k: n / v for k, v in best.items()}
-    targets = {"FTB1 tabulated": 0.8, "FTB1 analytic": 0.5, "FTB1 callback": 0.1}
-    lines = ["", "| aircraft | steps/s | x24b = 1 | target |", "|---|---:|---:|---:|"]
-    for k, r in rate.items():
-        tgt = f">= {targets[k]}" if k in targets else ""
-        lines.append(f"| {k} | {r:,.0f} | {r / rate['x24b']:.2f} | {tgt} |")
-    print("\n".join(lines))
-    assert all(np.isfinite(r) and r > 0 for r in rate.values())
+    r = bench.jsbsim_steps(vehicle, preflight)
+    print("\n" + json.dumps({k: round(v, 3) for k, v in r["ratio_to_x24b"].items()}))
+    assert all(np.isfinite(v) and v > 0 for v in r["steps_per_s"].values())
 
 
 @pytest.mark.benchmark
@@ -114,10 +37,10 @@ def test_world_flight_and_database_time():
     from conftest import FTB1
 
     fly("dtft1")  # warm-up: imports, trim table
-    flight = _best(lambda: fly("dtft1", seed=1), 3)
-    flight2 = _best(lambda: fly("dtft2", seed=1), 1)
+    flight = bench._best(lambda: fly("dtft1", seed=1), 3)
+    flight2 = bench._best(lambda: fly("dtft2", seed=1), 1)
     vehicle = Vehicle.load(FTB1)
-    adb = _best(lambda: build_database(vehicle), 3)
+    adb = bench._best(lambda: build_database(vehicle), 3)
     print(f"\nDTFT1 flight, 60 s at 100 Hz with FCS and sensors: {flight:.2f} s (target < 2 s)"
           f"\nDTFT2 flight, 140 s: {flight2:.2f} s"
           f"\npreflight database stand-in ({len(build_database(vehicle))} rows): {adb:.3f} s (target < 30 s)")
@@ -125,55 +48,42 @@ def test_world_flight_and_database_time():
 
 
 @pytest.mark.benchmark
-def test_replay_and_reconstruction_time(tmp_path, preflight):
-    """27-s replay at 120 Hz (target <= 0.1 s, tabulated) beside a bare JSBSim loop of the same steps;
-    step-1 UKF over the 27-s window at 100 Hz (target < 10 s) beside a plain filterpy UKF loop."""
-    from filterpy.kalman import MerweScaledSigmaPoints, UnscentedKalmanFilter
-
-    from aerosim.ident.reconstruction import N_STATE, FlightPathReconstruction
-    from aerosim.jsbsim.build import write_aircraft
-    from aerosim.jsbsim.simulator import Simulator
-    from aerosim.replay import replay
-    from aerosim.vehicle import Vehicle
-    from aerosim.world import fly
-
-    from conftest import FTB1
-
+def test_replay_and_reconstruction_time(vehicle, preflight, seeded_dtft1):
+    """27-s replay at 120 Hz (target <= 0.1 s) beside a bare JSBSim loop of the same steps; the
+    step-1 UKF beside a plain filterpy loop of the same filter."""
     from aerosim.world import truth_parameters
 
-    vehicle = Vehicle.load(FTB1)
-    flight = fly("dtft1", seed=1).measured
-    truth = truth_parameters(preflight)  # a replay that does not diverge: all 27 s are run
-    runs = [replay(flight, vehicle, truth, 17.0, 44.0, mode="tabulated") for _ in range(3)]
-    rep = min(r.seconds for r in runs)
-    built = write_aircraft(vehicle, preflight, "tabulated", tmp_path)
-    sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
-    sim.set_initial_conditions({"h_m": 18000, "mach": 0.6, "alpha_rad": 0.12, "theta_rad": -1.3})
-    t = time.perf_counter()
-    for _ in range(runs[0].steps):
-        sim.fdm.run()
-    bare = time.perf_counter() - t
+    rep = bench.replay_speed(seeded_dtft1.measured, vehicle, truth_parameters(preflight))
+    ukf = bench.ukf_speed(seeded_dtft1.measured, vehicle)
+    print(f"\nreplay: {rep['replay_s']:.3f} s for {rep['steps']} steps (bare JSBSim x{rep['replay_over_bare']:.2f})"
+          f"\nstep-1 UKF: {ukf['us_per_step']:.0f} us/step, plain filterpy {ukf['plain_filterpy_us_per_step']:.0f} "
+          f"us/step (x{ukf['speedup_over_plain_filterpy']:.1f})")
+    assert rep["replay_s"] > 0 and ukf["us_per_step"] > 0
 
-    fpr = FlightPathReconstruction(vehicle)
-    rec = min((fpr.run(flight, 17.0, 44.0) for _ in range(2)), key=lambda r: r.seconds)
-    # the same filter through filterpy's own per-sigma-point loop, 200 steps, scaled to the window
-    f = flight.frame[(flight.frame["time_s"] >= 17.0) & (flight.frame["time_s"] <= 44.0)]
-    pts = MerweScaledSigmaPoints(N_STATE, alpha=1e-3, beta=2.0, kappa=0.0)
-    ukf = UnscentedKalmanFilter(N_STATE, 9, 0.01, hx=lambda x: fpr.h_imu(x[None])[0],
-                                fx=lambda x, dt: fpr.fx(x[None], dt)[0], points=pts)
-    ukf.x, ukf.P = fpr._initial(f)
-    ukf.Q = fpr._Q(0.01)
-    ukf.R = np.diag(fpr._noise()["imu"] ** 2)
-    Z = f[["p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad", "psi_rad"]].to_numpy()
-    n = 200
-    t = time.perf_counter()
-    for k in range(n):
-        ukf.predict()
-        ukf.update(Z[k])
-    plain = (time.perf_counter() - t) * len(f) / n
-    print(f"\nreplay 27 s at 120 Hz ({runs[0].steps} steps, tabulated): {rep:.3f} s (target <= 0.1 s); "
-          f"bare JSBSim run of the same steps {bare:.3f} s (replay/bare = {rep / bare:.1f})"
-          f"\nstep-1 UKF + RTS over 27 s at 100 Hz: {rec.seconds:.2f} s (forward {rec.forward_seconds:.2f} s; "
-          f"target < 10 s); plain filterpy UKF loop, IMU updates only, extrapolated: {plain:.1f} s "
-          f"(ratio {plain / rec.forward_seconds:.1f})")
-    assert rep > 0 and plain > 0
+
+def test_bench_table_renders_every_measurement():
+    """The report of ``aerosim bench`` from a result of the shape run_bench returns."""
+    r = {"cpu_count": 2, "quick": True, "wall_seconds": 1.0,
+         "jsbsim": {"steps_per_s": {"FTB1 tabulated": 2.0, "x24b": 4.0}, "ratio_to_x24b": {"FTB1 tabulated": 0.5,
+                                                                                          "x24b": 1.0},
+                    "targets_ratio_to_x24b": {"FTB1 tabulated": 0.8}},
+         "model": {"batch_states_per_s": 1e6, "single_state_us": 10.0},
+         "replay": {"replay_s": 0.05, "bare_jsbsim_s": 0.02, "replay_over_bare": 2.5},
+         "ukf": {"us_per_step": 500.0, "plain_filterpy_us_per_step": 15000.0, "speedup_over_plain_filterpy": 30.0},
+         "preflight_fit": {"rows": 10, "starts": 1, "seconds": 1.0},
+         "diagnosis": {"seconds": 50.0, "answer": "none"},
+         "montecarlo": {"n": 10, "workers_1": {"seconds": 2.0}, "workers_2": {"seconds": 1.1, "peak_worker_rss_mb": 200},
+                        "speedup_2_over_1": 1.8, "seconds_per_1000_on_2": 110.0, "parent_peak_rss_mb": 300}}
+    md = bench.table(r)
+    for text in ("FTB1 tabulated", "0.50", "≥ 0.8", "×1.80", "110.0 s", "answer none", "×30.0 faster"):
+        assert text in md, text
+
+
+@pytest.mark.slow
+def test_bench_quick_end_to_end(tmp_path):
+    from aerosim.cli import main
+
+    assert main(["bench", "--quick", "--out", str(tmp_path)]) == 0
+    s = json.loads((tmp_path / "summary.json").read_text())
+    assert {"jsbsim", "model", "replay", "ukf", "preflight_fit", "diagnosis", "montecarlo"} <= set(s)
+    assert (tmp_path / "bench.md").stat().st_size > 0

@@ -311,29 +311,50 @@ class Simulator:
         if ctx is not None:
             hook(ctx)
         applied = self.set_initial_conditions(initial)
-        rec = np.full((n_steps + 1, len(self._rec_nodes)), np.nan)
-        self._record(rec, 0)
+        # the per-step work in plain Python: bound getters into a list per step, the unit factors
+        # applied to the whole array at the end (numpy calls per step cost more than the step)
+        getters = [n.get_double_value for _, n, _ in self._rec_nodes]
+        factors = np.array([f for _, _, f in self._rec_nodes])
+        i, j, m = self._rate_cols
+        fi, fj, fm = factors[i], factors[j], factors[m]
+        callback = self._callback if self.coupling == "callback" else None
+        rows = [[g() for g in getters]]
+        adots = [callback.alphadot_betadot] if callback is not None else None
+        agl = self._agl.get_double_value
+        max_rate = self.max_rate
+        surf = [(self._targets[s].set_double_value, hist.tolist()) for s, hist in surf_hist.items()]
+        ext = [(self._ext_nodes[c][0].set_double_value, (hist * self._ext_nodes[c][1]).tolist())
+               for c, hist in ext_hist.items()]
         stop = "end_time"
         k = 0
-        step = self._callback.step if self.coupling == "callback" else self.fdm.run
+        step = callback.step if callback is not None else self.fdm.run
         for k in range(1, n_steps + 1):
-            self._apply(k, surf_hist, ext_hist)
+            for setter, hist in surf:
+                setter(hist[k])
+            for setter, hist in ext:
+                setter(hist[k])
             if ctx is not None:
                 ctx.k, ctx.t = k, k * self.dt
                 hook(ctx)
             step()
-            self._record(rec, k)
-            row = rec[k]
-            total = float(row.sum())  # one reduction: NaN or inf anywhere shows in the sum
-            i, j, m = self._rate_cols
-            if not math.isfinite(total) or max(abs(row[i]), abs(row[j]), abs(row[m])) > self.max_rate:
-                self._diverged(rec, k)
-            if self._agl.get_double_value() < 0.0:
+            vals = [g() for g in getters]
+            rows.append(vals)
+            if adots is not None:
+                adots.append(callback.alphadot_betadot)
+            # one reduction: NaN or inf anywhere shows in the sum
+            if not math.isfinite(sum(vals)) or max(abs(vals[i] * fi), abs(vals[j] * fj), abs(vals[m] * fm)) > max_rate:
+                self._diverged(self._array(rows, factors, adots), k)
+            if agl() < 0.0:
                 stop = "ground"
                 break
-        data = self._to_flightdata(rec[: k + 1])
+        data = self._to_flightdata(self._array(rows, factors, adots))
         return SimulationResult(data, stop, self.coupling, self.dt, k, {"initial": applied})
 
+    def _array(self, rows: list[list[float]], factors: np.ndarray, adots: list | None) -> np.ndarray:
+        rec = np.array(rows, float) * factors
+        if adots is not None:
+            rec[:, self._adot_cols] = np.array(adots, float)
+        return rec
 
     def _interpolate(self, frame, t_grid, columns: dict[str, str], what: str) -> dict[str, np.ndarray]:
         if frame is None:
@@ -363,13 +384,6 @@ class Simulator:
         for c, hist in ext_hist.items():
             n, factor = self._ext_nodes[c]
             n.set_double_value(hist[k] * factor)
-
-    def _record(self, rec: np.ndarray, k: int) -> None:
-        row = rec[k]
-        for i, (_, n, factor) in enumerate(self._rec_nodes):
-            row[i] = n.get_double_value() * factor
-        if self.coupling == "callback":
-            row[self._adot_cols] = self._callback.alphadot_betadot
 
     def _to_flightdata(self, rec: np.ndarray) -> FlightData:
         names = [ch for ch, _, _ in self._rec_nodes]

@@ -1,0 +1,259 @@
+"""The speed benchmark (``aerosim bench``): every hot path measured side by side, in one run, as ratios.
+
+The machine is shared and noisy, so each speed is given against a baseline measured in the same run
+(interleaved rounds, best of several): the FTB1 aircraft's JSBSim steps/s against JSBSim's own
+shipped x24b and ball; a replay against a bare JSBSim loop of the same steps; the step-1 UKF
+against a plain filterpy loop of the same filter; a Monte Carlo on two workers against one. Also
+timed: model evaluation (batch and single state), the preflight fit, one diagnosis, and the peak
+memory of the Monte Carlo run. The world is used only to make a flight to time things on.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import tempfile
+import time
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+FTB1 = ROOT / "aircraft" / "ftb1"
+
+
+def _best(fn: Callable[[], object], repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return min(times)
+
+
+def _jsbsim_baseline(name: str, dt: float):
+    """One of JSBSim's own shipped aircraft at a flying condition (a speed baseline only)."""
+    import jsbsim
+
+    from .jsbsim.loader import INTEGRATOR_PROPS, captured_output
+
+    with captured_output():
+        fdm = jsbsim.FGFDMExec(None)
+        fdm.set_debug_level(0)
+        fdm.set_dt(dt)
+        if not fdm.load_model(name):
+            raise RuntimeError(f"JSBSim could not load its shipped aircraft {name!r}")
+        fdm.disable_output()  # the ball's <output> would write BallOut.csv into the working directory
+    for prop in INTEGRATOR_PROPS:
+        fdm[prop] = 5
+    for prop, v in (("ic/h-sl-ft", 50000.0), ("ic/mach", 0.8), ("ic/alpha-rad", 0.08), ("ic/theta-rad", -0.2)):
+        fdm[prop] = v
+    fdm.run_ic()
+    return fdm
+
+
+def jsbsim_steps(vehicle, params, steps: int = 2000, rounds: int = 7, dt: float = 0.005) -> dict:
+    """Bare step loops of the three FTB1 aircraft files and of x24b and ball, rounds interleaved."""
+    from .aero import StructuredAeroModel
+    from .jsbsim.build import write_aircraft
+    from .jsbsim.simulator import Simulator
+
+    model = StructuredAeroModel(params)
+    ic = {"h_m": 15000.0, "mach": 0.8, "alpha_rad": 0.087, "theta_rad": -0.26}
+    loops, keep = {}, []
+    with tempfile.TemporaryDirectory(prefix="aerosim-bench-") as tmp:
+        for mode in ("analytic", "tabulated", "callback"):
+            built = write_aircraft(vehicle, params, mode, Path(tmp) / mode)
+            sim = Simulator(built.path, vehicle, model=model, dt=dt, check_load=False)
+            sim.set_initial_conditions(ic)
+            keep.append(sim)
+            loops[f"FTB1 {mode}"] = sim._callback.step if mode == "callback" else sim.fdm.run
+        for name in ("x24b", "ball"):
+            fdm = _jsbsim_baseline(name, dt)
+            keep.append(fdm)
+            loops[name] = fdm.run
+        best = {k: np.inf for k in loops}
+        for _ in range(rounds):
+            for k, step in loops.items():
+                t = time.perf_counter()
+                for _ in range(steps):
+                    step()
+                best[k] = min(best[k], time.perf_counter() - t)
+    rate = {k: steps / v for k, v in best.items()}
+    return {"steps_per_s": rate, "ratio_to_x24b": {k: r / rate["x24b"] for k, r in rate.items()},
+            "targets_ratio_to_x24b": {"FTB1 tabulated": 0.8, "FTB1 analytic": 0.5, "FTB1 callback": 0.1}}
+
+
+def model_evaluation(params, n: int = 100_000) -> dict:
+    from .aero import STATE_FIELDS, AeroState, StructuredAeroModel
+
+    model = StructuredAeroModel(params)
+    rng = np.random.default_rng(0)
+    s = AeroState(**{f: rng.uniform(0.0, 0.2, n) for f in STATE_FIELDS})
+    s.mach[:] = rng.uniform(0.3, 1.5, n)
+    batch = _best(lambda: model.coefficients(s), 5)
+    args = s.row(0)
+    k = 5000
+    one = _best(lambda: [model.coefficients_one(**args) for _ in range(k)], 3) / k
+    return {"batch_states_per_s": n / batch, "single_state_us": one * 1e6,
+            "targets": {"batch_states_per_s": 200_000, "single_state_us": 50}}
+
+
+def replay_speed(flight, vehicle, params) -> dict:
+    """A 27-s DTFT1 replay at 120 Hz (tabulated) against a bare JSBSim loop of the same steps."""
+    from .jsbsim.build import write_aircraft
+    from .jsbsim.simulator import Simulator
+    from .replay import replay
+
+    runs = [replay(flight, vehicle, params, 17.0, 44.0, mode="tabulated") for _ in range(3)]
+    rep = min(r.seconds for r in runs)
+    with tempfile.TemporaryDirectory(prefix="aerosim-bench-") as tmp:
+        built = write_aircraft(vehicle, params, "tabulated", tmp)
+        sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
+        sim.set_initial_conditions({"h_m": 18000, "mach": 0.6, "alpha_rad": 0.12, "theta_rad": -1.3})
+
+        def bare():
+            for _ in range(runs[0].steps):
+                sim.fdm.run()
+
+        t_bare = _best(bare, 3)
+    return {"replay_s": rep, "steps": runs[0].steps, "bare_jsbsim_s": t_bare, "replay_over_bare": rep / t_bare,
+            "build_s": min(r.build_seconds for r in runs), "target_replay_s": 0.1}
+
+
+def ukf_speed(flight, vehicle, n_plain: int = 200) -> dict:
+    """The step-1 UKF (batched sigma points) against filterpy's own per-sigma-point loop."""
+    from filterpy.kalman import MerweScaledSigmaPoints, UnscentedKalmanFilter
+
+    from .ident.reconstruction import FlightPathReconstruction
+
+    fpr = FlightPathReconstruction(vehicle)
+    rec = min((fpr.run(flight, 17.0, 44.0) for _ in range(2)), key=lambda r: r.seconds)
+    f = flight.frame[(flight.frame["time_s"] >= 17.0) & (flight.frame["time_s"] <= 44.0)]
+    n_state = fpr.n
+    pts = MerweScaledSigmaPoints(n_state, alpha=1e-3, beta=2.0, kappa=0.0)
+    ukf = UnscentedKalmanFilter(n_state, 9, 0.01, hx=lambda x: fpr.h_imu(x[None])[0],
+                                fx=lambda x, dt: fpr.fx(x[None], dt)[0], points=pts)
+    ukf.x, ukf.P = fpr._initial(f)
+    ukf.Q = fpr._Q(0.01)
+    ukf.R = np.diag(fpr._noise()["imu"] ** 2)
+    Z = f[["p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad",
+           "psi_rad"]].to_numpy()
+    t = time.perf_counter()
+    for k in range(n_plain):
+        ukf.predict()
+        ukf.update(Z[k])
+    plain_per_step = (time.perf_counter() - t) / n_plain
+    ours_per_step = rec.forward_seconds / len(f)
+    return {"step1_seconds": rec.seconds, "forward_seconds": rec.forward_seconds, "samples": len(f),
+            "us_per_step": ours_per_step * 1e6, "plain_filterpy_us_per_step": plain_per_step * 1e6,
+            "speedup_over_plain_filterpy": plain_per_step / ours_per_step}
+
+
+def preflight_fit(prior, starts: int = 3, every: int = 1) -> dict:
+    from .adb import AeroDatabase
+    from .ident.preflight import fit_preflight
+    from .study.pipeline import coarsen
+
+    db = coarsen(AeroDatabase.load(FTB1 / "adb"), every)
+    t = time.perf_counter()
+    _, report = fit_preflight(db, prior, starts=starts)
+    return {"seconds": time.perf_counter() - t, "rows": len(db), "starts": starts,
+            "stages": {s.name: round(s.seconds, 2) for s in report.stages}}
+
+
+def diagnosis(vehicle, params, effect_flight) -> dict:
+    from .gap import diagnose
+
+    d = diagnose(effect_flight, vehicle, params, start=17.0, end=45.0)
+    return {"seconds": d.seconds, "answer": d.top, "replay_windows": d.replays, "target_s": 120}
+
+
+def montecarlo(flight, vehicle, params, reconstruction, n: int, out: Path) -> dict:
+    """The dispersion on one worker and on two: the scaling, and the peak memory of each."""
+    from .montecarlo import run_montecarlo
+
+    out_ = {}
+    for w in (1, 2):
+        before = _children_rss_mb()
+        r = run_montecarlo(flight, vehicle, params, n, out / f"mc_{w}", 17.0, 44.0, window=5.0,
+                           reconstruction=reconstruction, seed=0, workers=w)
+        out_[f"workers_{w}"] = {"seconds": r.seconds, "replays_per_s": r.n / r.seconds,
+                                "peak_worker_rss_mb": max(_children_rss_mb(), before),
+                                "mean_coverage_95": r.summary()["mean_coverage_95"]}
+    out_["n"] = n
+    out_["speedup_2_over_1"] = out_["workers_1"]["seconds"] / out_["workers_2"]["seconds"]
+    out_["seconds_per_1000_on_2"] = out_["workers_2"]["seconds"] * 1000 / n
+    out_["parent_peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    out_["targets"] = {"seconds_per_1000_on_2": 60, "speedup_2_over_1": 1.7, "peak_memory_mb": 2048}
+    return out_
+
+
+def _children_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+
+
+def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | None = None) -> dict:
+    """Every measurement; ``quick`` shrinks the slow ones (coarse preflight fit, 100 Monte Carlo draws)."""
+    from .ident.postflight import identify_flight
+    from .params import ParameterSet
+    from .vehicle import Vehicle
+    from .world import fly, truth_parameters
+
+    say = progress or (lambda m: None)
+    t0 = time.perf_counter()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    vehicle = Vehicle.load(FTB1)
+    preflight = ParameterSet.load(FTB1 / "params" / "preflight.json")
+    prior = ParameterSet.load(FTB1 / "params" / "prior.json")
+    flight = fly("dtft1", seed=1).measured
+    results: dict = {"cpu_count": os.cpu_count(), "quick": quick}
+    say("JSBSim steps/s: FTB1 analytic, tabulated, callback; x24b, ball")
+    results["jsbsim"] = jsbsim_steps(vehicle, preflight)
+    say("model evaluation")
+    results["model"] = model_evaluation(preflight)
+    say("replay")
+    results["replay"] = replay_speed(flight, vehicle, truth_parameters(preflight))
+    say("step-1 UKF")
+    results["ukf"] = ukf_speed(flight, vehicle)
+    say("preflight fit")
+    results["preflight_fit"] = preflight_fit(prior, starts=1 if quick else 3, every=3 if quick else 1)
+    say("identification (for the diagnosis and the Monte Carlo)")
+    ident = identify_flight(flight, vehicle, preflight)
+    say("one diagnosis")
+    results["diagnosis"] = diagnosis(vehicle, ident.params, fly("dtft1", ["unsteady", "turbulence=1"], seed=3).measured)
+    n = 100 if quick else 1000
+    say(f"Monte Carlo: {n} replays on 1 and on 2 workers")
+    with tempfile.TemporaryDirectory(prefix="aerosim-bench-mc-", dir=out) as tmp:
+        results["montecarlo"] = montecarlo(flight, vehicle, ident.params, ident.reconstruction.frame, n, Path(tmp))
+    results["wall_seconds"] = time.perf_counter() - t0
+    return results
+
+
+def table(r: dict) -> str:
+    """The benchmark as Markdown."""
+    j = r["jsbsim"]
+    lines = ["| JSBSim aircraft | steps/s | x24b = 1 | target |", "|---|---:|---:|---:|"]
+    for k, v in j["steps_per_s"].items():
+        tgt = j["targets_ratio_to_x24b"].get(k)
+        lines.append(f"| {k} | {v:,.0f} | {j['ratio_to_x24b'][k]:.2f} | {f'≥ {tgt}' if tgt else ''} |")
+    m, rp, u, pf, d, mc = r["model"], r["replay"], r["ukf"], r["preflight_fit"], r["diagnosis"], r["montecarlo"]
+    lines += ["", "| measurement | value | against | target |", "|---|---:|---|---:|",
+              f"| model, batch | {m['batch_states_per_s']:,.0f} states/s | | ≥ 200,000 |",
+              f"| model, single state | {m['single_state_us']:.1f} µs | | ≤ 50 µs |",
+              f"| 27-s DTFT1 replay at 120 Hz (tabulated) | {rp['replay_s']:.3f} s | bare JSBSim loop "
+              f"{rp['bare_jsbsim_s']:.3f} s (×{rp['replay_over_bare']:.2f}) | ≤ 0.1 s |",
+              f"| step-1 UKF per step | {u['us_per_step']:.0f} µs | plain filterpy loop "
+              f"{u['plain_filterpy_us_per_step']:.0f} µs (×{u['speedup_over_plain_filterpy']:.1f} faster) | |",
+              f"| preflight fit ({pf['rows']} rows, {pf['starts']} starts) | {pf['seconds']:.1f} s | | |",
+              f"| one diagnosis, whole library | {d['seconds']:.1f} s (answer {d['answer']}) | | < 120 s |",
+              f"| Monte Carlo, {mc['n']} replays, 1 worker | {mc['workers_1']['seconds']:.1f} s | | |",
+              f"| Monte Carlo, {mc['n']} replays, 2 workers | {mc['workers_2']['seconds']:.1f} s | "
+              f"×{mc['speedup_2_over_1']:.2f} over 1 worker | ≥ 1.7× |",
+              f"| 1,000 replays on 2 workers | {mc['seconds_per_1000_on_2']:.1f} s | | ≤ 60 s |",
+              f"| Monte Carlo peak memory | worker {mc['workers_2']['peak_worker_rss_mb']:.0f} MB, parent "
+              f"{mc['parent_peak_rss_mb']:.0f} MB | | < 2 GB |",
+              "", f"wall time {r['wall_seconds']:.0f} s on {r['cpu_count']} cores"]
+    return "\n".join(lines) + "\n"
