@@ -78,6 +78,8 @@ def test_reduced_study_end_to_end_and_cached_second_run(tmp_path):
     assert main(["study", "--reduced", "--out", str(out), "--no-browser-check"]) == 0
     s2 = json.loads((out / "summary.json").read_text())
     assert all(st["cached"] for st in s2["stages"])
+    first = {st["stage"]: st["seconds"] for st in s["stages"]}
+    assert {st["stage"]: st["compute_seconds"] for st in s2["stages"]} == pytest.approx(first, abs=1e-3)
     assert s2["replay_dtft1"]["tic"] == s["replay_dtft1"]["tic"]
 
 

@@ -53,10 +53,12 @@ class StageRecord:
     name: str
     key: str
     cached: bool
-    seconds: float
+    seconds: float                 # this run's wall time (loading, when cached)
+    compute_seconds: float = 0.0   # the wall time of the run that computed it
 
     def as_dict(self) -> dict:
-        return {"stage": self.name, "key": self.key, "cached": self.cached, "seconds": round(self.seconds, 3)}
+        return {"stage": self.name, "key": self.key, "cached": self.cached, "seconds": round(self.seconds, 3),
+                "compute_seconds": round(self.compute_seconds, 3)}
 
 
 class StageCache:
@@ -80,13 +82,14 @@ class StageCache:
         if path is not None and path.is_file():
             try:
                 with open(path, "rb") as fh:
-                    result = pickle.load(fh)
-            except (pickle.UnpicklingError, EOFError, AttributeError, ImportError):
-                result = None  # an unreadable entry is recomputed
+                    entry = pickle.load(fh)
+                result, computed = entry["result"], float(entry["seconds"])
+            except (pickle.UnpicklingError, EOFError, AttributeError, ImportError, KeyError, TypeError):
+                pass  # an unreadable entry is recomputed
             else:
-                rec = StageRecord(name, key, True, time.perf_counter() - t0)
+                rec = StageRecord(name, key, True, time.perf_counter() - t0, computed)
                 self.records.append(rec)
-                self.say(f"{name:14s} cached ({rec.seconds:.1f} s)")
+                self.say(f"{name:14s} cached ({rec.seconds:.1f} s; computed in {computed:.1f} s)")
                 return result, key
         self.say(f"{name:14s} {what or 'running'} ...")
         result = compute()
@@ -96,11 +99,11 @@ class StageCache:
             fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{key}.", suffix=".tmp")
             try:
                 with os.fdopen(fd, "wb") as fh:
-                    pickle.dump(result, fh, protocol=pickle.HIGHEST_PROTOCOL)
+                    pickle.dump({"result": result, "seconds": seconds}, fh, protocol=pickle.HIGHEST_PROTOCOL)
                 os.replace(tmp, path)
             except BaseException:
                 Path(tmp).unlink(missing_ok=True)
                 raise
-        self.records.append(StageRecord(name, key, False, seconds))
+        self.records.append(StageRecord(name, key, False, seconds, seconds))
         self.say(f"{name:14s} done in {seconds:.1f} s")
         return result, key

@@ -187,7 +187,7 @@ def _summary(r: StudyResult, t1, rep1, rep2) -> dict:
 def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
     c = r.config
     rows = sum(1 for s in r.stages if not s.cached)
-    stages = " · ".join(f"{s.name} {s.seconds:.1f} s{' (cached)' if s.cached else ''}" for s in r.stages)
+    stages = " · ".join(f"{s.name} {s.compute_seconds:.1f} s{' (cached)' if s.cached else ''}" for s in r.stages)
     d = r.diagnosis
     answer = " + ".join(s.name for s in d.accepted) or "none"
     q1 = rep1.loc["q_rad_s"] if "q_rad_s" in rep1.index else None
@@ -197,7 +197,8 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
         "Synthetic data: the preflight database and the flights are the documented stand-in of "
         "`aerosim.world` (the real CIRA database and DTFT1 data are not public); only the *truth* columns "
         "below come from the world. Identification, replay and diagnosis saw the measured channels only.", "",
-        f"Run: {r.seconds:.0f} s, {rows} of {len(r.stages)} stages computed ({stages}).", "",
+        f"This run: {r.seconds:.0f} s, {rows} of {len(r.stages)} stages computed, the others from the cache; "
+        f"each stage's compute time: {stages}.", "",
         "## At a glance", "",
         f"- preflight fit to {len(r.database)} database rows: worst coefficient error "
         f"{max(r.preflight_report.max_error_pct.values()):.2f} % of its range;",
