@@ -14,7 +14,10 @@ so a draw is set as property increments, not a new file); each draw is
 Execution through one interface, :func:`run_montecarlo`: a local process pool by default, a Dask
 ``distributed`` cluster when given a scheduler address (or a ``Client``). Results are streamed, as
 each chunk arrives, into ``draws.npy`` (a memory-mapped float32 array draws x channels x times) on
-disk; the bands are then computed channel by channel from it.
+disk; the bands are then computed channel by channel from it. Beside the band of the simulated
+channel (parameter uncertainty alone) comes the *predictive* band of what the sensor would read —
+each draw plus its seeded sensor noise (vehicle.toml) — and for both the share of the flight's
+samples inside the 95 % band.
 """
 
 from __future__ import annotations
@@ -138,6 +141,8 @@ class MonteCarloResult:
     bands: dict[str, np.ndarray]       # channel -> (len(PERCENTILES), T)
     measured: dict[str, np.ndarray]    # channel -> (T,) flight
     coverage_95: dict[str, float]      # share of flight samples inside the 2.5-97.5 % band
+    predictive: dict[str, np.ndarray]  # channel -> (2, T): the 95 % band with the sensor noise added
+    coverage_95_predictive: dict[str, float]
     diverged_draws: int
     seconds: float
     executor: str
@@ -150,13 +155,16 @@ class MonteCarloResult:
                 "seconds": round(self.seconds, 3), "replays_per_s": round(self.n / self.seconds, 2),
                 "diverged_draws": self.diverged_draws,
                 "coverage_95": {c: round(v, 4) for c, v in self.coverage_95.items()},
-                "mean_coverage_95": round(float(np.mean(list(self.coverage_95.values()))), 4)}
+                "mean_coverage_95": round(float(np.mean(list(self.coverage_95.values()))), 4),
+                "coverage_95_predictive": {c: round(v, 4) for c, v in self.coverage_95_predictive.items()}}
 
     def bands_frame(self) -> pd.DataFrame:
         cols = {"time_s": self.times}
         for c, b in self.bands.items():
             for k, p in enumerate(PERCENTILES):
                 cols[f"{c}_p{p:g}"] = b[k]
+            if c in self.predictive:
+                cols[f"{c}_p2.5_predictive"], cols[f"{c}_p97.5_predictive"] = self.predictive[c]
             cols[f"{c}_flight"] = self.measured[c]
         return pd.DataFrame(cols)
 
@@ -219,21 +227,42 @@ def run_montecarlo(flight: FlightData, vehicle: Vehicle, params: ParameterSet, n
         bar.close()
     data = np.load(final, mmap_mode="r")
     f = flight.frame
-    bands, measured, coverage = {}, {}, {}
+    noise = sensor_noise(vehicle)
+    bands, measured, coverage, predictive, coverage_pred = {}, {}, {}, {}, {}
     diverged = np.zeros(n, bool)
     for j, c in enumerate(CHANNEL_LIST):
         y = np.asarray(data[:, j, :], float)
         diverged |= ~np.isfinite(y).all(axis=1)
-        bands[c] = np.nanpercentile(y, PERCENTILES, axis=0) if np.isfinite(y).any() else np.full((5, times.size), np.nan)
+        if not np.isfinite(y).any():
+            bands[c] = np.full((len(PERCENTILES), times.size), np.nan)
+            continue
+        bands[c] = np.nanpercentile(y, PERCENTILES, axis=0)
+        if c in noise:  # what the sensor would read: each draw plus its seeded noise
+            rng = np.random.default_rng([seed, j])
+            predictive[c] = np.nanpercentile(y + noise[c] * rng.standard_normal(y.shape), (2.5, 97.5), axis=0)
         if c in f.columns:
             m = np.interp(times, f["time_s"], f[c])
             measured[c] = m
-            lo, hi = bands[c][0], bands[c][-1]
-            ok = np.isfinite(lo) & np.isfinite(hi)
-            coverage[c] = float(np.mean((m[ok] >= lo[ok]) & (m[ok] <= hi[ok]))) if ok.any() else float("nan")
+            coverage[c] = _inside(m, bands[c][0], bands[c][-1])
+            if c in predictive:
+                coverage_pred[c] = _inside(m, *predictive[c])
     del data
-    return MonteCarloResult(n, names, times, bands, measured, coverage, int(diverged.sum()),
-                            time.perf_counter() - t0, executor, workers, final)
+    return MonteCarloResult(n, names, times, bands, measured, coverage, predictive, coverage_pred,
+                            int(diverged.sum()), time.perf_counter() - t0, executor, workers, final)
+
+
+def _inside(m: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> float:
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    return float(np.mean((m[ok] >= lo[ok]) & (m[ok] <= hi[ok]))) if ok.any() else float("nan")
+
+
+def sensor_noise(vehicle: Vehicle) -> dict[str, float]:
+    """1 sigma of each channel's sensor noise (the first sensor that lists it)."""
+    out: dict[str, float] = {}
+    for sensor in vehicle.sensors:
+        for c, v in sensor.noise.items():
+            out.setdefault(c, float(v))
+    return out
 
 
 def _run_dask(scheduler, chunks, spec: Spec, store, bar) -> tuple[str, int]:
@@ -279,20 +308,24 @@ def plot_bands(result: MonteCarloResult, channels=("alpha_rad", "q_rad_s", "thet
     for ax, c in zip(axes.ravel(), chans):
         k, unit = CHANNELS[c]
         b = result.bands[c] * k
+        if c in result.predictive:
+            lo, hi = result.predictive[c] * k
+            ax.fill_between(t, lo, hi, color="C1", alpha=0.15, lw=0, label="95 %, with sensor noise")
         ax.fill_between(t, b[0], b[4], color="C0", alpha=0.2, lw=0, label="95 % band")
         ax.fill_between(t, b[1], b[3], color="C0", alpha=0.35, lw=0, label="50 % band")
         ax.plot(t, b[2], color="C0", lw=0.9, label="median")
         ax.plot(t, result.measured[c] * k, color="k", lw=0.7, label="flight")
         ax.set_ylabel(f"{LABELS.get(c, c)} [{unit}]", fontsize=8)
-        ax.set_title(f"{LABELS.get(c, c)}: {100 * result.coverage_95[c]:.0f} % of the flight inside the 95 % band",
-                     fontsize=8)
+        pred = result.coverage_95_predictive.get(c)
+        ax.set_title(f"{LABELS.get(c, c)}: flight inside the 95 % band {100 * result.coverage_95[c]:.0f} %"
+                     + (f", with sensor noise {100 * pred:.0f} %" if pred is not None else ""), fontsize=8)
         ax.grid(alpha=0.3)
         ax.tick_params(labelsize=8)
     for ax in axes.ravel()[len(chans):]:
         ax.set_visible(False)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]", fontsize=8)
-    axes.ravel()[0].legend(fontsize=7, ncol=4)
+    axes.ravel()[0].legend(fontsize=7, ncol=5)
     fig.suptitle(title or f"Monte Carlo dispersion: {result.n} replays with parameters drawn from their 1σ",
                  fontsize=11)
     fig.tight_layout()

@@ -90,6 +90,8 @@ def test_dask_local_cluster_gives_the_pool_bands(tmp_path, vehicle, few_free, dt
     assert pool.executor == "process pool" and dask.executor == "dask"
     for c in pool.bands:
         np.testing.assert_array_equal(pool.bands[c], dask.bands[c])
+    for c in pool.predictive:
+        np.testing.assert_array_equal(pool.predictive[c], dask.predictive[c])
     np.testing.assert_array_equal(np.load(tmp_path / "pool" / "draws.npy"), np.load(tmp_path / "dask" / "draws.npy"))
     spread = pool.bands["q_rad_s"][-1] - pool.bands["q_rad_s"][0]
     assert np.nanmax(spread) > 0          # the draws do move the replay
@@ -105,6 +107,8 @@ def test_montecarlo_cli_writes_bands(tmp_path, few_free, dtft1):
     s = json.loads((out / "summary.json").read_text())
     assert s["n"] == 6 and set(s["coverage_95"]) >= {"alpha_rad", "q_rad_s"}
     assert 0.0 <= s["mean_coverage_95"] <= 1.0
+    # the sensor noise widens the band of what the sensor reads
+    assert all(s["coverage_95_predictive"][c] >= s["coverage_95"][c] for c in ("alpha_rad", "q_rad_s"))
     for name in ("bands.png", "bands.csv", "draws.npy"):
         assert (out / name).stat().st_size > 0
     assert not list(out.glob(".*tmp*"))
