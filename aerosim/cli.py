@@ -332,7 +332,7 @@ def cmd_diagnose(args) -> dict:
         raise AerosimError("diagnose: give a FLIGHT (folder or CSV), or --bench")
     from .flightdata import FlightData
     from .gap import diagnose
-    from .gap.report import markdown, plot_before_after, plot_ranking, plot_residual_map
+    from .gap.report import markdown, plot_before_after, plot_hysteresis, plot_ranking, plot_residual_map
     from .params import ParameterSet
     from .vehicle import Vehicle
 
@@ -351,12 +351,14 @@ def cmd_diagnose(args) -> dict:
     save_figure(plot_residual_map(diag), out / "residual_map.png")
     save_figure(plot_ranking(diag), out / "ranking.png")
     save_figure(plot_before_after(diag), out / "before_after.png")
+    save_figure(plot_hysteresis(diag, vehicle), out / "hysteresis.png")
     atomic_write_text(out / "report.md", markdown(diag, Path(args.flight).name))
     atomic_write_text(out / "regions.csv", __import__("pandas").DataFrame(diag.regions).to_csv(index=False))
     summary = json.loads(json.dumps(diag.summary(), default=lambda x: x.item() if hasattr(x, "item") else str(x)))
     return {"command": "diagnose", "flight": str(args.flight), "params": str(params_path),
             "holdout": str(args.holdout) if args.holdout else None, **summary,
-            "outputs": ["report.md", "residual_map.png", "ranking.png", "before_after.png", "regions.csv",
+            "outputs": ["report.md", "residual_map.png", "hysteresis.png", "ranking.png", "before_after.png",
+                        "regions.csv",
                         "summary.json"]}
 
 
@@ -651,7 +653,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_world_adb, command="world adb")
     p = wsub.add_parser("fly", help="fly a synthetic DTFT1/DTFT2 flight", description=cmd_world_fly.__doc__)
     _add_aircraft(p, params=False)
-    p.add_argument("--scenario", choices=("dtft1", "dtft2"), default="dtft1")
+    p.add_argument("--scenario", choices=("dtft1", "dtft2", "stall"), default="dtft1",
+                   help="DTFT1, the DTFT2-like flight, or the quasi-steady stall manoeuvre")
     p.add_argument("--effect", action="append", metavar="NAME[=VALUE]",
                    help="include an effect (repeatable); 'aerosim world effects' lists them")
     p.add_argument("--seed", type=int, default=0, help="sensor-noise seed (default 0)")

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def main(effect: str, out: Path) -> int:
     from aerosim.fileio import atomic_write_text
     from aerosim.gap import diagnose
-    from aerosim.gap.report import markdown, plot_before_after, plot_ranking, plot_residual_map
+    from aerosim.gap.report import markdown, plot_before_after, plot_hysteresis, plot_ranking, plot_residual_map
     from aerosim.ident.postflight import identify_flight
     from aerosim.params import ParameterSet
     from aerosim.report import save_figure
@@ -34,6 +34,7 @@ def main(effect: str, out: Path) -> int:
     save_figure(plot_residual_map(diag), out / "residual_map.png")
     save_figure(plot_ranking(diag), out / "ranking.png")
     save_figure(plot_before_after(diag), out / "before_after.png")
+    save_figure(plot_hysteresis(diag, vehicle), out / "hysteresis.png")
     atomic_write_text(out / "report.md", markdown(diag, f"synthetic DTFT1 with {effect}"))
     print(f"answer: {' + '.join(s.name for s in diag.accepted) or 'none'}  ({diag.seconds:.0f} s); wrote {out}/")
     return 0

@@ -79,6 +79,52 @@ def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
         assert d.gap_after == d.gap_before
 
 
+STALL_CANDIDATES = ["flow_separation", "unsteady_alphadot", "wake_lag"]
+STALL_SEGMENT = (28.0, 72.0)
+
+
+@pytest.fixture(scope="module")
+def stall_diagnosis(reference, vehicle):
+    """The quasi-steady stall manoeuvre with flow separation withheld from the model, diagnosed."""
+    flight = fly("stall", ("flow_separation",) + BACKGROUND, seed=21)
+    return diagnose(flight.measured, vehicle, reference, start=STALL_SEGMENT[0], end=STALL_SEGMENT[1],
+                    candidates=STALL_CANDIDATES, max_effects=1)
+
+
+def test_flow_separation_is_localised_ranked_first_and_shrinks_the_gap(stall_diagnosis):
+    import re
+
+    d = stall_diagnosis
+    assert d.top == "flow_separation", [(s.name, round(s.score, 3), s.significant) for s in d.ranking]
+    # where: above the break point (11 deg)
+    alpha_lo = [float(m.group(1)) for r in d.regions[:3] if (m := re.search(r"α ([-\d.]+)-([-\d.]+)°", r["description"]))]
+    assert alpha_lo and min(alpha_lo) > 11.0, [r["description"] for r in d.regions[:3]]
+    for c in ("q_rad_s", "az_m_s2", "ax_m_s2"):
+        assert d.gap_after[c]["tic"] < 0.6 * d.gap_before[c]["tic"], c
+    best = d.accepted[0]
+    assert 9.0 < best.parameters["alpha_star_deg"] < 14.0
+    assert best.parameters["dCD_separated"] > 0 and best.parameters["dCL_separated"] < 0
+
+
+def test_flow_separation_is_not_significant_without_the_effect(reference, vehicle):
+    flight = fly("stall", BACKGROUND, seed=21)
+    d = diagnose(flight.measured, vehicle, reference, start=STALL_SEGMENT[0], end=STALL_SEGMENT[1],
+                 candidates=["flow_separation"], max_effects=1)
+    sep = next(s for s in d.ranking if s.name == "flow_separation")
+    assert not sep.significant and d.top == "none"
+
+
+def test_hysteresis_figure_shows_both_branches(stall_diagnosis, vehicle, tmp_path):
+    from aerosim.gap.report import plot_hysteresis
+    from aerosim.report import save_figure
+
+    fig = plot_hysteresis(stall_diagnosis, vehicle)
+    labels = [t.get_text() for ax in fig.axes for t in ax.get_legend().get_texts()]
+    assert any("rising" in x for x in labels) and any("falling" in x for x in labels)
+    assert any("flow_separation" in x for x in labels)
+    assert save_figure(fig, tmp_path / "h.png").stat().st_size > 10_000
+
+
 def test_reidentification_refits_the_axes_the_effect_acts_on(reference, vehicle):
     from aerosim.gap.candidates import derivative_corrections, with_reidentification
 

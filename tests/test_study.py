@@ -64,7 +64,7 @@ def test_reduced_study_end_to_end_and_cached_second_run(tmp_path):
     assert {"gap_before", "gap_after", "ranking", "regions"} <= set(s["diagnosis"])
     html = (out / "report.html").read_text()
     figures = sorted(p.name for p in out.glob("*.png") if p.name != "report_first_screen.png")
-    assert len(figures) == 9
+    assert len(figures) == 10
     assert html.count('src="data:image/png;base64,') == len(figures)   # self-contained
     for section in ("Table 1", "Figs. 5–8", "Fig. 13", "Fig. 14", "Fig. 15", "DTFT2", "Gap diagnosis"):
         assert section in html, section

@@ -12,6 +12,9 @@ and to score the answers afterwards. Protocol, per run (``seed``):
 3. :func:`aerosim.gap.diagnose` of each flight with the reference model (it never sees the truth);
 4. scoring: the top-ranked answer against the effect each scenario withheld.
 
+The flow-separation scenario flies the quasi-steady stall manoeuvre instead of DTFT1
+(:data:`MISSION`), diagnosed with the same DTFT1 reference model.
+
 Effects use the world's default parameters except ``control_nonlinearity``, whose default
 saturation scale (10 deg) changes the effectiveness by < 1 % at DTFT1's deflections (under 1.5 deg):
 the suite uses 2.5 deg, which an engineer would call a strongly non-linear control.
@@ -49,9 +52,13 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "gust": (("gust",), ("vertical_gust",)),
     "parachute": (("parachute",), ("external_event",)),
     "actuator_behind_sensors": (("actuator",), ("none",)),
+    "flow_separation": (("flow_separation",), ("flow_separation",)),
 }
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
+#: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
+#: needs the quasi-steady stall manoeuvre (alpha 5 -> 16 -> 5 deg; DTFT1 stays near 7 deg).
+MISSION = {"flow_separation": ("stall", (28.0, 72.0))}
 
 
 def reference_model(seed: int, out: Path):
@@ -82,10 +89,16 @@ def _run_scenario(args) -> dict:
 
     effects, right = SCENARIOS[name]
     t0 = time.perf_counter()
-    flight = fly("dtft1", effects + BACKGROUND, seed=seed + index)
-    d = diagnose(flight.measured, Vehicle.load(FTB1), ParameterSet.load(ref_path), start=SEGMENT[0], end=SEGMENT[1],
-                 max_effects=1)
+    mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
+    vehicle, ref = Vehicle.load(FTB1), ParameterSet.load(ref_path)
+    flight = fly(mission, effects + BACKGROUND, seed=seed + index)
+    d = diagnose(flight.measured, vehicle, ref, start=segment[0], end=segment[1], max_effects=1)
     top = d.ranking[0] if d.ranking else None
+    own_null = None
+    if mission != "dtft1":  # its own null flight: the TIC the effect added, and the candidate's false alarm
+        n = diagnose(fly(mission, BACKGROUND, seed=seed + index).measured, vehicle, ref, start=segment[0],
+                     end=segment[1], max_effects=1, candidates=list(right))
+        own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right,
             "top_score": top.score if top is not None else 0.0,
@@ -94,6 +107,7 @@ def _run_scenario(args) -> dict:
             "ranking": [(s.name, round(s.score, 4), s.significant) for s in d.ranking[:5]],
             "scores": [s.as_dict() for s in d.ranking],
             "gap_before": d.gap_before, "gap_after": d.gap_after, "gap_after_effect": d.gap_after_effect,
+            "mission": mission, "own_null": own_null,
             "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0}
 
 
@@ -119,8 +133,9 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
                     f"{'right' if row['correct'] else 'WRONG'} ({row['seconds']:.0f} s)")
     null = next((r for r in rows if r["scenario"] == "null"), None)
     for r in rows:
-        r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, null)
-        r["tic_shrink_effect"] = _shrink(r, null, "gap_after_effect")[3]
+        ref = r["own_null"] if r.get("own_null") else null
+        r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, ref)
+        r["tic_shrink_effect"] = _shrink(r, ref, "gap_after_effect")[3]
     effect_rows = [r for r in rows if r["right_answers"] != ["none"]]
     shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
     shrinks_effect = [r["tic_shrink_effect"] for r in effect_rows if r["tic_shrink_effect"] is not None]
@@ -128,6 +143,7 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "seed": seed, "scenarios": len(rows), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
         "top1_accuracy": float(np.mean([r["correct"] for r in rows])) if rows else None,
         "null_false_alarm": bool(null["top"] != "none") if null is not None else None,
+        "own_null_false_alarms": {r["scenario"]: r["own_null"]["top"] for r in rows if r.get("own_null")},
         "median_tic_shrink": float(np.median(shrinks)) if shrinks else None,
         "median_tic_shrink_effect_only": float(np.median(shrinks_effect)) if shrinks_effect else None,
         "wall_seconds": time.perf_counter() - t0,
@@ -160,6 +176,10 @@ def _shrink(row: dict, null: dict | None, after_key: str = "gap_after"):
     return worst, before[worst]["tic"], after[worst]["tic"], num / den
 
 
+def summary_mission(scenario: str) -> str:
+    return MISSION.get(scenario, ("dtft1", SEGMENT))[0]
+
+
 def table(summary: dict) -> str:
     """The benchmark as a Markdown table."""
     lines = ["| scenario | withheld | top-ranked | score | right | most disturbed channel | its held-out TIC before → after "
@@ -171,6 +191,9 @@ def table(summary: dict) -> str:
         tics = f"{r['tic_before']:.4f} → {r['tic_after']:.4f}" if r["tic_before"] is not None else "—"
         lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {r['top']} | {r['top_score']:.3f} | "
                      f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel'] or '—'} | {tics} | {shrink_e} | {shrink} |")
+    for scen, top in (summary.get("own_null_false_alarms") or {}).items():
+        lines.append(f"| {scen}, own null ({summary_mission(scen)} without the effect, its candidate only) | — | {top} | "
+                     f"| {'yes' if top == 'none' else '**no**'} | | | | |")
     acc = summary["top1_accuracy"]
     lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios; "
               f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "

@@ -13,6 +13,9 @@ unsteady_betadot      aerodynamics            added dC/d(betadot L/V) on C_S, C_
 wake_lag              aerodynamics            part of C_L, C_m follows a first-order lag of alpha,
                                               time constant ``lag_lengths`` L/V (Theodorsen/Wagner-like)
 transonic_break       aerodynamics            a local change of the C_L and C_m slopes, Gaussian in Mach
+flow_separation       aerodynamics            a separation point x, tau1 dx/dt + x = x0(alpha - tau2 alpha-dot),
+                                              x0 = (1 - tanh(s (alpha - alpha*))) / 2; C_L, C_m, C_D change by
+                                              (1 - x) times an amplitude (x C_L's alpha) — stall hysteresis
 control_nonlinearity  aerodynamics            effective deflection s tanh(d/s) (``curvature`` = 1/s)
 actuator_lag          actuation chain         effective deflection = first-order lag of the measured one, delayed
 alpha_vane_bias_scale measurement chain       alpha vane = (1 + k) x alpha + b
@@ -200,6 +203,70 @@ def _transonic_start(cand, ctx: Context):
     x = np.array([p.start for p in cand.parameters])
     x[2] = m0
     return x
+
+
+class SeparationPoint:
+    """The flow-separation hypothesis' internal state, stepped along a history of alpha.
+
+    tau1 dx/dt + x = x0(alpha - tau2 alpha-dot), x0(a) = (1 - tanh(s (a - alpha*))) / 2, with the time
+    constants in vehicle lengths travelled (L/V); x = 1 attached, 0 separated. It starts at its
+    static value (a window's history before its start is unknown).
+    """
+
+    def __init__(self, alpha_star_deg, steepness_per_deg, tau1_lengths, tau2_lengths, length_m):
+        self.a_star, self.steep = float(alpha_star_deg), float(steepness_per_deg)
+        self.tau1, self.tau2, self.L = float(tau1_lengths), float(tau2_lengths), float(length_m)
+        self.x = None
+
+    def step(self, alpha: float, alphadot: float, v: float, dt: float) -> float:
+        h = self.L / max(v, 1.0)
+        a_eff = math.degrees(alpha - self.tau2 * alphadot * h)
+        x0 = 0.5 * (1.0 - math.tanh(self.steep * (a_eff - self.a_star)))
+        if self.x is None:
+            self.x = x0
+        else:
+            tau = max(self.tau1 * h, 1e-4)
+            self.x += (x0 - self.x) * dt / (tau + dt)
+        return self.x
+
+
+def separation_increments(theta, alpha: np.ndarray, alphadot_hat: np.ndarray, v: np.ndarray, t: np.ndarray,
+                          length_m: float) -> np.ndarray:
+    """(N, 3) increments of C_D, C_L, C_m of the flow-separation hypothesis along a history
+    (alpha [rad], alpha-dot L/V, airspeed [m/s], time [s])."""
+    a_star, steep, tau1, tau2, dcl, dcm, dcd = (float(x) for x in theta)
+    sp = SeparationPoint(a_star, steep, tau1, tau2, length_m)
+    out = np.zeros((alpha.size, 3))
+    for k in range(alpha.size):
+        dt = t[k] - t[k - 1] if k else 0.0
+        sep = 1.0 - sp.step(alpha[k], alphadot_hat[k] * v[k] / length_m, v[k], dt)
+        out[k] = dcd * sep, dcl * sep * alpha[k], dcm * sep
+    return out
+
+
+def _separation(theta, vehicle):
+    a_star, steep, tau1, tau2, dcl, dcm, dcd = (float(x) for x in theta)
+
+    def make():
+        sp = SeparationPoint(a_star, steep, tau1, tau2, vehicle.length_m)
+
+        def delta(s, dt):
+            sep = 1.0 - sp.step(s["alpha"], s["adot"], s["vt_m_s"], dt)
+            return dcd * sep, 0.0, dcl * sep * s["alpha"], 0.0, dcm * sep, 0.0
+        return delta
+
+    return Augmentation(hook=coefficient_hook(vehicle, make, ("adot",)))
+
+
+def _separation_grid(cand, ctx: Context):
+    """Break points over the upper half of the alpha the flight flew (and a little beyond)."""
+    r = ctx.reconstruction
+    if r is None or "alpha_rad" not in r:
+        return [np.array([p.start for p in cand.parameters])]
+    sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
+    a = np.degrees(r.loc[sel, "alpha_rad"].to_numpy())
+    lo, hi = np.percentile(a, 50), np.max(a) + 1.0
+    return [np.array([a_star, 0.3, 10.0, 3.0, 0.0, 0.0, 0.0]) for a_star in np.linspace(lo, hi, 5)]
 
 
 def _surface_transform(fn):
@@ -485,6 +552,13 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               (_p("dCm_dalpha_peak", 0, -3, 3, 0.1, "1/rad"), _p("dCL_dalpha_peak", 0, -8, 8, 0.3, "1/rad"),
                _p("mach_center", 1.0, 0.85, 1.2, 0.01, "-"), _p("mach_width", 0.04, 0.015, 0.08, 0.005, "-")),
               _transonic, _transonic_start, linear=("dCm_dalpha_peak", "dCL_dalpha_peak"), axes=("longitudinal",)),
+    Candidate("flow_separation", "aerodynamics", "flow separation with a separation-point state (stall hysteresis)",
+              (_p("alpha_star_deg", 12.0, 3.0, 30.0, 0.25, "deg"), _p("steepness_per_deg", 0.3, 0.05, 2.0, 0.02, "1/deg"),
+               _p("tau1_lengths", 10.0, 0.5, 80.0, 1.0, "L/V"), _p("tau2_lengths", 3.0, -5.0, 30.0, 0.5, "L/V"),
+               _p("dCL_separated", 0.0, -10.0, 10.0, 0.1, "1/rad"), _p("dCm_separated", 0.0, -0.3, 0.3, 0.002, "1"),
+               _p("dCD_separated", 0.0, -0.5, 0.5, 0.005, "1")), _separation,
+              linear=("dCL_separated", "dCm_separated", "dCD_separated"), grid=_separation_grid,
+              axes=("longitudinal",)),
     Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
               (_p("curvature_per_deg", 0.02, 0.0, 1.0, 0.01, "1/deg"),), _control_nonlinearity),
     Candidate("actuator_lag", "actuation chain", "the effective deflection lags the measured one",

@@ -84,6 +84,58 @@ def plot_before_after(diag, channels=("alpha_rad", "q_rad_s", "theta_rad", "az_m
     return fig
 
 
+def plot_hysteresis(diag, vehicle, coefficients=("CL", "Cm")):
+    """Coefficients against alpha while alpha rises and while it falls — the step-1 reconstruction,
+    the base model and, when the library fitted it, the model with the flow-separation candidate —
+    and below them the reconstruction's residual from the base model against alpha, split by the sign
+    of alpha-dot: a hysteresis loop shows as two branches."""
+    from ..report import _pyplot
+    from .candidates import separation_increments
+
+    plt = _pyplot()
+    f = diag.coefficient_residuals.sort_values("time_s")
+    a = np.degrees(f["alpha_rad"].to_numpy())
+    adot = f["alphadot_hat"].to_numpy()
+    # the sign of alpha-dot from a smoothed alpha (the reconstruction's derivative is noisy)
+    k = max(int(round(1.0 / max(np.median(np.diff(f["time_s"])), 1e-3))), 1)
+    smooth = np.convolve(f["alpha_rad"].to_numpy(), np.ones(k) / k, mode="same")
+    rising = np.gradient(smooth) > 0
+    sep = next((s for s in diag.ranking if s.name == "flow_separation"), None)
+    extra = None
+    if sep is not None and sep.parameters:
+        extra = separation_increments(list(sep.parameters.values()), f["alpha_rad"].to_numpy(), adot,
+                                      f["tas_m_s"].to_numpy(), f["time_s"].to_numpy(), vehicle.length_m)
+    col = {"CD": 0, "CL": 1, "Cm": 2}
+    fig, axes = plt.subplots(2, len(coefficients), figsize=(6.2 * len(coefficients), 7.2), squeeze=False)
+    for j, c in enumerate(coefficients):
+        y = f[c].to_numpy() + f[f"model_{c}"].to_numpy()
+        ax = axes[0, j]
+        for mask, label, color in ((rising, "α rising", "C3"), (~rising, "α falling", "C0")):
+            ax.plot(a[mask], y[mask], ".", ms=1.5, color=color, alpha=0.5, label=f"flight (step 1), {label}")
+        ax.plot(a, f[f"model_{c}"], ".", ms=1.0, color="0.4", label="base model")
+        if extra is not None and c in col:
+            m = f[f"model_{c}"].to_numpy() + extra[:, col[c]]
+            for mask, color in ((rising, "C1"), (~rising, "C2")):
+                ax.plot(a[mask], m[mask], ".", ms=1.0, color=color,
+                        label=f"+ flow_separation, {'rising' if color == 'C1' else 'falling'}"
+                        + ("" if sep.significant else " (not significant)"))
+        ax.set_ylabel(c)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, markerscale=6)
+        r = f[c].to_numpy()
+        ax = axes[1, j]
+        ax.plot(a[rising], r[rising], ".", ms=1.5, color="C3", alpha=0.5, label="α̇ > 0")
+        ax.plot(a[~rising], r[~rising], ".", ms=1.5, color="C0", alpha=0.5, label="α̇ < 0")
+        ax.axhline(0.0, color="0.5", lw=0.6)
+        ax.set_ylabel(f"{c} residual (step 1 − base model)")
+        ax.set_xlabel("α [deg]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, markerscale=6)
+    fig.suptitle("Coefficients against α, rising and falling", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
 def markdown(diag, flight_label: str) -> str:
     """The report text: where, which, how far."""
     lines = [f"# Gap diagnosis of {flight_label}", "",
@@ -103,7 +155,7 @@ def markdown(diag, flight_label: str) -> str:
                      f"{r['p_whiteness']:.1e} |")
     if not diag.regions:
         lines.append("| — | no region stands out | | | | |")
-    lines += ["", "![residual map](residual_map.png)", "", "## Which", "",
+    lines += ["", "![residual map](residual_map.png)", "", "![hysteresis](hysteresis.png)", "", "## Which", "",
               "| rank | effect | acts on | held-out score | p (F test) | significant | fitted parameters (1σ) |",
               "|---|---|---|---|---|---|---|"]
     for i, s in enumerate(diag.ranking, 1):

@@ -72,12 +72,14 @@ def coefficient_residuals(reconstruction: pd.DataFrame, flight: FlightData, vehi
     names = [n for n, sd in zip(params.names(), std) if sd > 0]
     sds = std[std > 0]
     jac = model.jacobian(state, names)
+    rec = reconstruction[(reconstruction["time_s"] >= start - 1e-9) & (reconstruction["time_s"] <= end + 1e-9)]
     out = {"time_s": t, "mach": state.mach, "alpha_rad": state.alpha, "q_hat": state.q_hat, "de_rad": state.de,
-           "alphadot_hat": state.alphadot_hat}
+           "alphadot_hat": state.alphadot_hat, "tas_m_s": np.interp(t, rec["time_s"], rec["tas_m_s"])}
     for k, name in enumerate(COEFFICIENTS):
         J, cn = jac.of(name)
         sp = np.sqrt(np.sum((J * sds[[names.index(n) for n in cn]]) ** 2, axis=1)) if cn else np.zeros(t.size)
         out[name] = y[:, k] - c[:, k]
+        out[f"model_{name}"] = c[:, k]
         out[f"explained_{name}"] = np.sqrt(sig[:, k] ** 2 + sp ** 2)
     return pd.DataFrame(out)
 

@@ -100,7 +100,7 @@ def _md_table(frame: pd.DataFrame, fmt: dict[str, str] | None = None, index: boo
 def write_report(result: StudyResult, out: Path, browser_check: bool = True) -> dict:
     """Write the figures, ``report.md``, ``report.html`` and ``summary.json``; returns the summary."""
     from ..gap.report import markdown as gap_markdown
-    from ..gap.report import plot_before_after, plot_ranking, plot_residual_map
+    from ..gap.report import plot_before_after, plot_hysteresis, plot_ranking, plot_residual_map
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -126,6 +126,7 @@ def write_report(result: StudyResult, out: Path, browser_check: bool = True) -> 
         "residual_map.png": plot_residual_map(r.diagnosis),
         "ranking.png": plot_ranking(r.diagnosis),
         "before_after.png": plot_before_after(r.diagnosis),
+        "hysteresis.png": plot_hysteresis(r.diagnosis, r.vehicle),
     }
     for name, fig in figs.items():
         save_figure(fig, out / name)

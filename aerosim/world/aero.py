@@ -2,7 +2,7 @@
 
 :class:`TruthAero` has the per-step interface of :meth:`StructuredAeroModel.coefficients_one`, so
 the callback coupling of :mod:`aerosim.jsbsim.callback` feeds JSBSim with it. Effects with a state
-(the wake lag) advance when JSBSim's simulation time advances, so the coupling's repeated
+(the wake lag, the separation point) advance when JSBSim's simulation time advances, so the coupling's repeated
 evaluations within one step (initial-condition passes, the zero-lag re-run) do not advance them.
 """
 
@@ -30,6 +30,8 @@ class TruthAero:
         self.unsteady = effects.get("unsteady")
         self.wake = effects.get("wake_lag")
         self.brk = effects.get("transonic_break")
+        self.sep = effects.get("flow_separation")
+        self._x_sep = self._t_sep = None
         sat = effects.get("control_nonlinearity")
         self.sat_rad = math.radians(sat["saturation_deg"]) if sat else None
 
@@ -41,6 +43,7 @@ class TruthAero:
     def reset(self) -> None:
         self._t_last = None
         self._alpha_lag = None
+        self._x_sep = self._t_sep = None
 
     def coefficients_one(self, mach, alpha, beta=0.0, p_hat=0.0, q_hat=0.0, r_hat=0.0,
                          alphadot_hat=0.0, betadot_hat=0.0, de=0.0, da=0.0, dr=0.0):
@@ -61,12 +64,38 @@ class TruthAero:
             c[_CL] += u["cl_alphadot"] * alphadot_hat
             c[_Cn] += u["cn_betadot"] * betadot_hat
             c[_CS] += u["cs_betadot"] * betadot_hat
+        if self.sep is not None:
+            x = self._separation(alpha, alphadot_hat)
+            attached_alpha_part = c[_CL] - self.model.coefficients_one(mach, 0.0, beta, *args)[_CL]
+            kirchhoff = ((1.0 + math.sqrt(x)) / 2.0) ** 2
+            c[_CL] += (kirchhoff - 1.0) * attached_alpha_part
+            c[_Cm] += self.sep["dcm"] * (1.0 - x)
+            c[_CD] += self.sep["dcd"] * (1.0 - x)
         if self.brk is not None:
             b = self.brk
             bump = math.exp(-(((mach - b["mach"]) / b["width"]) ** 2))
             c[_Cm] += b["dcm_dalpha"] * bump * alpha
             c[_CL] += b["dcl_dalpha"] * bump * alpha
         return tuple(c)
+
+    def _separation(self, alpha: float, alphadot_hat: float) -> float:
+        """The separation point x (1 attached, 0 separated): tau1 dx/dt + x = x0(alpha - tau2 alpha-dot),
+        with tau1 the rising or the falling time constant (in L/V) as the flow separates or reattaches."""
+        s = self.sep
+        # alphadot_hat = alpha-dot L/V, so tau2 alpha-dot = delay_lengths * alphadot_hat
+        a_eff = alpha - s["delay_lengths"] * alphadot_hat
+        x0 = 0.5 * (1.0 - math.tanh(s["steepness_per_deg"] * (math.degrees(a_eff) - s["alpha_break_deg"])))
+        t = self._time.get_double_value() if self._time is not None else 0.0
+        if self._x_sep is None:
+            self._x_sep, self._t_sep = x0, t
+            return x0
+        if t > self._t_sep:
+            v = max(self._vt.get_double_value() * 0.3048, 1.0) if self._vt is not None else 100.0
+            lengths = s["tau_rise_lengths"] if x0 < self._x_sep else s["tau_fall_lengths"]
+            tau = lengths * self.length_m / v
+            self._x_sep += (x0 - self._x_sep) * (1.0 - math.exp(-(t - self._t_sep) / tau))
+            self._t_sep = t
+        return min(max(self._x_sep, 0.0), 1.0)
 
     def _lagged_alpha(self, alpha: float) -> float:
         t = self._time.get_double_value() if self._time is not None else 0.0

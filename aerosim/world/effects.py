@@ -72,6 +72,17 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "mach": _p(0.97, "-", "Mach of the break"),
         "width": _p(0.04, "-", "half-width in Mach (Gaussian)")},
         "a local transonic break in C_m and C_L, narrower than Eq. 16's shapes can follow"),
+    Effect("flow_separation", "aero", "alpha_break_deg", {
+        "alpha_break_deg": _p(11.0, "deg", "alpha of half-separated flow (break point of the static characteristic)"),
+        "steepness_per_deg": _p(0.35, "1/deg", "steepness a1 of x0 = (1 - tanh(a1 (alpha - alpha*))) / 2"),
+        "tau_rise_lengths": _p(12.0, "L/V", "separation time constant while the flow separates (alpha rising)"),
+        "tau_fall_lengths": _p(30.0, "L/V", "time constant while it reattaches (alpha falling): slower"),
+        "delay_lengths": _p(6.0, "L/V", "quasi-steady delay tau2: x0 is evaluated at alpha - tau2 alpha-dot"),
+        "dcm": _p(-0.025, "1", "pitching-moment change of fully separated flow (pitch break)"),
+        "dcd": _p(0.06, "1", "drag increase of fully separated flow")},
+        "flow separation with stall hysteresis: Kirchhoff lift with a separation point x following its "
+        "static characteristic through first-order dynamics (Goman-Khrabrov / Fischenberg), rise and "
+        "fall at different rates"),
     Effect("control_nonlinearity", "aero", "saturation_deg", {
         "saturation_deg": _p(10.0, "deg", "deflection scale of the effectiveness loss, s tanh(d/s)")},
         "control effectiveness saturating with deflection (separation on the surfaces)"),

@@ -35,7 +35,7 @@ from .actuators import Actuator, ActuatorModel
 from .aero import TruthAero
 from .effects import EffectSet
 from .fcs import FlightControl, TrimTable
-from .missions import MISSIONS
+from .missions import MISSIONS, mission_for
 from .sensors import SensorSuite
 from .truth import truth_parameters
 
@@ -105,13 +105,13 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
     """Fly ``scenario`` with ``effects`` (specs such as ``"wake_lag=4"``); sensors seeded by ``seed``."""
     if scenario not in MISSIONS:
         raise AerosimError(f"unknown scenario {scenario!r}; scenarios are {', '.join(MISSIONS)}")
-    mission = MISSIONS[scenario]
     aircraft_dir = Path(aircraft_dir)
     vehicle = Vehicle.load(aircraft_dir)
     params_path = aircraft_dir / "params" / "preflight.json"
     preflight = ParameterSet.load(params_path)
     truth = truth_parameters(preflight)
     fx = EffectSet.from_specs(effects)
+    mission = mission_for(scenario, fx)
     true_vehicle = truth_vehicle(vehicle, fx)
     trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)
     duration = float(duration_s if duration_s is not None else mission.duration_s)

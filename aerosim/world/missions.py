@@ -8,7 +8,12 @@ synthetic flight lasts 60 s.
 
 DTFT2-like (April 2010): release at 24 km, Mach up to about 1.2, a longer pull-up, a constant-speed
 alpha sweep, two turns with sideslip, a final pull-up slowing to low Mach. A second flight the
-identification never sees, for validation.
+identification never sees, for validation. With the ``flow_separation`` effect on, its alpha sweep
+reaches 13.5 deg instead of 11.5 deg, past the separation break point (:func:`mission_for`).
+
+Stall (quasi-steady): release at 20 km, a dive to gain speed, then alpha ramped slowly (0.45 deg/s)
+from 5 deg to 16 deg, held, and ramped back down to 5 deg, wings level: the manoeuvre that shows
+stall hysteresis, C_L and C_m against alpha differing while alpha rises and while it falls.
 """
 
 from __future__ import annotations
@@ -51,10 +56,10 @@ def _dtft1(t: float) -> Commands:
     return Commands(alpha)
 
 
-def _dtft2(t: float) -> Commands:
+def _dtft2(t: float, sweep_deg: float = 4.0) -> Commands:
     alpha = _ramp(t, 6.0, 14.0, D(0.0), D(7.5))                     # dive, then long pull-up
     if 55.0 <= t < 75.0:                                             # alpha sweep 3.5 -> 11.5 deg
-        alpha = D(7.5) + D(4.0) * math.sin(2 * math.pi * (t - 55.0) / 20.0)
+        alpha = D(7.5) + D(sweep_deg) * math.sin(2 * math.pi * (t - 55.0) / 20.0)
     phi = 0.0
     beta = 0.0
     for t0, sign in ((80.0, 1.0), (100.0, -1.0)):                    # two turns with sideslip
@@ -65,6 +70,30 @@ def _dtft2(t: float) -> Commands:
     if t >= 118.0:
         alpha = _ramp(t, 118.0, 125.0, D(6.0), D(11.0))              # final pull-up, slowing down
     return Commands(alpha, phi, beta)
+
+
+def _dtft2_deep(t: float) -> Commands:
+    return _dtft2(t, sweep_deg=6.0)
+
+
+def _stall(t: float) -> Commands:
+    alpha = _ramp(t, 6.0, 14.0, D(0.0), D(5.0))                      # pitch over, then alpha 5 deg
+    if t > 22.0:
+        up = min((t - 22.0) / 24.4, 1.0)                             # 5 -> 16 deg at 0.45 deg/s
+        alpha = D(5.0 + 11.0 * up)
+    if t > 49.0:
+        down = min((t - 49.0) / 24.4, 1.0)                           # and back to 5 deg
+        alpha = D(16.0 - 11.0 * down)
+    return Commands(alpha)
+
+
+def mission_for(scenario: str, effects) -> Mission:
+    """The mission of ``scenario`` for a truth with ``effects`` (DTFT2's sweep deepens with flow separation)."""
+    m = MISSIONS[scenario]
+    if scenario == "dtft2" and "flow_separation" in effects:
+        return Mission(m.name, m.description + "; alpha sweep to 13.5 deg", m.initial, m.duration_s, _dtft2_deep,
+                       m.events)
+    return m
 
 
 MISSIONS: dict[str, Mission] = {
@@ -78,5 +107,10 @@ MISSIONS: dict[str, Mission] = {
         {"h_m": 24000.0, "tas_m_s": 25.0, "alpha_rad": 0.0, "beta_rad": 0.0, "phi_rad": 0.0,
          "theta_rad": D(-70.0), "psi_rad": 0.0, "p_rad_s": 0.0, "q_rad_s": 0.0, "r_rad_s": 0.0},
         140.0, _dtft2, {"alpha_sweep_s": 55.0, "turn1_s": 80.0, "turn2_s": 100.0, "pull_up_s": 118.0}),
+    "stall": Mission(
+        "stall", "quasi-steady stall: 20 km release, dive, alpha ramped 5 -> 16 -> 5 deg at 0.45 deg/s",
+        {"h_m": 20000.0, "tas_m_s": 5.0, "alpha_rad": 0.0, "beta_rad": 0.0, "phi_rad": 0.0,
+         "theta_rad": D(-85.0), "psi_rad": 0.0, "p_rad_s": 0.0, "q_rad_s": 0.0, "r_rad_s": 0.0},
+        80.0, _stall, {"ramp_up_s": 22.0, "alpha_max_s": 46.4, "ramp_down_s": 49.0, "alpha_min_s": 73.4}),
 }
 
