@@ -42,6 +42,20 @@ def _resolve(args) -> tuple[Path, Path | None]:
     return aircraft, params
 
 
+def _flight_segment(args):
+    """The flight of ``args.flight`` (folder or CSV), its ``--start``/``--end`` (default: all of it)
+    and the ``--reconstruction`` frame (or None)."""
+    from .flightdata import FlightData
+
+    path = Path(args.flight)
+    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+    t = flight.time_s
+    start = args.start if args.start is not None else float(t[0])
+    end = args.end if args.end is not None else float(t[-1])
+    recon = FlightData.read_csv(args.reconstruction).frame if args.reconstruction is not None else None
+    return path, flight, start, end, recon
+
+
 # --------------------------------------------------------------------------- model
 def cmd_model(args) -> dict:
     """Characteristic functions of a parameter set against Mach, with 1-sigma bands."""
@@ -265,7 +279,6 @@ def cmd_replay(args) -> dict:
     import pandas as pd
 
     from .fileio import atomic_write_text
-    from .flightdata import FlightData
     from .params import ParameterSet
     from .replay import compare, plot_replays, plot_residuals, replay
     from .report import save_figure
@@ -273,14 +286,7 @@ def cmd_replay(args) -> dict:
 
     aircraft, _ = _resolve(args)
     vehicle = Vehicle.load(aircraft)
-    path = Path(args.flight)
-    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
-    t = flight.time_s
-    start = args.start if args.start is not None else float(t[0])
-    end = args.end if args.end is not None else float(t[-1])
-    recon = None
-    if args.reconstruction is not None:
-        recon = FlightData.read_csv(args.reconstruction).frame
+    path, flight, start, end, recon = _flight_segment(args)
     param_files = args.params or [aircraft / "params" / "preflight.json"]
     labels = []
     for p in param_files:
@@ -388,7 +394,6 @@ def cmd_montecarlo(args) -> dict:
     A local process pool by default, a Dask cluster with --scheduler ADDRESS; same bands for the
     same seed either way."""
     from .fileio import atomic_write_text
-    from .flightdata import FlightData
     from .montecarlo import plot_bands, run_montecarlo
     from .params import ParameterSet
     from .report import save_figure
@@ -397,12 +402,7 @@ def cmd_montecarlo(args) -> dict:
     aircraft, params_path = _resolve(args)
     vehicle = Vehicle.load(aircraft)
     params = ParameterSet.load(params_path)
-    path = Path(args.flight)
-    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
-    t = flight.time_s
-    start = args.start if args.start is not None else float(t[0])
-    end = args.end if args.end is not None else float(t[-1])
-    recon = FlightData.read_csv(args.reconstruction).frame if args.reconstruction is not None else None
+    path, flight, start, end, recon = _flight_segment(args)
     out = args.out
     res = run_montecarlo(flight, vehicle, params, args.n, out, start, end, window=args.window,
                          reconstruction=recon, seed=args.seed, scheduler=args.scheduler, workers=args.workers,

@@ -34,6 +34,24 @@ def save_figure(fig, path: str | os.PathLike, dpi: int = 110) -> Path:
     return atomic_write_bytes(path, buf.getvalue())
 
 
+def _gain_panels(n: int, height: float, ncol: int = 4):
+    """A figure of ``n`` panels against Mach, ``ncol`` to a row."""
+    plt = _pyplot()
+    nrow = int(np.ceil(n / ncol))
+    return plt.subplots(nrow, ncol, figsize=(3.4 * ncol, height * nrow), sharex=True, squeeze=False)
+
+
+def _finish_mach_panels(fig, axes, n_used: int, title: str):
+    """Mach 1 marked, grid style, legend on the first panel, title; returns the figure."""
+    for ax in axes.ravel()[:n_used]:
+        ax.axvline(1.0, color="0.7", lw=0.6, ls=":")
+    _finish_grid(axes, n_used, "Mach [-]")
+    axes.ravel()[0].legend(fontsize=7)
+    fig.suptitle(title, fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
 def _finish_grid(axes, n_used: int, xlabel: str) -> None:
     """Grid and tick style on every used panel, unused panels hidden, x labels on the bottom row."""
     for ax in axes.ravel()[:n_used]:
@@ -69,11 +87,8 @@ def plot_characteristic_functions(mach: np.ndarray, curves: Sequence[tuple[str, 
     gains : (gain name, axis label) pairs to draw
     gain_index : gain name -> column of ``values``
     """
-    plt = _pyplot()
     gains = list(gains)
-    ncol = 4
-    nrow = int(np.ceil(len(gains) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(3.4 * ncol, 2.5 * nrow), sharex=True, squeeze=False)
+    fig, axes = _gain_panels(len(gains), 2.5)
     for ax, (gain, label) in zip(axes.ravel(), gains):
         k = gain_index[gain]
         for name, values, sigma in curves:
@@ -82,12 +97,24 @@ def plot_characteristic_functions(mach: np.ndarray, curves: Sequence[tuple[str, 
                 ax.fill_between(mach, values[:, k] - sigma[:, k], values[:, k] + sigma[:, k],
                                 color=line.get_color(), alpha=0.2, lw=0)
         ax.set_title(label, fontsize=9)
-        ax.axvline(1.0, color="0.7", lw=0.6, ls=":")
-    _finish_grid(axes, len(gains), "Mach [-]")
-    axes.ravel()[0].legend(fontsize=7)
-    fig.suptitle("Characteristic functions of the structured model (Eq. 16) vs Mach", fontsize=11)
-    fig.tight_layout()
-    return fig
+    return _finish_mach_panels(fig, axes, len(gains), "Characteristic functions of the structured model (Eq. 16) vs Mach")
+
+
+def plot_gain_uncertainty(mach: np.ndarray, curves: Sequence[tuple[str, np.ndarray, str]],
+                          gains: Iterable[tuple[str, str]], gain_index: dict[str, int]):
+    """1 sigma of gains against Mach, one panel per gain, one line per set (the paper's Fig. 13).
+
+    ``curves`` holds (label, 1-sigma (N, G), line style).
+    """
+    gains = list(gains)
+    fig, axes = _gain_panels(len(gains), 2.4)
+    for ax, (gain, label) in zip(axes.ravel(), gains):
+        k = gain_index[gain]
+        for name, sigma, style in curves:
+            ax.plot(mach, sigma[:, k], label=name, lw=1.3, ls=style)
+        ax.set_title(f"σ of {label}", fontsize=9)
+        ax.set_ylim(bottom=0)
+    return _finish_mach_panels(fig, axes, len(gains), "1σ uncertainty of the main derivatives")
 
 
 #: Panels of a time-history figure: (channel, label, factor to the plotted unit).

@@ -25,7 +25,8 @@ from ..catalog import GAIN_INDEX
 from ..fileio import atomic_write_json, atomic_write_text
 from ..params import ParameterSet
 from ..replay import compare, plot_replays
-from ..report import MAIN_GAINS, _pyplot, plot_characteristic_functions, plot_database_fit, plot_reconstruction, save_figure
+from ..report import (MAIN_GAINS, plot_characteristic_functions, plot_database_fit, plot_gain_uncertainty,
+                      plot_reconstruction, save_figure)
 from .pipeline import StudyResult
 
 #: Channels of the replay and prediction tables.
@@ -35,32 +36,6 @@ TABLE_CHANNELS = ("alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "phi
 SIGMA_GAINS = tuple(g for g in MAIN_GAINS if g[0] in ("CL.F_uw", "Cm.F_uw", "Cm.G_uq", "Cm.F_e1", "CL.F_uu",
                                                     "Cm.F_uu", "CD.F_uu", "Cn.F_uv"))
 MACH = np.linspace(0.3, 1.6, 131)
-
-
-def plot_gain_uncertainty(mach, curves, gains, gain_index):
-    """1 sigma of the main derivatives against Mach, one panel per gain (the paper's Fig. 13)."""
-    plt = _pyplot()
-    gains = list(gains)
-    ncol = 4
-    nrow = int(np.ceil(len(gains) / ncol))
-    fig, axes = plt.subplots(nrow, ncol, figsize=(3.4 * ncol, 2.4 * nrow), sharex=True, squeeze=False)
-    for ax, (gain, label) in zip(axes.ravel(), gains):
-        k = gain_index[gain]
-        for name, sigma, style in curves:
-            ax.plot(mach, sigma[:, k], label=name, lw=1.3, ls=style)
-        ax.set_title(f"σ of {label}", fontsize=9)
-        ax.set_ylim(bottom=0)
-        ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=8)
-        ax.axvline(1.0, color="0.7", lw=0.6, ls=":")
-    for ax in axes.ravel()[len(gains):]:
-        ax.set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("Mach [-]", fontsize=8)
-    axes.ravel()[0].legend(fontsize=7)
-    fig.suptitle("1σ uncertainty of the main derivatives: preflight database vs identified from DTFT1", fontsize=11)
-    fig.tight_layout()
-    return fig
 
 
 def table1(result: StudyResult) -> pd.DataFrame:
