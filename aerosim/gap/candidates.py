@@ -102,6 +102,7 @@ class Candidate:
     sensor_channels: tuple[str, ...] = ()  # a sensor's error: the only channels it can change
     grid: Callable[["Candidate", Context], list[np.ndarray]] | None = None  # alternative starts
     axes: tuple[str, ...] = ("longitudinal", "lateral")  # whose derivatives absorb it while it is missing
+    excited: Callable[["Candidate", Context], str | None] | None = None  # why the flight cannot show it
 
     @property
     def names(self) -> list[str]:
@@ -256,6 +257,20 @@ def _separation(theta, vehicle):
         return delta
 
     return Augmentation(hook=coefficient_hook(vehicle, make, ("adot",)))
+
+
+def _separation_excited(cand, ctx: Context) -> str | None:
+    """A break point can only be located where the flight flew through a range of alpha above its
+    median: with less than 2 deg between the median and the 95th percentile it is not excited."""
+    r = ctx.reconstruction
+    if r is None or "alpha_rad" not in r:
+        return None
+    sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
+    a = np.degrees(r.loc[sel, "alpha_rad"].to_numpy())
+    p50, p95 = np.percentile(a, [50, 95])
+    if p95 - p50 < 2.0:
+        return f"not excited: alpha spans {p50:.1f}-{p95:.1f} deg above its median (< 2 deg) — no break point to locate"
+    return None
 
 
 def _separation_grid(cand, ctx: Context):
@@ -558,7 +573,7 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
                _p("dCL_separated", 0.0, -10.0, 10.0, 0.1, "1/rad"), _p("dCm_separated", 0.0, -0.3, 0.3, 0.002, "1"),
                _p("dCD_separated", 0.0, -0.5, 0.5, 0.005, "1")), _separation,
               linear=("dCL_separated", "dCm_separated", "dCD_separated"), grid=_separation_grid,
-              axes=("longitudinal",)),
+              axes=("longitudinal",), excited=_separation_excited),
     Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
               (_p("curvature_per_deg", 0.02, 0.0, 1.0, 0.01, "1/deg"),), _control_nonlinearity),
     Candidate("actuator_lag", "actuation chain", "the effective deflection lags the measured one",

@@ -159,8 +159,8 @@ def markdown(diag, flight_label: str) -> str:
               "| rank | effect | acts on | held-out score | p (F test) | significant | fitted parameters (1σ) |",
               "|---|---|---|---|---|---|---|"]
     for i, s in enumerate(diag.ranking, 1):
-        pars = ", ".join(f"{k} = {v:.4g} ± {diag_std(s, k):.2g} {s.units.get(k, '')}".rstrip()
-                         for k, v in s.parameters.items())
+        pars = s.note or ", ".join(f"{k} = {v:.4g} ± {diag_std(s, k):.2g} {s.units.get(k, '')}".rstrip()
+                                   for k, v in s.parameters.items())
         lines.append(f"| {i} | {s.name} | {s.acts_on} | {s.score:.3f} | {s.p_value:.1e} | "
                      f"{'yes' if s.significant else 'no'} | {pars} |")
     lines += ["", "![ranking](ranking.png)", "", "## How far", ""]

@@ -214,6 +214,7 @@ class Score:
     at_bound: list[str] = field(default_factory=list)   # fitted at a physical bound: not credible
     channel_scores: dict[str, float] = field(default_factory=dict)  # share of each channel's held-out gap removed
     rank_score: float = 0.0      # share removed on the channels the hypothesis can change
+    note: str = ""               # why it was not fitted (the flight cannot show it)
 
     def as_dict(self) -> dict:
         return {"effect": self.name, "acts_on": self.acts_on, "score": _f(self.score),
@@ -224,7 +225,8 @@ class Score:
                 "std": {k: _f(v) for k, v in self.std.items()}, "units": dict(self.units),
                 "fold_parameters": [{k: _f(v) for k, v in d.items()} for d in self.fold_parameters],
                 "at_bound": list(self.at_bound),
-                "channel_scores": {k: _f(v) for k, v in self.channel_scores.items()}, "evaluations": self.evaluations, "seconds": round(self.seconds, 3)}
+                "channel_scores": {k: _f(v) for k, v in self.channel_scores.items()}, "evaluations": self.evaluations,
+                "seconds": round(self.seconds, 3), "note": self.note}
 
 
 def _f(x) -> float | None:
@@ -245,9 +247,12 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
                     max_iter: int = 6) -> Score:
-    """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement."""
+    """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
+    the flight cannot excite is not fitted: it scores 0, not significant, with the reason)."""
     import time
 
+    if cand.excited is not None and (why := cand.excited(cand, ctx)):
+        return Score(cand.name, cand.acts_on, heldout_residual=r_base.copy(), note=why)
     t_start = time.perf_counter()
     ev0 = problem.evaluations
     lower, upper = cand.lower.copy(), cand.upper.copy()
