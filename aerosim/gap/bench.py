@@ -123,7 +123,8 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     with tempfile.TemporaryDirectory() as tmp:
         ref_path = Path(tmp) / "reference.json"
         ref.save(ref_path)
-        jobs = [(n, i, seed, str(ref_path)) for i, n in enumerate(names)]
+        # a scenario's flight seed is seed + its place in SCENARIOS, so a subset flies the same flights
+        jobs = [(n, list(SCENARIOS).index(n), seed, str(ref_path)) for n in names]
         workers = workers or min(len(jobs), os.cpu_count() or 1)
         rows = []
         with ProcessPoolExecutor(max_workers=workers) as pool:

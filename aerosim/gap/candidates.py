@@ -281,7 +281,7 @@ def _separation_grid(cand, ctx: Context):
     sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
     a = np.degrees(r.loc[sel, "alpha_rad"].to_numpy())
     lo, hi = np.percentile(a, 50), np.max(a) + 1.0
-    return [np.array([a_star, 0.3, 10.0, 3.0, 0.0, 0.0, 0.0]) for a_star in np.linspace(lo, hi, 5)]
+    return [np.array([a_star, 0.3, 10.0, 3.0, -0.1, 0.0, 0.005]) for a_star in np.linspace(lo, hi, 5)]
 
 
 def _surface_transform(fn):
@@ -570,8 +570,9 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("flow_separation", "aerodynamics", "flow separation with a separation-point state (stall hysteresis)",
               (_p("alpha_star_deg", 12.0, 3.0, 30.0, 0.25, "deg"), _p("steepness_per_deg", 0.3, 0.05, 2.0, 0.02, "1/deg"),
                _p("tau1_lengths", 10.0, 0.5, 80.0, 1.0, "L/V"), _p("tau2_lengths", 3.0, -5.0, 30.0, 0.5, "L/V"),
-               _p("dCL_separated", 0.0, -10.0, 10.0, 0.1, "1/rad"), _p("dCm_separated", 0.0, -0.3, 0.3, 0.002, "1"),
-               _p("dCD_separated", 0.0, -0.5, 0.5, 0.005, "1")), _separation,
+               # separated flow loses lift and adds drag (physical bounds); the pitch break has either sign
+               _p("dCL_separated", -0.1, -10.0, 0.0, 0.1, "1/rad"), _p("dCm_separated", 0.0, -0.3, 0.3, 0.002, "1"),
+               _p("dCD_separated", 0.005, 0.0, 0.5, 0.005, "1")), _separation,
               linear=("dCL_separated", "dCm_separated", "dCD_separated"), grid=_separation_grid,
               axes=("longitudinal",), excited=_separation_excited),
     Candidate("control_nonlinearity", "aerodynamics", "effectiveness saturating with deflection, s tanh(d/s)",
