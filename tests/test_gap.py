@@ -177,5 +177,6 @@ def test_the_full_benchmark_meets_its_targets(tmp_path):
     summary = run_benchmark(tmp_path, seed=4)
     print(table(summary))
     assert not summary["null_false_alarm"]
+    assert all(top == "none" for top in summary["own_null_false_alarms"].values()), summary["own_null_false_alarms"]
     assert summary["top1_accuracy"] >= 0.9
     assert summary["median_tic_shrink"] >= 0.7
