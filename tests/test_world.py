@@ -175,12 +175,12 @@ def test_database_errors_name_the_file_and_row(tmp_path):
 def test_no_module_outside_world_imports_it():
     """Only aerosim.world holds a truth; the CLI may reach it only in its `aerosim world` commands,
     the diagnosis only in its benchmark (aerosim.gap.bench: to fly scenarios and score answers) and
-    the study only in its pipeline (aerosim.study.pipeline: to make the data, and the truth column),
+    the study only in its data source (aerosim.study.data: to make the data, and the truth column),
     the speed benchmark (aerosim.bench) only to make a flight to time things on."""
     offenders = []
     for path in sorted((ROOT / "aerosim").rglob("*.py")):
         rel = path.relative_to(ROOT / "aerosim")
-        if rel.parts[0] == "world" or rel.as_posix() in ("gap/bench.py", "study/pipeline.py", "bench.py"):
+        if rel.parts[0] == "world" or rel.as_posix() in ("gap/bench.py", "study/data.py", "bench.py"):
             continue
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):

@@ -5,8 +5,8 @@ Stages (each keyed on its inputs, :mod:`.cache`):
 1. ``database`` — the preflight aerodynamic database: ``<aircraft>/adb`` when it exists, else the
    synthetic stand-in (:mod:`aerosim.world.adb_standin`); coarsened for a reduced study;
 2. ``preflight`` — the fit of the prior to it (Eq. 32, :mod:`aerosim.ident.preflight`);
-3. ``dtft1``, ``dtft2`` — synthetic flights (:func:`aerosim.world.fly`); the world's truth goes only
-   to the report's "truth" column;
+3. ``dtft1``, ``dtft2`` — synthetic flights (:mod:`.data`); the world's truth goes only to the
+   report's "truth" column;
 4. ``identify`` — DTFT1's two-step update from the preflight set: step-1 UKF reconstruction,
    Cramér-Rao selection, step 2 (Eq. 33-34);
 5. ``replay_dtft1`` — open-loop replays of DTFT1 with the preflight and the identified sets (Fig. 15);
@@ -15,8 +15,9 @@ Stages (each keyed on its inputs, :mod:`.cache`):
 7. ``effect_flight``, ``diagnose`` — a DTFT1 flight carrying an effect withheld from the model, and
    the gap diagnosis of it with the identified set (:mod:`aerosim.gap`).
 
-The world is used only to make data (database stand-in, flights) and to fill the truth column;
-identification, replay and diagnosis see the measured channels, the vehicle and parameter sets.
+The world is reached only through :mod:`.data`, to make data (database stand-in, flights) and the
+truth column; identification, replay and diagnosis see the measured channels, the vehicle and
+parameter sets.
 """
 
 from __future__ import annotations
@@ -30,8 +31,10 @@ import pandas as pd
 
 from ..adb import AeroDatabase
 from ..errors import AerosimError
+from ..flightdata import FlightData
 from ..params import ParameterSet
 from ..vehicle import Vehicle
+from . import data
 from .cache import StageCache, StageRecord, digest
 
 
@@ -79,12 +82,13 @@ class StudyResult:
     database: AeroDatabase
     preflight: ParameterSet
     preflight_report: object
-    dtft1: object               # aerosim.world.Flight
-    dtft2: object
+    dtft1: FlightData           # measured
+    dtft2: FlightData
+    truth: ParameterSet         # the synthetic world's truth: the report's Table 1 column only
     identification: object      # aerosim.ident.postflight.PostflightResult
     replay_dtft1: list          # [ReplayRun preflight, ReplayRun identified]
     predict_dtft2: list
-    effect_flight: object
+    effect_flight: FlightData
     diagnosis: object           # aerosim.gap.Diagnosis
     stages: list[StageRecord] = field(default_factory=list)
     seconds: float = 0.0
@@ -119,13 +123,10 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
     from ..ident.postflight import identify_flight
     from ..ident.preflight import fit_preflight
     from ..replay import replay
-    from ..world import fly
-    from ..world.adb_standin import build_database
-    from ..world.effects import EffectSet
 
     t_all = time.perf_counter()
     try:
-        EffectSet.from_specs((config.effect,) + tuple(config.background))
+        data.check_effects((config.effect,) + tuple(config.background))
     except AerosimError as exc:
         raise AerosimError(f"--effect {config.effect}: {exc}") from None
     cache = StageCache(cache_dir, progress)
@@ -139,8 +140,7 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
     adb_dir = aircraft / "adb"
 
     def database():
-        db = AeroDatabase.load(adb_dir) if (adb_dir / "adb.csv").is_file() else build_database(vehicle)
-        return coarsen(db, config.database_every)
+        return coarsen(data.database(vehicle, adb_dir), config.database_every)
 
     db, k_db = cache.run("database", {"adb": digest(adb_dir) if adb_dir.is_dir() else "stand-in",
                                       "vehicle": vehicle_key, "every": config.database_every}, database,
@@ -157,18 +157,18 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
 
     world_key = {"aircraft": vehicle_key, "world_params": digest(aircraft / "params")}
 
-    def flight(scenario, seed, effects, duration):
-        return cache.run(scenario if effects == config.background else "effect_flight",
-                         {**world_key, "scenario": scenario, "seed": seed, "effects": list(effects),
-                          "duration": duration},
-                         lambda: fly(scenario, effects, seed=seed, aircraft_dir=aircraft, duration_s=duration),
+    def flight(stage, scenario, seed, effects, duration):
+        return cache.run(stage, {**world_key, "scenario": scenario, "seed": seed, "effects": list(effects),
+                                 "duration": duration},
+                         lambda: data.fly(scenario, effects, seed, aircraft, duration),
                          f"flying {scenario.upper()} (seed {seed})")
 
-    dtft1, k1 = flight("dtft1", config.dtft1_seed, config.background, config.dtft1_duration_s)
-    dtft2, k2 = flight("dtft2", config.dtft2_seed, config.background, config.dtft2_duration_s)
+    fl1, k1 = flight("dtft1", "dtft1", config.dtft1_seed, config.background, config.dtft1_duration_s)
+    fl2, k2 = flight("dtft2", "dtft2", config.dtft2_seed, config.background, config.dtft2_duration_s)
+    dtft1, dtft2 = fl1.measured, fl2.measured
 
     def identify():
-        res = identify_flight(dtft1.measured, vehicle, pre)
+        res = identify_flight(dtft1, vehicle, pre)
         res.params.name = f"{vehicle.name} identified on DTFT1"
         return res
 
@@ -176,27 +176,28 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
                             "step-1 UKF, Cramér-Rao selection, step 2")
 
     def replays(flight_, segment, window, recon):
-        return [replay(flight_.measured, vehicle, p, segment[0], segment[1], window=window, label=label,
+        return [replay(flight_, vehicle, p, segment[0], segment[1], window=window, label=label,
                        reconstruction=recon) for p, label in ((pre, "preflight"), (ident.params, "identified"))]
 
     rep1, _ = cache.run("replay_dtft1", {"flight": k1, "identify": k_id, "segment": config.replay_segment_s,
                                          "window": config.replay_window_s},
                         lambda: replays(dtft1, config.replay_segment_s, config.replay_window_s,
                                         ident.reconstruction.frame), "open-loop replays")
-    seg2 = _clip_segment(config.predict_segment_s, dtft2.measured)
+    seg2 = _clip_segment(config.predict_segment_s, dtft2)
     rep2, _ = cache.run("predict_dtft2", {"flight": k2, "identify": k_id, "segment": seg2,
                                           "window": config.predict_window_s},
                         lambda: replays(dtft2, seg2, config.predict_window_s, None), "replays of DTFT2")
 
-    eff, k_eff = flight("dtft1", config.effect_seed, (config.effect,) + tuple(config.background),
-                        config.dtft1_duration_s)
+    fl_eff, k_eff = flight("effect_flight", "dtft1", config.effect_seed,
+                           (config.effect,) + tuple(config.background), config.dtft1_duration_s)
+    eff = fl_eff.measured
     diag, _ = cache.run("diagnose", {"flight": k_eff, "identify": k_id, "segment": config.diagnose_segment_s,
                                      "candidates": config.candidates},
-                        lambda: diagnose(eff.measured, vehicle, ident.params, start=config.diagnose_segment_s[0],
+                        lambda: diagnose(eff, vehicle, ident.params, start=config.diagnose_segment_s[0],
                                          end=config.diagnose_segment_s[1],
                                          candidates=list(config.candidates) if config.candidates else None),
                         "gap diagnosis of DTFT1 with a withheld effect")
-    return StudyResult(config, vehicle, prior, db, pre, pre_report, dtft1, dtft2, ident, rep1, rep2, eff, diag,
+    return StudyResult(config, vehicle, prior, db, pre, pre_report, dtft1, dtft2, fl1.truth, ident, rep1, rep2, eff, diag,
                        cache.records, time.perf_counter() - t_all)
 
 

@@ -23,7 +23,6 @@ import pandas as pd
 from ..aero import StructuredAeroModel
 from ..catalog import GAIN_INDEX
 from ..fileio import atomic_write_json, atomic_write_text
-from ..params import ParameterSet
 from ..replay import compare, plot_replays
 from ..report import (MAIN_GAINS, plot_characteristic_functions, plot_database_fit, plot_gain_uncertainty,
                       plot_reconstruction, save_figure)
@@ -40,8 +39,7 @@ MACH = np.linspace(0.3, 1.6, 131)
 
 def table1(result: StudyResult) -> pd.DataFrame:
     """Preflight value, estimate, both standard deviations, the truth and the error in corrected sigmas."""
-    truth = ParameterSet.from_dict(result.dtft1.truth["parameters"], "synthetic world truth")
-    t = result.identification.table(truth)
+    t = result.identification.table(result.truth)
     if len(t):
         t["error_in_sigma"] = (t["estimate"] - t["truth"]) / t["std_corrected"]
         t["preflight_error_in_sigma"] = (t["preflight"] - t["truth"]) / t["std_corrected"]
@@ -80,8 +78,7 @@ def write_report(result: StudyResult, out: Path, browser_check: bool = True) -> 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     r = result
-    truth = ParameterSet.from_dict(r.dtft1.truth["parameters"], "synthetic world truth")
-    m_pre, m_id, m_truth = (StructuredAeroModel(p) for p in (r.preflight, r.identification.params, truth))
+    m_pre, m_id, m_truth = (StructuredAeroModel(p) for p in (r.preflight, r.identification.params, r.truth))
     figs = {
         "database_fit.png": plot_database_fit(r.database, r.preflight),
         "characteristic_functions.png": plot_characteristic_functions(
@@ -91,12 +88,12 @@ def write_report(result: StudyResult, out: Path, browser_check: bool = True) -> 
         "derivative_uncertainty.png": plot_gain_uncertainty(
             MACH, [("preflight database", m_pre.gain_uncertainty(MACH), "--"),
                    ("identified from DTFT1", m_id.gain_uncertainty(MACH), "-")], SIGMA_GAINS, GAIN_INDEX),
-        "coefficients_dtft1.png": plot_reconstruction(r.identification, r.vehicle, r.dtft1.measured),
-        "replay_dtft1.png": plot_replays(r.dtft1.measured, r.replay_dtft1,
+        "coefficients_dtft1.png": plot_reconstruction(r.identification, r.vehicle, r.dtft1),
+        "replay_dtft1.png": plot_replays(r.dtft1, r.replay_dtft1,
                                          f"DTFT1: flight, identified and preflight replays "
                                          f"({r.config.replay_segment_s[0]:g}-{r.config.replay_segment_s[1]:g} s, "
                                          f"restarted every {r.config.replay_window_s:g} s)"),
-        "predict_dtft2.png": plot_replays(r.dtft2.measured, r.predict_dtft2,
+        "predict_dtft2.png": plot_replays(r.dtft2, r.predict_dtft2,
                                           "DTFT2 predicted with the DTFT1 model (and the preflight one)"),
         "residual_map.png": plot_residual_map(r.diagnosis),
         "ranking.png": plot_ranking(r.diagnosis),
@@ -108,8 +105,8 @@ def write_report(result: StudyResult, out: Path, browser_check: bool = True) -> 
 
     t1 = table1(r)
     fit = r.preflight_report.table()
-    rep1 = replay_metrics(r.dtft1.measured, r.replay_dtft1)
-    rep2 = replay_metrics(r.dtft2.measured, r.predict_dtft2)
+    rep1 = replay_metrics(r.dtft1, r.replay_dtft1)
+    rep2 = replay_metrics(r.dtft2, r.predict_dtft2)
     atomic_write_text(out / "table1.csv", t1.to_csv(index=False, float_format="%.6g"))
     atomic_write_text(out / "preflight_fit.csv", fit.to_csv(float_format="%.4f"))
     atomic_write_text(out / "replay_dtft1_tic.csv", rep1.to_csv(float_format="%.5f"))
@@ -192,7 +189,7 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
         "## 2. Characteristic functions against Mach (Figs. 5–8)", "",
         "Preflight (fit to the database) and identified from DTFT1, each with its 1σ band; the world's truth dashed "
         "for reference. DTFT1 flew Mach "
-        f"{float(r.dtft1.measured.frame['mach'].min()):.2f}–{float(r.dtft1.measured.frame['mach'].max()):.2f}.", "",
+        f"{float(r.dtft1.frame['mach'].min()):.2f}–{float(r.dtft1.frame['mach'].max()):.2f}.", "",
         "![characteristic functions](characteristic_functions.png)", "",
         "## 3. Uncertainty of the main derivatives (Fig. 13)", "",
         "![derivative uncertainty](derivative_uncertainty.png)", "",
