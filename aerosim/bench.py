@@ -5,7 +5,8 @@ The machine is shared and noisy, so each speed is given against a baseline measu
 shipped x24b and ball; a replay against a bare JSBSim loop of the same steps; the step-1 UKF
 against a plain filterpy loop of the same filter; a Monte Carlo on two workers against one. Also
 timed: model evaluation (batch and single state), the preflight fit, one diagnosis, and the peak
-memory of the Monte Carlo run. The world is used only to make a flight to time things on.
+memory of the Monte Carlo run. The world is used only to make flights to time things on; what is
+timed is given the measured data and the parameter set identified from them.
 """
 
 from __future__ import annotations
@@ -101,7 +102,8 @@ def model_evaluation(params, n: int = 100_000) -> dict:
 
 
 def replay_speed(flight, vehicle, params) -> dict:
-    """A 27-s DTFT1 replay at 120 Hz (tabulated) against a bare JSBSim loop of the same steps."""
+    """A 27-s DTFT1 replay at 120 Hz (tabulated) against a bare JSBSim loop of the same steps
+    (``params``: a set that replays the whole window, e.g. the one identified on the flight)."""
     from .jsbsim.build import write_aircraft
     from .jsbsim.simulator import Simulator
     from .replay import replay
@@ -199,7 +201,7 @@ def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | 
     from .ident.postflight import identify_flight
     from .params import ParameterSet
     from .vehicle import Vehicle
-    from .world import fly, truth_parameters
+    from .world import fly
 
     say = progress or (lambda m: None)
     t0 = time.perf_counter()
@@ -214,14 +216,14 @@ def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | 
     results["jsbsim"] = jsbsim_steps(vehicle, preflight)
     say("model evaluation")
     results["model"] = model_evaluation(preflight)
+    say("identification (for the replay, the diagnosis and the Monte Carlo)")
+    ident = identify_flight(flight, vehicle, preflight)
     say("replay")
-    results["replay"] = replay_speed(flight, vehicle, truth_parameters(preflight))
+    results["replay"] = replay_speed(flight, vehicle, ident.params)
     say("step-1 UKF")
     results["ukf"] = ukf_speed(flight, vehicle)
     say("preflight fit")
     results["preflight_fit"] = preflight_fit(prior, starts=1 if quick else 3, every=3 if quick else 1)
-    say("identification (for the diagnosis and the Monte Carlo)")
-    ident = identify_flight(flight, vehicle, preflight)
     say("one diagnosis")
     results["diagnosis"] = diagnosis(vehicle, ident.params, fly("dtft1", ["unsteady", "turbulence=1"], seed=3).measured)
     n = 100 if quick else 1000

@@ -51,9 +51,10 @@ def test_world_flight_and_database_time():
 def test_replay_and_reconstruction_time(vehicle, preflight, seeded_dtft1):
     """27-s replay at 120 Hz (target <= 0.1 s) beside a bare JSBSim loop of the same steps; the
     step-1 UKF beside a plain filterpy loop of the same filter."""
-    from aerosim.world import truth_parameters
+    from aerosim.ident.postflight import identify_flight
 
-    rep = bench.replay_speed(seeded_dtft1.measured, vehicle, truth_parameters(preflight))
+    params = identify_flight(seeded_dtft1.measured, vehicle, preflight).params
+    rep = bench.replay_speed(seeded_dtft1.measured, vehicle, params)
     ukf = bench.ukf_speed(seeded_dtft1.measured, vehicle)
     print(f"\nreplay: {rep['replay_s']:.3f} s for {rep['steps']} steps (bare JSBSim x{rep['replay_over_bare']:.2f})"
           f"\nstep-1 UKF: {ukf['us_per_step']:.0f} us/step, plain filterpy {ukf['plain_filterpy_us_per_step']:.0f} "
