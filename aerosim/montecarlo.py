@@ -44,7 +44,8 @@ CHANNEL_LIST = tuple(CHANNELS)
 
 def draw_parameters(params: ParameterSet, n: int, seed: int = 0) -> tuple[list[str], np.ndarray]:
     """The free parameters' names and an (n, k) array of draws: independent normals, value +- std."""
-    names = [nm for nm in params.free_names if _std(params, nm) > 0]
+    has_std = params.std[params.free] > 0
+    names = [nm for nm, ok in zip(params.free_names, has_std) if ok]
     if not names:
         raise AerosimError(f"{params.source or 'parameter set'}: no free parameter with a 1 sigma > 0 to draw")
     for nm in names:
@@ -52,16 +53,9 @@ def draw_parameters(params: ParameterSet, n: int, seed: int = 0) -> tuple[list[s
             raise AerosimError(f"{params.source or 'parameter set'}: free parameter {nm} is a shape parameter; "
                                "the dispersion draws the gains' F0 and Fsup only")
     rng = np.random.default_rng(seed)
-    mean = np.array([params.value(nm) for nm in names])
-    std = np.array([_std(params, nm) for nm in names])
+    mean = params.values[params.free][has_std]
+    std = params.std[params.free][has_std]
     return names, mean + std * rng.standard_normal((n, len(names)))
-
-
-def _std(params: ParameterSet, name: str) -> float:
-    from .params import split_name
-
-    gi, pi = split_name(name)
-    return float(params.std[gi, pi])
 
 
 @dataclass

@@ -307,7 +307,12 @@ class Simulator:
         if ext_hist or hook is not None:
             for n in self._ext_magnitudes:
                 n.set_double_value(1.0)
-        self._apply(0, surf_hist, ext_hist)
+        # the prescribed histories as (setter, values) pairs: plain Python in the step loop
+        surf = [(self._targets[s].set_double_value, hist.tolist()) for s, hist in surf_hist.items()]
+        ext = [(self._ext_nodes[c][0].set_double_value, (hist * self._ext_nodes[c][1]).tolist())
+               for c, hist in ext_hist.items()]
+        for setter, hist in surf + ext:
+            setter(hist[0])
         if ctx is not None:
             hook(ctx)
         applied = self.set_initial_conditions(initial)
@@ -322,9 +327,6 @@ class Simulator:
         adots = [callback.alphadot_betadot] if callback is not None else None
         agl = self._agl.get_double_value
         max_rate = self.max_rate
-        surf = [(self._targets[s].set_double_value, hist.tolist()) for s, hist in surf_hist.items()]
-        ext = [(self._ext_nodes[c][0].set_double_value, (hist * self._ext_nodes[c][1]).tolist())
-               for c, hist in ext_hist.items()]
         stop = "end_time"
         k = 0
         step = callback.step if callback is not None else self.fdm.run
@@ -377,13 +379,6 @@ class Simulator:
                     raise JSBSimError(f"{what}: column {col!r} not finite at row {bad[0]}")
                 out[key] = np.interp(t_grid, t, y)
         return out
-
-    def _apply(self, k: int, surf_hist: dict, ext_hist: dict) -> None:
-        for s, hist in surf_hist.items():
-            self._targets[s].set_double_value(hist[k])
-        for c, hist in ext_hist.items():
-            n, factor = self._ext_nodes[c]
-            n.set_double_value(hist[k] * factor)
 
     def _to_flightdata(self, rec: np.ndarray) -> FlightData:
         names = [ch for ch, _, _ in self._rec_nodes]
