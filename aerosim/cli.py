@@ -56,6 +56,39 @@ def _flight_segment(args):
     return path, flight, start, end, recon
 
 
+# --------------------------------------------------------------------------- import
+def cmd_import(args) -> dict:
+    """Import a flight log (CSV or Parquet) through a channel map (TOML): canonical channels in SI.
+
+    The map names, for each canonical channel, the source column and its unit; time comes from a
+    column or a fixed rate; ``[options] rate_hz`` resamples. Every problem is reported with the file,
+    the column and the row range, and nothing is written unless the whole log passes.
+    """
+    import numpy as np
+
+    from .dataimport import JOB_CHANNELS, ChannelMap, export, import_flight
+    from .vehicle import Vehicle
+
+    cmap = ChannelMap.load(args.map)
+    need: tuple[str, ...] = ()
+    for job in args.for_job or ():
+        need += tuple(c for c in JOB_CHANNELS[job] if c not in need)
+    if args.for_job and args.aircraft is not None:
+        vehicle = Vehicle.load(args.aircraft)
+        need += tuple(f"{s.name}_rad" for s in vehicle.surfaces)
+        if vehicle.thrust is not None:
+            need += ("thrust_n",)
+    flight = import_flight(args.log, cmap, require=need)
+    name = f"flight.{args.format}"
+    export(flight, args.out / name)
+    t = flight.time_s
+    dt = np.diff(t)
+    return {"command": "import", "log": str(args.log), "map": str(args.map), "rows": int(t.size),
+            "start_s": float(t[0]), "end_s": float(t[-1]), "median_rate_hz": float(1.0 / np.median(dt)),
+            "channels": [c for c in flight.frame.columns if c != "time_s"], "checked_for": list(args.for_job or ()),
+            "outputs": [name, "summary.json"]}
+
+
 # --------------------------------------------------------------------------- model
 def cmd_model(args) -> dict:
     """Characteristic functions of a parameter set against Mach, with 1-sigma bands."""
@@ -549,6 +582,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--t-end", type=_positive, default=None, help="duration [s] (default: the inputs' span)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("import", help="import a flight log (CSV/Parquet) through a channel map", description=cmd_import.__doc__)
+    p.add_argument("log", type=Path, help="the log: .csv, or .parquet/.pq")
+    p.add_argument("--map", type=Path, required=True, help="channel map (TOML): source column and unit of each channel")
+    p.add_argument("--for", dest="for_job", action="append", choices=("replay", "identify", "check", "output-error"),
+                   help="check that the channels this job needs are present (repeatable; with --aircraft, "
+                        "also the vehicle's surfaces and thrust)")
+    p.add_argument("--aircraft", type=_aircraft_dir, default=None, help="vehicle folder, for --for")
+    p.add_argument("--format", choices=("csv", "parquet"), default="csv", help="output format (default csv)")
+    p.add_argument("--out", type=Path, required=True, help="output folder (flight.csv or flight.parquet, summary.json)")
+    p.set_defaults(func=cmd_import, command="import")
 
     ident = sub.add_parser("identify", help="preflight fit to a database; postflight update from a flight",
                            description="Identification of the structured model (the paper's Sec. IV).")

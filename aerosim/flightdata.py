@@ -52,6 +52,7 @@ CHANNELS: dict[str, tuple[str, str]] = {
     "de_rad": ("rad", "elevator pseudo-control (symmetric elevon)"),
     "da_rad": ("rad", "aileron pseudo-control (differential elevon)"),
     "dr_rad": ("rad", "rudder pseudo-control"),
+    "thrust_n": ("N", "measured thrust along the vehicle's thrust line (vehicle.toml [propulsion])"),
     "CD": ("-", "drag coefficient (wind axes, Eq. 9)"),
     "CS": ("-", "side-force coefficient (wind axes, Eq. 9: positive left)"),
     "CL": ("-", "lift coefficient (wind axes)"),
@@ -110,15 +111,16 @@ class FlightData:
         return atomic_write_text(path, self.frame.to_csv(index=False, float_format="%.12g"))
 
     @classmethod
-    def read_csv(cls, path: str | os.PathLike) -> "FlightData":
-        """Read a CSV with a ``time_s`` column; errors name the file, the column and the row."""
+    def read(cls, path: str | os.PathLike) -> "FlightData":
+        """Read canonical channels from a CSV or Parquet file (by extension) with a ``time_s`` column.
+
+        Errors name the file, the column and the row. A log in other columns or units goes
+        through :func:`aerosim.dataimport.import_flight` first.
+        """
+        from .dataimport import read_table
+
         path = Path(path)
-        if not path.is_file():
-            raise AerosimError(f"{path}: file not found")
-        try:
-            frame = pd.read_csv(path)
-        except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-            raise AerosimError(f"{path}: not a readable CSV file ({exc})") from None
+        frame = read_table(path)
         for col in frame.columns:
             if not pd.api.types.is_numeric_dtype(frame[col]):
                 bad = pd.to_numeric(frame[col], errors="coerce").isna() & frame[col].notna()
@@ -128,6 +130,8 @@ class FlightData:
         if "time_s" not in frame.columns:
             raise AerosimError(f"{path}: no 'time_s' column (columns: {', '.join(map(str, frame.columns))})")
         return cls(frame.astype(float), {"source": str(path)})
+
+    read_csv = read
 
 
 def read_initial_conditions(path: str | os.PathLike) -> dict[str, float]:

@@ -105,10 +105,23 @@ class ReplayRun:
     build_seconds: float = 0.0  # generating and validating the aircraft file
 
 
+def input_channels(vehicle: Vehicle) -> list[str]:
+    """The measured inputs a replay is driven by: the surface positions, and the thrust if powered."""
+    return [f"{s.name}_rad" for s in vehicle.surfaces] + (["thrust_n"] if vehicle.thrust is not None else [])
+
+
+def thrust_loads(part: pd.DataFrame, vehicle: Vehicle, t0: float) -> pd.DataFrame | None:
+    """The measured thrust as the simulator's external body-axis load history (None: unpowered)."""
+    if vehicle.thrust is None:
+        return None
+    loads = vehicle.thrust_loads(part["thrust_n"].to_numpy())
+    return pd.DataFrame({"time_s": part["time_s"].to_numpy() - t0, **loads})
+
+
 def check_flight(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> pd.DataFrame:
     """The part of the flight a replay uses; clear errors for missing channels and time gaps."""
     f = flight.frame
-    surf = [f"{s.name}_rad" for s in vehicle.surfaces]
+    surf = input_channels(vehicle)
     missing = [c for c in REQUIRED + tuple(surf) if c not in f.columns]
     if missing:
         raise AerosimError(f"{flight.meta.get('source', 'flight data')}: the replay needs channel(s) "
@@ -176,11 +189,12 @@ def replay_windows(start: float, end: float, window: float | None) -> list[tuple
 
 
 def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: list[tuple[float, float]],
-                reconstruction: pd.DataFrame | None = None) -> tuple[pd.DataFrame, list[dict], int]:
-    """Run ``sim`` over each window from the flight's state, driven by the measured surfaces; the
-    simulated channels at the flight's times (``part``, from :func:`check_flight`)."""
+                reconstruction: pd.DataFrame | None = None, channels=tuple(CHANNELS),
+                times: np.ndarray | None = None) -> tuple[pd.DataFrame, list[dict], int]:
+    """Run ``sim`` over each window from the flight's state, driven by the measured inputs; the
+    simulated ``channels`` at the flight's times (``part``, from :func:`check_flight`, or ``times``)."""
     surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
-    t_meas = part["time_s"].to_numpy()
+    t_meas = part["time_s"].to_numpy() if times is None else np.asarray(times, float)
     view = SensorView.of(vehicle)
     out, diverged, steps = [], [], 0
     for a, b in windows:
@@ -189,7 +203,7 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
         surfaces = surfaces[surfaces["time_s"] >= -1e-9]
         ic = initial_state(part, a, vehicle, reconstruction)
         try:
-            res = sim.run(ic, b - a, surfaces, surface_input="position")
+            res = sim.run(ic, b - a, surfaces, surface_input="position", external=thrust_loads(part, vehicle, a))
             sim_frame, stop = res.data.frame, res.stop_reason
             steps += res.steps
         except SimulationError as exc:
@@ -203,7 +217,7 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
             diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
                              "message": "ground contact"})
         tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
-        cols = view.sample(sim_frame, a, tw, CHANNELS)
+        cols = view.sample(sim_frame, a, tw, channels)
         frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
         out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])
     return pd.concat(out, ignore_index=True), diverged, steps

@@ -68,6 +68,20 @@ class Sensor:
 
 
 @dataclass(frozen=True)
+class Thrust:
+    """A propulsive force measured in flight (channel ``thrust_n``) acting along a fixed line.
+
+    Attributes
+    ----------
+    position_m : ndarray (3,) — a point of the thrust line, structural frame [m]
+    direction_body : ndarray (3,) — unit vector of the thrust in body axes (x fwd, y right, z down)
+    """
+
+    position_m: np.ndarray
+    direction_body: np.ndarray
+
+
+@dataclass(frozen=True)
 class Vehicle:
     """Everything about a vehicle except its aerodynamics.
 
@@ -86,6 +100,9 @@ class Vehicle:
     surfaces : tuple of Surface
     mixing : dict — pseudo-control ('de', 'da', 'dr') → {surface name: weight}
     sensors : tuple of Sensor
+    thrust : Thrust or None — a measured thrust input ([propulsion]); None for a glider
+    max_mach : float — the structured model is used up to this Mach number ([model] max_mach;
+        a subsonic-only vehicle sets it below 1 and its supersonic parameters stay fixed)
     source : str — the file it was read from
     """
 
@@ -104,7 +121,24 @@ class Vehicle:
     mixing: dict[str, dict[str, float]]
     sensors: tuple[Sensor, ...] = ()
     description: str = ""
+    thrust: Thrust | None = None
+    max_mach: float = 3.0
     source: str = ""
+
+    @property
+    def subsonic_only(self) -> bool:
+        return self.max_mach < 1.0
+
+    def thrust_loads(self, thrust_n) -> dict[str, np.ndarray]:
+        """Body-axis force [N] and moment about the CG [N m] of a thrust history along the thrust line."""
+        if self.thrust is None:
+            raise VehicleError(f"{self.source or self.name}: no [propulsion] table, so no thrust line")
+        T = np.asarray(thrust_n, float)
+        d = self.thrust.direction_body
+        r = self.to_body(self.thrust.position_m)
+        m = np.cross(r, d)
+        return {"fx_n": T * d[0], "fy_n": T * d[1], "fz_n": T * d[2],
+                "mx_nm": T * m[0], "my_nm": T * m[1], "mz_nm": T * m[2]}
 
     @property
     def inertia_kg_m2(self) -> np.ndarray:
@@ -198,8 +232,16 @@ class Vehicle:
             sensors.append(Sensor(sr.string("name"), sr.vector("position_m"),
                                   sr.number("rate_hz", minimum=0.0, strict=True),
                                   {k: nr.number(k, minimum=0.0) for k in noise}))
+        thrust = None
+        if "propulsion" in data:
+            pr = _Reader(data, source)
+            d = pr.vector("propulsion.direction_body")
+            if not np.linalg.norm(d) > 0:
+                raise VehicleError(f"{source}: field propulsion.direction_body must not be zero")
+            thrust = Thrust(pr.vector("propulsion.position_m"), d / np.linalg.norm(d))
+        max_mach = r.number("model.max_mach", minimum=0.0, strict=True, default=3.0)
         return cls(
-            name=name,
+            name=name, thrust=thrust, max_mach=max_mach,
             description=str(data.get("vehicle", {}).get("description", "")),
             area_m2=r.number("reference.area_m2", minimum=0.0, strict=True),
             length_m=r.number("reference.length_m", minimum=0.0, strict=True),

@@ -29,7 +29,7 @@ from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
 from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS
 from ..params import ParameterSet
-from ..replay import _EXTRA, SensorView, check_flight, initial_state
+from ..replay import _EXTRA, SensorView, check_flight, initial_state, thrust_loads
 from ..vehicle import Vehicle
 
 #: Channels the diagnosis compares, with the display factor and unit.
@@ -210,6 +210,17 @@ class ReplayOutputs:
         return pd.concat(self.frames, ignore_index=True)
 
 
+def _add_loads(a: pd.DataFrame | None, b: pd.DataFrame | None) -> pd.DataFrame | None:
+    """The sum of two external-load histories (``time_s`` + load columns), on ``b``'s times."""
+    if a is None or b is None:
+        return b if a is None else a
+    out = b.copy()
+    for c in a.columns:
+        if c != "time_s":
+            out[c] = out.get(c, 0.0) + np.interp(out["time_s"], a["time_s"], a[c])
+    return out
+
+
 class GapReplay:
     """Windowed replays of one flight with one parameter set, under augmentations."""
 
@@ -322,7 +333,8 @@ class GapReplay:
             s = s[s["time_s"] >= -1e-9]
             for prop in _CALM:  # what a hook set in the previous run must not carry over
                 self.sim.fdm[prop] = 0.0
-            ext = aug.external(a, b) if aug.external is not None else None
+            ext = _add_loads(aug.external(a, b) if aug.external is not None else None,
+                             thrust_loads(self.part, self.vehicle, a))
 
             def make_hook(a=a, ext=ext):
                 hook = aug.hook(a) if aug.hook is not None else None

@@ -124,13 +124,13 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     return state, y, sig, t
 
 
-def surface_lowpass(time_s: np.ndarray):
+def surface_lowpass(time_s: np.ndarray, cutoff_hz: float = SURFACE_CUTOFF_HZ):
     """The zero-phase low-pass (4th-order Butterworth at SURFACE_CUTOFF_HZ, forward-backward)
     applied to measured surface positions sampled at ``time_s``."""
     from scipy.signal import butter, filtfilt
 
     fs = 1.0 / float(np.median(np.diff(time_s)))
-    b, a = butter(4, min(SURFACE_CUTOFF_HZ / (0.5 * fs), 0.99))
+    b, a = butter(4, min(cutoff_hz / (0.5 * fs), 0.99))
     return lambda x: filtfilt(b, a, x)
 
 

@@ -1,0 +1,524 @@
+"""Output-error identification: free parameters that make the JSBSim replay match the flight.
+
+Beside the two-step scheme of the paper (UKF reconstruction, then regression of the coefficients;
+:mod:`aerosim.ident.postflight`) this is the method of FVSysID and SIDPAC's ``oe``: simulate the
+vehicle open loop from the measured inputs (the surfaces, and the thrust of a powered vehicle),
+and minimise the weighted output residuals
+
+    J(theta) = 1/2 sum_k v_k^T R^-1 v_k,   v_k = y_meas(t_k) - y_sim(t_k; theta)
+
+over one or several manoeuvres at once, by Gauss-Newton with a Levenberg-Marquardt trust region
+(scipy's ``least_squares``) and sensitivities dy/dtheta by finite differences through the
+simulation. R, the diagonal noise covariance, is re-estimated from the residuals between passes
+(the relaxation of Jategaonkar's book, Ch. 4). Per manoeuvre and channel an output bias is
+estimated with the parameters (eliminated in closed form: the residuals are centred), and on an
+unstable vehicle the replay restarts from the flight's state every ``window_s`` seconds. The
+initial state of every window (by default alpha, q, theta and Mach; beta, p, r, phi too when a
+lateral parameter is estimated) is corrected with the parameters, as FVSysID does per manoeuvre:
+a measured initial state carries the vanes' bias and noise into the whole window.
+
+The parameters are F0 and Fsup of the model's gains (Eq. 16 is linear in them): the simulation is
+one tabulated JSBSim aircraft with those gains written as run-time increments
+(:func:`aerosim.jsbsim.xmlwriter.dispersion_prop`), so a parameter change sets a property and
+needs no new aircraft file.
+
+Uncertainty: the conventional Cramér-Rao bounds, sqrt(diag M^-1) with M = S^T R^-1 S, and the
+bounds corrected for coloured residuals (Morelli & Klein's residual-autocorrelation method),
+M^-1 (sum_c S_c^T Rvv_c S_c) M^-1 with Rvv_c the tapered autocorrelation of channel c's residuals.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import least_squares
+
+from ..errors import AerosimError, JSBSimError
+from ..flightdata import FlightData
+from ..jsbsim.build import write_aircraft
+from ..jsbsim.simulator import Simulator
+from ..jsbsim.xmlwriter import dispersion_prop
+from ..mach import mach_function
+from ..params import ParameterSet, split_name
+from ..jsbsim.simulator import SimulationError
+from ..replay import _EXTRA, SensorView, check_flight, initial_state, input_channels, replay_windows, thrust_loads
+from .postflight import surface_lowpass
+from ..vehicle import Vehicle
+
+#: Channels fitted when the flight has them, and the floor of their noise 1 sigma.
+OE_CHANNELS: dict[str, float] = {
+    "alpha_rad": 1e-3, "beta_rad": 1e-3, "p_rad_s": 5e-4, "q_rad_s": 5e-4, "r_rad_s": 5e-4,
+    "phi_rad": 5e-4, "theta_rad": 5e-4, "tas_m_s": 0.1, "ax_m_s2": 0.01, "ay_m_s2": 0.01, "az_m_s2": 0.01}
+
+
+@dataclass(frozen=True)
+class Manoeuvre:
+    """One stretch of flight fitted: the data, its start and end [s], a label."""
+
+    flight: FlightData
+    start: float
+    end: float
+    label: str = ""
+
+
+@dataclass
+class OutputErrorResult:
+    """Estimates, both kinds of Cramér-Rao bounds, and how the fit went.
+
+    params : the input set with the estimates, their corrected bounds as std, only they free
+    names, estimate, std_conventional, std_corrected, correlation : per estimated parameter
+    start : the values the fit started from
+    residual_rms : channel -> RMS of the final output residual (bias removed)
+    tic : channel -> Theil's inequality coefficient of the final fit
+    rejected : candidate -> why the Cramér-Rao selection left it out (empty when names were given)
+    biases : (manoeuvre label, channel) -> the output bias estimated with the parameters
+    initial : per replay window, the initial-state corrections estimated with the parameters
+    iterations, replays, seconds : cost
+    cost_history : J at each R-relaxation pass
+    """
+
+    params: ParameterSet
+    names: list[str]
+    estimate: np.ndarray
+    std_conventional: np.ndarray
+    std_corrected: np.ndarray
+    correlation: np.ndarray
+    start: np.ndarray
+    residual_rms: dict[str, float]
+    tic: dict[str, float]
+    biases: dict[tuple[str, str], float]
+    initial: list[dict]
+    rejected: dict[str, str]
+    iterations: int
+    replays: int
+    seconds: float
+    cost_history: list[float] = field(default_factory=list)
+
+    def table(self, truth: ParameterSet | None = None) -> pd.DataFrame:
+        rows = {"parameter": self.names, "start": self.start, "estimate": self.estimate,
+                "std_conventional": self.std_conventional, "std_corrected": self.std_corrected}
+        if truth is not None:
+            rows["truth"] = [truth.value(n) for n in self.names]
+        return pd.DataFrame(rows)
+
+
+#: Cut-off of the zero-phase low-pass on the measured inputs [Hz] (None: raw inputs).
+INPUT_CUTOFF_HZ = 5.0
+
+#: Initial-state channels that can be estimated per window, and their finite-difference step.
+IC_STEPS = {"alpha_rad": 2e-3, "beta_rad": 2e-3, "p_rad_s": 2e-3, "q_rad_s": 2e-3, "r_rad_s": 2e-3,
+            "phi_rad": 2e-3, "theta_rad": 2e-3, "mach": 2e-3}
+#: Largest initial-state correction: many times any sensor's error, well inside the attitude's range.
+IC_BOUNDS = {"alpha_rad": 0.05, "beta_rad": 0.05, "p_rad_s": 0.1, "q_rad_s": 0.1, "r_rad_s": 0.1,
+             "phi_rad": 0.05, "theta_rad": 0.05, "mach": 0.03}
+LONGITUDINAL_IC = ("alpha_rad", "q_rad_s", "theta_rad", "mach")
+LATERAL_IC = ("beta_rad", "p_rad_s", "r_rad_s", "phi_rad")
+
+
+@dataclass
+class _Window:
+    """One replay window: where its samples sit in its segment, its inputs and measured start."""
+
+    seg: int
+    a: float
+    b: float
+    rows: slice
+    times: np.ndarray
+    surfaces: pd.DataFrame
+    loads: pd.DataFrame | None
+    ic: dict
+
+
+class _Segment:
+    """One manoeuvre prepared for the fit: its data at the fit rate and its replay windows."""
+
+    def __init__(self, i: int, m: Manoeuvre, vehicle: Vehicle, window_s: float | None, rate_hz: float, channels,
+                 lowpass: float | None):
+        self.label = m.label or f"{m.flight.meta.get('source', 'flight')} {m.start:g}-{m.end:g} s"
+        self.part = check_flight(m.flight, vehicle, m.start, m.end)
+        t = self.part["time_s"].to_numpy()
+        if lowpass:
+            filt = surface_lowpass(t, lowpass)
+            for c in input_channels(vehicle):
+                self.part[c] = filt(self.part[c].to_numpy())
+        step = max(int(round(1.0 / (rate_hz * np.median(np.diff(t))))), 1)
+        self.times = t[::step]
+        self.channels = [c for c in channels if c in self.part.columns]
+        self.measured = np.column_stack([np.interp(self.times, t, self.part[c]) for c in self.channels])
+        surf = ["time_s"] + [f"{s.name}_rad" for s in vehicle.surfaces]
+        self.windows = []
+        edges = replay_windows(m.start, m.end, window_s)
+        for k, (a, b) in enumerate(edges):
+            last = k == len(edges) - 1
+            sel = np.flatnonzero((self.times >= a - 1e-9) & ((self.times <= b + 1e-9) if last else (self.times < b - 1e-9)))
+            s = self.part[surf].copy()
+            s["time_s"] -= a
+            self.windows.append(_Window(i, a, b, slice(int(sel[0]), int(sel[-1]) + 1), self.times[sel],
+                                        s[s["time_s"] >= -1e-9], thrust_loads(self.part, vehicle, a),
+                                        initial_state(self.part, a, vehicle, None)))
+
+
+class _Model:
+    """The dispersion aircraft: y_sim(theta, initial-state corrections) window by window."""
+
+    def __init__(self, vehicle: Vehicle, params: ParameterSet, names: list[str], dt: float, channels):
+        self.vehicle, self.names = vehicle, names
+        self.theta0 = np.array([params.value(n) for n in names])
+        gains = tuple(dict.fromkeys(n.rsplit(".", 1)[0] for n in names))
+        self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-oe-")
+        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, dispersion=gains)
+        self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
+                             max_rate_rad_s=5.0)
+        self.props = [dispersion_prop(*n.rsplit(".", 1)) for n in names]
+        self.view = SensorView.of(vehicle)
+        self.replays = 0.0
+        self._theta = None
+
+    def window(self, theta: np.ndarray, w: _Window, channels, d_ic: dict) -> np.ndarray:
+        """Simulated ``channels`` (times x channels) of window ``w``; NaN-free (a replay that left the
+        envelope holds its last value, which the residuals then penalise)."""
+        if self._theta is None or not np.array_equal(theta, self._theta):
+            for prop, d in zip(self.props, theta - self.theta0):
+                self.sim.fdm[prop] = float(d)
+            self._theta = theta.copy()
+        ic = {k: v + d_ic.get(k, 0.0) for k, v in w.ic.items()}
+        try:
+            try:
+                frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads).data.frame
+            except JSBSimError as exc:
+                if isinstance(exc, SimulationError) or "after run_ic" not in str(exc):
+                    raise
+                # run_ic converges from the previous run's state: once more from this one
+                frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads).data.frame
+        except SimulationError as exc:
+            frame = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
+        self.replays += 1.0 / self._n_windows
+        if frame is None:
+            return np.zeros((w.times.size, len(channels)))
+        out = self.view.sample(frame, w.a, w.times, channels)
+        y = np.column_stack([out[c] for c in channels])
+        return pd.DataFrame(y).ffill().fillna(0.0).to_numpy()
+
+    def close(self) -> None:
+        self._tmp.cleanup()
+
+
+#: Basis functions (aerosim.catalog) that need no lateral motion to be excited.
+LONGITUDINAL_BASES = frozenset({"uu", "uw", "ww", "uq", "wq", "de", "de_alpha", "de2", "de3", "A1", "A2", "B1", "B3"})
+#: Lateral motion counts as excited when beta, p or r vary by more than this (1 sigma) [rad, rad/s].
+LATERAL_EXCITATION = {"beta_rad": np.radians(0.5), "p_rad_s": np.radians(1.0), "r_rad_s": np.radians(1.0)}
+
+
+def lateral_excited(manoeuvres: list[Manoeuvre]) -> bool:
+    """Whether any manoeuvre moves beta, p or r beyond :data:`LATERAL_EXCITATION`."""
+    for m in manoeuvres:
+        sel = (m.flight.time_s >= m.start) & (m.flight.time_s <= m.end)
+        for c, limit in LATERAL_EXCITATION.items():
+            if c in m.flight.frame.columns and np.std(m.flight[c][sel]) > limit:
+                return True
+    return False
+
+
+def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre]) -> list[str]:
+    """F0 / Fsup of the free gains that the flights' Mach range weights (H_sub, H_sup > 5 %), the
+    lateral terms only when the manoeuvres excite the lateral motion (:func:`lateral_excited`)."""
+    from ..catalog import CATALOG, GAIN_INDEX
+
+    mach = np.concatenate([m.flight["mach"][(m.flight.time_s >= m.start) & (m.flight.time_s <= m.end)]
+                           for m in manoeuvres])
+    lateral = lateral_excited(manoeuvres)
+    out = []
+    for n in params.free_names:
+        gain, which = n.rsplit(".", 1)
+        gi, pi = split_name(n)
+        if which not in ("F0", "Fsup") or params.std[gi, pi] <= 0 or params.value(n) == 0.0:
+            continue
+        if not lateral and CATALOG[GAIN_INDEX[gain]].basis not in LONGITUDINAL_BASES:
+            continue
+        theta = params.values[gi].copy()
+        theta[0], theta[6] = (1.0, 0.0) if which == "F0" else (0.0, 1.0)
+        if np.max(np.abs(mach_function(mach, theta))) > 0.05:
+            out.append(n)
+    return out
+
+
+def coloured_bounds(S_blocks: list[np.ndarray], v_blocks: list[np.ndarray], M_inv: np.ndarray) -> np.ndarray:
+    """M^-1 (sum_b S_b^T Rvv_b S_b) M^-1, each block one channel of one manoeuvre (already weighted).
+
+    Rvv_b is the Toeplitz matrix of the block's residual autocorrelation with a Bartlett taper out
+    to three times the lag where the correlation first falls inside its 2/sqrt(N) band (at most N/4);
+    the sum over all lags would cancel the part of every sensitivity the residuals are orthogonal to.
+    """
+    P = M_inv.shape[0]
+    inner = np.zeros((P, P))
+    for S, v in zip(S_blocks, v_blocks):
+        N = v.size
+        vc = v - v.mean()
+        acf = np.correlate(vc, vc, mode="full")[N - 1:] / N
+        rho = acf / max(acf[0], 1e-300)
+        below = np.flatnonzero(rho < 2.0 / np.sqrt(N))
+        k0 = int(below[0]) if below.size else N // 4
+        L = int(min(max(3 * k0, 1), N // 4))
+        inner += acf[0] * S.T @ S
+        for k in range(1, L + 1):
+            w = acf[k] * (1.0 - k / (L + 1))
+            C = S[k:].T @ S[:-k]
+            inner += w * (C + C.T)
+    return M_inv @ inner @ M_inv
+
+
+def select_parameters(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params: ParameterSet,
+                      candidates: list[str] | None = None, max_relative_bound: float = 0.2,
+                      max_correlation: float = 0.95, window_s: float | None = None, rate_hz: float = 25.0,
+                      dt: float = 1.0 / 120.0, channels=tuple(OE_CHANNELS), lowpass: float | None = INPUT_CUTOFF_HZ,
+                      biases: bool = True, weights_floor: dict[str, float] | None = None
+                      ) -> tuple[list[str], dict[str, str]]:
+    """The identifiable parameters among ``candidates`` (default :func:`default_parameters`).
+
+    The output sensitivities of every candidate at the starting values, weighted by the starting
+    residuals' RMS (so the bounds are pessimistic), are ranked by their relative size |theta| |S|;
+    a candidate joins the set when, with it, every member's relative Cramér-Rao bound stays below
+    ``max_relative_bound`` and no pair is correlated beyond ``max_correlation``. Returns the
+    selection and, for every candidate left out, the reason.
+    """
+    candidates = list(candidates) if candidates is not None else default_parameters(params, manoeuvres)
+    if not candidates:
+        return [], {}
+    segs = [_Segment(i, m, vehicle, window_s, rate_hz, channels, lowpass) for i, m in enumerate(manoeuvres)]
+    windows = [w for seg in segs for w in seg.windows]
+    model = _Model(vehicle, params, candidates, dt, segs[0].channels)
+    model._n_windows = len(windows)
+
+    def outputs(theta):
+        ys = [np.empty_like(seg.measured) for seg in segs]
+        for w in windows:
+            ys[w.seg][w.rows] = model.window(theta, w, segs[0].channels, {})
+        return ys
+
+    try:
+        base = outputs(model.theta0)
+        res = [seg.measured - y for seg, y in zip(segs, base)]
+        floor = np.array([(weights_floor or {}).get(c, 1e-9) for c in segs[0].channels])
+        wts = [np.maximum(np.sqrt(np.mean((r - r.mean(axis=0) if biases else r) ** 2, axis=0)), floor) for r in res]
+        cols = []
+        for j, n in enumerate(candidates):
+            sd = params.std[split_name(n)]
+            h = 0.05 * (sd if sd > 0 else max(abs(model.theta0[j]) * 0.1, 1e-3))
+            th = model.theta0.copy()
+            th[j] += h
+            dys = [(y1 - y0) / h for y1, y0 in zip(outputs(th), base)]
+            cols.append(np.concatenate([((d - d.mean(axis=0)) if biases else d).ravel() / np.tile(wt, d.shape[0])
+                                        for d, wt in zip(dys, wts)]))
+    finally:
+        model.close()
+    S = np.column_stack(cols)
+    size = np.linalg.norm(S, axis=0) * np.abs(model.theta0)
+    chosen: list[int] = []
+    why: dict[str, str] = {}
+    for j in np.argsort(-size):
+        trial = chosen + [int(j)]
+        Sn = S[:, trial] / np.maximum(np.linalg.norm(S[:, trial], axis=0), 1e-300)
+        try:  # not pinv: it would hide an unidentifiable direction by truncating it
+            M_inv = np.linalg.inv(Sn.T @ Sn) / np.outer(*(2 * [np.maximum(np.linalg.norm(S[:, trial], axis=0), 1e-300)]))
+        except np.linalg.LinAlgError:
+            why[candidates[j]] = "no output sensitivity independent of the parameters already chosen"
+            continue
+        sd = np.sqrt(np.maximum(np.diag(M_inv), 0.0))
+        rel = sd / np.maximum(np.abs(model.theta0[trial]), 1e-12)
+        corr = M_inv / np.outer(np.where(sd > 0, sd, 1), np.where(sd > 0, sd, 1))
+        np.fill_diagonal(corr, 0.0)
+        if np.max(rel) > max_relative_bound:
+            k = int(np.argmax(rel))
+            why[candidates[j]] = (f"relative Cramér-Rao bound {rel[-1]:.2g}" if k == len(trial) - 1 else
+                                  f"would raise {candidates[trial[k]]}'s relative bound to {rel[k]:.2g}")
+            why[candidates[j]] += f" > {max_relative_bound:g}"
+        elif np.max(np.abs(corr)) > max_correlation:
+            a, b = np.unravel_index(int(np.argmax(np.abs(corr))), corr.shape)
+            why[candidates[j]] = (f"correlation {corr[a, b]:+.3f} between {candidates[trial[a]]} and "
+                                  f"{candidates[trial[b]]} > {max_correlation:g}")
+        else:
+            chosen.append(int(j))
+    return [candidates[j] for j in sorted(chosen)], why
+
+
+def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params: ParameterSet,
+                          names: list[str] | None = None, window_s: float | None = None,
+                          rate_hz: float = 25.0, dt: float = 1.0 / 120.0, biases: bool = True,
+                          initial: tuple[str, ...] | None = None, channels=tuple(OE_CHANNELS), lowpass: float | None = INPUT_CUTOFF_HZ,
+                          passes: int = 3, max_nfev: int = 15, progress=None, reselect: bool = True) -> OutputErrorResult:
+    """Estimate ``names`` (default: :func:`select_parameters`) by output error over ``manoeuvres``.
+
+    ``initial`` lists the initial-state channels corrected per window (default: the longitudinal
+    ones, and the lateral ones too when a lateral parameter is estimated; ``()``: none).
+    ``lowpass`` [Hz] smooths the measured inputs (surfaces, thrust) with the zero-phase low-pass of the
+    two-step method before they drive the replay: their sensor noise, integrated by the dynamics,
+    would otherwise dominate the output residuals (errors in the variables). With ``reselect``
+    (and no ``names``) the selection is made again at the first estimate, with its residuals, and
+    the fit repeated from there when more parameters became identifiable.
+    """
+    from ..catalog import LATERAL
+
+    t_start = time.perf_counter()
+    if not manoeuvres:
+        raise AerosimError("output error needs at least one manoeuvre")
+    selection: dict[str, str] = {}
+    if names is None:
+        names, selection = select_parameters(manoeuvres, vehicle, params, window_s=window_s, rate_hz=rate_hz, dt=dt,
+                                             channels=channels, lowpass=lowpass, biases=biases)
+        if reselect and names:
+            # the starting residuals make the bounds pessimistic: fit, then select again at the estimate
+            first = identify_output_error(manoeuvres, vehicle, params, names, window_s, rate_hz, dt, biases, initial,
+                                          channels, lowpass, passes, max_nfev, progress, reselect=False)
+            again, why = select_parameters(manoeuvres, vehicle, first.params, window_s=window_s, rate_hz=rate_hz,
+                                           dt=dt, channels=channels, lowpass=lowpass, biases=biases,
+                                           weights_floor=first.residual_rms)
+            if set(again) <= set(names):
+                first.rejected = selection
+                first.seconds = time.perf_counter() - t_start
+                return first
+            start = first.params.copy()
+            for n in again:
+                start.set(n, free=True, std=params.std[split_name(n)])
+            res = identify_output_error(manoeuvres, vehicle, start, again, window_s, rate_hz, dt, biases, initial,
+                                        channels, lowpass, passes, max_nfev, progress, reselect=False)
+            res.start = np.array([params.value(n) for n in res.names])
+            res.rejected = why
+            res.replays += first.replays
+            res.seconds = time.perf_counter() - t_start
+            return res
+    names = list(names)
+    if not names:
+        raise AerosimError(f"{params.source or 'parameter set'}: no free F0/Fsup parameter to estimate "
+                           f"over the manoeuvres' Mach range")
+    for n in names:
+        split_name(n)
+        if n.rsplit(".", 1)[1] not in ("F0", "Fsup"):
+            raise AerosimError(f"{n}: output error estimates gains' F0 and Fsup only (shape parameters stay fixed)")
+    if initial is None:
+        lateral = any(n.split(".")[0] in LATERAL for n in names)
+        initial = LONGITUDINAL_IC + (LATERAL_IC if lateral else ())
+    bad = [c for c in initial if c not in IC_STEPS]
+    if bad:
+        raise AerosimError(f"initial-state channel(s) {', '.join(bad)} cannot be estimated; choose from {', '.join(IC_STEPS)}")
+    segs = [_Segment(i, m, vehicle, window_s, rate_hz, channels, lowpass) for i, m in enumerate(manoeuvres)]
+    chans = segs[0].channels
+    if any(s.channels != chans for s in segs):
+        raise AerosimError("the manoeuvres do not all hold the same channels: "
+                           + "; ".join(f"{s.label}: {', '.join(s.channels)}" for s in segs))
+    windows = [w for s in segs for w in s.windows]
+    model = _Model(vehicle, params, names, dt, chans)
+    model._n_windows = len(windows)
+    P, K = len(names), len(initial)
+    prior_sd = np.array([params.std[split_name(n)] for n in names])
+    scale = np.concatenate([np.where(prior_sd > 0, prior_sd, np.maximum(np.abs(model.theta0) * 0.1, 1e-3)),
+                            np.tile([IC_STEPS[c] * 5 for c in initial], len(windows))])
+    noise = np.array([max([OE_CHANNELS.get(c, 0.0)] + [s.noise.get(c, 0.0) for s in vehicle.sensors]) for c in chans])
+
+    def split(x):
+        return x[:P], [dict(zip(initial, x[P + K * i:P + K * (i + 1)])) for i in range(len(windows))]
+
+    def simulate(x, only: int | None = None, base: list | None = None) -> list[np.ndarray]:
+        """Per segment (times x channels); with ``only``, re-run that window alone over ``base``."""
+        theta, d_ic = split(x)
+        ys = [np.empty_like(s.measured) for s in segs] if base is None else [y.copy() for y in base]
+        for i, w in enumerate(windows):
+            if only is None or i == only:
+                ys[w.seg][w.rows] = model.window(theta, w, chans, d_ic[i])
+        return ys
+
+    def centre(blocks):
+        return [v - v.mean(axis=0) for v in blocks] if biases else blocks
+
+    weights = None
+
+    def weighted_of(ys):
+        return np.concatenate([(v / weights[i]).ravel() for i, v in
+                               enumerate(centre([s.measured - y for s, y in zip(segs, ys)]))])
+
+    cache = {}
+
+    def residual(x):
+        ys = simulate(x)
+        cache["x"], cache["ys"] = x.copy(), ys
+        return weighted_of(ys)
+
+    def jacobian(x):
+        base = cache["ys"] if "x" in cache and np.array_equal(cache["x"], x) else simulate(x)
+        r0 = weighted_of(base)
+        J = np.zeros((r0.size, x.size))
+        for j in range(x.size):
+            h = 0.05 * scale[j] if j < P else IC_STEPS[initial[(j - P) % K]]
+            xp = x.copy()
+            xp[j] += h
+            ys = simulate(xp) if j < P else simulate(xp, only=(j - P) // K, base=base)
+            J[:, j] = (weighted_of(ys) - r0) / h
+        return J
+
+    x = np.concatenate([model.theta0, np.zeros(K * len(windows))])
+    bound = np.concatenate([np.full(P, np.inf), np.tile([IC_BOUNDS[c] for c in initial], len(windows))])
+    history, iterations = [], 0
+    try:
+        ys = simulate(x)
+        for k in range(passes):
+            weights = [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
+                       for v in centre([s.measured - y for s, y in zip(segs, ys)])]
+            sol = least_squares(residual, x, jac=jacobian, method="trf", x_scale=scale, max_nfev=max_nfev,
+                                bounds=(-bound, bound), xtol=1e-10, ftol=1e-10)
+            iterations += int(sol.nfev)
+            x = sol.x
+            ys = simulate(x)
+            history.append(float(sol.cost) / sol.fun.size)
+            if progress is not None:
+                progress(k, history[-1], model.replays)
+            if k and abs(history[-2] - history[-1]) < 0.01 * history[-1]:
+                break
+        weights = [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
+                   for v in centre([s.measured - y for s, y in zip(segs, ys)])]
+        cache.clear()
+        v = residual(x)
+        J = jacobian(x)
+    finally:
+        model.close()
+    # bounds of the parameters with the initial states as nuisance: the parameter block of the inverse
+    M_inv_full = np.linalg.pinv(J.T @ J)
+    S_blocks, v_blocks, row = [], [], 0
+    for s in segs:
+        n, m = s.measured.shape
+        Jseg, vseg = J[row:row + n * m].reshape(n, m, -1), v[row:row + n * m].reshape(n, m)
+        for c in range(m):
+            S_blocks.append(Jseg[:, c, :])
+            v_blocks.append(vseg[:, c])
+        row += n * m
+    corr = coloured_bounds(S_blocks, v_blocks, M_inv_full)[:P, :P]
+    conv = M_inv_full[:P, :P]
+    sd_conv = np.sqrt(np.maximum(np.diag(conv), 0.0))
+    sd_corr = np.sqrt(np.maximum(np.diag(corr), 0.0))
+    d = np.where(sd_corr > 0, sd_corr, 1.0)
+    theta, d_ic = split(x)
+    out = params.copy()
+    out.name = f"output-error estimate from {params.name or 'the prior'}"
+    out.free[:] = False
+    for n, value, sd in zip(names, theta, sd_corr):
+        out.set(n, float(value), std=float(sd), free=True)
+    out.validate("output-error parameter set")
+    rms, tics, bias = {}, {}, {}
+    raw = [s.measured - y for s, y in zip(segs, ys)]
+    for s, r in zip(segs, raw):
+        for j, c in enumerate(chans):
+            bias[(s.label, c)] = float(np.mean(r[:, j])) if biases else 0.0
+    fin = centre(raw)
+    for j, c in enumerate(chans):
+        rv = np.concatenate([r[:, j] for r in fin])
+        ym = np.concatenate([s.measured[:, j] for s in segs])
+        ysim = ym - rv
+        rms[c] = float(np.sqrt(np.mean(rv ** 2)))
+        tics[c] = float(rms[c] / (np.sqrt(np.mean(ysim ** 2)) + np.sqrt(np.mean(ym ** 2))))
+    initial_out = [{"window_start_s": w.a, **{k: float(val) for k, val in d_ic[i].items()}}
+                   for i, w in enumerate(windows)]
+    return OutputErrorResult(out, names, theta.copy(), sd_conv, sd_corr, corr / np.outer(d, d), model.theta0.copy(),
+                             rms, tics, bias, initial_out, selection, iterations, int(round(model.replays)),
+                             time.perf_counter() - t_start, history)
