@@ -697,7 +697,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_world_adb, command="world adb")
     p = wsub.add_parser("fly", help="fly a synthetic DTFT1/DTFT2 flight", description=cmd_world_fly.__doc__)
     _add_aircraft(p, params=False)
-    p.add_argument("--scenario", choices=("dtft1", "dtft2", "stall"), default="dtft1",
+    p.add_argument("--scenario", choices=("dtft1", "dtft2", "stall", "multistep"), default="dtft1",
                    help="DTFT1, the DTFT2-like flight, or the quasi-steady stall manoeuvre")
     p.add_argument("--effect", action="append", metavar="NAME[=VALUE]",
                    help="include an effect (repeatable); 'aerosim world effects' lists them")

@@ -29,6 +29,7 @@ M^-1 (sum_c S_c^T Rvv_c S_c) M^-1 with Rvv_c the tapered autocorrelation of chan
 
 from __future__ import annotations
 
+import os
 import tempfile
 import time
 from dataclasses import dataclass, field
@@ -74,7 +75,8 @@ class OutputErrorResult:
     start : the values the fit started from
     residual_rms : channel -> RMS of the final output residual (bias removed)
     tic : channel -> Theil's inequality coefficient of the final fit
-    rejected : candidate -> why the Cramér-Rao selection left it out (empty when names were given)
+    identified : the estimated parameters the Cramér-Rao selection keeps
+    rejected : estimated parameter -> why the selection does not count it as identified
     biases : (manoeuvre label, channel) -> the output bias estimated with the parameters
     initial : per replay window, the initial-state corrections estimated with the parameters
     iterations, replays, seconds : cost
@@ -92,6 +94,7 @@ class OutputErrorResult:
     tic: dict[str, float]
     biases: dict[tuple[str, str], float]
     initial: list[dict]
+    identified: list[str]
     rejected: dict[str, str]
     iterations: int
     replays: int
@@ -271,126 +274,84 @@ def coloured_bounds(S_blocks: list[np.ndarray], v_blocks: list[np.ndarray], M_in
     return M_inv @ inner @ M_inv
 
 
-def select_parameters(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params: ParameterSet,
-                      candidates: list[str] | None = None, max_relative_bound: float = 0.2,
-                      max_correlation: float = 0.95, window_s: float | None = None, rate_hz: float = 25.0,
-                      dt: float = 1.0 / 120.0, channels=tuple(OE_CHANNELS), lowpass: float | None = INPUT_CUTOFF_HZ,
-                      biases: bool = True, weights_floor: dict[str, float] | None = None
-                      ) -> tuple[list[str], dict[str, str]]:
-    """The identifiable parameters among ``candidates`` (default :func:`default_parameters`).
+_POOL: dict = {}   # per worker process: its loaded model and the segments
 
-    The output sensitivities of every candidate at the starting values, weighted by the starting
-    residuals' RMS (so the bounds are pessimistic), are ranked by their relative size |theta| |S|;
-    a candidate joins the set when, with it, every member's relative Cramér-Rao bound stays below
-    ``max_relative_bound`` and no pair is correlated beyond ``max_correlation``. Returns the
-    selection and, for every candidate left out, the reason.
-    """
-    candidates = list(candidates) if candidates is not None else default_parameters(params, manoeuvres)
-    if not candidates:
-        return [], {}
-    segs = [_Segment(i, m, vehicle, window_s, rate_hz, channels, lowpass) for i, m in enumerate(manoeuvres)]
-    windows = [w for seg in segs for w in seg.windows]
-    model = _Model(vehicle, params, candidates, dt, segs[0].channels)
+
+def _pool_init(vehicle, params, names, dt, chans, segs) -> None:
+    windows = [w for s in segs for w in s.windows]
+    model = _Model(vehicle, params, names, dt, chans)
     model._n_windows = len(windows)
+    _POOL.update(model=model, segs=segs, windows=windows, chans=chans)
 
-    def outputs(theta):
-        ys = [np.empty_like(seg.measured) for seg in segs]
-        for w in windows:
-            ys[w.seg][w.rows] = model.window(theta, w, segs[0].channels, {})
-        return ys
 
-    try:
-        base = outputs(model.theta0)
-        res = [seg.measured - y for seg, y in zip(segs, base)]
-        floor = np.array([(weights_floor or {}).get(c, 1e-9) for c in segs[0].channels])
-        wts = [np.maximum(np.sqrt(np.mean((r - r.mean(axis=0) if biases else r) ** 2, axis=0)), floor) for r in res]
-        cols = []
-        for j, n in enumerate(candidates):
-            sd = params.std[split_name(n)]
-            h = 0.05 * (sd if sd > 0 else max(abs(model.theta0[j]) * 0.1, 1e-3))
-            th = model.theta0.copy()
-            th[j] += h
-            dys = [(y1 - y0) / h for y1, y0 in zip(outputs(th), base)]
-            cols.append(np.concatenate([((d - d.mean(axis=0)) if biases else d).ravel() / np.tile(wt, d.shape[0])
-                                        for d, wt in zip(dys, wts)]))
-    finally:
-        model.close()
-    S = np.column_stack(cols)
-    size = np.linalg.norm(S, axis=0) * np.abs(model.theta0)
-    chosen: list[int] = []
+def _pool_outputs(thetas: list[np.ndarray], d_ic: list[dict]) -> list[list[np.ndarray]]:
+    """Full replays (every window) for each parameter vector, with the given initial states."""
+    model, segs, windows, chans = _POOL["model"], _POOL["segs"], _POOL["windows"], _POOL["chans"]
+    out = []
+    for theta in thetas:
+        ys = [np.empty_like(s.measured) for s in segs]
+        for i, w in enumerate(windows):
+            ys[w.seg][w.rows] = model.window(theta, w, chans, d_ic[i])
+        out.append(ys)
+    return out
+
+
+def classify(names: list[str], theta: np.ndarray, sd: np.ndarray, correlation: np.ndarray,
+             max_relative_bound: float, max_correlation: float) -> tuple[list[str], dict[str, str]]:
+    """The identified parameters of a joint estimate, and why the others are not.
+
+    Repeatedly drops the parameter with the largest relative bound above ``max_relative_bound``,
+    then, of the most correlated pair beyond ``max_correlation``, the one with the larger relative
+    bound, until neither happens among those left.
+    """
+    rel = sd / np.maximum(np.abs(theta), 1e-300)
+    keep = list(range(len(names)))
     why: dict[str, str] = {}
-    for j in np.argsort(-size):
-        trial = chosen + [int(j)]
-        Sn = S[:, trial] / np.maximum(np.linalg.norm(S[:, trial], axis=0), 1e-300)
-        try:  # not pinv: it would hide an unidentifiable direction by truncating it
-            M_inv = np.linalg.inv(Sn.T @ Sn) / np.outer(*(2 * [np.maximum(np.linalg.norm(S[:, trial], axis=0), 1e-300)]))
-        except np.linalg.LinAlgError:
-            why[candidates[j]] = "no output sensitivity independent of the parameters already chosen"
+    while keep:
+        worst = max(keep, key=lambda i: rel[i])
+        if rel[worst] > max_relative_bound:
+            why[names[worst]] = f"relative Cramér-Rao bound {rel[worst]:.2g} > {max_relative_bound:g}"
+            keep.remove(worst)
             continue
-        sd = np.sqrt(np.maximum(np.diag(M_inv), 0.0))
-        rel = sd / np.maximum(np.abs(model.theta0[trial]), 1e-12)
-        corr = M_inv / np.outer(np.where(sd > 0, sd, 1), np.where(sd > 0, sd, 1))
-        np.fill_diagonal(corr, 0.0)
-        if np.max(rel) > max_relative_bound:
-            k = int(np.argmax(rel))
-            why[candidates[j]] = (f"relative Cramér-Rao bound {rel[-1]:.2g}" if k == len(trial) - 1 else
-                                  f"would raise {candidates[trial[k]]}'s relative bound to {rel[k]:.2g}")
-            why[candidates[j]] += f" > {max_relative_bound:g}"
-        elif np.max(np.abs(corr)) > max_correlation:
-            a, b = np.unravel_index(int(np.argmax(np.abs(corr))), corr.shape)
-            why[candidates[j]] = (f"correlation {corr[a, b]:+.3f} between {candidates[trial[a]]} and "
-                                  f"{candidates[trial[b]]} > {max_correlation:g}")
-        else:
-            chosen.append(int(j))
-    return [candidates[j] for j in sorted(chosen)], why
+        sub = np.abs(correlation[np.ix_(keep, keep)])
+        np.fill_diagonal(sub, 0.0)
+        if sub.size and sub.max() > max_correlation:
+            a, b = np.unravel_index(int(np.argmax(sub)), sub.shape)
+            i, j = (keep[a], keep[b]) if rel[keep[a]] >= rel[keep[b]] else (keep[b], keep[a])
+            why[names[i]] = f"correlation {correlation[i, j]:+.3f} with {names[j]} beyond {max_correlation:g}"
+            keep.remove(i)
+            continue
+        break
+    return [names[i] for i in keep], why
 
 
 def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params: ParameterSet,
                           names: list[str] | None = None, window_s: float | None = None,
                           rate_hz: float = 25.0, dt: float = 1.0 / 120.0, biases: bool = True,
                           initial: tuple[str, ...] | None = None, channels=tuple(OE_CHANNELS), lowpass: float | None = INPUT_CUTOFF_HZ,
-                          passes: int = 3, max_nfev: int = 15, progress=None, reselect: bool = True) -> OutputErrorResult:
+                          passes: int = 3, max_nfev: int = 15, max_relative_bound: float = 0.2, max_correlation: float = 0.95,
+                          workers: int | None = None, progress=None) -> OutputErrorResult:
     """Estimate ``names`` (default: :func:`select_parameters`) by output error over ``manoeuvres``.
 
     ``initial`` lists the initial-state channels corrected per window (default: the longitudinal
     ones, and the lateral ones too when a lateral parameter is estimated; ``()``: none).
     ``lowpass`` [Hz] smooths the measured inputs (surfaces, thrust) with the zero-phase low-pass of the
     two-step method before they drive the replay: their sensor noise, integrated by the dynamics,
-    would otherwise dominate the output residuals (errors in the variables). With ``reselect``
-    (and no ``names``) the selection is made again at the first estimate, with its residuals, and
-    the fit repeated from there when more parameters became identifiable.
+    would otherwise dominate the output residuals (errors in the variables).
+
+    All ``names`` are estimated together, so that none held at a wrong prior value biases the
+    others; then the Cramér-Rao selection (the paper's Eq. 33-34 criterion) keeps as identified
+    those whose corrected bound is below ``max_relative_bound`` of their value and that no other is
+    correlated with beyond ``max_correlation`` (the weaker of a correlated pair goes first). The
+    returned set frees the identified ones with their corrected bound as std; the others keep
+    their joint-fit value, not free, with their prior std, as the two-step method's default does.
     """
     from ..catalog import LATERAL
 
     t_start = time.perf_counter()
     if not manoeuvres:
         raise AerosimError("output error needs at least one manoeuvre")
-    selection: dict[str, str] = {}
-    if names is None:
-        names, selection = select_parameters(manoeuvres, vehicle, params, window_s=window_s, rate_hz=rate_hz, dt=dt,
-                                             channels=channels, lowpass=lowpass, biases=biases)
-        if reselect and names:
-            # the starting residuals make the bounds pessimistic: fit, then select again at the estimate
-            first = identify_output_error(manoeuvres, vehicle, params, names, window_s, rate_hz, dt, biases, initial,
-                                          channels, lowpass, passes, max_nfev, progress, reselect=False)
-            again, why = select_parameters(manoeuvres, vehicle, first.params, window_s=window_s, rate_hz=rate_hz,
-                                           dt=dt, channels=channels, lowpass=lowpass, biases=biases,
-                                           weights_floor=first.residual_rms)
-            if set(again) <= set(names):
-                first.rejected = selection
-                first.seconds = time.perf_counter() - t_start
-                return first
-            start = first.params.copy()
-            for n in again:
-                start.set(n, free=True, std=params.std[split_name(n)])
-            res = identify_output_error(manoeuvres, vehicle, start, again, window_s, rate_hz, dt, biases, initial,
-                                        channels, lowpass, passes, max_nfev, progress, reselect=False)
-            res.start = np.array([params.value(n) for n in res.names])
-            res.rejected = why
-            res.replays += first.replays
-            res.seconds = time.perf_counter() - t_start
-            return res
-    names = list(names)
+    names = list(names) if names is not None else default_parameters(params, manoeuvres)
     if not names:
         raise AerosimError(f"{params.source or 'parameter set'}: no free F0/Fsup parameter to estimate "
                            f"over the manoeuvres' Mach range")
@@ -410,6 +371,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         raise AerosimError("the manoeuvres do not all hold the same channels: "
                            + "; ".join(f"{s.label}: {', '.join(s.channels)}" for s in segs))
     windows = [w for s in segs for w in s.windows]
+    workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
     model = _Model(vehicle, params, names, dt, chans)
     model._n_windows = len(windows)
     P, K = len(names), len(initial)
@@ -450,14 +412,33 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         base = cache["ys"] if "x" in cache and np.array_equal(cache["x"], x) else simulate(x)
         r0 = weighted_of(base)
         J = np.zeros((r0.size, x.size))
-        for j in range(x.size):
-            h = 0.05 * scale[j] if j < P else IC_STEPS[initial[(j - P) % K]]
+        steps = [0.05 * scale[j] if j < P else IC_STEPS[initial[(j - P) % K]] for j in range(x.size)]
+        # balance: this process takes the initial-state columns (K full replays' worth) and enough
+        # parameter columns to match each of the other workers' share
+        own = P if pool is None else min(P, max(int(round((P + K) / workers)) - K, 0))
+        pending, remote = [], list(range(own, P))
+        if remote:
+            theta, d_ic = split(x)
+            chunks = [remote[i::workers - 1] for i in range(workers - 1)]
+            pending = [(c, pool.submit(_pool_outputs, [theta + steps[j] * np.eye(P)[j] for j in c], d_ic))
+                       for c in chunks if c]
+        for j in list(range(own)) + list(range(P, x.size)):
             xp = x.copy()
-            xp[j] += h
+            xp[j] += steps[j]
             ys = simulate(xp) if j < P else simulate(xp, only=(j - P) // K, base=base)
-            J[:, j] = (weighted_of(ys) - r0) / h
+            J[:, j] = (weighted_of(ys) - r0) / steps[j]
+        for cols, fut in pending:
+            for j, ys in zip(cols, fut.result()):
+                J[:, j] = (weighted_of(ys) - r0) / steps[j]
+        model.replays += len(remote)
         return J
 
+    pool = None
+    if workers > 1 and P > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        pool = ProcessPoolExecutor(max_workers=workers - 1, initializer=_pool_init,
+                                   initargs=(vehicle, params, names, dt, chans, segs))
     x = np.concatenate([model.theta0, np.zeros(K * len(windows))])
     bound = np.concatenate([np.full(P, np.inf), np.tile([IC_BOUNDS[c] for c in initial], len(windows))])
     history, iterations = [], 0
@@ -474,7 +455,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
             history.append(float(sol.cost) / sol.fun.size)
             if progress is not None:
                 progress(k, history[-1], model.replays)
-            if k and abs(history[-2] - history[-1]) < 0.01 * history[-1]:
+            if k and abs(history[-2] - history[-1]) < 0.02 * history[-1]:
                 break
         weights = [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
                    for v in centre([s.measured - y for s, y in zip(segs, ys)])]
@@ -483,6 +464,8 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         J = jacobian(x)
     finally:
         model.close()
+        if pool is not None:
+            pool.shutdown()
     # bounds of the parameters with the initial states as nuisance: the parameter block of the inverse
     M_inv_full = np.linalg.pinv(J.T @ J)
     S_blocks, v_blocks, row = [], [], 0
@@ -499,11 +482,16 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     sd_corr = np.sqrt(np.maximum(np.diag(corr), 0.0))
     d = np.where(sd_corr > 0, sd_corr, 1.0)
     theta, d_ic = split(x)
+    correlation = corr / np.outer(d, d)
+    identified, rejected = classify(names, theta, sd_corr, correlation, max_relative_bound, max_correlation)
     out = params.copy()
     out.name = f"output-error estimate from {params.name or 'the prior'}"
     out.free[:] = False
     for n, value, sd in zip(names, theta, sd_corr):
-        out.set(n, float(value), std=float(sd), free=True)
+        if n in identified:
+            out.set(n, float(value), std=float(sd), free=True)
+        else:
+            out.set(n, float(value))
     out.validate("output-error parameter set")
     rms, tics, bias = {}, {}, {}
     raw = [s.measured - y for s, y in zip(segs, ys)]
@@ -519,6 +507,6 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         tics[c] = float(rms[c] / (np.sqrt(np.mean(ysim ** 2)) + np.sqrt(np.mean(ym ** 2))))
     initial_out = [{"window_start_s": w.a, **{k: float(val) for k, val in d_ic[i].items()}}
                    for i, w in enumerate(windows)]
-    return OutputErrorResult(out, names, theta.copy(), sd_conv, sd_corr, corr / np.outer(d, d), model.theta0.copy(),
-                             rms, tics, bias, initial_out, selection, iterations, int(round(model.replays)),
+    return OutputErrorResult(out, names, theta.copy(), sd_conv, sd_corr, correlation, model.theta0.copy(),
+                             rms, tics, bias, initial_out, identified, rejected, iterations, int(round(model.replays)),
                              time.perf_counter() - t_start, history)

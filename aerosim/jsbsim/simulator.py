@@ -246,7 +246,10 @@ class Simulator:
             if k in _IC_CHECK:
                 prop, factor, tol = _IC_CHECK[k]
                 got = self.fdm[prop] * factor
-                if abs(got - v) > tol * max(1.0, abs(v)):
+                diff = got - v
+                if k in ("phi_rad", "psi_rad"):   # JSBSim reports headings in [0, 2 pi)
+                    diff = (diff + math.pi) % (2 * math.pi) - math.pi
+                if abs(diff) > tol * max(1.0, abs(v)):
                     raise JSBSimError(f"initial conditions: {k} = {v:.9g} requested, JSBSim has "
                                       f"{got:.9g} after run_ic")
         return ic

@@ -86,6 +86,7 @@ class Commands:
     phi_rad: float = 0.0
     beta_rad: float = 0.0
     engaged: bool = True       # False: surfaces to neutral, loops open (safety mode)
+    direct: tuple[float, float, float] | None = None   # open loop: these (de, da, dr) [rad]
 
 
 class FlightControl:
@@ -100,6 +101,9 @@ class FlightControl:
 
     def update(self, dt: float, cmd: Commands, mach: float, qbar_pa: float, alpha: float, beta: float,
                p: float, q: float, r: float, phi: float, nz: float, theta: float = 0.0) -> tuple[float, float, float]:
+        if cmd.direct is not None:
+            self.integral = 0.0
+            return cmd.direct
         if not cmd.engaged:
             self.integral = 0.0
             return 0.0, 0.0, 0.0

@@ -39,7 +39,7 @@ from .missions import MISSIONS, mission_for
 from .sensors import SensorSuite
 from .truth import truth_parameters
 
-SCENARIOS = tuple(MISSIONS)
+SCENARIOS = tuple(MISSIONS) + ("multistep",)
 FTB1 = Path(__file__).resolve().parents[2] / "aircraft" / "ftb1"
 G0 = 9.80665
 
@@ -103,15 +103,15 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         rate_hz: float = 100.0, fcs_hz: float = 100.0, duration_s: float | None = None,
         noise: bool = True) -> Flight:
     """Fly ``scenario`` with ``effects`` (specs such as ``"wake_lag=4"``); sensors seeded by ``seed``."""
-    if scenario not in MISSIONS:
-        raise AerosimError(f"unknown scenario {scenario!r}; scenarios are {', '.join(MISSIONS)}")
+    if scenario not in SCENARIOS:
+        raise AerosimError(f"unknown scenario {scenario!r}; scenarios are {', '.join(SCENARIOS)}")
     aircraft_dir = Path(aircraft_dir)
     vehicle = Vehicle.load(aircraft_dir)
     params_path = aircraft_dir / "params" / "preflight.json"
     preflight = ParameterSet.load(params_path)
-    truth = truth_parameters(preflight)
+    truth = truth_parameters(preflight, vehicle.name)
     fx = EffectSet.from_specs(effects)
-    mission = mission_for(scenario, fx)
+    mission = mission_for(scenario, fx, vehicle, StructuredAeroModel(preflight))
     true_vehicle = truth_vehicle(vehicle, fx)
     trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)
     duration = float(duration_s if duration_s is not None else mission.duration_s)
@@ -125,6 +125,8 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed)
         result = sim.run(mission.initial, duration, surface_input="position", hook=loop)
     clean = result.data.frame
+    if mission.thrust_n is not None:
+        clean["thrust_n"] = [mission.thrust_n(t) for t in clean["time_s"]]
     if loop.linkage is not None:  # the sensors measure the rams; the flow saw the lagged deflections
         rams = np.array([loop.ram[k] for k in range(len(clean))])
         for i, name in enumerate(loop.names):
@@ -178,7 +180,7 @@ class _Loop:
 
     def __init__(self, sim: Simulator, mission, vehicle: Vehicle, trim: TrimTable, fx: EffectSet,
                  dt: float, fcs_hz: float, seed: int):
-        self.mission, self.dt = mission, dt
+        self.mission, self.dt, self.vehicle = mission, dt, vehicle
         self.fcs = FlightControl(trim)
         self.every = max(1, int(round(1.0 / (fcs_hz * dt))))
         names = [s.name for s in vehicle.surfaces]
@@ -259,6 +261,9 @@ class _Loop:
             x = (t - g["start_s"]) / g["length_s"]
             w = 0.5 * g["amplitude_m_s"] * (1.0 - math.cos(2.0 * math.pi * x)) if 0.0 <= x <= 1.0 else 0.0
             ctx.set("atmosphere/gust-down-fps", w / FT)
+        loads = {}
+        if self.mission.thrust_n is not None:
+            loads = {k: float(v) for k, v in self.vehicle.thrust_loads(self.mission.thrust_n(t)).items()}
         if (pc := self.fx.get("parachute")) is not None:
             t0, d, r = pc["start_s"], pc["duration_s"], pc["ramp_s"]
             if t < t0 or t > t0 + d + 2 * r:
@@ -269,7 +274,9 @@ class _Loop:
                 f = 1.0
             else:
                 f = (t0 + 2 * r + d - t) / r
-            ctx.external(fx_n=-pc["force_n"] * f)
+            loads["fx_n"] = loads.get("fx_n", 0.0) - pc["force_n"] * f
+        if loads:
+            ctx.external(**loads)
 
 
 

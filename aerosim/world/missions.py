@@ -11,6 +11,11 @@ alpha sweep, two turns with sideslip, a final pull-up slowing to low Mach. A sec
 identification never sees, for validation. With the ``flow_separation`` effect on, its alpha sweep
 reaches 13.5 deg instead of 11.5 deg, past the separation break point (:func:`mission_for`).
 
+Multistep (a powered aircraft's classic identification manoeuvre, :func:`multistep_mission`): trimmed
+level flight at 55 m/s and 1500 m, then open loop (no FCS, as a pilot flies it): an elevator
+3-2-1-1, an aileron doublet, a rudder doublet, a thrust step and an elevator doublet, 60 s in all.
+It needs a vehicle with a thrust line; the trim comes from the vehicle's preflight model.
+
 Stall (quasi-steady): release at 20 km, a dive to gain speed, then alpha ramped slowly (0.45 deg/s)
 from 5 deg to 16 deg, held, and ramped back down to 5 deg, wings level: the manoeuvre that shows
 stall hysteresis, C_L and C_m against alpha differing while alpha rises and while it falls.
@@ -21,6 +26,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from typing import Callable
+
+from ..errors import AerosimError
 
 
 from .fcs import Commands
@@ -47,6 +54,7 @@ class Mission:
     duration_s: float
     commands: Callable[[float], Commands]
     events: dict[str, float]
+    thrust_n: Callable[[float], float] | None = None   # a powered vehicle's thrust history [N]
 
 
 def _dtft1(t: float) -> Commands:
@@ -87,8 +95,49 @@ def _stall(t: float) -> Commands:
     return Commands(alpha)
 
 
-def mission_for(scenario: str, effects) -> Mission:
-    """The mission of ``scenario`` for a truth with ``effects`` (DTFT2's sweep deepens with flow separation)."""
+def _pulse(t: float, t0: float, steps: tuple[tuple[float, float], ...]) -> float:
+    """A multistep input from ``t0``: (duration [s], level) pieces, 0 outside."""
+    for length, level in steps:
+        if t0 <= t < t0 + length:
+            return level
+        t0 += length
+    return 0.0
+
+
+def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0) -> Mission:
+    """The open-loop multistep manoeuvre about level-flight trim (see the module docstring)."""
+    from ..trim import trim_level_flight
+
+    if vehicle.thrust is None:
+        raise AerosimError(f"{vehicle.source or vehicle.name}: the multistep scenario flies a powered "
+                           "vehicle (vehicle.toml [propulsion]); choose dtft1, dtft2 or stall")
+    alpha, de0, thrust = trim_level_flight(model, vehicle, tas_m_s, h_m)
+    e, a, r = D(2.0), D(5.0), D(4.0)
+    u = 0.45                                                       # 3-2-1-1 time unit [s]
+
+    def commands(t: float) -> Commands:
+        de = de0 + _pulse(t, 4.0, ((3 * u, e), (2 * u, -e), (u, e), (u, -e)))
+        de += _pulse(t, 48.0, ((1.0, -e), (1.0, e)))
+        da = _pulse(t, 14.0, ((1.5, a), (1.5, -a)))
+        dr = _pulse(t, 26.0, ((1.5, r), (1.5, -r)))
+        return Commands(alpha, direct=(de, da, dr))
+
+    def thrust_n(t: float) -> float:
+        return thrust * (1.0 + _pulse(t, 36.0, ((6.0, 0.25),)))
+
+    initial = {"h_m": h_m, "tas_m_s": tas_m_s, "alpha_rad": alpha, "beta_rad": 0.0, "phi_rad": 0.0,
+               "theta_rad": alpha, "psi_rad": 0.0, "p_rad_s": 0.0, "q_rad_s": 0.0, "r_rad_s": 0.0}
+    return Mission("multistep", f"multistep about level trim at {tas_m_s:g} m/s, {h_m:g} m: elevator 3-2-1-1, "
+                   "aileron and rudder doublets, thrust step +25 %, elevator doublet", initial, 60.0, commands,
+                   {"elevator_3211_s": 4.0, "aileron_doublet_s": 14.0, "rudder_doublet_s": 26.0,
+                    "thrust_step_s": 36.0, "elevator_doublet_s": 48.0}, thrust_n)
+
+
+def mission_for(scenario: str, effects, vehicle=None, model=None) -> Mission:
+    """The mission of ``scenario`` for a truth with ``effects`` (DTFT2's sweep deepens with flow separation);
+    ``multistep`` is built for ``vehicle`` about the trim of its preflight ``model``."""
+    if scenario == "multistep":
+        return multistep_mission(vehicle, model)
     m = MISSIONS[scenario]
     if scenario == "dtft2" and "flow_separation" in effects:
         return Mission(m.name, m.description + "; alpha sweep to 13.5 deg", m.initial, m.duration_s, _dtft2_deep,

@@ -32,7 +32,7 @@ from .effects import EffectSet
 GAMMA = 1.4
 
 #: 1-sigma noise where vehicle.toml gives none: (sensor, channel) -> sigma in the channel's unit.
-_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("gps", "vn_m_s"): 0.1,
+_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("engine", "thrust_n"): 20.0, ("gps", "vn_m_s"): 0.1,
                    ("gps", "ve_m_s"): 0.1, ("gps", "vd_m_s"): 0.15}
 #: Quantisation steps (resolution of the recorder) and 1-sigma of the constant turn-on biases.
 _QUANTUM = {"rate": math.radians(0.005), "accel": 0.002, "vane": math.radians(0.02),
@@ -106,7 +106,7 @@ class SensorSuite:
         t_end = t_clean[-1]
         t = np.round(np.arange(0.0, t_end + 1e-9, 1.0 / self.rate_hz), 9)
         rng = {name: np.random.default_rng([self.seed, i]) for i, name in
-               enumerate(("gyro", "accel", "attitude", "vane", "pressure", "gps", "surface", "bias"))}
+               enumerate(("gyro", "accel", "attitude", "vane", "pressure", "gps", "surface", "bias", "thrust"))}
         v = self.vehicle
 
         def sample(col: str, rate: float, delay: float = 0.0) -> np.ndarray:
@@ -175,5 +175,9 @@ class SensorSuite:
                 else "surface_rad"
             out[f"{s.name}_rad"] = noisy(sample(f"{s.name}_rad", self.rate_hz), "surfaces", ch,
                                          "surface", _QUANTUM["surface"])
+        if "thrust_n" in clean.columns:   # a powered vehicle's thrust measurement (load cell, engine model)
+            eng = self.sensors.get("engine")
+            out["thrust_n"] = noisy(sample("thrust_n", eng.rate_hz if eng is not None else self.rate_hz),
+                                    "engine", "thrust_n", "thrust")
         frame = pd.DataFrame(out)
         return FlightData(frame, {"source": "synthetic sensors"})

@@ -9,7 +9,7 @@ preflight set automatically when that is refitted to the database.
 from __future__ import annotations
 
 from ..catalog import table1_gain
-from ..params import ParameterSet
+from ..params import ParameterSet, split_name
 
 #: Table 1: symbol -> (preflight, postflight, postflight 1 sigma), ../shared/notes/ftb1.md.
 TABLE1: dict[str, tuple[float, float, float]] = {
@@ -33,13 +33,36 @@ def table1_ratios() -> dict[str, float]:
     return out
 
 
-def truth_parameters(preflight: ParameterSet) -> ParameterSet:
-    """The truth: ``preflight`` with every Table 1 parameter scaled by postflight/preflight."""
+def truth_parameters(preflight: ParameterSet, vehicle: str = "ftb1") -> ParameterSet:
+    """The truth: ``preflight`` with every Table 1 parameter scaled by postflight/preflight.
+
+    For a vehicle other than FTB1 (no published postflight table) the truth is drawn once from the
+    preflight uncertainty instead: every free parameter moved by a normal draw of its 1 sigma,
+    from a generator seeded by the vehicle's name, so the same vehicle always has the same truth.
+    """
+    if vehicle != "ftb1":
+        return _drawn_truth(preflight, vehicle)
     truth = preflight.copy()
     truth.name = "truth (preflight x Table 1 postflight/preflight)"
     truth.description = ("Synthetic-world truth: " + (preflight.name or "preflight")
                          + " with the Table 1 parameters scaled by postflight/preflight.")
     for name, ratio in table1_ratios().items():
         truth.set(name, truth.value(name) * ratio)
+    truth.validate("truth parameter set")
+    return truth
+
+
+def _drawn_truth(preflight: ParameterSet, vehicle: str) -> ParameterSet:
+    import hashlib
+
+    import numpy as np
+
+    seed = int.from_bytes(hashlib.sha256(vehicle.encode()).digest()[:8], "little")
+    rng = np.random.default_rng(seed)
+    truth = preflight.copy()
+    truth.name = f"truth of {vehicle} (preflight + one draw of its 1 sigma)"
+    truth.description = "Synthetic-world truth: each free parameter of the preflight set moved by N(0, std)."
+    for name in preflight.free_names:
+        truth.set(name, preflight.value(name) + preflight.std[split_name(name)] * float(rng.standard_normal()))
     truth.validate("truth parameter set")
     return truth
