@@ -48,7 +48,7 @@ def _flight_segment(args):
     from .flightdata import FlightData
 
     path = Path(args.flight)
-    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+    flight = FlightData.read(_flight_file(path))
     t = flight.time_s
     start = args.start if args.start is not None else float(t[0])
     end = args.end if args.end is not None else float(t[-1])
@@ -266,11 +266,47 @@ def cmd_identify_preflight(args) -> dict:
             "outputs": ["params.json", "fit_report.csv", "fit_report.md", "database_fit.png", "summary.json"]}
 
 
+def _flight_file(path: Path) -> Path:
+    """A flight folder's flight.csv (or flight.parquet), or the file itself."""
+    if path.is_dir():
+        for name in ("flight.csv", "flight.parquet"):
+            if (path / name).is_file():
+                return path / name
+        return path / "flight.csv"
+    return path
+
+
+def _segments(args, flights) -> list:
+    """The manoeuvres of ``--segment START:END`` (repeatable) over the flights given."""
+    from .ident.output_error import Manoeuvre
+
+    segs = []
+    for text in args.segment or []:
+        try:
+            a, b = (float(x) for x in text.split(":"))
+        except ValueError:
+            raise AerosimError(f"--segment {text!r}: expected START:END in seconds, e.g. 2.5:60") from None
+        segs.append((a, b))
+    if not segs:
+        return [Manoeuvre(f, float(f.time_s[0]), float(f.time_s[-1]), p.stem if p.is_file() else p.name)
+                for p, f in flights]
+    if len(flights) == 1:
+        (p, f), = flights
+        return [Manoeuvre(f, a, b, f"{p.name} {a:g}-{b:g} s") for a, b in segs]
+    if len(segs) != len(flights):
+        raise AerosimError(f"{len(flights)} flights and {len(segs)} --segment: give one segment per flight, "
+                           "or several segments of one flight")
+    return [Manoeuvre(f, a, b, f"{p.name} {a:g}-{b:g} s") for (p, f), (a, b) in zip(flights, segs)]
+
+
 def cmd_identify_flight(args) -> dict:
-    """Two-step postflight identification: UKF reconstruction, Cramér-Rao selection, update."""
+    """Postflight identification from flight data: the paper's two-step method (UKF reconstruction,
+    Cramér-Rao selection, update) or output error (replay residuals, Gauss-Newton / LM)."""
+    import numpy as np
+
     from .fileio import atomic_write_text
     from .flightdata import FlightData
-    from .ident.postflight import identify_flight
+    from .ident.postflight import DEFAULT_WINDOWS, identify_flight
     from .params import ParameterSet
     from .report import plot_reconstruction, save_figure
     from .vehicle import Vehicle
@@ -278,9 +314,26 @@ def cmd_identify_flight(args) -> dict:
     aircraft, params_path = _resolve(args)
     vehicle = Vehicle.load(aircraft)
     prior = ParameterSet.load(params_path)
-    path = Path(args.flight)
-    flight = FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
-    res = identify_flight(flight, vehicle, prior, max_relative_bound=args.max_relative_bound,
+    flights = [(Path(p), FlightData.read(_flight_file(Path(p)))) for p in args.flight]
+    if args.method == "output-error":
+        return _identify_output_error(args, vehicle, prior, params_path, flights)
+    if len(flights) > 1:
+        raise AerosimError("the two-step method identifies from one flight; give one, or use --method output-error")
+    path, flight = flights[0]
+    t, mach = flight.time_s, flight["mach"]
+
+    def which(a, b):   # the half of Eq. 16 a stretch of flight informs
+        return "Fsup" if np.mean(mach[(t >= a) & (t <= b)]) > 1.0 and not vehicle.subsonic_only else "F0"
+
+    if args.segment:
+        windows = {f"segment {i + 1}": (m.start, m.end, which(m.start, m.end))
+                   for i, m in enumerate(_segments(args, flights))}
+    elif (not vehicle.subsonic_only and t[0] <= 17.0 and t[-1] >= 44.0
+          and np.mean(mach[(t >= 38.0) & (t <= 44.0)]) > 1.0):
+        windows = DEFAULT_WINDOWS   # the paper's DTFT1 windows: subsonic 17-36 s, supersonic 38-44 s
+    else:
+        windows = {"flight": (float(t[0]), float(t[-1]), which(t[0], t[-1]))}
+    res = identify_flight(flight, vehicle, prior, windows=windows, max_relative_bound=args.max_relative_bound,
                           max_correlation=args.max_correlation, carry_joint=not args.hold_unidentified)
     out = args.out
     res.params.save(out / "params.json")
@@ -304,6 +357,49 @@ def cmd_identify_flight(args) -> dict:
                       for r in table.to_dict("records")],
             "outputs": ["params.json", "table.csv", "table.md", "rejected.csv", "reconstruction.csv",
                         "coefficients.png", "summary.json"]}
+
+
+def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
+    import numpy as np
+    import pandas as pd
+
+    from .fileio import atomic_write_text
+    from .ident.output_error import identify_output_error
+    from .report import plot_output_error, save_figure
+
+    manoeuvres = _segments(args, flights)
+    names = [n.strip() for n in args.estimate.split(",")] if args.estimate else None
+    t0 = time.perf_counter()
+
+    def progress(k, cost, replays):
+        print(f"  pass {k + 1}: cost {cost:.4g} per residual, {replays} replays, {time.perf_counter() - t0:.1f} s",
+              file=sys.stderr, flush=True)
+
+    res = identify_output_error(manoeuvres, vehicle, prior, names=names, window_s=args.window,
+                                max_relative_bound=args.max_relative_bound, max_correlation=args.max_correlation,
+                                workers=args.workers, progress=progress)
+    out = args.out
+    res.params.save(out / "params.json")
+    table = res.table()
+    table["identified"] = [n in res.identified for n in res.names]
+    table["note"] = [res.rejected.get(n, "") for n in res.names]
+    atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
+    md = ["| parameter | start | estimate | σ conventional | σ corrected | identified |",
+          "|---|---:|---:|---:|---:|---|"]
+    md += [f"| {r.parameter} | {r.start:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} | "
+           f"{'yes' if r.identified else 'no: ' + r.note} |" for r in table.itertuples()]
+    atomic_write_text(out / "table.md", "\n".join(md) + "\n")
+    atomic_write_text(out / "correlation.csv", pd.DataFrame(res.correlation, index=res.names,
+                                                           columns=res.names).to_csv(float_format="%.4f"))
+    save_figure(plot_output_error(res), out / "output_error.png")
+    return {"command": "identify flight", "method": "output-error", "prior": str(params_path),
+            "manoeuvres": [{"label": m.label, "start_s": m.start, "end_s": m.end} for m in manoeuvres],
+            "estimated": len(res.names), "identified": len(res.identified), "replays": res.replays,
+            "iterations": res.iterations, "fit_seconds": round(res.seconds, 2),
+            "cost_per_residual": res.cost_history, "tic": res.tic, "residual_rms": res.residual_rms,
+            "table": [{k: (float(v) if isinstance(v, (int, float, np.floating)) and not isinstance(v, bool) else v)
+                       for k, v in r.items()} for r in table.to_dict("records")],
+            "outputs": ["params.json", "table.csv", "table.md", "correlation.csv", "output_error.png", "summary.json"]}
 
 
 # --------------------------------------------------------------------------- replay
@@ -604,9 +700,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--prior", type=Path, default=None, help="starting parameter set (default: <aircraft>/params/prior.json)")
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.set_defaults(func=cmd_identify_preflight, command="identify preflight")
-    p = isub.add_parser("flight", help="two-step postflight update from a flight", description=cmd_identify_flight.__doc__)
-    p.add_argument("flight", type=Path, help="flight folder (flight.csv) or CSV file")
+    p = isub.add_parser("flight", help="postflight identification from flight data (two-step or output error)",
+                        description=cmd_identify_flight.__doc__)
+    p.add_argument("flight", type=Path, nargs="+", help="flight folder(s) (flight.csv) or CSV/Parquet file(s)")
     _add_aircraft(p)
+    p.add_argument("--method", choices=("two-step", "output-error"), default="two-step",
+                   help="the paper's two-step UKF method (default) or output error on the replay")
+    p.add_argument("--segment", action="append", metavar="START:END",
+                   help="manoeuvre(s) to fit [s] (repeatable; default: each flight whole)")
+    p.add_argument("--window", type=_positive, default=None,
+                   help="output error: restart the replay from the flight's state every WINDOW s (unstable vehicles)")
+    p.add_argument("--estimate", default=None, metavar="NAME,...",
+                   help="output error: the parameters to estimate (default: every free F0/Fsup the manoeuvres excite)")
+    p.add_argument("--workers", type=int, default=None, help="output error: processes for the sensitivities (default 2)")
     p.add_argument("--max-relative-bound", type=_positive, default=0.2,
                    help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
     p.add_argument("--max-correlation", type=_positive, default=0.9, help="largest |correlation| kept")

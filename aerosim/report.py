@@ -214,3 +214,39 @@ def plot_reconstruction(result, vehicle, flight):
     fig.suptitle("Postflight identification: reconstructed coefficients and models", fontsize=11)
     fig.tight_layout()
     return fig
+
+
+def plot_output_error(result, truth=None):
+    """Output-error estimates: the change from the start value in units of the corrected bound, with
+    both bounds as error bars (thick: corrected for coloured residuals, thin: conventional), and the
+    fit's Theil inequality coefficient per channel."""
+    plt = _pyplot()
+    n = len(result.names)
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(12, 0.32 * n + 2.0), gridspec_kw={"width_ratios": [3, 1]})
+    scale = np.where(np.abs(result.start) > 0, np.abs(result.start), 1.0)
+    y = np.arange(n)[::-1]
+    rel = (result.estimate - result.start) / scale
+    ident = np.array([nm in result.identified for nm in result.names])
+    for mask, colour, label in ((ident, "C0", "identified"), (~ident, "0.6", "not identifiable (kept at joint fit)")):
+        if mask.any():
+            ax.errorbar(rel[mask], y[mask], xerr=2 * result.std_conventional[mask] / scale[mask], fmt="none",
+                        ecolor=colour, elinewidth=0.8, capsize=2)
+            ax.errorbar(rel[mask], y[mask], xerr=2 * result.std_corrected[mask] / scale[mask], fmt="o", color=colour,
+                        elinewidth=2.5, label=label)
+    if truth is not None:
+        tv = np.array([truth.value(nm) for nm in result.names])
+        ax.plot((tv - result.start) / scale, y, "k|", markersize=10, label="truth (synthetic world)")
+    ax.axvline(0.0, color="k", lw=0.6)
+    ax.set_yticks(y, result.names, fontsize=8)
+    ax.set_xlabel("(estimate − start) / |start|   (bars: ±2σ, thick corrected, thin conventional)")
+    ax.legend(fontsize=8, loc="lower right")
+    ax.grid(alpha=0.3)
+    chans = list(result.tic)
+    ax2.barh(np.arange(len(chans))[::-1], [result.tic[c] for c in chans], color="C2")
+    ax2.set_yticks(np.arange(len(chans))[::-1], chans, fontsize=8)
+    ax2.set_xlabel("TIC of the fit")
+    ax2.grid(alpha=0.3)
+    fig.suptitle(f"Output error: {n} parameters, {len(result.identified)} identified, "
+                 f"{result.replays} replays, {result.seconds:.1f} s")
+    fig.tight_layout()
+    return fig

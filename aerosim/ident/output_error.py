@@ -109,6 +109,9 @@ class OutputErrorResult:
         return pd.DataFrame(rows)
 
 
+#: The relaxation stops when no channel's noise estimate changed by more than this (relative).
+R_TOLERANCE = 0.05
+
 #: Cut-off of the zero-phase low-pass on the measured inputs [Hz] (None: raw inputs).
 INPUT_CUTOFF_HZ = 5.0
 
@@ -444,9 +447,12 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     history, iterations = [], 0
     try:
         ys = simulate(x)
+        def noise_estimate(ys):   # R of the relaxation: each channel's residual RMS (at least its noise)
+            return [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
+                    for v in centre([s.measured - y for s, y in zip(segs, ys)])]
+
+        weights = noise_estimate(ys)
         for k in range(passes):
-            weights = [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
-                       for v in centre([s.measured - y for s, y in zip(segs, ys)])]
             sol = least_squares(residual, x, jac=jacobian, method="trf", x_scale=scale, max_nfev=max_nfev,
                                 bounds=(-bound, bound), xtol=1e-10, ftol=1e-10)
             iterations += int(sol.nfev)
@@ -455,10 +461,11 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
             history.append(float(sol.cost) / sol.fun.size)
             if progress is not None:
                 progress(k, history[-1], model.replays)
-            if k and abs(history[-2] - history[-1]) < 0.02 * history[-1]:
+            new = noise_estimate(ys)
+            settled = max(float(np.max(np.abs(a / b - 1.0))) for a, b in zip(new, weights)) < R_TOLERANCE
+            weights = new
+            if settled:
                 break
-        weights = [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
-                   for v in centre([s.measured - y for s, y in zip(segs, ys)])]
         cache.clear()
         v = residual(x)
         J = jacobian(x)

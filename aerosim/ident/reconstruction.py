@@ -1,7 +1,9 @@
 """Step 1 of the postflight identification: flight-path reconstruction with the global coefficients.
 
 A :class:`~aerosim.ukf.BatchUKF` estimates, from the measured flight alone, the rigid-body state,
-the six global aerodynamic coefficients as random walks, the sensor biases and the wind:
+the six global aerodynamic coefficients as random walks, the sensor biases and the wind (a
+powered vehicle's measured thrust, ``thrust_n`` along the thrust line of vehicle.toml, is a known
+input: its force and moment are added to the aerodynamic ones):
 
     x = [u v w | p q r | phi theta psi | h | C_X C_Y C_Z C_l C_m C_n | b_p b_q b_r |
          b_ax b_ay b_az | b_alpha b_beta | w_N w_E]
@@ -78,6 +80,22 @@ class ReconstructionSettings:
         "b_ax": 0.03, "b_ay": 0.03, "b_az": 0.03, "b_alpha": math.radians(0.2), "b_beta": math.radians(0.2),
         "w_n": 20.0, "w_e": 20.0, "g_n": 5e-3, "g_e": 5e-3})
 
+    @classmethod
+    def for_vehicle(cls, vehicle: Vehicle) -> "ReconstructionSettings":
+        """The defaults, with the rolling- and yawing-moment walks scaled by max(1, b/L).
+
+        The moment coefficients are normalised with the reference length L (Eq. 9); on a vehicle
+        whose span b is several times L (a conventional wing, L the chord) the same rolling moment
+        is a b/L times larger C_l, and so must be the walk that lets the filter follow it.
+        """
+        s = cls()
+        k = max(1.0, vehicle.span_m / vehicle.length_m)
+        walk = list(s.coefficient_walk)
+        walk[3] *= k
+        walk[5] *= k
+        s.coefficient_walk = tuple(walk)
+        return s
+
 
 @dataclass
 class Reconstruction:
@@ -101,7 +119,7 @@ class FlightPathReconstruction:
 
     def __init__(self, vehicle: Vehicle, settings: ReconstructionSettings | None = None):
         self.v = vehicle
-        self.s = settings or ReconstructionSettings()
+        self.s = settings or ReconstructionSettings.for_vehicle(vehicle)
         self.sensors = {s.name: s for s in vehicle.sensors}
         for name in ("imu", "air_data"):
             if name not in self.sensors:
@@ -115,6 +133,8 @@ class FlightPathReconstruction:
         self.lat = 0.0
         self.names = STATE_NAMES + (("g_n", "g_e") if self.s.wind_shear else ())
         self.n = len(self.names)
+        self._thrust_f = np.zeros(3)   # the measured thrust's body force [N] and moment [N m] now
+        self._thrust_m = np.zeros(3)
 
     # ------------------------------------------------------------------ model
     def _derivatives(self, X: np.ndarray):
@@ -126,8 +146,9 @@ class FlightPathReconstruction:
         V2 = u * u + vv * vv + w * w
         qbar = 0.5 * self.atm.density(h) * V2
         qs = qbar * v.area_m2
-        F = qs[:, None] * X[:, 10:13]
-        M = (qs * v.length_m)[:, None] * X[:, 13:16] + np.cross(self.r_mrp, F)
+        Fa = qs[:, None] * X[:, 10:13]
+        F = Fa + self._thrust_f
+        M = (qs * v.length_m)[:, None] * X[:, 13:16] + np.cross(self.r_mrp, Fa) + self._thrust_m
         omega = X[:, 3:6]
         Iw = omega @ self.I.T
         wdot = (M - np.cross(omega, Iw)) @ self.Iinv.T
@@ -232,6 +253,19 @@ class FlightPathReconstruction:
         Z_gps = f[["h_gps_m", "vn_m_s", "ve_m_s", "vd_m_s"]].to_numpy() if gps else None
         R_imu, R_air, R_gps = np.diag(noise["imu"] ** 2), np.diag(noise["air"] ** 2), np.diag(noise["gps"] ** 2)
         N = len(f)
+        thrust = None
+        if self.v.thrust is not None:
+            if "thrust_n" not in f.columns:
+                raise AerosimError(f"{flight.meta.get('source', 'flight data')}: {self.v.name} is powered "
+                                   "([propulsion]) and the reconstruction needs the thrust channel thrust_n")
+            loads = self.v.thrust_loads(f["thrust_n"].to_numpy())
+            thrust = (np.column_stack([loads[c] for c in ("fx_n", "fy_n", "fz_n")]),
+                      np.column_stack([loads[c] for c in ("mx_nm", "my_nm", "mz_nm")]))
+
+        def inputs(k):
+            if thrust is not None:
+                self._thrust_f, self._thrust_m = thrust[0][k], thrust[1][k]
+
         xs = np.zeros((N, self.n))
         Ps = np.zeros((N, self.n, self.n))
         xp, Pp, C = np.zeros_like(xs), np.zeros_like(Ps), np.zeros_like(Ps)
@@ -240,8 +274,10 @@ class FlightPathReconstruction:
                 ukf.sigmas_f = ukf.points_fn.sigma_points(ukf.x, ukf.P)
                 xp[0], Pp[0] = ukf.x, ukf.P
             else:
+                inputs(k - 1)
                 C[k] = ukf.predict_batch(t[k] - t[k - 1])
                 xp[k], Pp[k] = ukf.x, ukf.P
+            inputs(k)
             ukf.update_batch(Z_imu[k], R_imu, self.h_imu)
             if k % air_every == 0:
                 ukf.sigmas_f = ukf.points_fn.sigma_points(ukf.x, ukf.P)
