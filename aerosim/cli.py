@@ -89,6 +89,43 @@ def cmd_import(args) -> dict:
             "outputs": [name, "summary.json"]}
 
 
+# --------------------------------------------------------------------------- check
+def cmd_check(args) -> dict:
+    """Data compatibility check: IMU biases, air-data biases, scale factors and delay, and wind,
+    from the flight's kinematic consistency; writes the corrected flight."""
+    from .fileio import atomic_write_text
+    from .flightdata import FlightData
+    from .ident.compatibility import ERRORS, check_compatibility
+    from .report import plot_compatibility, save_figure
+    from .vehicle import Vehicle
+
+    aircraft, _ = _resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    path = Path(args.flight)
+    flight = FlightData.read(_flight_file(path))
+    estimate = None
+    if args.estimate:
+        estimate = tuple(n.strip() for n in args.estimate.split(","))
+    res = check_compatibility(flight, vehicle, args.start, args.end, estimate=estimate)
+    out = args.out
+    table = res.table
+    atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
+    md = ["| parameter | unit | estimate | σ conventional | σ corrected |", "|---|---|---:|---:|---:|"]
+    md += [f"| {r.parameter} | {r.unit} | {r.estimate:.5g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} |"
+           for r in table.itertuples()]
+    atomic_write_text(out / "table.md", "\n".join(md) + "\n")
+    res.corrected(flight).to_csv(out / "flight.csv")
+    save_figure(plot_compatibility(res), out / "compatibility.png")
+    errors = table[table.parameter.isin(list(ERRORS))]
+    return {"command": "check", "flight": str(path), "start_s": res.start_s, "end_s": res.end_s,
+            "seconds": round(res.seconds, 2), "iterations": res.iterations,
+            "estimates": {r.parameter: {"unit": r.unit, "estimate": float(r.estimate),
+                                        "std_conventional": float(r.std_conventional),
+                                        "std_corrected": float(r.std_corrected)} for r in errors.itertuples()},
+            "residual_rms": res.residual_rms,
+            "outputs": ["flight.csv (corrected)", "table.csv", "table.md", "compatibility.png", "summary.json"]}
+
+
 # --------------------------------------------------------------------------- model
 def cmd_model(args) -> dict:
     """Characteristic functions of a parameter set against Mach, with 1-sigma bands."""
@@ -689,6 +726,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("csv", "parquet"), default="csv", help="output format (default csv)")
     p.add_argument("--out", type=Path, required=True, help="output folder (flight.csv or flight.parquet, summary.json)")
     p.set_defaults(func=cmd_import, command="import")
+
+    p = sub.add_parser("check", help="data compatibility: sensor biases, scale factors, delays from the kinematics",
+                       description=cmd_check.__doc__)
+    p.add_argument("flight", type=Path, help="flight folder (flight.csv) or CSV/Parquet file")
+    _add_aircraft(p, params=False)
+    p.add_argument("--start", type=float, default=None, help="start of the stretch checked [s] (default: flight start)")
+    p.add_argument("--end", type=float, default=None, help="end [s] (default: flight end)")
+    p.add_argument("--estimate", default=None, metavar="NAME,...",
+                   help="error parameters to estimate (default all: b_p,b_q,b_r,b_ax,b_ay,b_az,b_alpha,k_alpha,"
+                        "b_beta,k_beta,b_tas,k_tas,tau_air,w_n,w_e)")
+    p.add_argument("--out", type=Path, required=True, help="output folder (corrected flight.csv, table, figure)")
+    p.set_defaults(func=cmd_check, command="check")
 
     ident = sub.add_parser("identify", help="preflight fit to a database; postflight update from a flight",
                            description="Identification of the structured model (the paper's Sec. IV).")

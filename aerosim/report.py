@@ -250,3 +250,28 @@ def plot_output_error(result, truth=None):
                  f"{result.replays} replays, {result.seconds:.1f} s")
     fig.tight_layout()
     return fig
+
+
+def plot_compatibility(result, channels=("alpha_rad", "beta_rad", "tas_m_s", "h_m", "phi_rad", "theta_rad")):
+    """Measured air data and attitude beside what the kinematics (IMU integrated, estimated errors
+    applied) say the sensors should read, with the residual below each."""
+    plt = _pyplot()
+    chans = [c for c in channels if c in result.fit.columns]
+    fig, axes = plt.subplots(2, len(chans), figsize=(3.2 * len(chans), 5.2), sharex=True,
+                             gridspec_kw={"height_ratios": [2, 1]}, squeeze=False)
+    f = result.fit
+    for j, c in enumerate(chans):
+        k = 180 / np.pi if c.endswith("_rad") else 1.0
+        unit = "deg" if c.endswith("_rad") else c.rsplit("_", 1)[-1] if c != "tas_m_s" else "m/s"
+        axes[0, j].plot(f["time_s"], f[c] * k, lw=0.8, label="measured")
+        axes[0, j].plot(f["time_s"], f[f"{c}_kinematic"] * k, lw=0.8, label="kinematic, errors estimated")
+        axes[0, j].set_title(f"{c} [{unit}]", fontsize=9)
+        axes[1, j].plot(f["time_s"], (f[c] - f[f"{c}_kinematic"]) * k, lw=0.6, color="C3")
+        axes[1, j].set_xlabel("time [s]")
+        for a in axes[:, j]:
+            a.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7)
+    axes[1, 0].set_ylabel("residual")
+    fig.suptitle("Data compatibility: the sensors against the kinematics", fontsize=11)
+    fig.tight_layout()
+    return fig

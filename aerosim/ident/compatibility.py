@@ -1,0 +1,350 @@
+"""Data compatibility check: sensor errors from the flight itself, by kinematic consistency.
+
+The check SIDPAC (``compat``) and FVSysID provide before any aerodynamic identification. The
+rigid-body kinematics, with no aerodynamics at all, tie the sensors together (over JSBSim's rotating WGS84 Earth: J2 gravity, Coriolis and transport
+rate, which matter at the accelerometers' resolution): integrating the
+gyros gives the attitude, integrating the accelerometers gives the ground velocity and the
+height, and the ground velocity less the wind seen in body axes gives airspeed, angle of attack
+and sideslip. Sensor errors break that consistency; output error on the kinematics finds them:
+
+    omega = omega_m - b_omega - rho                 (gyro biases; rho the transport rate)
+    a_CG  = a_m - b_a - (omega' x r + omega x (omega x r))   (accelerometer biases; IMU lever arm)
+    attitude' = E(phi, theta) omega ;  v_NED' = C_bn a_CG + g - (2 Omega + rho) x v_NED ;  h' = -v_D
+    v_b = C_nb (v_NED - w_NED);  V = |v_b|, alpha = atan(w/u), beta = asin(v/V)
+    alpha_m(t + tau) = (1 + k_alpha)(alpha - q x_boom / V) + b_alpha     (vane bias, scale, delay)
+    beta_m(t + tau)  = (1 + k_beta)(beta + r x_boom / V) + b_beta
+    V_m(t + tau)     = (1 + k_V) V + b_V
+
+The parameters — the six IMU biases, the air-data biases, scale factors and delay, a constant
+wind and the initial attitude, ground velocity and height — are estimated by Gauss-Newton
+(scipy's ``least_squares``) with finite-difference sensitivities over every output: attitude,
+alpha, beta, airspeed, pressure altitude and, when recorded, GPS height and ground velocity. The
+integration is vectorised over the perturbed parameter vectors, so one Jacobian is one pass over
+the data. Bounds are Cramér-Rao, conventional and corrected for coloured residuals
+(:func:`aerosim.ident.output_error.coloured_bounds`), the IMU biases' with the random-walk limit of
+their integrated noise added. :meth:`CompatibilityResult.corrected`
+writes the flight with the estimated errors removed.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from scipy.optimize import least_squares
+
+from ..errors import AerosimError
+from ..flightdata import FlightData
+from ..vehicle import Vehicle
+from .output_error import coloured_bounds
+
+OMEGA_E = 7.292115e-5
+R_EQ = 6378137.0
+REQUIRED = ("time_s", "p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad",
+            "psi_rad", "alpha_rad", "beta_rad", "tas_m_s", "h_m")
+#: Sensor-error parameters: name -> (unit, finite-difference step, whether it needs re-integration).
+ERRORS = {
+    "b_p": ("rad/s", 1e-5, True), "b_q": ("rad/s", 1e-5, True), "b_r": ("rad/s", 1e-5, True),
+    "b_ax": ("m/s^2", 1e-4, True), "b_ay": ("m/s^2", 1e-4, True), "b_az": ("m/s^2", 1e-4, True),
+    "b_alpha": ("rad", 1e-4, False), "k_alpha": ("-", 1e-4, False),
+    "b_beta": ("rad", 1e-4, False), "k_beta": ("-", 1e-4, False),
+    "b_tas": ("m/s", 1e-2, False), "k_tas": ("-", 1e-4, False),
+    "tau_air": ("s", 2e-3, False),
+    "w_n": ("m/s", 1e-2, False), "w_e": ("m/s", 1e-2, False),
+}
+INITIAL = {"phi0": ("rad", 1e-5), "theta0": ("rad", 1e-5), "psi0": ("rad", 1e-5), "vn0": ("m/s", 1e-3),
+           "ve0": ("m/s", 1e-3), "vd0": ("m/s", 1e-3), "h0": ("m", 1e-2)}
+#: Output floors (1 sigma) where the vehicle gives no sensor noise.
+_FLOOR = {"phi_rad": 5e-4, "theta_rad": 5e-4, "psi_rad": 5e-4, "alpha_rad": 1e-3, "beta_rad": 1e-3,
+          "tas_m_s": 0.1, "h_m": 1.0, "h_gps_m": 1.0, "vn_m_s": 0.05, "ve_m_s": 0.05, "vd_m_s": 0.05}
+
+
+@dataclass
+class CompatibilityResult:
+    """Estimated sensor errors (and wind, initial states) with both kinds of bounds.
+
+    table : DataFrame — parameter, unit, estimate, std_conventional, std_corrected
+    residual_rms : channel -> RMS of the final kinematic residual
+    seconds, iterations
+    fit : the measured outputs beside the kinematic model's, at the fit rate
+    """
+
+    table: pd.DataFrame
+    residual_rms: dict[str, float]
+    seconds: float
+    iterations: int
+    start_s: float
+    end_s: float
+    fit: pd.DataFrame | None = None   # time_s, and per output <channel> (measured), <channel>_kinematic
+
+    def value(self, name: str) -> float:
+        return float(self.table.set_index("parameter").loc[name, "estimate"])
+
+    def std(self, name: str) -> float:
+        return float(self.table.set_index("parameter").loc[name, "std_corrected"])
+
+    def corrected(self, flight: FlightData) -> FlightData:
+        """``flight`` with the estimated biases, scale factors and air-data delay removed."""
+        f = flight.frame.copy()
+        est = self.table.set_index("parameter")["estimate"]
+        g = lambda k: float(est.get(k, 0.0))  # noqa: E731
+        for c, b in (("p_rad_s", "b_p"), ("q_rad_s", "b_q"), ("r_rad_s", "b_r"), ("ax_m_s2", "b_ax"),
+                     ("ay_m_s2", "b_ay"), ("az_m_s2", "b_az")):
+            f[c] = f[c] - g(b)
+        t = f["time_s"].to_numpy()
+        tau = g("tau_air")
+        for c, b, k in (("alpha_rad", "b_alpha", "k_alpha"), ("beta_rad", "b_beta", "k_beta"),
+                        ("tas_m_s", "b_tas", "k_tas")):
+            y = (f[c].to_numpy() - g(b)) / (1.0 + g(k))
+            f[c] = np.interp(t + tau, t, y)
+        if "mach" in f.columns:
+            f["mach"] = np.interp(t + tau, t, f["mach"].to_numpy()) / (1.0 + g("k_tas"))
+        meta = dict(flight.meta)
+        meta["compatibility"] = {k: float(v) for k, v in est.items() if k in ERRORS}
+        return FlightData(f, meta)
+
+
+class _Kinematics:
+    """Vectorised strapdown integration of a batch of (bias, initial-state) vectors."""
+
+    def __init__(self, f: pd.DataFrame, vehicle: Vehicle):
+        self.t = f["time_s"].to_numpy()
+        self.w = f[["p_rad_s", "q_rad_s", "r_rad_s"]].to_numpy()
+        self.a = f[["ax_m_s2", "ay_m_s2", "az_m_s2"]].to_numpy()
+        imu = next((s for s in vehicle.sensors if s.name == "imu"), None)
+        self.r_imu = vehicle.to_body(imu.position_m) if imu is not None else np.zeros(3)
+        lat = float(np.mean(f["lat_rad"])) if "lat_rad" in f.columns else 0.0
+        self.lat = lat
+        self.omega_e = np.array([OMEGA_E * math.cos(lat), 0.0, -OMEGA_E * math.sin(lat)])
+
+    def run(self, B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """B (K, 13): b_p b_q b_r b_ax b_ay b_az phi0 theta0 psi0 vn0 ve0 vd0 h0 ->
+        attitude (K, N, 3), ground velocity (K, N, 3), height (K, N)."""
+        K, N = B.shape[0], self.t.size
+        w = self.w[None, :, :] - B[:, None, 0:3]
+        wdot = np.gradient(w, self.t, axis=1)
+        r = self.r_imu
+        lever = np.cross(wdot, r) + np.cross(w, np.cross(w, r))
+        a = self.a[None, :, :] - B[:, None, 3:6] - lever
+        att = np.empty((K, N, 3))
+        vel = np.empty((K, N, 3))
+        h = np.empty((K, N))
+        att[:, 0], vel[:, 0], h[:, 0] = B[:, 6:9], B[:, 9:12], B[:, 12]
+        oe = self.omega_e
+        lat = self.lat
+
+        def rates(x, v, hk, wk, ak):
+            phi, th, psi = x[:, 0], x[:, 1], x[:, 2]
+            sf, cf, st, ct, sp, cp = np.sin(phi), np.cos(phi), np.sin(th), np.cos(th), np.sin(psi), np.cos(psi)
+            # the gyros measure rates relative to the Earth; the local-level frame turns over it at
+            # the transport rate rho (JSBSim's WGS84 Earth, spherical radius here)
+            R = R_EQ + hk
+            rho = np.column_stack([v[:, 1] / R, -v[:, 0] / R, -v[:, 1] * math.tan(lat) / R])
+            rho_b = np.column_stack([  # NED -> body
+                ct * cp * rho[:, 0] + ct * sp * rho[:, 1] - st * rho[:, 2],
+                (sf * st * cp - cf * sp) * rho[:, 0] + (sf * st * sp + cf * cp) * rho[:, 1] + sf * ct * rho[:, 2],
+                (cf * st * cp + sf * sp) * rho[:, 0] + (cf * st * sp - sf * cp) * rho[:, 1] + cf * ct * rho[:, 2]])
+            wk = wk - rho_b
+            p, q, rr = wk[:, 0], wk[:, 1], wk[:, 2]
+            dx = np.column_stack([p + (q * sf + rr * cf) * st / ct, q * cf - rr * sf, (q * sf + rr * cf) / ct])
+            ax, ay, az = ak[:, 0], ak[:, 1], ak[:, 2]
+            an = ct * cp * ax + (sf * st * cp - cf * sp) * ay + (cf * st * cp + sf * sp) * az
+            ae = ct * sp * ax + (sf * st * sp + cf * cp) * ay + (cf * st * sp - sf * cp) * az
+            ad = -st * ax + sf * ct * ay + cf * ct * az
+            dv = np.column_stack([an, ae, ad]) + _gravity(hk, lat) - np.cross(2.0 * oe + rho, v)
+            return dx, dv
+
+        for k in range(N - 1):
+            dt = self.t[k + 1] - self.t[k]
+            x, v = att[:, k], vel[:, k]
+            dx1, dv1 = rates(x, v, h[:, k], w[:, k], a[:, k])
+            dx2, dv2 = rates(x + dt * dx1, v + dt * dv1, h[:, k] - dt * v[:, 2], w[:, k + 1], a[:, k + 1])
+            att[:, k + 1] = x + 0.5 * dt * (dx1 + dx2)
+            vel[:, k + 1] = v + 0.5 * dt * (dv1 + dv2)
+            h[:, k + 1] = h[:, k] - 0.5 * dt * (v[:, 2] + vel[:, k + 1, 2])
+        return att, vel, h
+
+
+def check_compatibility(flight: FlightData, vehicle: Vehicle, start: float | None = None, end: float | None = None,
+                        estimate: tuple[str, ...] | None = None, rate_hz: float = 50.0,
+                        passes: int = 3) -> CompatibilityResult:
+    """Estimate the sensor errors of ``flight`` over [start, end] by kinematic consistency.
+
+    ``estimate`` names the error parameters of :data:`ERRORS` to estimate (default: all of them;
+    the others are held at zero); the initial states are always estimated.
+    """
+    t0 = time.perf_counter()
+    f = flight.frame
+    missing = [c for c in REQUIRED if c not in f.columns]
+    if missing:
+        raise AerosimError(f"{flight.meta.get('source', 'flight data')}: the compatibility check needs channel(s) "
+                           f"{', '.join(missing)}")
+    t = f["time_s"].to_numpy()
+    a = t[0] if start is None else start
+    b = t[-1] if end is None else end
+    sel = (t >= a - 1e-9) & (t <= b + 1e-9)
+    if sel.sum() < 50:
+        raise AerosimError(f"compatibility check: [{a:g}, {b:g}] s holds {int(sel.sum())} samples (need 50)")
+    f = f[sel].reset_index(drop=True)
+    step = max(int(round(1.0 / (rate_hz * np.median(np.diff(f["time_s"]))))), 1)
+    kin = _Kinematics(f, vehicle)
+    tt = kin.t
+    every = np.arange(0, tt.size, step)
+    names = list(estimate) if estimate is not None else list(ERRORS)
+    bad = [n for n in names if n not in ERRORS]
+    if bad:
+        raise AerosimError(f"unknown compatibility parameter(s) {', '.join(bad)}; choose from {', '.join(ERRORS)}")
+    air = next((s for s in vehicle.sensors if s.name == "air_data"), None)
+    x_boom = float(vehicle.to_body(air.position_m)[0]) if air is not None else 0.0
+    outputs = ["phi_rad", "theta_rad", "psi_rad", "alpha_rad", "beta_rad", "tas_m_s", "h_m"]
+    outputs += [c for c in ("h_gps_m", "vn_m_s", "ve_m_s", "vd_m_s") if c in f.columns]
+    Y = np.column_stack([f[c].to_numpy()[every] for c in outputs])
+    psi_col = outputs.index("psi_rad")
+    noise = np.array([max([_FLOOR[c]] + [s.noise.get(c, 0.0) for s in vehicle.sensors]) for c in outputs])
+
+    row0 = f.iloc[0]
+    v0 = _initial_velocity(f)
+    x0_init = np.array([row0["phi_rad"], row0["theta_rad"], row0["psi_rad"], *v0, row0["h_m"]])
+    # x = [errors (len names) | initial states (7)]
+    n_err = len(names)
+    integ = [i for i, n in enumerate(names) if ERRORS[n][2]]
+    steps = np.array([ERRORS[n][1] for n in names] + [s for _, s in INITIAL.values()])
+
+    def batch(xs: np.ndarray) -> np.ndarray:
+        B = np.zeros((xs.shape[0], 13))
+        for i, n in enumerate(names):
+            if ERRORS[n][2]:
+                B[:, ["b_p", "b_q", "b_r", "b_ax", "b_ay", "b_az"].index(n)] = xs[:, i]
+        B[:, 6:13] = x0_init + xs[:, n_err:]
+        return B
+
+    def predict(x: np.ndarray, traj) -> np.ndarray:
+        att, vel, h = traj
+        e = dict(zip(names, x[:n_err]))
+        g = lambda k: e.get(k, 0.0)  # noqa: E731
+        wind = np.array([g("w_n"), g("w_e"), 0.0])
+        phi, th, psi = att[:, 0], att[:, 1], att[:, 2]
+        sf, cf, st, ct, sp, cp = np.sin(phi), np.cos(phi), np.sin(th), np.cos(th), np.sin(psi), np.cos(psi)
+        va = vel - wind
+        u = ct * cp * va[:, 0] + ct * sp * va[:, 1] - st * va[:, 2]
+        v = (sf * st * cp - cf * sp) * va[:, 0] + (sf * st * sp + cf * cp) * va[:, 1] + sf * ct * va[:, 2]
+        w = (cf * st * cp + sf * sp) * va[:, 0] + (cf * st * sp - sf * cp) * va[:, 1] + cf * ct * va[:, 2]
+        V = np.sqrt(u * u + v * v + w * w)
+        q = kin.w[:, 1] - g("b_q")
+        r = kin.w[:, 2] - g("b_r")
+        alpha = (1 + g("k_alpha")) * (np.arctan2(w, u) - q * x_boom / V) + g("b_alpha")
+        beta = (1 + g("k_beta")) * (np.arcsin(np.clip(v / V, -1, 1)) + r * x_boom / V) + g("b_beta")
+        tas = (1 + g("k_tas")) * V + g("b_tas")
+        tau = g("tau_air")
+        te = tt[every]
+        cols = {"phi_rad": phi, "theta_rad": th, "psi_rad": psi, "h_m": h, "h_gps_m": h,
+                "vn_m_s": vel[:, 0], "ve_m_s": vel[:, 1], "vd_m_s": vel[:, 2]}
+        out = []
+        for c in outputs:
+            if c in ("alpha_rad", "beta_rad", "tas_m_s"):
+                y = {"alpha_rad": alpha, "beta_rad": beta, "tas_m_s": tas}[c]
+                out.append(np.interp(te - tau, tt, y))
+            else:
+                out.append(cols[c][every])
+        return np.column_stack(out)
+
+    weights = None
+
+    def residual_of(pred: np.ndarray) -> np.ndarray:
+        v = Y - pred
+        v[:, psi_col] = (v[:, psi_col] + np.pi) % (2 * np.pi) - np.pi
+        return v
+
+    def weighted(x):
+        traj = kin.run(batch(x[None]))
+        return (residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0]))) / weights).ravel()
+
+    def jacobian(x):
+        reint = [i for i in integ] + list(range(n_err, n_err + 7))
+        xs = np.repeat(x[None], 1 + len(reint), axis=0)
+        for k, i in enumerate(reint):
+            xs[k + 1, i] += steps[i]
+        att, vel, h = kin.run(batch(xs))
+        base = (residual_of(predict(x, (att[0], vel[0], h[0]))) / weights).ravel()
+        J = np.zeros((base.size, x.size))
+        for k, i in enumerate(reint):
+            J[:, i] = ((residual_of(predict(xs[k + 1], (att[k + 1], vel[k + 1], h[k + 1]))) / weights).ravel()
+                       - base) / steps[i]
+        for i in range(n_err):
+            if i not in integ:
+                xp = x.copy()
+                xp[i] += steps[i]
+                J[:, i] = ((residual_of(predict(xp, (att[0], vel[0], h[0]))) / weights).ravel() - base) / steps[i]
+        return J
+
+    x = np.zeros(n_err + 7)
+    iterations = 0
+    traj = kin.run(batch(x[None]))
+    weights = np.maximum(np.sqrt(np.mean(residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0]))) ** 2,
+                                         axis=0)), noise)
+    for _ in range(passes):
+        sol = least_squares(weighted, x, jac=jacobian, method="lm", x_scale="jac", max_nfev=30)
+        iterations += int(sol.nfev)
+        x = sol.x
+        traj = kin.run(batch(x[None]))
+        res = residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0])))
+        new = np.maximum(np.sqrt(np.mean(res ** 2, axis=0)), noise)
+        settled = np.max(np.abs(new / weights - 1.0)) < 0.05
+        weights = new
+        if settled:
+            break
+    J = jacobian(x)
+    v = weighted(x)
+    M_inv = np.linalg.pinv(J.T @ J)
+    n = Y.shape[0]
+    Jr, vr = J.reshape(n, len(outputs), -1), v.reshape(n, len(outputs))
+    corr = coloured_bounds([Jr[:, c, :] for c in range(len(outputs))], [vr[:, c] for c in range(len(outputs))],
+                           M_inv)
+    sd_corr = np.sqrt(np.maximum(np.diag(corr), 0.0))
+    # An IMU bias is a drift of the integrated gyro/accelerometer noise, a random walk the residuals'
+    # autocorrelation (taken after the fit, which absorbs part of it) does not show in full: its
+    # information limit is sigma^2 dt / T (the drift of a Wiener process observed over T).
+    imu = next((s for s in vehicle.sensors if s.name == "imu"), None)
+    T, dt_imu = float(tt[-1] - tt[0]), float(np.median(np.diff(tt)))
+    for i, nm in enumerate(names):
+        ch = {"b_p": "p_rad_s", "b_q": "q_rad_s", "b_r": "r_rad_s", "b_ax": "ax_m_s2", "b_ay": "ay_m_s2",
+              "b_az": "az_m_s2"}.get(nm)
+        if ch is not None and imu is not None:
+            sd_corr[i] = math.hypot(sd_corr[i], imu.noise.get(ch, 0.0) * math.sqrt(dt_imu / T))
+    all_names = names + list(INITIAL)
+    units = [ERRORS[nm][0] for nm in names] + [u for u, _ in INITIAL.values()]
+    values = np.concatenate([x[:n_err], x0_init + x[n_err:]])
+    table = pd.DataFrame({"parameter": all_names, "unit": units, "estimate": values,
+                          "std_conventional": np.sqrt(np.maximum(np.diag(M_inv), 0.0)),
+                          "std_corrected": sd_corr})
+    rms = {c: float(np.sqrt(np.mean(res[:, i] ** 2))) for i, c in enumerate(outputs)}
+    fit = pd.DataFrame({"time_s": tt[every], **{c: Y[:, i] for i, c in enumerate(outputs)},
+                        **{f"{c}_kinematic": Y[:, i] - res[:, i] for i, c in enumerate(outputs)}})
+    return CompatibilityResult(table, rms, time.perf_counter() - t0, iterations, float(a), float(b), fit)
+
+
+def _gravity(h: np.ndarray, lat: float) -> np.ndarray:
+    """Gravity plus centrifugal acceleration in NED [m/s^2] (WGS84 with J2, as JSBSim's Earth)."""
+    from .reconstruction import GM, J2
+
+    r = R_EQ + h
+    g = GM / r ** 2 * (1.0 + 1.5 * J2 * (R_EQ / r) ** 2 * (1.0 - 3.0 * math.sin(lat) ** 2))
+    cent = OMEGA_E ** 2 * r * math.cos(lat)
+    return np.column_stack([cent * math.sin(lat), np.zeros_like(h), g - cent * math.cos(lat)])
+
+
+def _initial_velocity(f: pd.DataFrame) -> tuple[float, float, float]:
+    """Ground velocity at the start: GPS when recorded, else airspeed along the air-relative direction."""
+    r = f.iloc[0]
+    if all(c in f.columns for c in ("vn_m_s", "ve_m_s", "vd_m_s")):
+        return float(r["vn_m_s"]), float(r["ve_m_s"]), float(r["vd_m_s"])
+    V, al, be = r["tas_m_s"], r["alpha_rad"], r["beta_rad"]
+    ub = np.array([V * math.cos(al) * math.cos(be), V * math.sin(be), V * math.sin(al) * math.cos(be)])
+    phi, th, psi = r["phi_rad"], r["theta_rad"], r["psi_rad"]
+    from .reconstruction import _dcm_body_to_ned
+
+    v = _dcm_body_to_ned(np.array([phi]), np.array([th]), np.array([psi]))[0] @ ub
+    return float(v[0]), float(v[1]), float(v[2])
