@@ -10,7 +10,7 @@ and minimise the weighted output residuals
 over one or several manoeuvres at once, by Gauss-Newton with a Levenberg-Marquardt trust region
 (scipy's ``least_squares``) and sensitivities dy/dtheta by finite differences through the
 simulation. R, the diagonal noise covariance, is re-estimated from the residuals between passes
-(the relaxation of Jategaonkar's book, Ch. 4). Per manoeuvre and channel an output bias is
+(the relaxation of Jategaonkar's book, Ch. 4), starting from the sensors' noise of vehicle.toml. Per manoeuvre and channel an output bias is
 estimated with the parameters (eliminated in closed form: the residuals are centred), and on an
 unstable vehicle the replay restarts from the flight's state every ``window_s`` seconds. The
 initial state of every window (by default alpha, q, theta and Mach; beta, p, r, phi too when a
@@ -451,7 +451,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
             return [np.maximum(np.sqrt(np.mean(v ** 2, axis=0)), noise)
                     for v in centre([s.measured - y for s, y in zip(segs, ys)])]
 
-        weights = noise_estimate(ys)
+        weights = [noise.copy() for _ in segs]   # R starts at the sensors' noise (vehicle.toml)
         for k in range(passes):
             sol = least_squares(residual, x, jac=jacobian, method="trf", x_scale=scale, max_nfev=max_nfev,
                                 bounds=(-bound, bound), xtol=1e-10, ftol=1e-10)

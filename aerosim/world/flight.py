@@ -111,8 +111,9 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
     preflight = ParameterSet.load(params_path)
     truth = truth_parameters(preflight, vehicle.name)
     fx = EffectSet.from_specs(effects)
-    mission = mission_for(scenario, fx, vehicle, StructuredAeroModel(preflight))
     true_vehicle = truth_vehicle(vehicle, fx)
+    # an open-loop manoeuvre starts from the trim the pilot finds on the real aircraft: the truth's
+    mission = mission_for(scenario, fx, true_vehicle, StructuredAeroModel(truth))
     trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)
     duration = float(duration_s if duration_s is not None else mission.duration_s)
 

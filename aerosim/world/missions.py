@@ -14,7 +14,7 @@ reaches 13.5 deg instead of 11.5 deg, past the separation break point (:func:`mi
 Multistep (a powered aircraft's classic identification manoeuvre, :func:`multistep_mission`): trimmed
 level flight at 55 m/s and 1500 m, then open loop (no FCS, as a pilot flies it): an elevator
 3-2-1-1, an aileron doublet, a rudder doublet, a thrust step and an elevator doublet, 60 s in all.
-It needs a vehicle with a thrust line; the trim comes from the vehicle's preflight model.
+It needs a vehicle with a thrust line; the trim is the true vehicle's (what the pilot trims to).
 
 Stall (quasi-steady): release at 20 km, a dive to gain speed, then alpha ramped slowly (0.45 deg/s)
 from 5 deg to 16 deg, held, and ramped back down to 5 deg, wings level: the manoeuvre that shows
@@ -135,7 +135,7 @@ def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0
 
 def mission_for(scenario: str, effects, vehicle=None, model=None) -> Mission:
     """The mission of ``scenario`` for a truth with ``effects`` (DTFT2's sweep deepens with flow separation);
-    ``multistep`` is built for ``vehicle`` about the trim of its preflight ``model``."""
+    ``multistep`` is built for ``vehicle`` about the level-flight trim of ``model``."""
     if scenario == "multistep":
         return multistep_mission(vehicle, model)
     m = MISSIONS[scenario]
