@@ -106,7 +106,9 @@ def _reconstruct(flight: FlightData, vehicle: Vehicle, start: float, end: float)
     """Step 1 with a sheared wind: a replay started from a reconstruction whose wind lags the shear
     starts with the wrong sideslip (the vane bias takes up the difference)."""
     t = flight.frame["time_s"]
-    rec = FlightPathReconstruction(vehicle, ReconstructionSettings(wind_shear=True))
+    settings = ReconstructionSettings.for_vehicle(vehicle)
+    settings.wind_shear = True
+    rec = FlightPathReconstruction(vehicle, settings)
     return rec.run(flight, max(start - 1.0, float(t.iloc[0])), min(end + 0.5, float(t.iloc[-1]))).frame
 
 

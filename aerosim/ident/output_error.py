@@ -10,8 +10,8 @@ and minimise the weighted output residuals
 over one or several manoeuvres at once, by Gauss-Newton with a Levenberg-Marquardt trust region
 (scipy's ``least_squares``) and sensitivities dy/dtheta by finite differences through the
 simulation. R, the diagonal noise covariance, is re-estimated from the residuals between passes
-(the relaxation of Jategaonkar's book, Ch. 4), starting from the sensors' noise of vehicle.toml. Per manoeuvre and channel an output bias is
-estimated with the parameters (eliminated in closed form: the residuals are centred), and on an
+(the relaxation of Jategaonkar's book, Ch. 4), starting from the sensors' noise of vehicle.toml.
+Per manoeuvre and channel an output bias is estimated with the parameters (eliminated in closed form: the residuals are centred), and on an
 unstable vehicle the replay restarts from the flight's state every ``window_s`` seconds. The
 initial state of every window (by default alpha, q, theta and Mach; beta, p, r, phi too when a
 lateral parameter is estimated) is corrected with the parameters, as FVSysID does per manoeuvre:
