@@ -853,7 +853,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = wsub.add_parser("fly", help="fly a synthetic DTFT1/DTFT2 flight", description=cmd_world_fly.__doc__)
     _add_aircraft(p, params=False)
     p.add_argument("--scenario", choices=("dtft1", "dtft2", "stall", "multistep"), default="dtft1",
-                   help="DTFT1, the DTFT2-like flight, or the quasi-steady stall manoeuvre")
+                   help="DTFT1, the DTFT2-like flight, the quasi-steady stall manoeuvre, or (a powered vehicle) the multistep manoeuvre")
     p.add_argument("--effect", action="append", metavar="NAME[=VALUE]",
                    help="include an effect (repeatable); 'aerosim world effects' lists them")
     p.add_argument("--seed", type=int, default=0, help="sensor-noise seed (default 0)")

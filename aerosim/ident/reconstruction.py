@@ -248,7 +248,7 @@ class FlightPathReconstruction:
         ukf = BatchUKF(self.n, self.fx, self._Q(dt), dt)
         ukf.x, ukf.P = self._initial(f)
         Z_imu = f[["p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad",
-                   "psi_rad"]].to_numpy()
+                   "psi_rad"]].to_numpy(copy=True)
         Z_imu[:, 8] = np.unwrap(Z_imu[:, 8])   # a heading recorded in [0, 2 pi) jumps by 2 pi through north
         Z_air = f[["alpha_rad", "beta_rad", "tas_m_s", "h_m"]].to_numpy()
         Z_gps = f[["h_gps_m", "vn_m_s", "ve_m_s", "vd_m_s"]].to_numpy() if gps else None
