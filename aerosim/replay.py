@@ -142,6 +142,11 @@ def check_flight(flight: FlightData, vehicle: Vehicle, start: float, end: float)
     bad = [c for c in REQUIRED + tuple(surf) if not np.all(np.isfinite(part[c]))]
     if bad:
         raise AerosimError(f"flight data: channel(s) {', '.join(bad)} not finite inside the replay window")
+    if (m := float(part["mach"].max())) > vehicle.max_mach:
+        k = int(np.argmax(part["mach"].to_numpy()))
+        raise AerosimError(f"flight data: Mach {m:.3f} at t = {part['time_s'].iloc[k]:.2f} s is beyond the model's "
+                           f"range for {vehicle.name} ([model] max_mach = {vehicle.max_mach:g} in "
+                           f"{vehicle.source or 'vehicle.toml'})")
     return part
 
 

@@ -134,3 +134,16 @@ def test_output_error_cli_errors(tmp_path, chain):
     assert main(args + ["--estimate", "CL.F_uw.m", "--out", str(tmp_path / "a")]) == 2
     assert main(args + ["--segment", "5:banana", "--out", str(tmp_path / "b")]) == 2
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_replay_refuses_a_flight_beyond_the_models_mach_range(chain):
+    import dataclasses
+
+    from aerosim.errors import AerosimError
+    from aerosim.flightdata import FlightData
+    from aerosim.replay import check_flight
+
+    v = dataclasses.replace(Vehicle.load(C172), max_mach=0.15)
+    with pytest.raises(AerosimError, match=r"Mach 0.1\\d+ at t = .* beyond the model's range for c172 "
+                                           r"\(\[model\] max_mach = 0.15"):
+        check_flight(FlightData.read(chain / "check" / "flight.csv"), v, 0.0, 60.0)
