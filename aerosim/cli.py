@@ -114,7 +114,13 @@ def cmd_check(args) -> dict:
     md += [f"| {r.parameter} | {r.unit} | {r.estimate:.5g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} |"
            for r in table.itertuples()]
     atomic_write_text(out / "table.md", "\n".join(md) + "\n")
-    res.corrected(flight).to_csv(out / "flight.csv")
+    corrected = res.corrected(flight)
+    corrected.to_csv(out / "flight.csv")
+    from .fileio import atomic_write_json
+
+    atomic_write_json(out / "flight.json", {"format": "aerosim.flight", "version": 1, "source": str(path),
+                                            "corrected_by": "aerosim check",
+                                            "compatibility": corrected.meta["compatibility"]})
     save_figure(plot_compatibility(res), out / "compatibility.png")
     errors = table[table.parameter.isin(list(ERRORS))]
     return {"command": "check", "flight": str(path), "start_s": res.start_s, "end_s": res.end_s,
@@ -123,7 +129,8 @@ def cmd_check(args) -> dict:
                                         "std_conventional": float(r.std_conventional),
                                         "std_corrected": float(r.std_corrected)} for r in errors.itertuples()},
             "residual_rms": res.residual_rms,
-            "outputs": ["flight.csv (corrected)", "table.csv", "table.md", "compatibility.png", "summary.json"]}
+            "outputs": ["flight.csv (corrected)", "flight.json", "table.csv", "table.md", "compatibility.png",
+                        "summary.json"]}
 
 
 # --------------------------------------------------------------------------- model
@@ -313,6 +320,17 @@ def _flight_file(path: Path) -> Path:
     return path
 
 
+def _corrected_by_check(path: Path) -> bool:
+    """Whether ``path`` (a flight folder or file) was written by ``aerosim check`` (its flight.json says so)."""
+    import json
+
+    meta = (path if path.is_dir() else path.parent) / "flight.json"
+    try:
+        return json.loads(meta.read_text(encoding="utf-8")).get("corrected_by") == "aerosim check"
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
 def _segments(args, flights) -> list:
     """The manoeuvres of ``--segment START:END`` (repeatable) over the flights given."""
     from .ident.output_error import Manoeuvre
@@ -412,7 +430,14 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
         print(f"  pass {k + 1}: cost {cost:.4g} per residual, {replays} replays, {time.perf_counter() - t0:.1f} s",
               file=sys.stderr, flush=True)
 
-    res = identify_output_error(manoeuvres, vehicle, prior, names=names, window_s=args.window,
+    kw = {}
+    if args.biases is not None:
+        kw["biases"] = () if args.biases.strip().lower() == "none" else tuple(c.strip() for c in args.biases.split(","))
+    elif all(_corrected_by_check(p) for p, _ in flights):
+        kw["biases"] = ()   # the compatibility check removed the sensor biases: estimating them again
+        print("  flights corrected by aerosim check: no output biases estimated (--biases to choose)",
+              file=sys.stderr)
+    res = identify_output_error(manoeuvres, vehicle, prior, names=names, window_s=args.window, **kw,
                                 max_relative_bound=args.max_relative_bound, max_correlation=args.max_correlation,
                                 workers=args.workers, progress=progress)
     out = args.out
@@ -762,6 +787,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--estimate", default=None, metavar="NAME,...",
                    help="output error: the parameters to estimate (default: every free F0/Fsup the manoeuvres excite)")
     p.add_argument("--workers", type=int, default=None, help="output error: processes for the sensitivities (default 2)")
+    p.add_argument("--biases", default=None, metavar="CHANNEL,...|none",
+                   help="output error: channels whose output bias is estimated (default: the vanes, airspeed, gyros "
+                        "and accelerometers; none for a flight aerosim check has corrected)")
     p.add_argument("--max-relative-bound", type=_positive, default=0.2,
                    help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
     p.add_argument("--max-correlation", type=_positive, default=0.9, help="largest |correlation| kept")

@@ -11,8 +11,8 @@ over one or several manoeuvres at once, by Gauss-Newton with a Levenberg-Marquar
 (scipy's ``least_squares``) and sensitivities dy/dtheta by finite differences through the
 simulation. R, the diagonal noise covariance, is re-estimated from the residuals between passes
 (the relaxation of Jategaonkar's book, Ch. 4), starting from the sensors' noise of vehicle.toml.
-Per manoeuvre and channel an output bias is estimated with the parameters (eliminated in closed form: the residuals are centred), and on an
-unstable vehicle the replay restarts from the flight's state every ``window_s`` seconds. The
+Per manoeuvre, each sensor channel's output bias (:data:`BIAS_CHANNELS`) is estimated with the
+parameters (eliminated in closed form: those residuals are centred), and on an unstable vehicle the replay restarts from the flight's state every ``window_s`` seconds. The
 initial state of every window (by default alpha, q, theta and Mach; beta, p, r, phi too when a
 lateral parameter is estimated) is corrected with the parameters, as FVSysID does per manoeuvre:
 a measured initial state carries the vanes' bias and noise into the whole window.
@@ -114,6 +114,10 @@ R_TOLERANCE = 0.05
 
 #: Cut-off of the zero-phase low-pass on the measured inputs [Hz] (None: raw inputs).
 INPUT_CUTOFF_HZ = 5.0
+
+#: Channels whose output bias is estimated by default: the sensors that carry one (vanes, airspeed,
+#: gyros, accelerometers), not the attitude, whose offset would let a pitching-moment error hide.
+BIAS_CHANNELS = ("alpha_rad", "beta_rad", "tas_m_s", "p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2")
 
 #: Initial-state channels that can be estimated per window, and their finite-difference step.
 IC_STEPS = {"alpha_rad": 2e-3, "beta_rad": 2e-3, "p_rad_s": 2e-3, "q_rad_s": 2e-3, "r_rad_s": 2e-3,
@@ -330,7 +334,7 @@ def classify(names: list[str], theta: np.ndarray, sd: np.ndarray, correlation: n
 
 def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params: ParameterSet,
                           names: list[str] | None = None, window_s: float | None = None,
-                          rate_hz: float = 25.0, dt: float = 1.0 / 120.0, biases: bool = True,
+                          rate_hz: float = 25.0, dt: float = 1.0 / 120.0, biases=BIAS_CHANNELS,
                           initial: tuple[str, ...] | None = None, channels=tuple(OE_CHANNELS), lowpass: float | None = INPUT_CUTOFF_HZ,
                           passes: int = 3, max_nfev: int = 15, max_relative_bound: float = 0.2, max_correlation: float = 0.95,
                           workers: int | None = None, progress=None) -> OutputErrorResult:
@@ -374,6 +378,9 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         raise AerosimError("the manoeuvres do not all hold the same channels: "
                            + "; ".join(f"{s.label}: {', '.join(s.channels)}" for s in segs))
     windows = [w for s in segs for w in s.windows]
+    if biases is True or biases is False:
+        biases = tuple(chans) if biases else ()
+    biased = np.array([c in biases for c in chans], float)
     workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
     model = _Model(vehicle, params, names, dt, chans)
     model._n_windows = len(windows)
@@ -396,7 +403,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         return ys
 
     def centre(blocks):
-        return [v - v.mean(axis=0) for v in blocks] if biases else blocks
+        return [v - v.mean(axis=0) * biased for v in blocks]
 
     weights = None
 
@@ -504,7 +511,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     raw = [s.measured - y for s, y in zip(segs, ys)]
     for s, r in zip(segs, raw):
         for j, c in enumerate(chans):
-            bias[(s.label, c)] = float(np.mean(r[:, j])) if biases else 0.0
+            bias[(s.label, c)] = float(np.mean(r[:, j])) if biased[j] else 0.0
     fin = centre(raw)
     for j, c in enumerate(chans):
         rv = np.concatenate([r[:, j] for r in fin])
