@@ -192,6 +192,32 @@ def montecarlo(flight, vehicle, params, reconstruction, n: int, out: Path) -> di
     return out_
 
 
+def output_error(workers=(1, 2)) -> dict:
+    """Output error on the c172's 60-s multistep manoeuvre (27 gains, 8 initial states), on one and
+    on two processes; and the compatibility check of the same flight."""
+    from .ident.compatibility import check_compatibility
+    from .ident.output_error import Manoeuvre, identify_output_error
+    from .params import ParameterSet
+    from .vehicle import Vehicle
+    from .world import fly
+
+    c172 = FTB1.parent / "c172"
+    vehicle = Vehicle.load(c172)
+    prior = ParameterSet.load(c172 / "params" / "preflight.json")
+    flight = fly("multistep", seed=3, aircraft_dir=c172).measured
+    out: dict = {"manoeuvre_s": 60.0, "target_s_on_2": 30.0}
+    for w in workers:
+        r = identify_output_error([Manoeuvre(flight, 0.0, 60.0)], vehicle, prior, workers=w)
+        out[f"workers_{w}"] = {"seconds": r.seconds, "replays": r.replays, "parameters": len(r.names),
+                               "identified": len(r.identified)}
+    if 1 in workers and 2 in workers:
+        out["speedup_2_over_1"] = out["workers_1"]["seconds"] / out["workers_2"]["seconds"]
+    t = time.perf_counter()
+    check_compatibility(flight, vehicle)
+    out["compatibility_check_s"] = time.perf_counter() - t
+    return out
+
+
 def _children_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
 
@@ -230,6 +256,8 @@ def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | 
     say(f"Monte Carlo: {n} replays on 1 and on 2 workers")
     with tempfile.TemporaryDirectory(prefix="aerosim-bench-mc-", dir=out) as tmp:
         results["montecarlo"] = montecarlo(flight, vehicle, ident.params, ident.reconstruction.frame, n, Path(tmp))
+    say("output error on the c172 manoeuvre" + ("" if quick else ", on 1 and on 2 processes"))
+    results["output_error"] = output_error(workers=(2,) if quick else (1, 2))
     results["wall_seconds"] = time.perf_counter() - t0
     return results
 
@@ -257,5 +285,13 @@ def table(r: dict) -> str:
               f"| 1,000 replays on 2 workers | {mc['seconds_per_1000_on_2']:.1f} s | | ≤ 60 s |",
               f"| Monte Carlo peak memory | worker {mc['workers_2']['peak_worker_rss_mb']:.0f} MB, parent "
               f"{mc['parent_peak_rss_mb']:.0f} MB | | < 2 GB |",
-              "", f"wall time {r['wall_seconds']:.0f} s on {r['cpu_count']} cores"]
+              ]
+    if (oe := r.get("output_error")) is not None:
+        two = oe["workers_2"]
+        one = oe.get("workers_1")
+        lines += [f"| output error, c172 60-s manoeuvre ({two['parameters']} gains), 2 processes | {two['seconds']:.1f} s "
+                  f"({two['replays']} replays) | " + (f"1 process {one['seconds']:.1f} s (×{oe['speedup_2_over_1']:.2f})"
+                                                      if one else "") + " | < 30 s |",
+                  f"| compatibility check, same flight | {oe['compatibility_check_s']:.1f} s | | |"]
+    lines += ["", f"wall time {r['wall_seconds']:.0f} s on {r['cpu_count']} cores"]
     return "\n".join(lines) + "\n"

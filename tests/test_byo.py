@@ -107,9 +107,10 @@ def test_output_error_recovers_the_truth_within_its_bounds(chain, world_truth):
 def test_output_error_and_two_step_agree(chain):
     """The parameters both methods identify, compared within their combined corrected bounds.
 
-    Measured here: 9 of 12 within 3 sigma; the two-step's C_L_alpha, C_mq and C_m0 are not (the
-    two-step is the one off the truth for the first two) -- recorded, not hidden: the test holds the
-    share, and the closing note of issue 9 says the requirement is not met in full."""
+    Measured here: 9 of the 12 the two-step identifies agree within 3 combined sigma; C_L_alpha
+    (5.3), C_mq (5.1) and C_m_de (4.1) do not, and for each the output-error estimate is the one
+    within its bounds of the truth -- recorded, not hidden: the test holds the share, and the
+    closing note of issue 9 says the requirement is not met in full."""
     oe = pd.read_csv(chain / "oe" / "table.csv").set_index("parameter")
     two = pd.read_csv(chain / "two" / "table.csv").set_index("parameter")
     common = [n for n in two.index if n in oe.index]
