@@ -537,7 +537,7 @@ def cmd_diagnose(args) -> dict:
     vehicle = Vehicle.load(aircraft)
 
     def read(path: Path) -> FlightData:
-        return FlightData.read_csv(path / "flight.csv" if path.is_dir() else path)
+        return FlightData.read(_flight_file(path))
 
     flight = read(Path(args.flight))
     holdout = read(Path(args.holdout)) if args.holdout is not None else None

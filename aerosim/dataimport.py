@@ -383,12 +383,3 @@ def export(flight: FlightData, path: str | os.PathLike) -> Path:
     if path.suffix.lower() != ".csv":
         raise AerosimError(f"{path}: output must end in .csv or .parquet")
     return flight.to_csv(path)
-
-
-def require_channels(flight: FlightData, job: str, extra: tuple[str, ...] = ()) -> None:
-    """Raise naming the channels ``job`` (a key of :data:`JOB_CHANNELS`) needs that ``flight`` lacks."""
-    need = JOB_CHANNELS[job] + tuple(extra)
-    missing = [c for c in need if c not in flight.frame.columns]
-    if missing:
-        raise AerosimError(f"{flight.meta.get('source', 'flight data')}: {job} needs channel(s) "
-                           f"{', '.join(missing)}")

@@ -103,6 +103,12 @@ class FlightData:
                                f"{', '.join(self.frame.columns)}")
         return self.frame[channel].to_numpy(float)
 
+    def require(self, channels, job: str) -> None:
+        """Raise naming the ``channels`` that ``job`` needs and this flight lacks."""
+        missing = [c for c in channels if c not in self.frame.columns]
+        if missing:
+            raise AerosimError(f"{self.meta.get('source', 'flight data')}: {job} needs channel(s) {', '.join(missing)}")
+
     def row(self, i: int = 0) -> dict[str, float]:
         return {k: float(v) for k, v in self.frame.iloc[i].items()}
 

@@ -177,11 +177,8 @@ def check_compatibility(flight: FlightData, vehicle: Vehicle, start: float | Non
     the others are held at zero); the initial states are always estimated.
     """
     t0 = time.perf_counter()
+    flight.require(REQUIRED, "the compatibility check")
     f = flight.frame
-    missing = [c for c in REQUIRED if c not in f.columns]
-    if missing:
-        raise AerosimError(f"{flight.meta.get('source', 'flight data')}: the compatibility check needs channel(s) "
-                           f"{', '.join(missing)}")
     t = f["time_s"].to_numpy()
     a = t[0] if start is None else start
     b = t[-1] if end is None else end

@@ -218,11 +218,8 @@ class FlightPathReconstruction:
 
     # ------------------------------------------------------------------ run
     def run(self, flight: FlightData, t_start: float | None = None, t_end: float | None = None) -> Reconstruction:
+        flight.require(REQUIRED, "reconstruction")
         f = flight.frame
-        missing = [c for c in REQUIRED if c not in f.columns]
-        if missing:
-            raise AerosimError(f"{flight.meta.get('source', 'flight data')}: reconstruction needs channel(s) "
-                               f"{', '.join(missing)}")
         t = f["time_s"].to_numpy()
         sel = np.ones(t.size, bool)
         if t_start is not None:
