@@ -415,7 +415,6 @@ def cmd_identify_flight(args) -> dict:
 
 
 def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
-    import numpy as np
     import pandas as pd
 
     from .fileio import atomic_write_text
@@ -459,9 +458,18 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
             "estimated": len(res.names), "identified": len(res.identified), "replays": res.replays,
             "iterations": res.iterations, "fit_seconds": round(res.seconds, 2),
             "cost_per_residual": res.cost_history, "tic": res.tic, "residual_rms": res.residual_rms,
-            "table": [{k: (float(v) if isinstance(v, (int, float, np.floating)) and not isinstance(v, bool) else v)
-                       for k, v in r.items()} for r in table.to_dict("records")],
+            "table": [{k: _json_number(v) for k, v in r.items()} for r in table.to_dict("records")],
             "outputs": ["params.json", "table.csv", "table.md", "correlation.csv", "output_error.png", "summary.json"]}
+
+
+def _json_number(v):
+    """A table cell for summary.json: floats as floats, a non-finite bound as null."""
+    import math
+
+    if isinstance(v, bool) or not isinstance(v, (int, float)) and not hasattr(v, "dtype"):
+        return v
+    x = float(v)
+    return x if math.isfinite(x) else None
 
 
 # --------------------------------------------------------------------------- replay

@@ -227,11 +227,13 @@ def plot_output_error(result, truth=None):
     y = np.arange(n)[::-1]
     rel = (result.estimate - result.start) / scale
     ident = np.array([nm in result.identified for nm in result.names])
+    sd_conv = np.where(np.isfinite(result.std_conventional), result.std_conventional, 0.0)
+    sd_corr = np.where(np.isfinite(result.std_corrected), result.std_corrected, 0.0)
     for mask, colour, label in ((ident, "C0", "identified"), (~ident, "0.6", "not identifiable (kept at joint fit)")):
         if mask.any():
-            ax.errorbar(rel[mask], y[mask], xerr=2 * result.std_conventional[mask] / scale[mask], fmt="none",
+            ax.errorbar(rel[mask], y[mask], xerr=2 * sd_conv[mask] / scale[mask], fmt="none",
                         ecolor=colour, elinewidth=0.8, capsize=2)
-            ax.errorbar(rel[mask], y[mask], xerr=2 * result.std_corrected[mask] / scale[mask], fmt="o", color=colour,
+            ax.errorbar(rel[mask], y[mask], xerr=2 * sd_corr[mask] / scale[mask], fmt="o", color=colour,
                         elinewidth=2.5, label=label)
     if truth is not None:
         tv = np.array([truth.value(nm) for nm in result.names])

@@ -162,7 +162,7 @@ def test_diagnosis_of_the_c172_log_finds_no_gap(chain):
 
 @pytest.mark.slow
 def test_diagnosis_finds_an_effect_withheld_from_the_c172_model(tmp_path, chain):
-    """A c172 flight with a CG 6 cm aft of the book's, replayed with the model identified on the
+    """A c172 flight with its CG 10 cm aft of the book's, replayed with the model identified on the
     clean log: the diagnosis must name the CG offset."""
     fl = tmp_path / "cg"
     assert main(["world", "fly", "--aircraft", str(C172), "--scenario", "multistep", "--seed", "8",

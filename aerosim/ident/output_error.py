@@ -303,6 +303,21 @@ def _pool_outputs(thetas: list[np.ndarray], d_ic: list[dict]) -> list[list[np.nd
     return out
 
 
+def information_inverse(J: np.ndarray, rcond: float = 1e-8) -> tuple[np.ndarray, np.ndarray]:
+    """(S^T S)^-1 of weighted sensitivities, and which parameters the data cannot see.
+
+    Columns are scaled to unit norm first; directions whose singular value is below ``rcond`` of
+    the largest carry no information. A pseudo-inverse would give them zero variance, so a
+    parameter with a share in them is flagged (its bound is infinite) instead.
+    """
+    scale = np.maximum(np.linalg.norm(J, axis=0), 1e-300)
+    _, sv, Vt = np.linalg.svd(J / scale, full_matrices=False)
+    keep = sv > rcond * sv[0]
+    blind = np.sum(Vt[~keep] ** 2, axis=0) > 1e-6
+    inv = (Vt[keep].T / sv[keep] ** 2) @ Vt[keep]
+    return inv / np.outer(scale, scale), blind
+
+
 def classify(names: list[str], theta: np.ndarray, sd: np.ndarray, correlation: np.ndarray,
              max_relative_bound: float, max_correlation: float) -> tuple[list[str], dict[str, str]]:
     """The identified parameters of a joint estimate, and why the others are not.
@@ -312,8 +327,9 @@ def classify(names: list[str], theta: np.ndarray, sd: np.ndarray, correlation: n
     bound, until neither happens among those left.
     """
     rel = sd / np.maximum(np.abs(theta), 1e-300)
-    keep = list(range(len(names)))
-    why: dict[str, str] = {}
+    why: dict[str, str] = {names[i]: "no output sensitivity independent of the others (unidentifiable)"
+                           for i in range(len(names)) if not np.isfinite(sd[i])}
+    keep = [i for i in range(len(names)) if np.isfinite(sd[i])]
     while keep:
         worst = max(keep, key=lambda i: rel[i])
         if rel[worst] > max_relative_bound:
@@ -481,7 +497,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         if pool is not None:
             pool.shutdown()
     # bounds of the parameters with the initial states as nuisance: the parameter block of the inverse
-    M_inv_full = np.linalg.pinv(J.T @ J)
+    M_inv_full, blind = information_inverse(J)
     S_blocks, v_blocks, row = [], [], 0
     for s in segs:
         n, m = s.measured.shape
@@ -492,9 +508,9 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         row += n * m
     corr = coloured_bounds(S_blocks, v_blocks, M_inv_full)[:P, :P]
     conv = M_inv_full[:P, :P]
-    sd_conv = np.sqrt(np.maximum(np.diag(conv), 0.0))
-    sd_corr = np.sqrt(np.maximum(np.diag(corr), 0.0))
-    d = np.where(sd_corr > 0, sd_corr, 1.0)
+    sd_conv = np.where(blind[:P], np.inf, np.sqrt(np.maximum(np.diag(conv), 0.0)))
+    sd_corr = np.where(blind[:P], np.inf, np.sqrt(np.maximum(np.diag(corr), 0.0)))
+    d = np.where((sd_corr > 0) & np.isfinite(sd_corr), sd_corr, 1.0)
     theta, d_ic = split(x)
     correlation = corr / np.outer(d, d)
     identified, rejected = classify(names, theta, sd_corr, correlation, max_relative_bound, max_correlation)
@@ -502,7 +518,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     out.name = f"output-error estimate from {params.name or 'the prior'}"
     out.free[:] = False
     for n, value, sd in zip(names, theta, sd_corr):
-        if n in identified:
+        if n in identified and np.isfinite(sd):
             out.set(n, float(value), std=float(sd), free=True)
         else:
             out.set(n, float(value))
