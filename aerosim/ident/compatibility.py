@@ -136,25 +136,33 @@ class _Kinematics:
         oe = self.omega_e
         lat = self.lat
 
+        g_ref = _gravity(np.array([float(B[0, 12])]), lat)[0]     # at the start height ...
+        dg_dh = -2.0 * g_ref[2] / (R_EQ + float(B[0, 12]))          # ... and its vertical gradient
+        two_oe = 2.0 * oe
+        tan_lat = math.tan(lat)
+
         def rates(x, v, hk, wk, ak):
-            phi, th, psi = x[:, 0], x[:, 1], x[:, 2]
-            sf, cf, st, ct, sp, cp = np.sin(phi), np.cos(phi), np.sin(th), np.cos(th), np.sin(psi), np.cos(psi)
+            s, c = np.sin(x), np.cos(x)
+            sf, st, sp, cf, ct, cp = s[:, 0], s[:, 1], s[:, 2], c[:, 0], c[:, 1], c[:, 2]
+            C = np.empty((x.shape[0], 3, 3))       # body -> NED
+            C[:, 0, 0], C[:, 0, 1], C[:, 0, 2] = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
+            C[:, 1, 0], C[:, 1, 1], C[:, 1, 2] = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
+            C[:, 2, 0], C[:, 2, 1], C[:, 2, 2] = -st, sf * ct, cf * ct
             # the gyros measure rates relative to the Earth; the local-level frame turns over it at
             # the transport rate rho (JSBSim's WGS84 Earth, spherical radius here)
-            R = R_EQ + hk
-            rho = np.column_stack([v[:, 1] / R, -v[:, 0] / R, -v[:, 1] * math.tan(lat) / R])
-            rho_b = np.column_stack([  # NED -> body
-                ct * cp * rho[:, 0] + ct * sp * rho[:, 1] - st * rho[:, 2],
-                (sf * st * cp - cf * sp) * rho[:, 0] + (sf * st * sp + cf * cp) * rho[:, 1] + sf * ct * rho[:, 2],
-                (cf * st * cp + sf * sp) * rho[:, 0] + (cf * st * sp - sf * cp) * rho[:, 1] + cf * ct * rho[:, 2]])
-            wk = wk - rho_b
+            inv_r = 1.0 / (R_EQ + hk)
+            rho = np.empty_like(v)
+            rho[:, 0], rho[:, 1], rho[:, 2] = v[:, 1] * inv_r, -v[:, 0] * inv_r, -v[:, 1] * tan_lat * inv_r
+            wk = wk - np.einsum("kji,kj->ki", C, rho)
             p, q, rr = wk[:, 0], wk[:, 1], wk[:, 2]
-            dx = np.column_stack([p + (q * sf + rr * cf) * st / ct, q * cf - rr * sf, (q * sf + rr * cf) / ct])
-            ax, ay, az = ak[:, 0], ak[:, 1], ak[:, 2]
-            an = ct * cp * ax + (sf * st * cp - cf * sp) * ay + (cf * st * cp + sf * sp) * az
-            ae = ct * sp * ax + (sf * st * sp + cf * cp) * ay + (cf * st * sp - sf * cp) * az
-            ad = -st * ax + sf * ct * ay + cf * ct * az
-            dv = np.column_stack([an, ae, ad]) + _gravity(hk, lat) - np.cross(2.0 * oe + rho, v)
+            qs_rc = q * sf + rr * cf
+            dx = np.empty_like(x)
+            dx[:, 0], dx[:, 1], dx[:, 2] = p + qs_rc * st / ct, q * cf - rr * sf, qs_rc / ct
+            dv = np.einsum("kij,kj->ki", C, ak)
+            om = two_oe + rho                        # Coriolis and transport: -(2 Omega + rho) x v
+            dv[:, 0] += g_ref[0] - (om[:, 1] * v[:, 2] - om[:, 2] * v[:, 1])
+            dv[:, 1] += g_ref[1] - (om[:, 2] * v[:, 0] - om[:, 0] * v[:, 2])
+            dv[:, 2] += g_ref[2] + dg_dh * (hk - B[:, 12]) - (om[:, 0] * v[:, 1] - om[:, 1] * v[:, 0])
             return dx, dv
 
         for k in range(N - 1):
@@ -260,6 +268,7 @@ def check_compatibility(flight: FlightData, vehicle: Vehicle, start: float | Non
         return (residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0]))) / weights).ravel()
 
     def jacobian(x):
+        # the base and every re-integrated perturbation in one vectorised pass
         reint = [i for i in integ] + list(range(n_err, n_err + 7))
         xs = np.repeat(x[None], 1 + len(reint), axis=0)
         for k, i in enumerate(reint):
