@@ -172,3 +172,17 @@ def test_diagnosis_finds_an_effect_withheld_from_the_c172_model(tmp_path, chain)
                  "--out", str(out)]) == 0
     s = json.loads((out / "summary.json").read_text())
     assert s["top"] == "cg_offset", s["ranking"][:3]
+
+
+def test_output_error_over_two_manoeuvres_at_once(chain, world_truth, tmp_path):
+    """The log's two halves fitted together (each with its own initial states and start)."""
+    _, truth = world_truth
+    out = tmp_path / "two"
+    assert main(["identify", "flight", str(chain / "check"), "--aircraft", str(C172), "--method", "output-error",
+                 "--segment", "0:30", "--segment", "30:60", "--out", str(out)]) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert [(m["start_s"], m["end_s"]) for m in s["manoeuvres"]] == [(0.0, 30.0), (30.0, 60.0)]
+    table = pd.read_csv(out / "table.csv")
+    ident = table[table.identified]
+    z = (ident.estimate - [truth.value(n) for n in ident.parameter]) / ident.std_corrected
+    assert len(ident) >= 15 and np.mean(np.abs(z) < 3.0) >= 0.8, dict(zip(ident.parameter, z.round(2)))
