@@ -188,3 +188,15 @@ def test_shipped_c172_log_imports_for_every_job(tmp_path):
     f = FlightData.read(out / "flight.csv")
     assert f.frame.shape[0] == 6001 and "thrust_n" in f.frame.columns
     assert np.median(f["az_m_s2"]) == pytest.approx(-9.8, abs=0.3)
+
+
+def test_a_parquet_flight_folder_feeds_the_other_commands(tmp_path):
+    """import --format parquet writes flight.parquet; a command given the folder reads it."""
+    out = tmp_path / "flight"
+    assert main(["import", str(C172 / "logs" / "flight_log.csv"), "--map", str(C172 / "logs" / "channel_map.toml"),
+                 "--format", "parquet", "--out", str(out)]) == 0
+    assert (out / "flight.parquet").is_file() and not (out / "flight.csv").exists()
+    rep = tmp_path / "replay"
+    assert main(["replay", str(out), "--aircraft", str(C172), "--params", str(C172 / "params" / "preflight.json"),
+                 "--start", "0", "--end", "10", "--out", str(rep)]) == 0
+    assert (rep / "metrics.csv").is_file()
