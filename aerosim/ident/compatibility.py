@@ -21,7 +21,7 @@ wind and the initial attitude, ground velocity and height — are estimated by G
 alpha, beta, airspeed, pressure altitude and, when recorded, GPS height and ground velocity. The
 integration is vectorised over the perturbed parameter vectors, so one Jacobian is one pass over
 the data. Bounds are Cramér-Rao, conventional and corrected for coloured residuals
-(:func:`aerosim.ident.output_error.coloured_bounds`), the IMU biases' with the random-walk limit of
+(:func:`aerosim.ident.postflight.coloured_bounds`), the IMU biases' with the random-walk limit of
 their integrated noise added. :meth:`CompatibilityResult.corrected`
 writes the flight with the estimated errors removed.
 """
@@ -39,7 +39,7 @@ from scipy.optimize import least_squares
 from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..vehicle import Vehicle
-from .output_error import coloured_bounds
+from .postflight import coloured_bounds
 
 OMEGA_E = 7.292115e-5
 R_EQ = 6378137.0

@@ -24,7 +24,8 @@ needs no new aircraft file.
 
 Uncertainty: the conventional Cramér-Rao bounds, sqrt(diag M^-1) with M = S^T R^-1 S, and the
 bounds corrected for coloured residuals (Morelli & Klein's residual-autocorrelation method),
-M^-1 (sum_c S_c^T Rvv_c S_c) M^-1 with Rvv_c the tapered autocorrelation of channel c's residuals.
+M^-1 (sum_c S_c^T Rvv_c S_c) M^-1 with Rvv_c the tapered autocorrelation of channel c's residuals
+(:func:`aerosim.ident.postflight.coloured_bounds`, as the two-step method's).
 """
 
 from __future__ import annotations
@@ -47,7 +48,7 @@ from ..mach import mach_function
 from ..params import ParameterSet, split_name
 from ..jsbsim.simulator import SimulationError
 from ..replay import _EXTRA, SensorView, check_flight, initial_state, input_channels, replay_windows, thrust_loads
-from .postflight import surface_lowpass
+from .postflight import coloured_bounds, surface_lowpass
 from ..vehicle import Vehicle
 
 #: Channels fitted when the flight has them, and the floor of their noise 1 sigma.
@@ -175,7 +176,7 @@ class _Segment:
 class _Model:
     """The dispersion aircraft: y_sim(theta, initial-state corrections) window by window."""
 
-    def __init__(self, vehicle: Vehicle, params: ParameterSet, names: list[str], dt: float, channels):
+    def __init__(self, vehicle: Vehicle, params: ParameterSet, names: list[str], dt: float, n_windows: int):
         self.vehicle, self.names = vehicle, names
         self.theta0 = np.array([params.value(n) for n in names])
         gains = tuple(dict.fromkeys(n.rsplit(".", 1)[0] for n in names))
@@ -185,8 +186,23 @@ class _Model:
                              max_rate_rad_s=5.0)
         self.props = [dispersion_prop(*n.rsplit(".", 1)) for n in names]
         self.view = SensorView.of(vehicle)
-        self.replays = 0.0
+        self.n_windows = n_windows
+        self.window_runs = 0
         self._theta = None
+
+    @property
+    def replays(self) -> int:
+        """Full replays run so far (window runs over the windows of one replay)."""
+        return int(round(self.window_runs / self.n_windows))
+
+    def outputs(self, segs, windows, chans, theta, d_ic, only: int | None = None, base=None) -> list[np.ndarray]:
+        """Per segment (times x channels) over every window; with ``only``, that window alone
+        re-run over ``base``."""
+        ys = [np.empty_like(s.measured) for s in segs] if base is None else [y.copy() for y in base]
+        for i, w in enumerate(windows):
+            if only is None or i == only:
+                ys[w.seg][w.rows] = self.window(theta, w, chans, d_ic[i])
+        return ys
 
     def window(self, theta: np.ndarray, w: _Window, channels, d_ic: dict) -> np.ndarray:
         """Simulated ``channels`` (times x channels) of window ``w``; NaN-free (a replay that left the
@@ -206,7 +222,7 @@ class _Model:
                 frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads).data.frame
         except SimulationError as exc:
             frame = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
-        self.replays += 1.0 / self._n_windows
+        self.window_runs += 1
         if frame is None:
             return np.zeros((w.times.size, len(channels)))
         out = self.view.sample(frame, w.a, w.times, channels)
@@ -256,51 +272,18 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre]) -> lis
     return out
 
 
-def coloured_bounds(S_blocks: list[np.ndarray], v_blocks: list[np.ndarray], M_inv: np.ndarray) -> np.ndarray:
-    """M^-1 (sum_b S_b^T Rvv_b S_b) M^-1, each block one channel of one manoeuvre (already weighted).
-
-    Rvv_b is the Toeplitz matrix of the block's residual autocorrelation with a Bartlett taper out
-    to three times the lag where the correlation first falls inside its 2/sqrt(N) band (at most N/4);
-    the sum over all lags would cancel the part of every sensitivity the residuals are orthogonal to.
-    """
-    P = M_inv.shape[0]
-    inner = np.zeros((P, P))
-    for S, v in zip(S_blocks, v_blocks):
-        N = v.size
-        vc = v - v.mean()
-        acf = np.correlate(vc, vc, mode="full")[N - 1:] / N
-        rho = acf / max(acf[0], 1e-300)
-        below = np.flatnonzero(rho < 2.0 / np.sqrt(N))
-        k0 = int(below[0]) if below.size else N // 4
-        L = int(min(max(3 * k0, 1), N // 4))
-        inner += acf[0] * S.T @ S
-        for k in range(1, L + 1):
-            w = acf[k] * (1.0 - k / (L + 1))
-            C = S[k:].T @ S[:-k]
-            inner += w * (C + C.T)
-    return M_inv @ inner @ M_inv
-
-
 _POOL: dict = {}   # per worker process: its loaded model and the segments
 
 
 def _pool_init(vehicle, params, names, dt, chans, segs) -> None:
     windows = [w for s in segs for w in s.windows]
-    model = _Model(vehicle, params, names, dt, chans)
-    model._n_windows = len(windows)
-    _POOL.update(model=model, segs=segs, windows=windows, chans=chans)
+    _POOL.update(model=_Model(vehicle, params, names, dt, len(windows)), segs=segs, windows=windows, chans=chans)
 
 
 def _pool_outputs(thetas: list[np.ndarray], d_ic: list[dict]) -> list[list[np.ndarray]]:
     """Full replays (every window) for each parameter vector, with the given initial states."""
-    model, segs, windows, chans = _POOL["model"], _POOL["segs"], _POOL["windows"], _POOL["chans"]
-    out = []
-    for theta in thetas:
-        ys = [np.empty_like(s.measured) for s in segs]
-        for i, w in enumerate(windows):
-            ys[w.seg][w.rows] = model.window(theta, w, chans, d_ic[i])
-        out.append(ys)
-    return out
+    p = _POOL
+    return [p["model"].outputs(p["segs"], p["windows"], p["chans"], theta, d_ic) for theta in thetas]
 
 
 def information_inverse(J: np.ndarray, rcond: float = 1e-8) -> tuple[np.ndarray, np.ndarray]:
@@ -398,8 +381,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         biases = tuple(chans) if biases else ()
     biased = np.array([c in biases for c in chans], float)
     workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
-    model = _Model(vehicle, params, names, dt, chans)
-    model._n_windows = len(windows)
+    model = _Model(vehicle, params, names, dt, len(windows))
     P, K = len(names), len(initial)
     prior_sd = np.array([params.std[split_name(n)] for n in names])
     scale = np.concatenate([np.where(prior_sd > 0, prior_sd, np.maximum(np.abs(model.theta0) * 0.1, 1e-3)),
@@ -410,13 +392,8 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         return x[:P], [dict(zip(initial, x[P + K * i:P + K * (i + 1)])) for i in range(len(windows))]
 
     def simulate(x, only: int | None = None, base: list | None = None) -> list[np.ndarray]:
-        """Per segment (times x channels); with ``only``, re-run that window alone over ``base``."""
         theta, d_ic = split(x)
-        ys = [np.empty_like(s.measured) for s in segs] if base is None else [y.copy() for y in base]
-        for i, w in enumerate(windows):
-            if only is None or i == only:
-                ys[w.seg][w.rows] = model.window(theta, w, chans, d_ic[i])
-        return ys
+        return model.outputs(segs, windows, chans, theta, d_ic, only, base)
 
     def centre(blocks):
         return [v - v.mean(axis=0) * biased for v in blocks]
@@ -456,7 +433,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         for cols, fut in pending:
             for j, ys in zip(cols, fut.result()):
                 J[:, j] = (weighted_of(ys) - r0) / steps[j]
-        model.replays += len(remote)
+        model.window_runs += len(remote) * len(windows)
         return J
 
     pool = None
@@ -538,5 +515,5 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     initial_out = [{"window_start_s": w.a, **{k: float(val) for k, val in d_ic[i].items()}}
                    for i, w in enumerate(windows)]
     return OutputErrorResult(out, names, theta.copy(), sd_conv, sd_corr, correlation, model.theta0.copy(),
-                             rms, tics, bias, initial_out, identified, rejected, iterations, int(round(model.replays)),
+                             rms, tics, bias, initial_out, identified, rejected, iterations, model.replays,
                              time.perf_counter() - t_start, history)

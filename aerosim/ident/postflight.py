@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-from scipy.linalg import lstsq, toeplitz
+from scipy.linalg import lstsq
 
 from ..aero import AeroState, StructuredAeroModel, body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
@@ -162,29 +162,37 @@ def bias_modes(rec: Reconstruction, vehicle: Vehicle, t_start: float, t_end: flo
 
 
 def coloured_covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Conventional and residual-autocorrelation-corrected covariance of a linear LS estimate.
-
-    The corrected one is (J^T J)^-1 J^T R J (J^T J)^-1 with R the Toeplitz matrix of the
-    residuals' sample autocorrelation, tapered (Bartlett) beyond the lag where the correlation
-    has died out: summing the sample autocorrelation over all lags would cancel, for any
-    regressor in the model, exactly the part the residuals are orthogonal to, and so shrink the
-    bound towards zero.
-    """
+    """Conventional and residual-autocorrelation-corrected covariance of a linear LS estimate
+    (:func:`coloured_bounds` with one residual block, scaled by N / dof)."""
     N, P = J.shape
     JtJ_inv = np.linalg.pinv(J.T @ J)
     dof = max(N - P, 1)
-    conv = JtJ_inv * float(r @ r) / dof
-    rc = r - r.mean()
-    acf = np.correlate(rc, rc, mode="full")[N - 1:] / N        # lags 0..N-1
-    rho = acf / max(acf[0], 1e-300)
-    below = np.flatnonzero(rho < 2.0 / np.sqrt(N))
-    k0 = int(below[0]) if below.size else N // 4
-    L = int(min(max(3 * k0, 1), N // 4))
-    taper = np.zeros(N)
-    taper[: L + 1] = 1.0 - np.arange(L + 1) / (L + 1)
-    Rm = toeplitz(acf * taper)
-    corr = JtJ_inv @ (J.T @ Rm @ J) @ JtJ_inv * (N / dof)
-    return conv, corr
+    return JtJ_inv * float(r @ r) / dof, coloured_bounds([J], [r], JtJ_inv) * (N / dof)
+
+
+def coloured_bounds(S_blocks: list[np.ndarray], v_blocks: list[np.ndarray], M_inv: np.ndarray) -> np.ndarray:
+    """M^-1 (sum_b S_b^T Rvv_b S_b) M^-1, each block one channel of one manoeuvre (already weighted).
+
+    Rvv_b is the Toeplitz matrix of the block's residual autocorrelation with a Bartlett taper out
+    to three times the lag where the correlation first falls inside its 2/sqrt(N) band (at most N/4);
+    the sum over all lags would cancel the part of every sensitivity the residuals are orthogonal to.
+    """
+    P = M_inv.shape[0]
+    inner = np.zeros((P, P))
+    for S, v in zip(S_blocks, v_blocks):
+        N = v.size
+        vc = v - v.mean()
+        acf = np.correlate(vc, vc, mode="full")[N - 1:] / N
+        rho = acf / max(acf[0], 1e-300)
+        below = np.flatnonzero(rho < 2.0 / np.sqrt(N))
+        k0 = int(below[0]) if below.size else N // 4
+        L = int(min(max(3 * k0, 1), N // 4))
+        inner += acf[0] * S.T @ S
+        for k in range(1, L + 1):
+            w = acf[k] * (1.0 - k / (L + 1))
+            C = S[k:].T @ S[:-k]
+            inner += w * (C + C.T)
+    return M_inv @ inner @ M_inv
 
 
 #: d(basis)/d(control) of the basis functions that hold a control: the noise of a measured
