@@ -357,11 +357,9 @@ def _segments(args, flights) -> list:
 def cmd_identify_flight(args) -> dict:
     """Postflight identification from flight data: the paper's two-step method (UKF reconstruction,
     Cramér-Rao selection, update) or output error (replay residuals, Gauss-Newton / LM)."""
-    import numpy as np
-
     from .fileio import atomic_write_text
     from .flightdata import FlightData
-    from .ident.postflight import DEFAULT_WINDOWS, identify_flight
+    from .ident.postflight import identify_flight, window_half
     from .params import ParameterSet
     from .report import plot_reconstruction, save_figure
     from .vehicle import Vehicle
@@ -375,19 +373,10 @@ def cmd_identify_flight(args) -> dict:
     if len(flights) > 1:
         raise AerosimError("the two-step method identifies from one flight; give one, or use --method output-error")
     path, flight = flights[0]
-    t, mach = flight.time_s, flight["mach"]
-
-    def which(a, b):   # the half of Eq. 16 a stretch of flight informs
-        return "Fsup" if np.mean(mach[(t >= a) & (t <= b)]) > 1.0 and not vehicle.subsonic_only else "F0"
-
+    windows = None
     if args.segment:
-        windows = {f"segment {i + 1}": (m.start, m.end, which(m.start, m.end))
+        windows = {f"segment {i + 1}": (m.start, m.end, window_half(flight, vehicle, m.start, m.end))
                    for i, m in enumerate(_segments(args, flights))}
-    elif (not vehicle.subsonic_only and t[0] <= 17.0 and t[-1] >= 44.0
-          and np.mean(mach[(t >= 38.0) & (t <= 44.0)]) > 1.0):
-        windows = DEFAULT_WINDOWS   # the paper's DTFT1 windows: subsonic 17-36 s, supersonic 38-44 s
-    else:
-        windows = {"flight": (float(t[0]), float(t[-1]), which(t[0], t[-1]))}
     res = identify_flight(flight, vehicle, prior, windows=windows, max_relative_bound=args.max_relative_bound,
                           max_correlation=args.max_correlation, carry_joint=not args.hold_unidentified)
     out = args.out

@@ -340,6 +340,25 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
 _GAINS_OF = {c: {gi for gi, t in enumerate(CATALOG) if t.coefficient == c} for c in COEFFICIENTS}
 
 
+def window_half(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> str:
+    """The half of Eq. 16 a stretch of flight informs: ``Fsup`` if it is supersonic on average
+    (and the vehicle is not subsonic-only), else ``F0``."""
+    t = flight.time_s
+    sel = (t >= start - 1e-9) & (t <= end + 1e-9)
+    return "Fsup" if not vehicle.subsonic_only and float(np.mean(flight["mach"][sel])) > 1.0 else "F0"
+
+
+def default_windows(flight: FlightData, vehicle: Vehicle) -> dict[str, tuple[float, float, str]]:
+    """The paper's DTFT1 windows (:data:`DEFAULT_WINDOWS`) for a flight of that shape — covering
+    17-44 s, supersonic over 38-44 s — else the whole flight, as one window of its half of Eq. 16."""
+    t = flight.time_s
+    if (not vehicle.subsonic_only and t[0] <= 17.0 and t[-1] >= 44.0
+            and window_half(flight, vehicle, 38.0, 44.0) == "Fsup"):
+        return DEFAULT_WINDOWS
+    a, b = float(t[0]), float(t[-1])
+    return {"flight": (a, b, window_half(flight, vehicle, a, b))}
+
+
 def candidates_for(params: ParameterSet, which: str) -> list[str]:
     """F0 or Fsup of every gain whose value in ``params`` is not identically zero."""
     k = 0 if which == "F0" else 6
@@ -350,8 +369,9 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
                     windows: dict[str, tuple[float, float, str]] | None = None,
                     max_relative_bound: float = 0.2, max_correlation: float = 0.9, min_excitation: float = 0.1,
                     settings: ReconstructionSettings | None = None, carry_joint: bool = True) -> PostflightResult:
-    """Two-step postflight identification: step-1 reconstruction, then selection and update."""
-    windows = windows or DEFAULT_WINDOWS
+    """Two-step postflight identification: step-1 reconstruction, then selection and update
+    over ``windows`` (name -> (start, end, 'F0' or 'Fsup'); default :func:`default_windows`)."""
+    windows = windows or default_windows(flight, vehicle)
     t0 = min(w[0] for w in windows.values())
     t1 = max(w[1] for w in windows.values())
     rec = FlightPathReconstruction(vehicle, settings).run(flight, t0, t1)
