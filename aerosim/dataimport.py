@@ -35,7 +35,7 @@ from __future__ import annotations
 import io
 import os
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Any, Mapping
@@ -141,7 +141,6 @@ class ChannelMap:
     rate_hz: float | None
     max_gap_s: float
     source: str = "<map>"
-    extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "ChannelMap":

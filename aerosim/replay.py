@@ -110,12 +110,18 @@ def input_channels(vehicle: Vehicle) -> list[str]:
     return [f"{s.name}_rad" for s in vehicle.surfaces] + (["thrust_n"] if vehicle.thrust is not None else [])
 
 
-def thrust_loads(part: pd.DataFrame, vehicle: Vehicle, t0: float) -> pd.DataFrame | None:
-    """The measured thrust as the simulator's external body-axis load history (None: unpowered)."""
+def thrust_loads(part: pd.DataFrame, vehicle: Vehicle, t0: float = 0.0) -> pd.DataFrame | None:
+    """The measured thrust as the simulator's external body-axis load history, times from ``t0``
+    (None: unpowered)."""
     if vehicle.thrust is None:
         return None
     loads = vehicle.thrust_loads(part["thrust_n"].to_numpy())
     return pd.DataFrame({"time_s": part["time_s"].to_numpy() - t0, **loads})
+
+
+def shifted(loads: pd.DataFrame | None, t0: float) -> pd.DataFrame | None:
+    """A load history (from :func:`thrust_loads`) with its times counted from ``t0``."""
+    return None if loads is None else loads.assign(time_s=loads["time_s"] - t0)
 
 
 def check_flight(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> pd.DataFrame:
@@ -201,6 +207,7 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
     surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
     t_meas = part["time_s"].to_numpy() if times is None else np.asarray(times, float)
     view = SensorView.of(vehicle)
+    thrust = thrust_loads(part, vehicle)
     out, diverged, steps = [], [], 0
     for a, b in windows:
         surfaces = part[["time_s"] + surf_cols].copy()
@@ -208,7 +215,7 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
         surfaces = surfaces[surfaces["time_s"] >= -1e-9]
         ic = initial_state(part, a, vehicle, reconstruction)
         try:
-            res = sim.run(ic, b - a, surfaces, surface_input="position", external=thrust_loads(part, vehicle, a))
+            res = sim.run(ic, b - a, surfaces, surface_input="position", external=shifted(thrust, a))
             sim_frame, stop = res.data.frame, res.stop_reason
             steps += res.steps
         except SimulationError as exc:

@@ -29,7 +29,7 @@ from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
 from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS
 from ..params import ParameterSet
-from ..replay import _EXTRA, SensorView, check_flight, initial_state, thrust_loads
+from ..replay import _EXTRA, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
 
 #: Channels the diagnosis compares, with the display factor and unit.
@@ -232,6 +232,7 @@ class GapReplay:
         self.reconstruction = reconstruction
         self.channels = [c for c in channels if c in self.part.columns]
         self.surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+        self.thrust = thrust_loads(self.part, vehicle)
         edges = np.arange(start, end - 0.5 * window_s + 1e-9, window_s)
         self.windows = [(float(a), float(min(a + window_s, end)) if i < len(edges) - 1 else float(end))
                         for i, a in enumerate(edges)]
@@ -334,7 +335,7 @@ class GapReplay:
             for prop in _CALM:  # what a hook set in the previous run must not carry over
                 self.sim.fdm[prop] = 0.0
             ext = _add_loads(aug.external(a, b) if aug.external is not None else None,
-                             thrust_loads(self.part, self.vehicle, a))
+                             shifted(self.thrust, a))
 
             def make_hook(a=a, ext=ext):
                 hook = aug.hook(a) if aug.hook is not None else None

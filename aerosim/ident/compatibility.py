@@ -80,12 +80,6 @@ class CompatibilityResult:
     end_s: float
     fit: pd.DataFrame | None = None   # time_s, and per output <channel> (measured), <channel>_kinematic
 
-    def value(self, name: str) -> float:
-        return float(self.table.set_index("parameter").loc[name, "estimate"])
-
-    def std(self, name: str) -> float:
-        return float(self.table.set_index("parameter").loc[name, "std_corrected"])
-
     def corrected(self, flight: FlightData) -> FlightData:
         """``flight`` with the estimated biases, scale factors and air-data delay removed."""
         f = flight.frame.copy()
