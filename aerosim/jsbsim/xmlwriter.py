@@ -4,9 +4,10 @@ Three aerodynamics modes, one layout:
 
 * ``analytic``  — each gain's Eq. 16 written out in JSBSim's function language with whitelisted
   operations only (Eq. 17's tanh as the exactly equal logistic ``1/(1 + exp(2h(M-1)))``); exact.
-* ``tabulated`` — each gain as a 1-D Mach table on breakpoints refined until linear interpolation
+* ``tabulated`` — each gain as a 1-D Mach table on breakpoints placed so that linear interpolation
   is within ``tol`` of the gain's largest magnitude on Mach [0, 3] (the bound actually reached on a
-  dense Mach grid is measured and reported).
+  dense Mach grid is measured and reported); a term whose basis function is bounded is written as
+  one 2-D table, gain(M) x basis, exact in the basis (:func:`_term_table`).
 * ``callback``  — the six coefficients are properties ``aerosim/coeff/<C>`` that Python sets each
   step (:mod:`aerosim.jsbsim.callback`).
 
@@ -69,10 +70,6 @@ def surface_cmd_prop(surface: str) -> str:
 def surface_pos_prop(surface: str) -> str:
     """Position of a surface [rad] (an aerosim name: JSBSim's own fcs/rudder-pos-rad etc. are taken)."""
     return f"aerosim/surfaces/{surface}-pos-rad"
-
-
-def gain_prop(name: str) -> str:
-    return "aerosim/gain/" + name.replace(".", "_")
 
 
 def dispersion_prop(gain: str, which: str) -> str:
@@ -266,40 +263,40 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
                   dense_step: float = 1e-4) -> Tabulation:
     """Breakpoints for a linear Mach table of one gain with error <= tol * max|F| (Eq. 16).
 
-    Starts from a 0.1-spaced grid and bisects every interval whose interpolation error at 16
-    interior points exceeds the bound; then measures the error reached on a dense grid.
+    Greedy farthest reach on a dense Mach grid (step ``dense_step``): from each breakpoint the next
+    one is the farthest dense-grid point whose chord stays within the bound at every dense point
+    between them. JSBSim looks a key up by a linear search from the table's first row, so every
+    breakpoint saved below the flight's Mach is a comparison saved per gain per step.
     """
     gs = GainSet(theta[None, :])
-    f = lambda m: gs.values(np.asarray(m, float))[:, 0]  # noqa: E731
     lo, hi = mach_range
     dense = np.linspace(lo, hi, int(round((hi - lo) / dense_step)) + 1)
-    fd = f(dense)
+    fd = gs.values(dense)[:, 0]
     scale = float(np.max(np.abs(fd)))
-    bound = 0.9 * tol * scale  # a margin: the refinement test sees 16 points per interval, not all
-    edges = list(np.linspace(lo, hi, int(round((hi - lo) / 0.1)) + 1))
-    out = [edges[0]]
-    stack = [(edges[i], edges[i + 1]) for i in range(len(edges) - 1)][::-1]
-    frac = np.linspace(0, 1, 18)[1:-1]
-    while stack:
-        a, b = stack.pop()
-        x = a + frac * (b - a)
-        fa, fb = f([a, b])
-        err = np.max(np.abs(f(x) - (fa + (fb - fa) * frac)))
-        if err > bound and b - a > 2e-4:
-            mid = 0.5 * (a + b)
-            stack.append((mid, b))
-            stack.append((a, mid))
-        else:
-            out.append(b)
-    mach = np.array(out)
-    for _ in range(30):  # then make sure on the dense grid: split every interval still above tol
-        values = f(mach)
-        bad = np.abs(np.interp(dense, mach, values) - fd) > tol * scale
-        if not bad.any():
-            break
-        cells = np.unique(np.clip(np.searchsorted(mach, dense[bad]) - 1, 0, mach.size - 2))
-        mach = np.unique(np.concatenate([mach, 0.5 * (mach[cells] + mach[cells + 1])]))
-    values = f(mach)
+    bound = tol * scale
+    n = dense.size
+
+    def within(i: int, j: int) -> bool:
+        x, y = dense[i:j + 1], fd[i:j + 1]
+        chord = y[0] + (y[-1] - y[0]) * (x - x[0]) / (x[-1] - x[0])
+        return bool(np.max(np.abs(chord - y)) <= bound)
+
+    idx = [0]
+    i = 0
+    while i < n - 1:
+        step = 1
+        while i + 2 * step < n and within(i, i + 2 * step):  # reach out, doubling
+            step *= 2
+        good, bad = i + step, min(i + 2 * step, n - 1)
+        if bad == good or within(i, bad):
+            good = bad
+        while bad - good > 1:  # then bisect between the last chord within the bound and the first beyond
+            mid = (good + bad) // 2
+            good, bad = (mid, bad) if within(i, mid) else (good, mid)
+        idx.append(good)
+        i = good
+    mach = dense[idx]
+    values = fd[idx]
     err = float(np.max(np.abs(np.interp(dense, mach, values) - fd)))
     return Tabulation(mach, values, err, scale)
 
@@ -310,6 +307,36 @@ def _table(tab: Tabulation, name: str | None = None) -> ET.Element:
     iv.text = MACH
     data = ET.SubElement(t, "tableData")
     data.text = "\n" + "".join(f"          {_num(m)} {_num(v)}\n" for m, v in zip(tab.mach, tab.values)) + "        "
+    return t
+
+
+#: Column breakpoints +-TERM_TABLE_BOUND of a term table: bilinear interpolation is exactly linear in
+#: the column key between them, so the table is gain(M) x basis for every basis value inside; the
+#: bases written this way (:data:`_BOUNDED_BASES`) are bounded by pi^3 < 32 for angles within +-pi.
+TERM_TABLE_BOUND = 32.0
+#: Basis functions bounded for any state: products of sines and cosines, and the controls' powers and
+#: products with alpha (the rate-based ones are not bounded, and stay products).
+_BOUNDED_BASES = frozenset({"uu", "uw", "ww", "vv", "uv", "vw", "de", "da", "dr", "de_alpha", "de2", "de3",
+                            "da_alpha", "da2", "da_absda", "dr_alpha", "dr2", "dr_absdr"})
+
+
+def _is_term_table(parts: list, basis: str) -> bool:
+    """A gain written as one term table: a single table with no dispersion factor, bounded basis."""
+    return len(parts) == 1 and not parts[0][1] and basis in _BOUNDED_BASES
+
+
+def _term_table(tab: Tabulation, basis: str) -> ET.Element:
+    """One term of Eq. 31, gain(M) x basis, as a 2-D table (rows Mach, columns the basis at
+    +-TERM_TABLE_BOUND): one lookup instead of a product of a table and a property, which is what
+    JSBSim spends its step on in tabulated mode."""
+    t = ET.Element("table")
+    ET.SubElement(t, "independentVar", lookup="row").text = MACH
+    ET.SubElement(t, "independentVar", lookup="column").text = basis
+    B = TERM_TABLE_BOUND
+    data = ET.SubElement(t, "tableData")
+    data.text = (f"\n          {_num(-B)} {_num(B)}\n"
+                 + "".join(f"          {_num(m)} {_num(-B * v)} {_num(B * v)}\n" for m, v in zip(tab.mach, tab.values))
+                 + "        ")
     return t
 
 
@@ -517,7 +544,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         for trig, src in (("cos-alpha", ("cos", "aero/alpha-rad")), ("sin-alpha", ("sin", "aero/alpha-rad")),
                           ("cos-beta", ("cos", "aero/beta-rad")), ("sin-beta", ("sin", "aero/beta-rad"))):
             aero.append(_function(f"aerosim/basis/{trig}", OP(src[0], P(src[1]))))
-        gains: dict[str, ET.Element] = {}
+        gains: dict[str, object] = {}  # analytic: its Eq. 16 parts; tabulated: its table pieces
         pieces = MachPieces()
         for gi, t in enumerate(CATALOG):
             theta = params.values[gi]
@@ -525,20 +552,18 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                 continue  # identically zero gain (Eq. 16 with F0 = Fsup = 0)
             if mode == "analytic":
                 gains[t.name] = pieces.gain(theta)
-            elif t.name in dispersion:
-                parts = []
+            else:  # (table, its extra factors) summed; dispersion adds dF0 S(M) + dFsup P(M)
+                parts: list[tuple[Tabulation, list[ET.Element]]] = []
                 if theta[I_F0] != 0.0 or theta[I_FSUP] != 0.0:
                     tabs[t.name] = tabulate_gain(theta, tol)
-                    parts.append(_table(tabs[t.name]))
-                for which, k in (("F0", I_F0), ("Fsup", I_FSUP)):
-                    unit = theta.copy()
-                    unit[I_F0] = unit[I_FSUP] = 0.0
-                    unit[k] = 1.0
-                    parts.append(OP("product", P(dispersion_prop(t.name, which)), _table(tabulate_gain(unit, tol))))
-                gains[t.name] = OP("sum", *parts)
-            else:
-                tabs[t.name] = tabulate_gain(theta, tol)
-                gains[t.name] = _table(tabs[t.name], gain_prop(t.name))
+                    parts.append((tabs[t.name], []))
+                if t.name in dispersion:
+                    for which, k in (("F0", I_F0), ("Fsup", I_FSUP)):
+                        unit = theta.copy()
+                        unit[I_F0] = unit[I_FSUP] = 0.0
+                        unit[k] = 1.0
+                        parts.append((tabulate_gain(unit, tol), [P(dispersion_prop(t.name, which))]))
+                gains[t.name] = parts
             active.append(t.name)
         basis = _basis_expressions()
         used = [k for k in basis if any(t.basis == k for t in CATALOG if t.name in gains)]
@@ -547,8 +572,10 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             a, b = _TRIG_PRODUCTS[key]
             aero.append(_function(basis_prop(key), OP("product", P(basis_prop(a)), P(basis_prop(b)))))
         uses = {k: sum(1 for t in CATALOG if t.basis == k and t.name in gains) for k in used}
+        in_term_tables = {t.basis for t in CATALOG if t.name in gains and mode == "tabulated"
+                          and _is_term_table(gains[t.name], t.basis)}
         for key in used:
-            if uses[key] > 1:  # a basis function of one term only is written into that term
+            if uses[key] > 1 or key in in_term_tables:  # else written into its one term
                 aero.append(_function(basis_prop(key), basis[key][0]))
 
         def factors(key: str) -> list[ET.Element]:
@@ -556,19 +583,22 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                 return list(ET.fromstring(ET.tostring(basis[key][0])))  # the product's factors
             return [P(basis_source(key))]
 
+        def tabulated_term(t) -> ET.Element:
+            parts = gains[t.name]
+            if _is_term_table(parts, t.basis):
+                return _term_table(parts[0][0], basis_source(t.basis))
+            g = [OP("product", _table(tab), *extra) if extra else _table(tab) for tab, extra in parts]
+            return OP("product", g[0] if len(g) == 1 else OP("sum", *g), *factors(t.basis))
+
         coefficient_functions = []
         for c in COEFFICIENTS:
             # Eq. 31 with each gain inline (analytic: over the shared Mach pieces; tabulated: its
-            # table, which as a named table is still the property aerosim/gain/<gain>): one
-            # function per coefficient, not one per gain, is what keeps the file fast in JSBSim
-            terms = []
-            for t in CATALOG:
-                if t.coefficient == c and t.name in gains:
-                    g = gains[t.name]
-                    if mode == "analytic":
-                        terms.extend(_times(part, *factors(t.basis)) for part in g)
-                    else:
-                        terms.append(OP("product", g, *factors(t.basis)))
+            # table): one function per coefficient, not one per gain, is what keeps the file fast
+            mine = [t for t in CATALOG if t.coefficient == c and t.name in gains]
+            if mode == "analytic":
+                terms = [_times(part, *factors(t.basis)) for t in mine for part in gains[t.name]]
+            else:
+                terms = [tabulated_term(t) for t in mine]
             body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
             coefficient_functions.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
         if mode == "analytic":
