@@ -114,17 +114,62 @@ class BatchUKF(UnscentedKalmanFilter):
         self.y = residual_z(z, zp)
         self.x = self.x + K @ self.y
         self.P = self._repaired(self.P - K @ S @ K.T, " after update")
-        self.S = S
+        self.S, self.K = S, K
         self.x_post, self.P_post = self.x.copy(), self.P.copy()
 
     @staticmethod
-    def smooth(fp: ForwardPass) -> tuple[np.ndarray, np.ndarray]:
-        """Unscented RTS smoother over a forward pass: smoothed means (N, n) and covariances."""
+    def smooth(fp: ForwardPass, gains: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Unscented RTS smoother over a forward pass: smoothed means (N, n) and covariances.
+        ``gains`` (N, n, n), if given, receives the smoother gains G_k (G_{N-1} = 0)."""
         N = fp.x.shape[0]
         xs, Ps = fp.x.copy(), fp.P.copy()
         for k in range(N - 2, -1, -1):
             Pp = repair_covariance(fp.P_prior[k + 1])
             G = np.linalg.solve(Pp, fp.C[k + 1].T).T
+            if gains is not None:
+                gains[k] = G
             xs[k] = fp.x[k] + G @ (xs[k + 1] - fp.x_prior[k + 1])
             Ps[k] = repair_covariance(fp.P[k] + G @ (Ps[k + 1] - Pp) @ G.T)
         return xs, Ps
+
+
+@dataclass
+class SmootherLinearisation:
+    """The filter and smoother linearised about their trajectory, to carry perturbations.
+
+    F[k] : (n, n) state transition k-1 -> k (Jacobian of the process model; F[0] unused)
+    W[k] : (n, n) what the step-k measurement updates leave of the prior's error: e <- W e,
+           W = prod (I - K H) over that step's updates (H the measurement Jacobian)
+    G[k] : (n, n) smoother gain of step k
+    """
+
+    F: np.ndarray
+    W: np.ndarray
+    G: np.ndarray
+
+    def response(self, exogenous: list[int], D: np.ndarray) -> np.ndarray:
+        """The smoothed estimate's response to states the filter models as random walks, when the
+        true system instead follows the histories ``D`` (N, len(exogenous), K) of perturbations:
+        the smoother's transfer of those states, seen by its own linearised equations.
+
+        Returns (N, n, K): the smoothed perturbation of every state.
+        """
+        N, n = self.F.shape[0], self.F.shape[1]
+        K = D.shape[2]
+        idx = np.asarray(exogenous)
+        truth = np.zeros((n, K))
+        est = np.zeros((n, K))
+        prior = np.zeros((N, n, K))
+        post = np.zeros((N, n, K))
+        for k in range(N):
+            if k:
+                truth = self.F[k] @ truth
+                est = self.F[k] @ est
+            truth[idx] = D[k]
+            prior[k] = est
+            est = truth - self.W[k] @ (truth - est)
+            post[k] = est
+        out = post.copy()
+        for k in range(N - 2, -1, -1):
+            out[k] = post[k] + self.G[k] @ (out[k + 1] - prior[k + 1])
+        return out

@@ -91,8 +91,10 @@ class PostflightResult:
 
 
 def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
-                t_start: float, t_end: float) -> tuple[AeroState, np.ndarray, np.ndarray, np.ndarray]:
-    """The model's states, the coefficient histories (N, 6) and their 1 sigma over a window."""
+                t_start: float, t_end: float, surface_cutoff_hz: float | None = SURFACE_CUTOFF_HZ,
+                ) -> tuple[AeroState, np.ndarray, np.ndarray, np.ndarray]:
+    """The model's states, the coefficient histories (N, 6) and their 1 sigma over a window
+    (``surface_cutoff_hz``: the measured surface positions' zero-phase low-pass; None: as measured)."""
     f = rec.frame
     sel = (f["time_s"] >= t_start - 1e-9) & (f["time_s"] <= t_end + 1e-9)
     f = f[sel]
@@ -107,7 +109,7 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     # variables, amplified by the near-collinear trim deflections of a constant-alpha flight):
     # the positions are low-passed without phase lag below the actuators' bandwidth first
     tm = m["time_s"].to_numpy()
-    lowpass = surface_lowpass(tm)
+    lowpass = surface_lowpass(tm, surface_cutoff_hz) if surface_cutoff_hz else (lambda x: x)
     surf = {s.name: np.interp(t, tm, lowpass(m[f"{s.name}_rad"].to_numpy()))
             for s in vehicle.surfaces if f"{s.name}_rad" in m.columns}
     missing = [s.name for s in vehicle.surfaces if s.name not in surf]
@@ -124,6 +126,42 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     return state, y, sig, t
 
 
+class SmootherTransfer:
+    """Step 1's smoothing of the coefficients, applied to other histories (its transfer S).
+
+    The step-1 coefficients are random walks seen through the dynamics; the RTS smoother returns,
+    to first order, S C_true + noise, with S a low-pass of the coefficient histories (it lags a
+    fast transient and rounds a surface step). Regressing S C_true on unsmoothed regressors biases
+    step 2 wherever the flight moves faster than the walks allow; regressing it on S J does not,
+    since Eq. 31 is linear in the updated parameters: S C(theta) = S pred + S J (theta - theta0).
+    S is the smoother's own linearisation (:class:`~aerosim.ukf.SmootherLinearisation`), with the
+    body-axis force coefficients of step 1 rotated to and from the wind axes of the model.
+    """
+
+    def __init__(self, rec: Reconstruction):
+        if rec.linear is None:
+            raise AerosimError("the reconstruction was not run with linearise=True")
+        self.lin = rec.linear
+        f = rec.frame
+        self.Lwb = body_to_wind_matrix(f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy())
+        self.n_rows = len(f)
+
+    def __call__(self, D: np.ndarray) -> np.ndarray:
+        """D (N, 6, K): coefficient histories (C_D C_S C_L C_l C_m C_n) over the reconstruction's
+        rows -> (N, 6, K), as step 1 would have returned them."""
+        body = D.copy()
+        body[:, :3, :] = np.einsum("nji,njk->nik", self.Lwb, D[:, :3, :])   # wind -> body: L^T
+        out = self.lin.response(list(range(10, 16)), body)[:, 10:16, :]
+        out[:, :3, :] = np.einsum("nij,njk->nik", self.Lwb, out[:, :3, :])
+        return out
+
+    def columns(self, J: np.ndarray, ci: int) -> np.ndarray:
+        """(N, K) histories of coefficient ``ci`` -> the same coefficient as step 1 sees them."""
+        D = np.zeros((J.shape[0], 6, J.shape[1]))
+        D[:, ci, :] = J
+        return self(D)[:, ci, :]
+
+
 def surface_lowpass(time_s: np.ndarray, cutoff_hz: float = SURFACE_CUTOFF_HZ):
     """The zero-phase low-pass (4th-order Butterworth at SURFACE_CUTOFF_HZ, forward-backward)
     applied to measured surface positions sampled at ``time_s``."""
@@ -131,18 +169,21 @@ def surface_lowpass(time_s: np.ndarray, cutoff_hz: float = SURFACE_CUTOFF_HZ):
 
     fs = 1.0 / float(np.median(np.diff(time_s)))
     b, a = butter(4, min(cutoff_hz / (0.5 * fs), 0.99))
-    return lambda x: filtfilt(b, a, x)
+    return lambda x, axis=-1: filtfilt(b, a, x, axis=axis)
 
 
-def control_noise_variance(vehicle: Vehicle, flight: FlightData) -> dict[str, float]:
-    """Noise variance of the low-passed pseudo-controls (de, da, dr): the surface sensors' noise
-    (vehicle.toml sensor ``surfaces``), through the mixing and the low-pass used on them."""
+def control_noise_variance(vehicle: Vehicle, flight: FlightData,
+                           cutoff_hz: float | None = SURFACE_CUTOFF_HZ) -> dict[str, float]:
+    """Noise variance of the pseudo-controls (de, da, dr): the surface sensors' noise (vehicle.toml
+    sensor ``surfaces``), through the mixing and the low-pass used on them (None: unfiltered)."""
     sensor = next((s for s in vehicle.sensors if s.name == "surfaces"), None)
     if sensor is None:
         return {}
-    lowpass = surface_lowpass(flight.frame["time_s"].to_numpy())
-    white = np.random.default_rng(0).normal(0.0, 1.0, 40000)
-    gain = float(np.var(lowpass(white)[1000:-1000]))  # variance ratio of the filter
+    gain = 1.0
+    if cutoff_hz:
+        lowpass = surface_lowpass(flight.frame["time_s"].to_numpy(), cutoff_hz)
+        white = np.random.default_rng(0).normal(0.0, 1.0, 40000)
+        gain = float(np.var(lowpass(white)[1000:-1000]))  # variance ratio of the filter
     return {c: gain * sum(w ** 2 * float(sensor.noise.get(f"{s}_rad", 0.0)) ** 2
                           for s, w in vehicle.mixing.get(c, {}).items()) for c in ("de", "da", "dr")}
 
@@ -158,6 +199,26 @@ def bias_modes(rec: Reconstruction, vehicle: Vehicle, t_start: float, t_end: flo
     sig_b = np.array([float(f[f"sigma_b_a{k}"].mean()) for k in "xyz"])
     out = np.zeros((len(f), 6, 3))
     out[:, :3, :] = Lwb * (-vehicle.mass_kg / qs)[:, None, None] * sig_b[None, None, :]
+    return out
+
+
+def vane_modes(rec: Reconstruction, params: ParameterSet, state: AeroState, t_start: float, t_end: float,
+               step: float = 1e-4) -> np.ndarray:
+    """(N, 6, 2) common-mode errors of the model's side from the vane biases: the reconstructed
+    alpha and beta carry step 1's error in b_alpha and b_beta, a constant offset over the flight,
+    which moves every regressor by dC/dalpha (dC/dbeta) times it (times its step-1 1 sigma).
+    ``state``: the model's states over the window (or over all rows of the reconstruction)."""
+    import dataclasses
+
+    f = rec.frame
+    f = f[(f["time_s"] >= t_start - 1e-9) & (f["time_s"] <= t_end + 1e-9)]
+    model = StructuredAeroModel(params)
+    out = np.zeros((state.mach.size, 6, 2))
+    for k, (field_, bias) in enumerate((("alpha", "b_alpha"), ("beta", "b_beta"))):
+        x = getattr(state, field_)
+        up = model.coefficients(dataclasses.replace(state, **{field_: x + step})).as_array()
+        down = model.coefficients(dataclasses.replace(state, **{field_: x - step})).as_array()
+        out[:, :, k] = (up - down) / (2 * step) * float(f[f"sigma_{bias}"].mean())
     return out
 
 
@@ -205,12 +266,8 @@ _CONTROL_BASIS = {"de": ("de", lambda s: 1.0), "de_alpha": ("de", lambda s: s.al
                   "dr2": ("dr", lambda s: 2 * s.dr), "dr_absdr": ("dr", lambda s: 2 * np.abs(s.dr))}
 
 
-def regressor_noise(model: StructuredAeroModel, state: AeroState, names: list[str],
-                    control_var: dict[str, float] | None) -> np.ndarray | None:
-    """E[dJ^T dJ]: what the measured controls' noise adds to J^T J for the columns ``names``
-    (first order in the noise; zero between different controls)."""
-    if not control_var:
-        return None
+def _noise_columns(model: StructuredAeroModel, state: AeroState, names: list[str]) -> list:
+    """Per parameter, (control, d(regressor)/d(control) history) if its basis holds a control."""
     from ..mach import mach_function_jacobian
 
     cols = []
@@ -223,19 +280,63 @@ def regressor_noise(model: StructuredAeroModel, state: AeroState, names: list[st
         ctrl, dphi = _CONTROL_BASIS[basis]
         _, dF = mach_function_jacobian(state.mach, model.params.values[gi][None, :])
         cols.append((ctrl, dF[:, 0, pi] * dphi(state)))
+    return cols
+
+
+def regressor_noise(model: StructuredAeroModel, state: AeroState, names: list[str],
+                    control_var: dict[str, float] | None, smoothed: "_Smoothed | None" = None,
+                    realisations: int = 16) -> np.ndarray | None:
+    """E[dJ^T dJ]: what the measured controls' noise adds to J^T J for the columns ``names``
+    (first order in the noise; the controls' noises independent of each other).
+
+    On plain regressors this is a sum over the samples. On smoothed ones (``smoothed``: the
+    columns are step 1's smoothing S of the regressors over all reconstructed rows) the noise is
+    coloured by S, and E[(S dJ)^T (S dJ)] is estimated from ``realisations`` seeded white-noise
+    histories passed through S."""
+    if not control_var:
+        return None
+    cols = _noise_columns(model, smoothed.state if smoothed is not None else state, names)
     if all(c is None for c in cols):
         return None
-    S = np.zeros((len(names), len(names)))
-    for i, ci in enumerate(cols):
-        for j, cj in enumerate(cols):
-            if ci is not None and cj is not None and ci[0] == cj[0]:
-                S[i, j] = float(np.sum(ci[1] * cj[1])) * control_var.get(ci[0], 0.0)
-    return S
+    P = len(names)
+    if smoothed is None:
+        S = np.zeros((P, P))
+        for i, ci in enumerate(cols):
+            for j, cj in enumerate(cols):
+                if ci is not None and cj is not None and ci[0] == cj[0]:
+                    S[i, j] = float(np.sum(ci[1] * cj[1])) * control_var.get(ci[0], 0.0)
+        return S
+    rng = np.random.default_rng(0)
+    N = smoothed.state.mach.size
+    ci_coef = int(model.jacobian(smoothed.state, names[:1]).coefficient_index[0])
+    noise = {c: rng.normal(0.0, np.sqrt(control_var.get(c, 0.0)), (realisations, N)) for c in ("de", "da", "dr")}
+    D = np.zeros((N, P * realisations))
+    for i, c in enumerate(cols):
+        if c is not None:
+            D[:, i * realisations:(i + 1) * realisations] = (noise[c[0]] * c[1][None, :]).T
+    SD = smoothed.columns(D, ci_coef).reshape(-1, P, realisations)
+    return np.einsum("nir,njr->ij", SD, SD) / realisations
+
+
+@dataclass
+class _Smoothed:
+    """Step 2 on smoothed regressors: the transfer, the state over all reconstructed rows, and
+    which of those rows the windows hold."""
+
+    transfer: SmootherTransfer
+    state: AeroState
+    rows: np.ndarray
+    lowpass: object = None            # zero-phase low-pass along axis 0, applied to both sides
+    pred: np.ndarray | None = None    # L S applied to the model's coefficients, (N_rows, 6)
+
+    def columns(self, J: np.ndarray, ci: int) -> np.ndarray:
+        """L S J over the windows' rows (J over all reconstructed rows)."""
+        return self.lowpass(self.transfer.columns(J, ci))[self.rows]
 
 
 def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str],
                      modes: np.ndarray | None = None, control_var: dict[str, float] | None = None,
-                     pred: np.ndarray | None = None):
+                     pred: np.ndarray | None = None, smoothed: _Smoothed | None = None):
     """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear).
 
     ``modes`` (N, K): common-mode errors of the data (1 sigma each, e.g. from the estimated sensor
@@ -243,14 +344,21 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     variance of the measured controls, taken out of J^T J (corrected least squares): on a
     constant-alpha flight the control terms are nearly collinear with the static ones, and plain
     least squares is biased by several sigma by 0.05 deg of surface-sensor noise."""
-    jac = model.jacobian(state, names)
-    J = jac.values
-    ci = int(jac.coefficient_index[0])
-    pred = (model.coefficients(state).as_array() if pred is None else pred)[:, ci]
     theta0 = np.array([model.params.value(n) for n in names])
+    if smoothed is None:
+        jac = model.jacobian(state, names)
+        J = jac.values
+        ci = int(jac.coefficient_index[0])
+        pred = (model.coefficients(state).as_array() if pred is None else pred)[:, ci]
+        S = regressor_noise(model, state, names, control_var)
+    else:  # S C(theta) = S pred + S J (theta - theta0)
+        jac = model.jacobian(smoothed.state, names)
+        ci = int(jac.coefficient_index[0])
+        J = smoothed.columns(jac.values, ci)
+        pred = smoothed.pred[:, ci]
+        S = regressor_noise(model, state, names, control_var, smoothed)
     target = y_c - pred + J @ theta0          # exact for parameters that enter linearly
     theta = lstsq(J, target)[0]
-    S = regressor_noise(model, state, names, control_var)
     if S is not None:
         JtJ = J.T @ J
         try:
@@ -260,19 +368,23 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
             pass  # the correction would leave no positive definite system: plain least squares
     r = target - J @ theta
     conv, corr = coloured_covariance(J, r)
+    from_data = corr
     if modes is not None and modes.size:
         A = np.linalg.pinv(J.T @ J) @ J.T
         Am = A @ modes
         conv, corr = conv + Am @ Am.T, corr + Am @ Am.T
-    return theta, conv, corr, r
+    return theta, conv, corr, r, from_data
 
 
 def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma: np.ndarray,
                     candidates: list[str], max_relative_bound: float, max_correlation: float,
                     prior: ParameterSet, min_excitation: float, modes: np.ndarray | None = None,
-                    control_var: dict[str, float] | None = None):
+                    control_var: dict[str, float] | None = None, smoothed: _Smoothed | None = None):
     rejected: dict[str, str] = {}
     model = StructuredAeroModel(params)
+    if smoothed is not None:
+        full = model.coefficients(smoothed.state).as_array()
+        smoothed.pred = smoothed.lowpass(smoothed.transfer(full[:, :, None])[:, :, 0])[smoothed.rows]
     # excitation first: a term whose contribution theta_prior * dC/dtheta stays below the
     # coefficient's step-1 uncertainty cannot be told from the reconstruction's own errors
     jac = model.jacobian(state, candidates) if candidates else None
@@ -302,11 +414,14 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
         names = [n for n in active if split_name(n)[0] in _GAINS_OF[c]]
         if not names:
             continue
-        theta, conv, corr, r = _fit_coefficient(model, state, y[:, ci], names,
-                                                None if modes is None else modes[:, ci, :], control_var, pred)
+        theta, conv, corr, r, from_data = _fit_coefficient(model, state, y[:, ci], names,
+                                                           None if modes is None else modes[:, ci, :],
+                                                           control_var, pred, smoothed)
         sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
-        d = np.where(sd > 0, sd, 1e-300)
-        rho = corr / np.outer(d, d)
+        # the correlation check asks whether the data tell the parameters apart: from the data's
+        # covariance, without the common-mode sensor-bias errors, which move them all together
+        d = np.sqrt(np.maximum(np.diag(from_data), 1e-300))
+        rho = from_data / np.outer(d, d)
         corr_mat[c] = pd.DataFrame(rho, index=names, columns=names)
         res_rms[c] = float(np.sqrt(np.mean(r ** 2)))
         for k, n in enumerate(names):
@@ -368,25 +483,50 @@ def candidates_for(params: ParameterSet, which: str) -> list[str]:
 def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
                     windows: dict[str, tuple[float, float, str]] | None = None,
                     max_relative_bound: float = 0.2, max_correlation: float = 0.9, min_excitation: float = 0.1,
-                    settings: ReconstructionSettings | None = None, carry_joint: bool = True) -> PostflightResult:
+                    settings: ReconstructionSettings | None = None, carry_joint: bool = True,
+                    smoothed_regressors: bool = True) -> PostflightResult:
     """Two-step postflight identification: step-1 reconstruction, then selection and update
-    over ``windows`` (name -> (start, end, 'F0' or 'Fsup'); default :func:`default_windows`)."""
+    over ``windows`` (name -> (start, end, 'F0' or 'Fsup'); default :func:`default_windows`).
+
+    ``smoothed_regressors``: step 2 regresses the step-1 coefficients on regressors passed through
+    the same smoothing (:class:`SmootherTransfer`), with the surfaces as measured; False: on the
+    plain regressors with the surfaces low-passed (and corrected least squares for their noise)."""
     windows = windows or default_windows(flight, vehicle)
     t0 = min(w[0] for w in windows.values())
     t1 = max(w[1] for w in windows.values())
-    rec = FlightPathReconstruction(vehicle, settings).run(flight, t0, t1)
-    data = [aero_states(rec, flight, vehicle, a, b) for (a, b, _) in windows.values()]
-    state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data]) for k in AeroState.__dataclass_fields__})
-    y = np.concatenate([d[1] for d in data])
-    sig = np.concatenate([d[2] for d in data])
+    rec = FlightPathReconstruction(vehicle, settings).run(flight, t0, t1, linearise=smoothed_regressors)
+    smoothed = None
+    if smoothed_regressors:
+        state_all, y_all, sig_all, t_all = aero_states(rec, flight, vehicle, t0, t1, surface_cutoff_hz=None)
+        rows = np.concatenate([np.flatnonzero((t_all >= a - 1e-9) & (t_all <= b + 1e-9))
+                               for (a, b, _) in windows.values()])
+        filt = surface_lowpass(t_all)
+        lowpass = lambda a: filt(np.asarray(a), axis=0)  # noqa: E731
+        smoothed = _Smoothed(SmootherTransfer(rec), state_all, rows, lowpass)
+        state = AeroState(**{k: getattr(state_all, k)[rows] for k in AeroState.__dataclass_fields__})
+        y, sig = lowpass(y_all)[rows], sig_all[rows]
+    else:
+        data = [aero_states(rec, flight, vehicle, a, b) for (a, b, _) in windows.values()]
+        state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data])
+                             for k in AeroState.__dataclass_fields__})
+        y = np.concatenate([d[1] for d in data])
+        sig = np.concatenate([d[2] for d in data])
     modes = np.concatenate([bias_modes(rec, vehicle, a, b) for (a, b, _) in windows.values()])
+    if smoothed is not None:  # the vanes' offsets seen through the same smoothing as the regressors
+        vm = vane_modes(rec, prior, smoothed.state, t0, t1)
+        vm = np.stack([smoothed.lowpass(smoothed.transfer(vm[:, :, k:k + 1])[:, :, 0]) for k in range(2)], -1)
+        vm = vm[smoothed.rows]
+    else:
+        vm = np.concatenate([vane_modes(rec, prior, d[0], a, b) for d, (a, b, _) in zip(data, windows.values())])
+    modes = np.concatenate([modes, vm], axis=2)
     params = prior.copy()
     params.name = f"postflight update of {prior.name or 'preflight'}"
     which_of = {name: which for name, (_, _, which) in windows.items()}
     cands = [c for name in windows for c in candidates_for(prior, which_of[name])]
     active, rejected, est, conv_sd, corr_sd, corr_mat, res_rms = _select_and_fit(
         params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation, modes,
-        control_noise_variance(vehicle, flight))
+        control_noise_variance(vehicle, flight, None if smoothed_regressors else SURFACE_CUTOFF_HZ), smoothed)
+    rec.linear = None  # large, and of no use once step 2 is done
     # identifiable parameters take their estimates; with ``carry_joint`` the excited but not
     # identifiable ones keep their joint-fit values too (the coefficient model then matches the
     # flight it was fitted to), otherwise they return to the prior, as in the paper

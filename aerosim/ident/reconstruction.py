@@ -36,7 +36,7 @@ from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..aero import body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
-from ..ukf import BatchUKF, ForwardPass
+from ..ukf import BatchUKF, ForwardPass, SmootherLinearisation
 from ..vehicle import Vehicle
 
 G0 = 9.80665
@@ -112,6 +112,7 @@ class Reconstruction:
     seconds: float
     repairs: int
     forward_seconds: float = 0.0
+    linear: SmootherLinearisation | None = field(default=None, repr=False)  # with run(linearise=True)
 
 
 class FlightPathReconstruction:
@@ -217,7 +218,11 @@ class FlightPathReconstruction:
         return np.column_stack([X[:, 9], v])
 
     # ------------------------------------------------------------------ run
-    def run(self, flight: FlightData, t_start: float | None = None, t_end: float | None = None) -> Reconstruction:
+    def run(self, flight: FlightData, t_start: float | None = None, t_end: float | None = None,
+            linearise: bool = False) -> Reconstruction:
+        """Filter and smooth over [t_start, t_end]. ``linearise``: also keep the filter and smoother
+        linearised about the estimate (:class:`~aerosim.ukf.SmootherLinearisation`), which step 2
+        uses to pass its regressors through the same smoothing as the coefficients."""
         flight.require(REQUIRED, "reconstruction")
         f = flight.frame
         t = f["time_s"].to_numpy()
@@ -267,27 +272,49 @@ class FlightPathReconstruction:
         xs = np.zeros((N, self.n))
         Ps = np.zeros((N, self.n, self.n))
         xp, Pp, C = np.zeros_like(xs), np.zeros_like(Ps), np.zeros_like(Ps)
+        lin = SmootherLinearisation(np.zeros_like(Ps), np.zeros_like(Ps), np.zeros_like(Ps)) if linearise else None
+
+        def update(z, R, h):
+            x_before = ukf.x.copy()
+            ukf.update_batch(z, R, h)
+            if lin is not None:  # e <- (I - K H) e
+                H = self._jacobian(h, x_before)
+                lin.W[k] = lin.W[k] - ukf.K @ (H @ lin.W[k])
+
         for k in range(N):
+            if lin is not None:
+                lin.W[k] = np.eye(self.n)
             if k == 0:
                 ukf.sigmas_f = ukf.points_fn.sigma_points(ukf.x, ukf.P)
                 xp[0], Pp[0] = ukf.x, ukf.P
             else:
                 inputs(k - 1)
+                if lin is not None:
+                    step = t[k] - t[k - 1]
+                    lin.F[k] = self._jacobian(lambda X: self.fx(X, step), ukf.x)
                 C[k] = ukf.predict_batch(t[k] - t[k - 1])
                 xp[k], Pp[k] = ukf.x, ukf.P
             inputs(k)
-            ukf.update_batch(Z_imu[k], R_imu, self.h_imu)
+            update(Z_imu[k], R_imu, self.h_imu)
             if k % air_every == 0:
                 ukf.sigmas_f = ukf.points_fn.sigma_points(ukf.x, ukf.P)
-                ukf.update_batch(Z_air[k], R_air, self.h_air)
+                update(Z_air[k], R_air, self.h_air)
             if gps and k % gps_every == 0:
                 ukf.sigmas_f = ukf.points_fn.sigma_points(ukf.x, ukf.P)
-                ukf.update_batch(Z_gps[k], R_gps, self.h_gps)
+                update(Z_gps[k], R_gps, self.h_gps)
             xs[k], Ps[k] = ukf.x, ukf.P
         forward = time.perf_counter() - t0
-        xsm, Psm = BatchUKF.smooth(ForwardPass(xs, Ps, xp, Pp, C))
+        xsm, Psm = BatchUKF.smooth(ForwardPass(xs, Ps, xp, Pp, C), None if lin is None else lin.G)
         seconds = time.perf_counter() - t0
-        return Reconstruction(self._frame(t, xsm, Psm), seconds, ukf.repairs, forward)
+        return Reconstruction(self._frame(t, xsm, Psm), seconds, ukf.repairs, forward, lin)
+
+    @staticmethod
+    def _jacobian(fn, x: np.ndarray) -> np.ndarray:
+        """Forward-difference Jacobian of a batched function at x: (m, n)."""
+        step = 1e-6 * np.maximum(1.0, np.abs(x))
+        X = np.vstack([x[None, :], x[None, :] + np.diag(step)])
+        Y = np.atleast_2d(fn(X))
+        return ((Y[1:] - Y[0]) / step[:, None]).T
 
     def _noise(self) -> dict[str, np.ndarray]:
         def sig(sensor, ch, default):
