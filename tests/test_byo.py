@@ -105,20 +105,14 @@ def test_output_error_recovers_the_truth_within_its_bounds(chain, world_truth):
 
 
 def test_output_error_and_two_step_agree(chain):
-    """The parameters both methods identify, compared within their combined corrected bounds.
-
-    Measured here: 9 of the 12 the two-step identifies agree within 3 combined sigma; C_L_alpha
-    (5.3), C_mq (5.1) and C_m_de (4.1) do not, and for each the output-error estimate is the one
-    within its bounds of the truth -- recorded, not hidden: the test holds the share, and the
-    closing note of issue 9 says the requirement is not met in full."""
+    """Every parameter both methods identify agrees within 3 combined corrected sigma."""
     oe = pd.read_csv(chain / "oe" / "table.csv").set_index("parameter")
     two = pd.read_csv(chain / "two" / "table.csv").set_index("parameter")
     common = [n for n in two.index if n in oe.index]
     assert len(common) >= 10
     z = np.array([(oe.loc[n, "estimate"] - two.loc[n, "estimate"])
                   / np.hypot(oe.loc[n, "std_corrected"], two.loc[n, "std_corrected"]) for n in common])
-    assert np.mean(np.abs(z) < 3.0) >= 0.7, dict(zip(common, z.round(2)))
-    assert np.all(np.abs(z) < 8.0), dict(zip(common, z.round(2)))
+    assert np.all(np.abs(z) < 3.0), dict(zip(common, z.round(2)))
 
 
 def test_replay_with_the_identified_set_matches_the_flight(chain):

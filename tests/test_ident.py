@@ -125,9 +125,58 @@ def test_identified_parameters_move_towards_the_truth(identified, preflight):
     assert np.all(after[changed] < 0.5 * before[changed])
 
 
+def test_selected_parameters_lie_within_three_sigma_of_the_truth(identified, preflight):
+    tab = identified.table(truth_parameters(preflight))
+    z = (tab["estimate"] - tab["truth"]) / tab["std_corrected"]
+    assert len(tab) >= 8
+    assert np.all(np.abs(z) < 3.0), dict(zip(tab["parameter"], z.round(2)))
+
+
+def test_smoother_transfer_reproduces_the_smoother_on_its_own_model(flight, vehicle):
+    """Measurements made by step 1's own process and sensor models from a known coefficient
+    history: the smoothed coefficients equal the transfer S applied to that history (the lag of a
+    fast change included), not the history itself."""
+    from aerosim.aero import body_to_wind_matrix
+    from aerosim.flightdata import FlightData
+    from aerosim.ident.postflight import SmootherTransfer
+
+    c = flight.clean
+    m = flight.measured.frame
+    m = m[(m["time_s"] >= 36.0) & (m["time_s"] <= 44.0)].reset_index(drop=True)   # the safety-mode transient
+    t = m["time_s"].to_numpy()
+    fpr = FlightPathReconstruction(vehicle)
+    fpr.lat = float(m["lat_rad"].mean())
+    at = lambda col: np.interp(t, c["time_s"], c[col])  # noqa: E731
+    wind = np.column_stack([at(k) for k in COEFFICIENTS])
+    body = wind.copy()
+    body[:, :3] = np.einsum("kji,kj->ki", body_to_wind_matrix(at("alpha_rad"), at("beta_rad")), wind[:, :3])
+    x = np.zeros(fpr.n)
+    V, a, b = at("tas_m_s")[0], at("alpha_rad")[0], at("beta_rad")[0]
+    x[0:3] = V * np.cos(a) * np.cos(b), V * np.sin(b), V * np.sin(a) * np.cos(b)
+    x[3:10] = [at(k)[0] for k in ("p_rad_s", "q_rad_s", "r_rad_s", "phi_rad", "theta_rad", "psi_rad", "h_m")]
+    rows = []
+    for k in range(t.size):
+        x[10:16] = body[k]
+        X = x[None, :]
+        rows.append(np.concatenate([fpr.h_imu(X)[0], fpr.h_air(X)[0], fpr.h_gps(X)[0]]))
+        if k + 1 < t.size:
+            x = fpr.fx(X, t[k + 1] - t[k])[0]
+    cols = ["p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad", "theta_rad", "psi_rad",
+            "alpha_rad", "beta_rad", "tas_m_s", "h_m", "h_gps_m", "vn_m_s", "ve_m_s", "vd_m_s"]
+    own = pd.DataFrame(np.array(rows), columns=cols)
+    own.insert(0, "time_s", t)
+    own["lat_rad"] = m["lat_rad"].to_numpy()
+    rec = fpr.run(FlightData(own, {"source": "step 1's own model"}), linearise=True)
+    y = rec.frame[list(COEFFICIENTS)].to_numpy()
+    Sy = SmootherTransfer(rec)(wind[:, :, None])[:, :, 0]
+    for i, name in enumerate(COEFFICIENTS):
+        if name in ("CL", "Cm"):   # the ones the transient moves
+            lag = np.sqrt(np.mean((y[:, i] - wind[:, i]) ** 2))
+            left = np.sqrt(np.mean((y[:, i] - Sy[:, i]) ** 2))
+            assert left < 0.1 * lag, (name, lag, left)
+
+
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="bounds still optimistic: 2-sigma coverage measured 72 % over these 20 "
-                                       "seeds; step-1 coefficient errors at the 39-s transient (see the note)")
 def test_two_sigma_coverage_over_twenty_seeds(vehicle, preflight):
     truth = truth_parameters(preflight)
     z = []

@@ -94,10 +94,19 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
                 t_start: float, t_end: float, surface_cutoff_hz: float | None = SURFACE_CUTOFF_HZ,
                 ) -> tuple[AeroState, np.ndarray, np.ndarray, np.ndarray]:
     """The model's states, the coefficient histories (N, 6) and their 1 sigma over a window
-    (``surface_cutoff_hz``: the measured surface positions' zero-phase low-pass; None: as measured)."""
-    f = rec.frame
-    sel = (f["time_s"] >= t_start - 1e-9) & (f["time_s"] <= t_end + 1e-9)
-    f = f[sel]
+    (``surface_cutoff_hz``: the measured surface positions' zero-phase low-pass; None: as measured).
+
+    Step 1's process model holds the coefficients over each step, from one sample to the next.
+    The accelerometers pin the force coefficients to the sample times, but the moment
+    coefficients are seen only through the rates they integrate into, so the estimate of sample k
+    is the moment acting over [t_k, t_k+1], that of the middle of the step: C_l, C_m, C_n are
+    returned at the sample times, interpolated between the steps on either side. Left half a step
+    early, a fast moment change (a 3-2-1-1 elevator input) biases C_mq by several sigma.
+    """
+    full = rec.frame
+    tf = full["time_s"].to_numpy()
+    sel = (tf >= t_start - 1e-9) & (tf <= t_end + 1e-9)
+    f = full[sel]
     if len(f) < 20:
         raise AerosimError(f"window [{t_start}, {t_end}] s: {len(f)} reconstructed samples")
     t = f["time_s"].to_numpy()
@@ -121,9 +130,17 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
                       r_hat=f["r_rad_s"].to_numpy() * L / V,
                       alphadot_hat=np.gradient(alpha, t) * L / V, betadot_hat=np.gradient(beta, t) * L / V,
                       de=ctrl["de"], da=ctrl["da"], dr=ctrl["dr"])
-    y = f[list(COEFFICIENTS)].to_numpy()
+    y = moments_at_samples(full)[sel.to_numpy() if hasattr(sel, "to_numpy") else sel]
     sig = f[[f"sigma_{c}" for c in COEFFICIENTS]].to_numpy()
     return state, y, sig, t
+
+
+def moments_at_samples(frame: pd.DataFrame) -> np.ndarray:
+    """(N, 6) step-1 coefficients at the sample times: the forces as estimated, the moments
+    (estimates of the middle of each step) as the mean of the steps before and after."""
+    y = frame[list(COEFFICIENTS)].to_numpy().copy()
+    y[1:, 3:] = 0.5 * (y[1:, 3:] + y[:-1, 3:])
+    return y
 
 
 class SmootherTransfer:
