@@ -13,6 +13,24 @@ the bound corrected for coloured residuals by the residual-autocorrelation metho
 (Morelli & Klein): (J^T J)^-1 J^T R J (J^T J)^-1 with R the Toeplitz matrix of the residuals'
 autocorrelation.
 
+Consistent smoothing (the default, ``smoothed_regressors``). Step 1 returns its coefficients
+smoothed: to first order S C_true, S the low-pass its random walks and the RTS smoother make of
+them, which lags every change faster than the walks allow (the safety-mode transient of DTFT1,
+a 3-2-1-1 input). Regressed on plain regressors, that lag biased the estimates by up to 7 sigma.
+So both sides are passed through the same linear operators — the smoother's own linearised
+transfer S (:class:`SmootherTransfer`) and a zero-phase 2 Hz low-pass L:
+
+    L y_c = L S C_c(theta_fixed) + (L S J_c) theta_c + residual,
+
+with the surface positions as measured (L S filters their noise; what is left is taken out of
+J^T J by corrected least squares, its size estimated by passing seeded white noise through L S).
+The moment coefficients are placed at the sample times first (:func:`aero_states`), the vanes'
+bias uncertainty from step 1 joins the accelerometers' as a common-mode error of the bounds
+(:func:`vane_modes`, :func:`bias_modes`), and the correlation check of the selection is made on
+the data's covariance without those common modes (they move all the estimates together; they do
+not make them indistinguishable). ``smoothed_regressors=False`` fits the plain regressors with
+low-passed surfaces instead.
+
 The updated set: the identifiable parameters take their estimates (with their corrected bounds
 as 1 sigma); the excited but not identifiable ones of the same coefficients keep their values from
 the joint fit (flagged fixed, prior 1 sigma), so that the coefficient model matches the flight it

@@ -310,14 +310,25 @@ def _table(tab: Tabulation, name: str | None = None) -> ET.Element:
     return t
 
 
-#: Column breakpoints +-TERM_TABLE_BOUND of a term table: bilinear interpolation is exactly linear in
-#: the column key between them, so the table is gain(M) x basis for every basis value inside; the
-#: bases written this way (:data:`_BOUNDED_BASES`) are bounded by pi^3 < 32 for angles within +-pi.
-TERM_TABLE_BOUND = 32.0
-#: Basis functions bounded for any state: products of sines and cosines, and the controls' powers and
-#: products with alpha (the rate-based ones are not bounded, and stay products).
-_BOUNDED_BASES = frozenset({"uu", "uw", "ww", "vv", "uv", "vw", "de", "da", "dr", "de_alpha", "de2", "de3",
-                            "da_alpha", "da2", "da_absda", "dr_alpha", "dr2", "dr_absdr"})
+#: Basis functions bounded for any state, as (control or None, power of the control's bound, times
+#: pi for alpha): products of sines and cosines (|.| <= 1), and the controls, their powers and their
+#: products with alpha (a pseudo-control is a mix of surface angles, each within +-pi). The
+#: rate-based ones are not bounded and stay products of a table and a property.
+_BOUNDED_BASES = {"uu": (None, 0, 0), "uw": (None, 0, 0), "ww": (None, 0, 0), "vv": (None, 0, 0),
+                  "uv": (None, 0, 0), "vw": (None, 0, 0),
+                  "de": ("de", 1, 0), "de_alpha": ("de", 1, 1), "de2": ("de", 2, 0), "de3": ("de", 3, 0),
+                  "da": ("da", 1, 0), "da_alpha": ("da", 1, 1), "da2": ("da", 2, 0), "da_absda": ("da", 2, 0),
+                  "dr": ("dr", 1, 0), "dr_alpha": ("dr", 1, 1), "dr2": ("dr", 2, 0), "dr_absdr": ("dr", 2, 0)}
+
+
+def term_table_bound(vehicle: Vehicle, basis: str) -> float:
+    """The largest |basis| any state gives: the column breakpoints +-bound of a term table, between
+    which bilinear interpolation is exactly linear in the basis (with a 1 % margin)."""
+    ctrl, power, alpha = _BOUNDED_BASES[basis]
+    if ctrl is None:
+        return 1.01
+    reach = np.pi * sum(abs(w) for w in vehicle.mixing.get(ctrl, {}).values())
+    return 1.01 * max(reach, 1e-3) ** power * np.pi ** alpha
 
 
 def _is_term_table(parts: list, basis: str) -> bool:
@@ -325,17 +336,17 @@ def _is_term_table(parts: list, basis: str) -> bool:
     return len(parts) == 1 and not parts[0][1] and basis in _BOUNDED_BASES
 
 
-def _term_table(tab: Tabulation, basis: str) -> ET.Element:
+def _term_table(tab: Tabulation, basis: str, bound: float) -> ET.Element:
     """One term of Eq. 31, gain(M) x basis, as a 2-D table (rows Mach, columns the basis at
-    +-TERM_TABLE_BOUND): one lookup instead of a product of a table and a property, which is what
-    JSBSim spends its step on in tabulated mode."""
+    +-``bound``, :func:`term_table_bound`): one lookup instead of a product of a table and a
+    property, which is what JSBSim spends its step on in tabulated mode."""
     t = ET.Element("table")
     ET.SubElement(t, "independentVar", lookup="row").text = MACH
     ET.SubElement(t, "independentVar", lookup="column").text = basis
-    B = TERM_TABLE_BOUND
     data = ET.SubElement(t, "tableData")
-    data.text = (f"\n          {_num(-B)} {_num(B)}\n"
-                 + "".join(f"          {_num(m)} {_num(-B * v)} {_num(B * v)}\n" for m, v in zip(tab.mach, tab.values))
+    data.text = (f"\n          {_num(-bound)} {_num(bound)}\n"
+                 + "".join(f"          {_num(m)} {_num(-bound * v)} {_num(bound * v)}\n"
+                           for m, v in zip(tab.mach, tab.values))
                  + "        ")
     return t
 
@@ -586,7 +597,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         def tabulated_term(t) -> ET.Element:
             parts = gains[t.name]
             if _is_term_table(parts, t.basis):
-                return _term_table(parts[0][0], basis_source(t.basis))
+                return _term_table(parts[0][0], basis_source(t.basis), term_table_bound(v, t.basis))
             g = [OP("product", _table(tab), *extra) if extra else _table(tab) for tab, extra in parts]
             return OP("product", g[0] if len(g) == 1 else OP("sum", *g), *factors(t.basis))
 
