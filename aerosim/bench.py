@@ -148,9 +148,12 @@ def ukf_speed(flight, vehicle, n_plain: int = 200) -> dict:
         ukf.update(Z[k])
     plain_per_step = (time.perf_counter() - t) / n_plain
     ours_per_step = rec.forward_seconds / len(f)
+    # and as the two-step method runs it, with the linearisation its step 2 smooths the regressors with
+    linear = min((fpr.run(flight, 17.0, 44.0, linearise=True) for _ in range(2)), key=lambda r: r.seconds)
     return {"step1_seconds": rec.seconds, "forward_seconds": rec.forward_seconds, "samples": len(f),
             "us_per_step": ours_per_step * 1e6, "plain_filterpy_us_per_step": plain_per_step * 1e6,
-            "speedup_over_plain_filterpy": plain_per_step / ours_per_step}
+            "speedup_over_plain_filterpy": plain_per_step / ours_per_step,
+            "step1_linearised_seconds": linear.seconds, "target_s": 10}
 
 
 def preflight_fit(prior, starts: int = 3, every: int = 1) -> dict:
@@ -277,6 +280,8 @@ def table(r: dict) -> str:
               f"{rp['bare_jsbsim_s']:.3f} s (×{rp['replay_over_bare']:.2f}) | ≤ 0.1 s |",
               f"| step-1 UKF per step | {u['us_per_step']:.0f} µs | plain filterpy loop "
               f"{u['plain_filterpy_us_per_step']:.0f} µs (×{u['speedup_over_plain_filterpy']:.1f} faster) | |",
+              f"| step 1 over 27 s at 100 Hz (filter + smoother; linearised for step 2) | "
+              f"{u['step1_seconds']:.2f} s; {u['step1_linearised_seconds']:.2f} s | | < 10 s |",
               f"| preflight fit ({pf['rows']} rows, {pf['starts']} starts) | {pf['seconds']:.1f} s | | |",
               f"| one diagnosis, whole library | {d['seconds']:.1f} s (answer {d['answer']}) | | < 120 s |",
               f"| Monte Carlo, {mc['n']} replays, 1 worker | {mc['workers_1']['seconds']:.1f} s | | |",
