@@ -18,7 +18,7 @@ smoothed: to first order S C_true, S the low-pass its random walks and the RTS s
 them, which lags every change faster than the walks allow (the safety-mode transient of DTFT1,
 a 3-2-1-1 input). Regressed on plain regressors, that lag biased the estimates by up to 7 sigma.
 So both sides are passed through the same linear operators — the smoother's own linearised
-transfer S (:class:`SmootherTransfer`) and a zero-phase 2 Hz low-pass L:
+transfer S (:class:`SmootherTransfer`) and a zero-phase 5 Hz low-pass L:
 
     L y_c = L S C_c(theta_fixed) + (L S J_c) theta_c + residual,
 
@@ -52,6 +52,7 @@ flights, so the two windows' data are fitted together, F0 and Fsup at once.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 import pandas as pd
@@ -67,6 +68,7 @@ from ..vehicle import Vehicle
 from .reconstruction import FlightPathReconstruction, Reconstruction, ReconstructionSettings
 
 SURFACE_CUTOFF_HZ = 2.0
+STEP2_CUTOFF_HZ = 5.0     # the low-pass L applied to both sides of the smoothed step 2
 DEFAULT_WINDOWS = {"subsonic": (17.0, 36.0, "F0"), "supersonic": (38.0, 44.0, "Fsup")}
 
 
@@ -148,7 +150,7 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
                       r_hat=f["r_rad_s"].to_numpy() * L / V,
                       alphadot_hat=np.gradient(alpha, t) * L / V, betadot_hat=np.gradient(beta, t) * L / V,
                       de=ctrl["de"], da=ctrl["da"], dr=ctrl["dr"])
-    y = moments_at_samples(full)[sel.to_numpy() if hasattr(sel, "to_numpy") else sel]
+    y = moments_at_samples(full)[sel]
     sig = f[[f"sigma_{c}" for c in COEFFICIENTS]].to_numpy()
     return state, y, sig, t
 
@@ -179,7 +181,6 @@ class SmootherTransfer:
         self.lin = rec.linear
         f = rec.frame
         self.Lwb = body_to_wind_matrix(f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy())
-        self.n_rows = len(f)
 
     def __call__(self, D: np.ndarray) -> np.ndarray:
         """D (N, 6, K): coefficient histories (C_D C_S C_L C_l C_m C_n) over the reconstruction's
@@ -361,7 +362,7 @@ class _Smoothed:
     transfer: SmootherTransfer
     state: AeroState
     rows: np.ndarray
-    lowpass: object = None            # zero-phase low-pass along axis 0, applied to both sides
+    lowpass: Callable[[np.ndarray], np.ndarray]   # zero-phase low-pass along axis 0, on both sides
     pred: np.ndarray | None = None    # L S applied to the model's coefficients, (N_rows, 6)
 
     def columns(self, J: np.ndarray, ci: int) -> np.ndarray:
@@ -378,7 +379,11 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     biases), whose effect on the estimate is added to both covariances. ``control_var``: noise
     variance of the measured controls, taken out of J^T J (corrected least squares): on a
     constant-alpha flight the control terms are nearly collinear with the static ones, and plain
-    least squares is biased by several sigma by 0.05 deg of surface-sensor noise."""
+    least squares is biased by several sigma by 0.05 deg of surface-sensor noise. ``smoothed``:
+    regress on L S J instead (module docstring); ``state`` then only names the windows' rows.
+
+    Returns the estimate, its conventional and corrected covariances (common modes included),
+    the residuals, and the corrected covariance from the data alone."""
     theta0 = np.array([model.params.value(n) for n in names])
     if smoothed is None:
         jac = model.jacobian(state, names)
@@ -535,7 +540,7 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
         state_all, y_all, sig_all, t_all = aero_states(rec, flight, vehicle, t0, t1, surface_cutoff_hz=None)
         rows = np.concatenate([np.flatnonzero((t_all >= a - 1e-9) & (t_all <= b + 1e-9))
                                for (a, b, _) in windows.values()])
-        filt = surface_lowpass(t_all)
+        filt = surface_lowpass(t_all, STEP2_CUTOFF_HZ)
         lowpass = lambda a: filt(np.asarray(a), axis=0)  # noqa: E731
         smoothed = _Smoothed(SmootherTransfer(rec), state_all, rows, lowpass)
         state = AeroState(**{k: getattr(state_all, k)[rows] for k in AeroState.__dataclass_fields__})
