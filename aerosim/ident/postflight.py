@@ -112,7 +112,7 @@ class PostflightResult:
 
 def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
                 t_start: float, t_end: float, surface_cutoff_hz: float | None = SURFACE_CUTOFF_HZ,
-                ) -> tuple[AeroState, np.ndarray, np.ndarray, np.ndarray]:
+                moments_at_sample_times: bool = True) -> tuple[AeroState, np.ndarray, np.ndarray, np.ndarray]:
     """The model's states, the coefficient histories (N, 6) and their 1 sigma over a window
     (``surface_cutoff_hz``: the measured surface positions' zero-phase low-pass; None: as measured).
 
@@ -150,7 +150,7 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
                       r_hat=f["r_rad_s"].to_numpy() * L / V,
                       alphadot_hat=np.gradient(alpha, t) * L / V, betadot_hat=np.gradient(beta, t) * L / V,
                       de=ctrl["de"], da=ctrl["da"], dr=ctrl["dr"])
-    y = moments_at_samples(full)[sel]
+    y = (moments_at_samples(full) if moments_at_sample_times else full[list(COEFFICIENTS)].to_numpy())[sel]
     sig = f[[f"sigma_{c}" for c in COEFFICIENTS]].to_numpy()
     return state, y, sig, t
 
@@ -460,8 +460,10 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
         sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
         # the correlation check asks whether the data tell the parameters apart: from the data's
         # covariance, without the common-mode sensor-bias errors, which move them all together
-        d = np.sqrt(np.maximum(np.diag(from_data), 1e-300))
-        rho = from_data / np.outer(d, d)
+        # (the plain step 2 of earlier releases checks the covariance with them)
+        basis = from_data if smoothed is not None else corr
+        d = np.sqrt(np.maximum(np.diag(basis), 1e-300))
+        rho = basis / np.outer(d, d)
         corr_mat[c] = pd.DataFrame(rho, index=names, columns=names)
         res_rms[c] = float(np.sqrt(np.mean(r ** 2)))
         for k, n in enumerate(names):
@@ -529,8 +531,9 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     over ``windows`` (name -> (start, end, 'F0' or 'Fsup'); default :func:`default_windows`).
 
     ``smoothed_regressors``: step 2 regresses the step-1 coefficients on regressors passed through
-    the same smoothing (:class:`SmootherTransfer`), with the surfaces as measured; False: on the
-    plain regressors with the surfaces low-passed (and corrected least squares for their noise)."""
+    the same smoothing (:class:`SmootherTransfer`), with the surfaces as measured; False: the plain
+    step 2 of earlier releases — plain regressors, surfaces low-passed (corrected least squares for
+    their noise), the coefficients as step 1 stamps them, accelerometer-bias modes only."""
     windows = windows or default_windows(flight, vehicle)
     t0 = min(w[0] for w in windows.values())
     t1 = max(w[1] for w in windows.values())
@@ -546,7 +549,7 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
         state = AeroState(**{k: getattr(state_all, k)[rows] for k in AeroState.__dataclass_fields__})
         y, sig = lowpass(y_all)[rows], sig_all[rows]
     else:
-        data = [aero_states(rec, flight, vehicle, a, b) for (a, b, _) in windows.values()]
+        data = [aero_states(rec, flight, vehicle, a, b, moments_at_sample_times=False) for (a, b, _) in windows.values()]
         state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data])
                              for k in AeroState.__dataclass_fields__})
         y = np.concatenate([d[1] for d in data])
@@ -555,10 +558,7 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     if smoothed is not None:  # the vanes' offsets seen through the same smoothing as the regressors
         vm = vane_modes(rec, prior, smoothed.state, t0, t1)
         vm = np.stack([smoothed.lowpass(smoothed.transfer(vm[:, :, k:k + 1])[:, :, 0]) for k in range(2)], -1)
-        vm = vm[smoothed.rows]
-    else:
-        vm = np.concatenate([vane_modes(rec, prior, d[0], a, b) for d, (a, b, _) in zip(data, windows.values())])
-    modes = np.concatenate([modes, vm], axis=2)
+        modes = np.concatenate([modes, vm[smoothed.rows]], axis=2)
     params = prior.copy()
     params.name = f"postflight update of {prior.name or 'preflight'}"
     which_of = {name: which for name, (_, _, which) in windows.items()}
