@@ -6,8 +6,9 @@ Three aerodynamics modes, one layout:
   operations only (Eq. 17's tanh as the exactly equal logistic ``1/(1 + exp(2h(M-1)))``); exact.
 * ``tabulated`` — each gain as a 1-D Mach table on breakpoints placed so that linear interpolation
   is within ``tol`` of the gain's largest magnitude on Mach [0, 3] (the bound actually reached on a
-  dense Mach grid is measured and reported); a term whose basis function is bounded is written as
-  one 2-D table, gain(M) x basis, exact in the basis (:func:`_term_table`).
+  dense Mach grid is measured and reported); a gain within that bound of one value on the whole
+  range is written as the value; a term whose basis function is bounded is written as one 2-D
+  table, gain(M) x basis, exact in the basis (:func:`_term_table`).
 * ``callback``  — the six coefficients are properties ``aerosim/coeff/<C>`` that Python sets each
   step (:mod:`aerosim.jsbsim.callback`).
 
@@ -125,26 +126,26 @@ def _function(name: str, body: ET.Element, description: str | None = None) -> ET
 class MachPieces:
     """The Mach-only pieces of Eq. 16-17, each written once and shared by every gain that uses it.
 
-    Gains of one parameter set share their transonic sharpness h and often their shapes, so the
+    Gains of one parameter set share their transonic sharpness h and often their exponents, so the
     analytic file computes, once per distinct value:
 
     * ``aerosim/mach/e<i>``    = exp(min(2h(M - 1), 700)) (Eq. 17's tanh as an exact logistic:
-      H_sub = 1/(1 + e), H_sup = e/(1 + e), the exponent capped so that e/(1 + e) never is inf/inf);
-    * ``aerosim/mach/hsub<i>``, ``aerosim/mach/hsup<i>``;
-    * ``aerosim/mach/sub<k>``  = sqrt((eps + m (1 + h1 M^2 + h2 M^3)) / (eps + m (1 - M^xi)^2)),
-      the subsonic factor of a shape (m, eps, h1, h2, xi) with m != 0 (m = 0 makes it 1);
-    * ``aerosim/mach/sup<j>``  = (1 + g1 M^y1) / (1 + g2 M^y2), the supersonic factor (1 when
-      g1 = g2 = 0);
+      H_sub = 1/(1 + e), the exponent capped so that it never overflows);
+    * ``aerosim/mach/hsub<i>`` = 1/(1 + e), ``aerosim/mach/hsup<i>`` = 1 - hsub (Eq. 17);
+    * ``aerosim/mach/pow<k>``  = M^y = exp(y ln M) over one shared ``lnmach`` (M, M^2, M^3 by
+      products), ``aerosim/mach/omx<k>`` = 1 - M^xi;
 
-    and a gain is then F0 hsub<i> sub<k> + Fsup hsup<i> sup<j> (a zero F0 or Fsup drops its addend).
-    These are the formulas of :mod:`aerosim.mach`, in the same order of operations.
+    and a gain is then hsub F0 S + hsup Fsup R (:meth:`gain`), each factor written with the fewest
+    operations: F0 S = F0 sqrt(eps/m + 1) / sqrt(eps/m + omx^2) when h1 = h2 = 0, Fsup R = (Fsup/g2)
+    / (1/g2 + M^y2) when g1 = 0, F0 + (Fsup - F0) hsup when S = R = 1. These equal the formulas of
+    :mod:`aerosim.mach` up to rounding (the file is validated to 1e-9 relative). A piece that one
+    place alone reads is then written into that place (:meth:`inline_single_use`).
     """
 
     def __init__(self):
         self.functions: list[ET.Element] = []
         self._index: dict[tuple, str] = {}
         self._bodies: dict[str, ET.Element] = {}
-        self._uses: dict[str, int] = {}
 
     def _get(self, kind: str, key: tuple, build) -> str:
         full = (kind,) + key
@@ -154,19 +155,33 @@ class MachPieces:
             self._bodies[name] = build()
             self.functions.append(_function(name, self._bodies[name],
                                             f"{kind} of {dict(zip(_PIECE_KEYS[kind], key))}"))
-        self._uses[self._index[full]] = self._uses.get(self._index[full], 0) + 1
         return self._index[full]
 
     def inline_single_use(self, *roots: ET.Element) -> None:
-        """Write the gain factors (sub, sup) that one term alone uses into that term, and drop their
-        functions: a JSBSim function costs more than the operations it holds."""
-        single = {n for n, k in self._uses.items() if k == 1 and n.rsplit("/", 1)[1].startswith(("sub", "sup"))}
-        for root in roots:
-            for parent in root.iter():
-                for i, child in enumerate(list(parent)):
-                    if child.tag == "property" and child.text in single:
-                        parent[i] = ET.fromstring(ET.tostring(self._bodies[child.text]))
-        self.functions = [f for f in self.functions if f.get("name") not in single]
+        """Write each piece that one place alone reads into that place, and drop its function: a
+        JSBSim function (its property write and read) costs more than the operations it holds."""
+        while True:
+            trees = list(roots) + [f for f in self.functions]
+            refs: dict[str, int] = {}
+            for tree in trees:
+                for e in tree.iter("property"):
+                    if e.text in self._bodies:
+                        refs[e.text] = refs.get(e.text, 0) + 1
+            single = {n for n in self._bodies if refs.get(n, 0) == 1 and n in self._names()}
+            if not single:
+                break
+            name = next(n for n in self._names() if n in single)  # one at a time: bodies nest
+            for tree in trees:
+                for parent in tree.iter():
+                    for i, child in enumerate(list(parent)):
+                        if child.tag == "property" and child.text == name:
+                            parent[i] = ET.fromstring(ET.tostring(self._bodies[name]))
+            self.functions = [f for f in self.functions if f.get("name") != name]
+        unused = {n for n in self._names() if refs.get(n, 0) == 0}
+        self.functions = [f for f in self.functions if f.get("name") not in unused]
+
+    def _names(self) -> list[str]:
+        return [f.get("name") for f in self.functions]
 
     def power(self, y: float) -> ET.Element:
         """M**y: M, M*M, M*M*M for y = 1, 2, 3, else exp(y ln M) over one shared ln M (cheaper
@@ -187,57 +202,66 @@ class MachPieces:
         e = self._get("e", (h,), lambda: OP("exp", OP("min", OP(
             "product", V(2.0 * h), OP("difference", P(MACH), V(1.0))), V(700.0))))
         hsub = self._get("hsub", (h,), lambda: OP("quotient", V(1.0), OP("sum", V(1.0), P(e))))
-        hsup = self._get("hsup", (h,), lambda: OP("product", P(e), P(hsub)))
+        hsup = self._get("hsup", (h,), lambda: OP("difference", V(1.0), P(hsub)))
         return hsub, hsup
 
-    def subsonic(self, m, eps, h1, h2, xi) -> str | None:
+    def subsonic(self, F0, m, eps, h1, h2, xi) -> ET.Element:
+        """F0 times the subsonic factor, F0 sqrt(N/D) with N and D divided through by m:
+        F0 sqrt((eps/m + 1 + h1 M^2 + h2 M^3) / (eps/m + (1 - M^xi)^2)), or, when h1 = h2 = 0 and
+        both sides stay positive, F0 sqrt(eps/m + 1) / sqrt(eps/m + (1 - M^xi)^2). F0 alone if m = 0."""
         if m == 0.0:
-            return None
+            return V(F0)
+        c = eps / m
+        u = self._get("omx", (xi,), lambda: OP("difference", V(1.0), self.power(xi)))
+        den = OP("sum", V(c), OP("product", P(u), P(u)))
+        if h1 == 0.0 and h2 == 0.0 and c >= 0.0:
+            return OP("quotient", V(F0 * np.sqrt(c + 1.0)), OP("sqrt", den))
+        poly = [V(c + 1.0)]
+        if h1 != 0.0:
+            poly.append(OP("product", V(h1), self.power(2.0)))
+        if h2 != 0.0:
+            poly.append(OP("product", V(h2), self.power(3.0)))
+        num = OP("sum", *poly) if len(poly) > 1 else poly[0]
+        return OP("product", V(F0), OP("sqrt", OP("quotient", num, den)))
 
-        def build():
-            poly = [V(1.0)]
-            if h1 != 0.0:
-                poly.append(OP("product", V(h1), self.power(2.0)))
-            if h2 != 0.0:
-                poly.append(OP("product", V(h2), self.power(3.0)))
-            num = OP("sum", V(eps), OP("product", V(m), OP("sum", *poly) if len(poly) > 1 else poly[0]))
-            one_minus = OP("difference", V(1.0), self.power(xi))
-            den = OP("sum", V(eps), OP("product", V(m), one_minus, ET.fromstring(ET.tostring(one_minus))))
-            return OP("sqrt", OP("quotient", num, den))
+    def supersonic(self, Fsup, g1, y1, g2, y2) -> ET.Element:
+        """Fsup times the supersonic factor, Fsup (1 + g1 M^y1) / (1 + g2 M^y2), with a zero g1 or
+        g2 dropping its side (Fsup / g2 over 1 / g2 + M^y2 when g1 = 0)."""
+        num = V(Fsup) if g1 == 0.0 else OP("sum", V(Fsup), OP("product", V(Fsup * g1), self.power(y1)))
+        if g2 == 0.0:
+            return num
+        if g1 == 0.0:
+            return OP("quotient", V(Fsup / g2), OP("sum", V(1.0 / g2), self.power(y2)))
+        return OP("quotient", num, OP("sum", V(1.0), OP("product", V(g2), self.power(y2))))
 
-        return self._get("sub", (m, eps, h1, h2, xi), build)
+    def gain(self, theta: np.ndarray) -> ET.Element | None:
+        """One gain's Eq. 16 over the shared pieces, H_sub F0 S + H_sup Fsup R, as one element.
 
-    def supersonic(self, g1, y1, g2, y2) -> str | None:
-        if g1 == 0.0 and g2 == 0.0:
-            return None
-        return self._get("sup", (g1, y1, g2, y2), lambda: OP(
-            "quotient", OP("sum", V(1.0), OP("product", V(g1), self.power(y1))),
-            OP("sum", V(1.0), OP("product", V(g2), self.power(y2)))))
-
-    def gain(self, theta: np.ndarray) -> list[ET.Element]:
-        """One gain's Eq. 16 over the shared pieces, as its addends (<product> elements)."""
-        F0, Fsup = theta[I_F0], theta[I_FSUP]
+        A gain whose factors S and R are both 1 is F0 + (Fsup - F0) H_sup (Eq. 17: H_sub + H_sup =
+        1), a number when Fsup = F0; a zero F0 or Fsup drops its addend. None for a zero gain."""
+        F0, Fsup = float(theta[I_F0]), float(theta[I_FSUP])
         if F0 == 0.0 and Fsup == 0.0:
-            return []
-        hsub, hsup = self.logistic(float(theta[I_H]))
+            return None
+        h = float(theta[I_H])
+        m, g1, g2 = (float(theta[i]) for i in (I_M, I_G1, I_G2))
+        if m == 0.0 and g1 == 0.0 and g2 == 0.0:
+            d = Fsup - F0
+            if abs(d) <= 1e-14 * max(abs(F0), abs(Fsup)):
+                return V(0.5 * (F0 + Fsup))
+            return OP("sum", V(F0), OP("product", V(d), P(self.logistic(h)[1])))
+        hsub, hsup = self.logistic(h)
         parts = []
         if F0 != 0.0:
-            sub = self.subsonic(*(float(theta[i]) for i in (I_M, I_EPS, I_H1, I_H2, I_XI)))
-            parts.append(OP("product", V(F0), P(hsub), *([P(sub)] if sub else [])))
+            parts.append(OP("product", P(hsub), self.subsonic(
+                F0, *(float(theta[i]) for i in (I_M, I_EPS, I_H1, I_H2, I_XI)))))
         if Fsup != 0.0:
-            sup = self.supersonic(*(float(theta[i]) for i in (I_G1, I_Y1, I_G2, I_Y2)))
-            parts.append(OP("product", V(Fsup), P(hsup), *([P(sup)] if sup else [])))
-        return parts
+            parts.append(OP("product", P(hsup), self.supersonic(
+                Fsup, *(float(theta[i]) for i in (I_G1, I_Y1, I_G2, I_Y2)))))
+        return parts[0] if len(parts) == 1 else OP("sum", *parts)
 
 
-def _times(product: ET.Element, *factors: ET.Element) -> ET.Element:
-    """``product`` (a <product> element) with more factors."""
-    product.extend(factors)
-    return product
-
-
-_PIECE_KEYS = {"m2_": (), "m3_": (), "lnmach": (), "pow": ("y",), "e": ("h",), "hsub": ("h",), "hsup": ("h",), "sub": ("m", "eps", "h1", "h2", "xi"),
-               "sup": ("g1", "y1", "g2", "y2")}
+_PIECE_KEYS = {"omx": ("xi",), "m2_": (), "m3_": (), "lnmach": (), "pow": ("y",), "e": ("h",), "hsub": ("h",),
+               "hsup": ("h",)}
 
 
 # --------------------------------------------------------------------------- tabulation
@@ -263,7 +287,9 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
                   dense_step: float = 1e-4) -> Tabulation:
     """Breakpoints for a linear Mach table of one gain with error <= tol * max|F| (Eq. 16).
 
-    Greedy farthest reach on a dense Mach grid (step ``dense_step``): from each breakpoint the next
+    A gain that stays within the bound of one value over the whole range is that value (one
+    breakpoint; the file writes the number, not a table). Otherwise: greedy farthest reach on a
+    dense Mach grid (step ``dense_step``): from each breakpoint the next
     one is the farthest dense-grid point whose chord stays within the bound at every dense point
     between them. JSBSim looks a key up by a linear search from the table's first row, so every
     breakpoint saved below the flight's Mach is a comparison saved per gain per step.
@@ -275,6 +301,9 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
     scale = float(np.max(np.abs(fd)))
     bound = tol * scale
     n = dense.size
+    mid = 0.5 * (float(np.max(fd)) + float(np.min(fd)))
+    if np.max(np.abs(fd - mid)) <= bound:  # constant within the bound: one breakpoint, no lookup
+        return Tabulation(dense[:1], np.array([mid]), float(np.max(np.abs(fd - mid))), scale)
 
     def within(i: int, j: int) -> bool:
         x, y = dense[i:j + 1], fd[i:j + 1]
@@ -302,6 +331,8 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
 
 
 def _table(tab: Tabulation, name: str | None = None) -> ET.Element:
+    if tab.mach.size == 1:
+        return V(float(tab.values[0]))
     t = ET.Element("table", name=name) if name else ET.Element("table")
     iv = ET.SubElement(t, "independentVar", lookup="row")
     iv.text = MACH
@@ -332,8 +363,9 @@ def term_table_bound(vehicle: Vehicle, basis: str) -> float:
 
 
 def _is_term_table(parts: list, basis: str) -> bool:
-    """A gain written as one term table: a single table with no dispersion factor, bounded basis."""
-    return len(parts) == 1 and not parts[0][1] and basis in _BOUNDED_BASES
+    """A gain written as one term table: a single Mach-dependent table with no dispersion factor,
+    bounded basis."""
+    return len(parts) == 1 and not parts[0][1] and parts[0][0].mach.size > 1 and basis in _BOUNDED_BASES
 
 
 def _term_table(tab: Tabulation, basis: str, bound: float) -> ET.Element:
@@ -607,7 +639,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             # table): one function per coefficient, not one per gain, is what keeps the file fast
             mine = [t for t in CATALOG if t.coefficient == c and t.name in gains]
             if mode == "analytic":
-                terms = [_times(part, *factors(t.basis)) for t in mine for part in gains[t.name]]
+                terms = [OP("product", gains[t.name], *factors(t.basis)) for t in mine]
             else:
                 terms = [tabulated_term(t) for t in mine]
             body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))

@@ -327,37 +327,47 @@
         </abs>
       </product>
     </function>
-    <function name="aerosim/mach/e0">
-      <description>e of {'h': 36.181866426289986}</description>
-      <exp>
-        <min>
-          <product>
-            <value>72.36373285257997</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
-          </product>
-          <value>700.0</value>
-        </min>
-      </exp>
-    </function>
     <function name="aerosim/mach/hsub0">
       <description>hsub of {'h': 36.181866426289986}</description>
       <quotient>
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e0</property>
+          <exp>
+            <min>
+              <product>
+                <value>72.36373285257997</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup0">
-      <description>hsup of {'h': 36.181866426289986}</description>
-      <product>
-        <property>aerosim/mach/e0</property>
-        <property>aerosim/mach/hsub0</property>
-      </product>
+    <function name="aerosim/mach/lnmach0">
+      <description>lnmach of {}</description>
+      <ln>
+        <max>
+          <property>velocities/mach</property>
+          <value>1e-12</value>
+        </max>
+      </ln>
+    </function>
+    <function name="aerosim/mach/omx0">
+      <description>omx of {'xi': 11.999999772371797}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>11.999999772371797</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/m2_0">
       <description>m2_ of {}</description>
@@ -373,115 +383,38 @@
         <property>velocities/mach</property>
       </product>
     </function>
-    <function name="aerosim/mach/lnmach0">
-      <description>lnmach of {}</description>
-      <ln>
-        <max>
-          <property>velocities/mach</property>
-          <value>1e-12</value>
-        </max>
-      </ln>
-    </function>
-    <function name="aerosim/mach/pow0">
-      <description>pow of {'y': 11.999999772371797}</description>
-      <exp>
-        <product>
-          <value>11.999999772371797</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow1">
-      <description>pow of {'y': 0.0017213128029354885}</description>
-      <exp>
-        <product>
-          <value>0.0017213128029354885</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow2">
-      <description>pow of {'y': 1.831298841199545}</description>
-      <exp>
-        <product>
-          <value>1.831298841199545</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e1">
-      <description>e of {'h': 5.396583977613291}</description>
-      <exp>
-        <min>
-          <product>
-            <value>10.793167955226583</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
-          </product>
-          <value>700.0</value>
-        </min>
-      </exp>
-    </function>
     <function name="aerosim/mach/hsub1">
       <description>hsub of {'h': 5.396583977613291}</description>
       <quotient>
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e1</property>
+          <exp>
+            <min>
+              <product>
+                <value>10.793167955226583</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup1">
-      <description>hsup of {'h': 5.396583977613291}</description>
-      <product>
-        <property>aerosim/mach/e1</property>
-        <property>aerosim/mach/hsub1</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow3">
-      <description>pow of {'y': 4.052519125054479}</description>
-      <exp>
-        <product>
-          <value>4.052519125054479</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow4">
-      <description>pow of {'y': 0.792354348528272}</description>
-      <exp>
-        <product>
-          <value>0.792354348528272</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow5">
-      <description>pow of {'y': 5.978680638788574}</description>
-      <exp>
-        <product>
-          <value>5.978680638788574</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e2">
-      <description>e of {'h': 12.482514149725574}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx1">
+      <description>omx of {'xi': 4.052519125054479}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>24.96502829945115</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>4.052519125054479</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub2">
       <description>hsub of {'h': 12.482514149725574}</description>
@@ -489,58 +422,32 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e2</property>
+          <exp>
+            <min>
+              <product>
+                <value>24.96502829945115</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup2">
-      <description>hsup of {'h': 12.482514149725574}</description>
-      <product>
-        <property>aerosim/mach/e2</property>
-        <property>aerosim/mach/hsub2</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow6">
-      <description>pow of {'y': 9.464848726880266}</description>
-      <exp>
-        <product>
-          <value>9.464848726880266</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow7">
-      <description>pow of {'y': 0.0004306546318739908}</description>
-      <exp>
-        <product>
-          <value>0.0004306546318739908</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow8">
-      <description>pow of {'y': 0.8871282508489636}</description>
-      <exp>
-        <product>
-          <value>0.8871282508489636</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e3">
-      <description>e of {'h': 8.0}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx2">
+      <description>omx of {'xi': 9.464848726880266}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>16.0</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>9.464848726880266</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub3">
       <description>hsub of {'h': 8.0}</description>
@@ -548,133 +455,111 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e3</property>
+          <exp>
+            <min>
+              <product>
+                <value>16.0</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
     <function name="aerosim/mach/hsup3">
       <description>hsup of {'h': 8.0}</description>
-      <product>
-        <property>aerosim/mach/e3</property>
+      <difference>
+        <value>1.0</value>
         <property>aerosim/mach/hsub3</property>
-      </product>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow9">
-      <description>pow of {'y': 10.741646995870424}</description>
-      <exp>
-        <product>
-          <value>10.741646995870424</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx3">
+      <description>omx of {'xi': 10.741646995870424}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>10.741646995870424</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow10">
-      <description>pow of {'y': 0.823729814653164}</description>
-      <exp>
-        <product>
-          <value>0.823729814653164</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx4">
+      <description>omx of {'xi': 1.3448435606733125}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>1.3448435606733125</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow11">
-      <description>pow of {'y': 1.3448435606733125}</description>
-      <exp>
-        <product>
-          <value>1.3448435606733125</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx5">
+      <description>omx of {'xi': 0.859367416085929}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.859367416085929</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow12">
-      <description>pow of {'y': 0.8548278632207323}</description>
-      <exp>
-        <product>
-          <value>0.8548278632207323</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx6">
+      <description>omx of {'xi': 9.091628031752215}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>9.091628031752215</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow13">
-      <description>pow of {'y': 0.859367416085929}</description>
-      <exp>
-        <product>
-          <value>0.859367416085929</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx7">
+      <description>omx of {'xi': 0.5000579540031997}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5000579540031997</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow14">
-      <description>pow of {'y': 1.74634994589067}</description>
-      <exp>
-        <product>
-          <value>1.74634994589067</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx8">
+      <description>omx of {'xi': 1.418639457420519}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>1.418639457420519</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow15">
-      <description>pow of {'y': 9.091628031752215}</description>
-      <exp>
-        <product>
-          <value>9.091628031752215</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow16">
-      <description>pow of {'y': 0.7841873022373856}</description>
-      <exp>
-        <product>
-          <value>0.7841873022373856</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow17">
-      <description>pow of {'y': 0.5000579540031997}</description>
-      <exp>
-        <product>
-          <value>0.5000579540031997</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow18">
-      <description>pow of {'y': 4.437640127295713}</description>
-      <exp>
-        <product>
-          <value>4.437640127295713</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow19">
-      <description>pow of {'y': 1.418639457420519}</description>
-      <exp>
-        <product>
-          <value>1.418639457420519</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow20">
-      <description>pow of {'y': 0.0012970983217951734}</description>
-      <exp>
-        <product>
-          <value>0.0012970983217951734</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow21">
-      <description>pow of {'y': 6.3135824114828525}</description>
-      <exp>
-        <product>
-          <value>6.3135824114828525</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx9">
+      <description>omx of {'xi': 6.3135824114828525}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>6.3135824114828525</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/pow22">
       <description>pow of {'y': 5.999999999999999}</description>
@@ -685,65 +570,41 @@
         </product>
       </exp>
     </function>
-    <function name="aerosim/mach/pow23">
-      <description>pow of {'y': 0.5000000000000001}</description>
-      <exp>
-        <product>
-          <value>0.5000000000000001</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow24">
-      <description>pow of {'y': 5.997754007930912}</description>
-      <exp>
-        <product>
-          <value>5.997754007930912</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow25">
-      <description>pow of {'y': 0.7912080992997088}</description>
-      <exp>
-        <product>
-          <value>0.7912080992997088</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow26">
-      <description>pow of {'y': 0.17152511228136524}</description>
-      <exp>
-        <product>
-          <value>0.17152511228136524</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow27">
-      <description>pow of {'y': 5.693613493468727}</description>
-      <exp>
-        <product>
-          <value>5.693613493468727</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e4">
-      <description>e of {'h': 10.0}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx10">
+      <description>omx of {'xi': 0.5000000000000001}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>20.0</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>0.5000000000000001</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx11">
+      <description>omx of {'xi': 0.7912080992997088}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.7912080992997088</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx12">
+      <description>omx of {'xi': 5.693613493468727}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>5.693613493468727</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub4">
       <description>hsub of {'h': 10.0}</description>
@@ -751,67 +612,51 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e4</property>
+          <exp>
+            <min>
+              <product>
+                <value>20.0</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
     <function name="aerosim/mach/hsup4">
       <description>hsup of {'h': 10.0}</description>
-      <product>
-        <property>aerosim/mach/e4</property>
+      <difference>
+        <value>1.0</value>
         <property>aerosim/mach/hsub4</property>
-      </product>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow28">
-      <description>pow of {'y': 6.441579660260648}</description>
-      <exp>
-        <product>
-          <value>6.441579660260648</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow29">
-      <description>pow of {'y': 5.718743256866407}</description>
-      <exp>
-        <product>
-          <value>5.718743256866407</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow30">
-      <description>pow of {'y': 6.3347914951414905}</description>
-      <exp>
-        <product>
-          <value>6.3347914951414905</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow31">
-      <description>pow of {'y': 5.942730953901236}</description>
-      <exp>
-        <product>
-          <value>5.942730953901236</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e5">
-      <description>e of {'h': 14.265264565813414}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx13">
+      <description>omx of {'xi': 6.441579660260648}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>28.530529131626828</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>6.441579660260648</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx14">
+      <description>omx of {'xi': 6.3347914951414905}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>6.3347914951414905</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub5">
       <description>hsub of {'h': 14.265264565813414}</description>
@@ -819,58 +664,32 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e5</property>
+          <exp>
+            <min>
+              <product>
+                <value>28.530529131626828</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup5">
-      <description>hsup of {'h': 14.265264565813414}</description>
-      <product>
-        <property>aerosim/mach/e5</property>
-        <property>aerosim/mach/hsub5</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow32">
-      <description>pow of {'y': 5.532015505579735}</description>
-      <exp>
-        <product>
-          <value>5.532015505579735</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow33">
-      <description>pow of {'y': 0.15937777072158493}</description>
-      <exp>
-        <product>
-          <value>0.15937777072158493</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow34">
-      <description>pow of {'y': 1.2201420891321626}</description>
-      <exp>
-        <product>
-          <value>1.2201420891321626</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e6">
-      <description>e of {'h': 16.92882000507347}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx15">
+      <description>omx of {'xi': 5.532015505579735}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>33.85764001014694</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>5.532015505579735</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub6">
       <description>hsub of {'h': 16.92882000507347}</description>
@@ -878,58 +697,32 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e6</property>
+          <exp>
+            <min>
+              <product>
+                <value>33.85764001014694</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup6">
-      <description>hsup of {'h': 16.92882000507347}</description>
-      <product>
-        <property>aerosim/mach/e6</property>
-        <property>aerosim/mach/hsub6</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow35">
-      <description>pow of {'y': 6.667862090926545}</description>
-      <exp>
-        <product>
-          <value>6.667862090926545</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow36">
-      <description>pow of {'y': 3.557085460688586}</description>
-      <exp>
-        <product>
-          <value>3.557085460688586</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow37">
-      <description>pow of {'y': 3.4893553932930343}</description>
-      <exp>
-        <product>
-          <value>3.4893553932930343</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e7">
-      <description>e of {'h': 10.782030566609338}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx16">
+      <description>omx of {'xi': 6.667862090926545}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>21.564061133218676</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>6.667862090926545</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub7">
       <description>hsub of {'h': 10.782030566609338}</description>
@@ -937,239 +730,152 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e7</property>
+          <exp>
+            <min>
+              <product>
+                <value>21.564061133218676</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup7">
-      <description>hsup of {'h': 10.782030566609338}</description>
-      <product>
-        <property>aerosim/mach/e7</property>
-        <property>aerosim/mach/hsub7</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow38">
-      <description>pow of {'y': 11.999999999947024}</description>
-      <exp>
-        <product>
-          <value>11.999999999947024</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow39">
-      <description>pow of {'y': 0.8430033848743566}</description>
-      <exp>
-        <product>
-          <value>0.8430033848743566</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow40">
-      <description>pow of {'y': 5.999999992215148}</description>
-      <exp>
-        <product>
-          <value>5.999999992215148</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow41">
-      <description>pow of {'y': 0.500022666241222}</description>
-      <exp>
-        <product>
-          <value>0.500022666241222</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/sup19">
-      <description>sup of {'g1': 0.0, 'y1': 1.0, 'g2': 0.55, 'y2': 2.0}</description>
-      <quotient>
-        <sum>
-          <value>1.0</value>
+    <function name="aerosim/mach/omx17">
+      <description>omx of {'xi': 11.999999999947024}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>0.0</value>
-            <property>velocities/mach</property>
+            <value>11.999999999947024</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-        </sum>
-        <sum>
-          <value>1.0</value>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx18">
+      <description>omx of {'xi': 0.500022666241222}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>0.55</value>
-            <property>aerosim/mach/m2_0</property>
+            <value>0.500022666241222</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-        </sum>
-      </quotient>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow42">
-      <description>pow of {'y': 5.819263431704208}</description>
-      <exp>
-        <product>
-          <value>5.819263431704208</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow43">
-      <description>pow of {'y': 5.999999999654714}</description>
-      <exp>
-        <product>
-          <value>5.999999999654714</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow44">
-      <description>pow of {'y': 5.997024170047017}</description>
-      <exp>
-        <product>
-          <value>5.997024170047017</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow45">
-      <description>pow of {'y': 1.2623857312357158}</description>
-      <exp>
-        <product>
-          <value>1.2623857312357158</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow46">
-      <description>pow of {'y': 11.999885238086101}</description>
-      <exp>
-        <product>
-          <value>11.999885238086101</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow47">
-      <description>pow of {'y': 5.3724777581073955}</description>
-      <exp>
-        <product>
-          <value>5.3724777581073955</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow48">
-      <description>pow of {'y': 0.5023280165418191}</description>
-      <exp>
-        <product>
-          <value>0.5023280165418191</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow49">
-      <description>pow of {'y': 0.0011686338460777602}</description>
-      <exp>
-        <product>
-          <value>0.0011686338460777602</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow50">
-      <description>pow of {'y': 6.324420833161967}</description>
-      <exp>
-        <product>
-          <value>6.324420833161967</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow51">
-      <description>pow of {'y': 5.923094289356147}</description>
-      <exp>
-        <product>
-          <value>5.923094289356147</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow52">
-      <description>pow of {'y': 5.849576928810436}</description>
-      <exp>
-        <product>
-          <value>5.849576928810436</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow53">
-      <description>pow of {'y': 5.829575799722297}</description>
-      <exp>
-        <product>
-          <value>5.829575799722297</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow54">
-      <description>pow of {'y': 0.9222448914439249}</description>
-      <exp>
-        <product>
-          <value>0.9222448914439249</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow55">
-      <description>pow of {'y': 11.999999999999998}</description>
-      <exp>
-        <product>
-          <value>11.999999999999998</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow56">
-      <description>pow of {'y': 2.2758332106089587}</description>
-      <exp>
-        <product>
-          <value>2.2758332106089587</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow57">
-      <description>pow of {'y': 1.6970910964144656}</description>
-      <exp>
-        <product>
-          <value>1.6970910964144656</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow58">
-      <description>pow of {'y': 0.0021320749147730506}</description>
-      <exp>
-        <product>
-          <value>0.0021320749147730506</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e8">
-      <description>e of {'h': 14.437341965262847}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx19">
+      <description>omx of {'xi': 5.819263431704208}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>28.874683930525695</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>5.819263431704208</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx20">
+      <description>omx of {'xi': 5.997024170047017}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>5.997024170047017</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx21">
+      <description>omx of {'xi': 11.999885238086101}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>11.999885238086101</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx22">
+      <description>omx of {'xi': 0.5023280165418191}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5023280165418191</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx23">
+      <description>omx of {'xi': 6.324420833161967}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>6.324420833161967</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx24">
+      <description>omx of {'xi': 5.849576928810436}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>5.849576928810436</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx25">
+      <description>omx of {'xi': 5.829575799722297}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>5.829575799722297</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx26">
+      <description>omx of {'xi': 11.999999999999998}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>11.999999999999998</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx27">
+      <description>omx of {'xi': 1.6970910964144656}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>1.6970910964144656</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub8">
       <description>hsub of {'h': 14.437341965262847}</description>
@@ -1177,58 +883,32 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e8</property>
+          <exp>
+            <min>
+              <product>
+                <value>28.874683930525695</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup8">
-      <description>hsup of {'h': 14.437341965262847}</description>
-      <product>
-        <property>aerosim/mach/e8</property>
-        <property>aerosim/mach/hsub8</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow59">
-      <description>pow of {'y': 0.5045315158716156}</description>
-      <exp>
-        <product>
-          <value>0.5045315158716156</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow60">
-      <description>pow of {'y': 0.46333300488457}</description>
-      <exp>
-        <product>
-          <value>0.46333300488457</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow61">
-      <description>pow of {'y': 0.00014329175558536758}</description>
-      <exp>
-        <product>
-          <value>0.00014329175558536758</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e9">
-      <description>e of {'h': 6.844368631100646}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx28">
+      <description>omx of {'xi': 0.5045315158716156}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>13.688737262201292</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>0.5045315158716156</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub9">
       <description>hsub of {'h': 6.844368631100646}</description>
@@ -1236,58 +916,32 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e9</property>
+          <exp>
+            <min>
+              <product>
+                <value>13.688737262201292</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup9">
-      <description>hsup of {'h': 6.844368631100646}</description>
-      <product>
-        <property>aerosim/mach/e9</property>
-        <property>aerosim/mach/hsub9</property>
-      </product>
-    </function>
-    <function name="aerosim/mach/pow62">
-      <description>pow of {'y': 2.7513945739120684}</description>
-      <exp>
-        <product>
-          <value>2.7513945739120684</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow63">
-      <description>pow of {'y': 0.0004411127993229144}</description>
-      <exp>
-        <product>
-          <value>0.0004411127993229144</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow64">
-      <description>pow of {'y': 2.0352290287710986}</description>
-      <exp>
-        <product>
-          <value>2.0352290287710986</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/e10">
-      <description>e of {'h': 5.125810386905437}</description>
-      <exp>
-        <min>
+    <function name="aerosim/mach/omx29">
+      <description>omx of {'xi': 2.7513945739120684}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
           <product>
-            <value>10.251620773810874</value>
-            <difference>
-              <property>velocities/mach</property>
-              <value>1.0</value>
-            </difference>
+            <value>2.7513945739120684</value>
+            <property>aerosim/mach/lnmach0</property>
           </product>
-          <value>700.0</value>
-        </min>
-      </exp>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/mach/hsub10">
       <description>hsub of {'h': 5.125810386905437}</description>
@@ -1295,708 +949,560 @@
         <value>1.0</value>
         <sum>
           <value>1.0</value>
-          <property>aerosim/mach/e10</property>
+          <exp>
+            <min>
+              <product>
+                <value>10.251620773810874</value>
+                <difference>
+                  <property>velocities/mach</property>
+                  <value>1.0</value>
+                </difference>
+              </product>
+              <value>700.0</value>
+            </min>
+          </exp>
         </sum>
       </quotient>
     </function>
-    <function name="aerosim/mach/hsup10">
-      <description>hsup of {'h': 5.125810386905437}</description>
-      <product>
-        <property>aerosim/mach/e10</property>
-        <property>aerosim/mach/hsub10</property>
-      </product>
+    <function name="aerosim/mach/omx30">
+      <description>omx of {'xi': 11.99999999922407}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>11.99999999922407</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow65">
-      <description>pow of {'y': 11.99999999922407}</description>
-      <exp>
-        <product>
-          <value>11.99999999922407</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx31">
+      <description>omx of {'xi': 0.5008731799630638}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5008731799630638</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow66">
-      <description>pow of {'y': 2.4337826868219485}</description>
-      <exp>
-        <product>
-          <value>2.4337826868219485</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx32">
+      <description>omx of {'xi': 5.813828885836524}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>5.813828885836524</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow67">
-      <description>pow of {'y': 0.023742192287553303}</description>
-      <exp>
-        <product>
-          <value>0.023742192287553303</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx33">
+      <description>omx of {'xi': 7.567149314051423}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>7.567149314051423</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow68">
-      <description>pow of {'y': 0.5008731799630638}</description>
-      <exp>
-        <product>
-          <value>0.5008731799630638</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx34">
+      <description>omx of {'xi': 0.5000873647540204}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5000873647540204</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow69">
-      <description>pow of {'y': 0.009633670932186698}</description>
-      <exp>
-        <product>
-          <value>0.009633670932186698</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx35">
+      <description>omx of {'xi': 0.5000007712191329}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5000007712191329</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow70">
-      <description>pow of {'y': 5.813828885836524}</description>
-      <exp>
-        <product>
-          <value>5.813828885836524</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx36">
+      <description>omx of {'xi': 6.224816590754622}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>6.224816590754622</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow71">
-      <description>pow of {'y': 5.999999999855036}</description>
-      <exp>
-        <product>
-          <value>5.999999999855036</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx37">
+      <description>omx of {'xi': 0.5000019196783372}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5000019196783372</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow72">
-      <description>pow of {'y': 7.567149314051423}</description>
-      <exp>
-        <product>
-          <value>7.567149314051423</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx38">
+      <description>omx of {'xi': 0.5000291982524931}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>0.5000291982524931</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow73">
-      <description>pow of {'y': 0.5087702788674051}</description>
-      <exp>
-        <product>
-          <value>0.5087702788674051</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx39">
+      <description>omx of {'xi': 5.831451198832161}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>5.831451198832161</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
-    <function name="aerosim/mach/pow74">
-      <description>pow of {'y': 0.5000873647540204}</description>
-      <exp>
-        <product>
-          <value>0.5000873647540204</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow75">
-      <description>pow of {'y': 5.765220074535413}</description>
-      <exp>
-        <product>
-          <value>5.765220074535413</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow76">
-      <description>pow of {'y': 0.5000007712191329}</description>
-      <exp>
-        <product>
-          <value>0.5000007712191329</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow77">
-      <description>pow of {'y': 0.06998660543228381}</description>
-      <exp>
-        <product>
-          <value>0.06998660543228381</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow78">
-      <description>pow of {'y': 6.224816590754622}</description>
-      <exp>
-        <product>
-          <value>6.224816590754622</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow79">
-      <description>pow of {'y': 0.5000019196783372}</description>
-      <exp>
-        <product>
-          <value>0.5000019196783372</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow80">
-      <description>pow of {'y': 0.12752417910729708}</description>
-      <exp>
-        <product>
-          <value>0.12752417910729708</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow81">
-      <description>pow of {'y': 0.5000291982524931}</description>
-      <exp>
-        <product>
-          <value>0.5000291982524931</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow82">
-      <description>pow of {'y': 0.25511001793694615}</description>
-      <exp>
-        <product>
-          <value>0.25511001793694615</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow83">
-      <description>pow of {'y': 5.831451198832161}</description>
-      <exp>
-        <product>
-          <value>5.831451198832161</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow84">
-      <description>pow of {'y': 3.4819623068073047}</description>
-      <exp>
-        <product>
-          <value>3.4819623068073047</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow85">
-      <description>pow of {'y': 0.00324871226626014}</description>
-      <exp>
-        <product>
-          <value>0.00324871226626014</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
-    </function>
-    <function name="aerosim/mach/pow86">
-      <description>pow of {'y': 1.982397754651307}</description>
-      <exp>
-        <product>
-          <value>1.982397754651307</value>
-          <property>aerosim/mach/lnmach0</property>
-        </product>
-      </exp>
+    <function name="aerosim/mach/omx40">
+      <description>omx of {'xi': 3.4819623068073047}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <product>
+            <value>3.4819623068073047</value>
+            <property>aerosim/mach/lnmach0</property>
+          </product>
+        </exp>
+      </difference>
     </function>
     <function name="aerosim/coeff/CD">
       <description>CD, Eq. 31</description>
       <sum>
         <product>
-          <value>0.060233293586876</value>
-          <property>aerosim/mach/hsub0</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.2477894999516983</value>
-                <product>
-                  <value>2.8117960641805</value>
-                  <sum>
-                    <value>1.0</value>
-                    <product>
-                      <value>7.69094191399703e-05</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>0.00012889178120588092</value>
-                      <property>aerosim/mach/m3_0</property>
-                    </product>
-                  </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>1.2477894999516983</value>
-                <product>
-                  <value>2.8117960641805</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow0</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow0</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub0</property>
+              <product>
+                <value>0.060233293586876</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>1.4437695591964517</value>
+                      <product>
+                        <value>7.69094191399703e-05</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>0.00012889178120588092</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>0.44376955919645167</value>
+                      <product>
+                        <property>aerosim/mach/omx0</property>
+                        <property>aerosim/mach/omx0</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
+              </product>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub0</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>-4.5478733058751315</value>
+                  <product>
+                    <value>5.368013881392667</value>
+                    <exp>
+                      <product>
+                        <value>0.0017213128029354885</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>4.999983277531353</value>
+                    <exp>
+                      <product>
+                        <value>1.831298841199545</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-4.5478733058751315</value>
-          <property>aerosim/mach/hsup0</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub1</property>
               <product>
-                <value>-1.1803349654569408</value>
-                <property>aerosim/mach/pow1</property>
+                <value>0.014051696913319185</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>1.013585577593046</value>
+                      <product>
+                        <value>2.587429972602241e-05</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>0.002586756906604419</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>0.013585577593046022</value>
+                      <product>
+                        <property>aerosim/mach/omx1</property>
+                        <property>aerosim/mach/omx1</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
               </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>4.999983277531353</value>
-                <property>aerosim/mach/pow2</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uu</property>
-        </product>
-        <product>
-          <value>0.014051696913319185</value>
-          <property>aerosim/mach/hsub1</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>0.06722512126126472</value>
-                <product>
-                  <value>4.94827112066806</value>
-                  <sum>
-                    <value>1.0</value>
-                    <product>
-                      <value>2.587429972602241e-05</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>0.002586756906604419</value>
-                      <property>aerosim/mach/m3_0</property>
-                    </product>
-                  </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>0.06722512126126472</value>
-                <product>
-                  <value>4.94827112066806</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow3</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow3</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub1</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>0.37468474150448583</value>
+                  <product>
+                    <value>-0.6776574655751143</value>
+                    <exp>
+                      <product>
+                        <value>0.792354348528272</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>2.5753365087202225</value>
+                    <exp>
+                      <product>
+                        <value>5.978680638788574</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>0.37468474150448583</value>
-          <property>aerosim/mach/hsup1</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub2</property>
               <product>
-                <value>-1.8086070515017254</value>
-                <property>aerosim/mach/pow4</property>
+                <value>4.242861980846775</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>4.5243374333381166</value>
+                      <product>
+                        <value>2.4167505710128725</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>2.722667189042433</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>3.5243374333381166</value>
+                      <product>
+                        <property>aerosim/mach/omx2</property>
+                        <property>aerosim/mach/omx2</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
               </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>2.5753365087202225</value>
-                <property>aerosim/mach/pow5</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uw</property>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub2</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>11.893444223955148</value>
+                  <product>
+                    <value>12.217189257981198</value>
+                    <exp>
+                      <product>
+                        <value>0.0004306546318739908</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>4.160903037722971</value>
+                    <exp>
+                      <product>
+                        <value>0.8871282508489636</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
+          <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>4.242861980846775</value>
-          <property>aerosim/mach/hsub2</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>3.341188287129708</value>
-                <product>
-                  <value>0.9480330275767787</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>1.6615991791517213</value>
+                <sqrt>
                   <sum>
-                    <value>1.0</value>
+                    <value>5.792258555458552</value>
                     <product>
-                      <value>2.4167505710128725</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>2.722667189042433</value>
-                      <property>aerosim/mach/m3_0</property>
+                      <property>aerosim/mach/omx3</property>
+                      <property>aerosim/mach/omx3</property>
                     </product>
                   </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>3.341188287129708</value>
-                <product>
-                  <value>0.9480330275767787</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow6</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow6</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <value>11.893444223955148</value>
-          <property>aerosim/mach/hsup2</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.0272204609472149</value>
-                <property>aerosim/mach/pow7</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>4.160903037722971</value>
-                <property>aerosim/mach/pow8</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <value>0.6375572140820952</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>3.8719001606668657</value>
-                <product>
-                  <value>0.6684612096637218</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>3.8719001606668657</value>
-                <product>
-                  <value>0.6684612096637218</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow9</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow9</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>1.1875324781729553</value>
+                <sum>
+                  <value>0.59287435477253</value>
+                  <exp>
+                    <product>
+                      <value>0.823729814653164</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>2.0030086790118955</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.6866980194879118</value>
-                <property>aerosim/mach/pow10</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/vv</property>
-        </product>
-        <product>
-          <value>0.0018642350478813728</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>9.950215674813414</value>
-                <product>
-                  <value>1.846034550581007e-08</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>9.950215674813414</value>
-                <product>
-                  <value>1.846034550581007e-08</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow11</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow11</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>43.28097180108985</value>
+                <sqrt>
+                  <sum>
+                    <value>539004845.3687803</value>
+                    <product>
+                      <property>aerosim/mach/omx4</property>
+                      <property>aerosim/mach/omx4</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>215281.0809185533</value>
+                <sum>
+                  <value>115479578.44344307</value>
+                  <exp>
+                    <product>
+                      <value>0.8548278632207323</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.001864235077927555</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>8.659539751348823e-09</value>
-                <property>aerosim/mach/pow12</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/de-rad</property>
-        </product>
-        <product>
-          <value>5.441087477512363e-12</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>7.967909769758995</value>
-                <product>
-                  <value>2.9711408288782076e-11</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>7.967909769758995</value>
-                <product>
-                  <value>2.9711408288782076e-11</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow13</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow13</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>2.817709999549912e-06</value>
+                <sqrt>
+                  <sum>
+                    <value>268176778842.46844</value>
+                    <product>
+                      <property>aerosim/mach/omx5</property>
+                      <property>aerosim/mach/omx5</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-3.425225006518488e-11</value>
+                <sum>
+                  <value>3.171479749883452</value>
+                  <exp>
+                    <product>
+                      <value>1.74634994589067</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>-1.0800084744808354e-11</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.31531022704362177</value>
-                <property>aerosim/mach/pow14</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/de_alpha</property>
-        </product>
-        <product>
-          <value>0.45198253950985434</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>5.750345691686712</value>
-                <product>
-                  <value>2.178080618562755e-10</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>5.750345691686712</value>
-                <product>
-                  <value>2.178080618562755e-10</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow15</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow15</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>73439.82944719998</value>
+                <sqrt>
+                  <sum>
+                    <value>26400977276.411278</value>
+                    <product>
+                      <property>aerosim/mach/omx6</property>
+                      <property>aerosim/mach/omx6</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>689705284.6034801</value>
+                <sum>
+                  <value>1525955592.5476465</value>
+                  <exp>
+                    <product>
+                      <value>0.7841873022373856</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/de-rad</property>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>0.45198253997155213</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>6.553270651411673e-10</value>
-                <property>aerosim/mach/pow16</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/de-rad</property>
-          <property>aerosim/controls/de-rad</property>
-        </product>
-        <product>
-          <value>0.26999999987230827</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>5.723393234601734</value>
-                <product>
-                  <value>4.6819168127544884e-15</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>5.723393234601734</value>
-                <product>
-                  <value>4.6819168127544884e-15</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow17</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow17</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>9440145.98430793</value>
+                <sqrt>
+                  <sum>
+                    <value>1222446588331098.2</value>
+                    <product>
+                      <property>aerosim/mach/omx7</property>
+                      <property>aerosim/mach/omx7</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>574772895.9381555</value>
+                <sum>
+                  <value>2128788501.666618</value>
+                  <exp>
+                    <product>
+                      <value>4.437640127295713</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/da2</property>
         </product>
         <product>
-          <value>0.2700000002293176</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>4.697507522316589e-10</value>
-                <property>aerosim/mach/pow18</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/da2</property>
-        </product>
-        <product>
-          <value>0.18999762021816655</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>6.967339307286415</value>
-                <product>
-                  <value>0.0002311072640310731</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>6.967339307286415</value>
-                <product>
-                  <value>0.0002311072640310731</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow19</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow19</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/controls/dr-rad</property>
-          <property>aerosim/controls/dr-rad</property>
-        </product>
-        <product>
-          <value>0.19000003178823976</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.5951284686548762e-06</value>
-                <property>aerosim/mach/pow20</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>32.98997955631099</value>
+                <sqrt>
+                  <sum>
+                    <value>30147.643071702125</value>
+                    <product>
+                      <property>aerosim/mach/omx8</property>
+                      <property>aerosim/mach/omx8</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>119112.68309847235</value>
+                <sum>
+                  <value>626908.7535270873</value>
+                  <exp>
+                    <product>
+                      <value>0.0012970983217951734</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/dr-rad</property>
           <property>aerosim/controls/dr-rad</property>
         </product>
@@ -2006,339 +1512,215 @@
       <description>CS, Eq. 31</description>
       <sum>
         <product>
-          <value>0.8571010058761956</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.8292783361187905</value>
-                <product>
-                  <value>0.9785575645200784</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>1.8292783361187905</value>
-                <product>
-                  <value>0.9785575645200784</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow21</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow21</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>1.451859788029241</value>
+                <sqrt>
+                  <sum>
+                    <value>1.869362010415747</value>
+                    <product>
+                      <property>aerosim/mach/omx9</property>
+                      <property>aerosim/mach/omx9</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>21.177770892376625</value>
+                <sum>
+                  <value>50.66001329746098</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>0.418037215427222</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.019739434218627</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uv</property>
-        </product>
-        <product>
-          <value>0.19626415959996102</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.143368155109957</value>
-                <product>
-                  <value>1.3671055529829237</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>1.143368155109957</value>
-                <product>
-                  <value>1.3671055529829237</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow23</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow23</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/vw</property>
-        </product>
-        <product>
-          <value>0.2776890393181376</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>5.8460233738890125e-33</value>
-                <property>aerosim/mach/pow24</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.26596091231742425</value>
+                <sqrt>
+                  <sum>
+                    <value>0.8363422653175623</value>
+                    <product>
+                      <property>aerosim/mach/omx10</property>
+                      <property>aerosim/mach/omx10</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>4.750050103433089e+31</value>
+                <sum>
+                  <value>1.710564491525047e+32</value>
+                  <exp>
+                    <product>
+                      <value>5.997754007930912</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
           <value>0.050028887903465505</value>
-          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <value>0.050028887903465505</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <value>-0.4699999999893249</value>
-          <property>aerosim/mach/hsub3</property>
-          <property>aerosim/basis/ur</property>
         </product>
         <product>
           <value>-0.46999999998932496</value>
-          <property>aerosim/mach/hsup3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>0.09525824796630485</value>
-          <property>aerosim/mach/hsub3</property>
+          <value>0.09525824796630483</value>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>0.0952582479663048</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/wp</property>
-        </product>
-        <product>
-          <value>0.018000000002267206</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>6.946736681453596</value>
-                <product>
-                  <value>3.392501470643117e-11</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>6.946736681453596</value>
-                <product>
-                  <value>3.392501470643117e-11</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow25</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow25</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>8145.221546166993</value>
+                <sqrt>
+                  <sum>
+                    <value>204767388947.85806</value>
+                    <product>
+                      <property>aerosim/mach/omx11</property>
+                      <property>aerosim/mach/omx11</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>329327741.8123831</value>
+                <sum>
+                  <value>18295985652.89289</value>
+                  <exp>
+                    <product>
+                      <value>0.17152511228136524</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>0.01800000000329641</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>5.465679843500992e-11</value>
-                <property>aerosim/mach/pow26</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/da-rad</property>
-        </product>
-        <product>
-          <value>-0.26697531901354155</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.7062882163430007</value>
-                <product>
-                  <value>1.380992740827101</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.7062882163430007</value>
-                <product>
-                  <value>1.380992740827101</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow27</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow27</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-0.45929599897796386</value>
+                <sqrt>
+                  <sum>
+                    <value>1.9596686762612212</value>
+                    <product>
+                      <property>aerosim/mach/omx12</property>
+                      <property>aerosim/mach/omx12</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-4.696890909747509</value>
+                <sum>
+                  <value>23.491521636883217</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
-          <value>-0.19993983286178812</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.04256854943061394</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/dr-rad</property>
-        </product>
-        <product>
-          <value>-0.0016190621151407887</value>
-          <property>aerosim/mach/hsub4</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>0.005000000000000001</value>
-                <product>
-                  <value>3.7744924778712075</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>0.005000000000000001</value>
-                <product>
-                  <value>3.7744924778712075</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow28</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow28</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub4</property>
+              <quotient>
+                <value>-0.0016201341309774239</value>
+                <sqrt>
+                  <sum>
+                    <value>0.0013246814053316045</value>
+                    <product>
+                      <property>aerosim/mach/omx13</property>
+                      <property>aerosim/mach/omx13</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup4</property>
+              <quotient>
+                <value>0.01150954770070831</value>
+                <sum>
+                  <value>0.2801034261120869</value>
+                  <exp>
+                    <product>
+                      <value>5.718743256866407</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
-          <value>0.04109034959144919</value>
-          <property>aerosim/mach/hsup4</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.57010984792395</value>
-                <property>aerosim/mach/pow29</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/dr_alpha</property>
-        </product>
-        <product>
-          <value>0.013937371598119816</value>
-          <property>aerosim/mach/hsub4</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>3.5007677256629584</value>
-                <product>
-                  <value>0.2641054397307058</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>3.5007677256629584</value>
-                <product>
-                  <value>0.2641054397307058</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow30</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow30</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/dr_absdr</property>
-        </product>
-        <product>
-          <value>0.13272900966314816</value>
-          <property>aerosim/mach/hsup4</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.683022635874429</value>
-                <property>aerosim/mach/pow31</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub4</property>
+              <quotient>
+                <value>0.05262200373608537</value>
+                <sqrt>
+                  <sum>
+                    <value>13.25518978038659</value>
+                    <product>
+                      <property>aerosim/mach/omx14</property>
+                      <property>aerosim/mach/omx14</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup4</property>
+              <quotient>
+                <value>0.03603806513984007</value>
+                <sum>
+                  <value>0.27151611566530015</value>
+                  <exp>
+                    <product>
+                      <value>5.942730953901236</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>
@@ -2347,472 +1729,407 @@
       <description>CL, Eq. 31</description>
       <sum>
         <product>
-          <value>0.039995482298831944</value>
-          <property>aerosim/mach/hsub5</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.9868828285134557</value>
-                <product>
-                  <value>0.12727567535109663</value>
-                  <sum>
-                    <value>1.0</value>
-                    <product>
-                      <value>0.0014578714413836032</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>0.04883343755033284</value>
-                      <property>aerosim/mach/m3_0</property>
-                    </product>
-                  </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>2.9868828285134557</value>
-                <product>
-                  <value>0.12727567535109663</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow32</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow32</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub5</property>
+              <product>
+                <value>0.039995482298831944</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>24.467821484930113</value>
+                      <product>
+                        <value>0.0014578714413836032</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>0.04883343755033284</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>23.467821484930113</value>
+                      <product>
+                        <property>aerosim/mach/omx15</property>
+                        <property>aerosim/mach/omx15</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
+              </product>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub5</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>-1.0194554232608142</value>
+                  <product>
+                    <value>0.4702001983203997</value>
+                    <exp>
+                      <product>
+                        <value>0.15937777072158493</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>2.1275200883078775</value>
+                    <exp>
+                      <product>
+                        <value>1.2201420891321626</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-1.0194554232608142</value>
-          <property>aerosim/mach/hsup5</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub6</property>
               <product>
-                <value>-0.4612268350257285</value>
-                <property>aerosim/mach/pow33</property>
+                <value>4.569485238438813</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>5.197475381969</value>
+                      <product>
+                        <value>2.3375770528684394</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>2.9999841544134767</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>4.197475381969</value>
+                      <product>
+                        <property>aerosim/mach/omx16</property>
+                        <property>aerosim/mach/omx16</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
               </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>2.1275200883078775</value>
-                <property>aerosim/mach/pow34</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uu</property>
-        </product>
-        <product>
-          <value>4.569485238438813</value>
-          <property>aerosim/mach/hsub6</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.243374019900366</value>
-                <product>
-                  <value>0.29621949070660414</value>
-                  <sum>
-                    <value>1.0</value>
-                    <product>
-                      <value>2.3375770528684394</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>2.9999841544134767</value>
-                      <property>aerosim/mach/m3_0</property>
-                    </product>
-                  </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>1.243374019900366</value>
-                <product>
-                  <value>0.29621949070660414</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow35</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow35</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub6</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>12.82774030239449</value>
+                  <product>
+                    <value>8.539150023323522</value>
+                    <exp>
+                      <product>
+                        <value>3.557085460688586</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>3.054414527078765</value>
+                    <exp>
+                      <product>
+                        <value>3.4893553932930343</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>12.82774030239449</value>
-          <property>aerosim/mach/hsup6</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub7</property>
               <product>
-                <value>0.6656784298735422</value>
-                <property>aerosim/mach/pow36</property>
+                <value>0.30787829492984237</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>1.0172385710584841</value>
+                      <product>
+                        <value>2.312571840695249e-06</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>1.3007782682698258e-06</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>0.0172385710584842</value>
+                      <product>
+                        <property>aerosim/mach/omx17</property>
+                        <property>aerosim/mach/omx17</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
               </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.054414527078765</value>
-                <property>aerosim/mach/pow37</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uw</property>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub7</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>-30.548793312565206</value>
+                  <product>
+                    <value>28.568532136262956</value>
+                    <exp>
+                      <product>
+                        <value>0.8430033848743566</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>2.771610012277791</value>
+                    <exp>
+                      <product>
+                        <value>5.999999992215148</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
+          <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>0.30787829492984237</value>
-          <property>aerosim/mach/hsub7</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>0.07847032127781585</value>
-                <product>
-                  <value>4.55202006080403</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-11832751246563.656</value>
+                <sqrt>
                   <sum>
-                    <value>1.0</value>
+                    <value>1.3071888151538349e+29</value>
                     <product>
-                      <value>2.312571840695249e-06</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>1.3007782682698258e-06</value>
-                      <property>aerosim/mach/m3_0</property>
+                      <property>aerosim/mach/omx18</property>
+                      <property>aerosim/mach/omx18</property>
                     </product>
                   </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>0.07847032127781585</value>
-                <product>
-                  <value>4.55202006080403</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow38</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow38</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <value>-30.548793312565206</value>
-          <property>aerosim/mach/hsup7</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>-0.9351771064722305</value>
-                <property>aerosim/mach/pow39</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>2.771610012277791</value>
-                <property>aerosim/mach/pow40</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <value>-0.032727781955924365</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>9.260715588439043</value>
-                <product>
-                  <value>7.08445136699644e-29</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>9.260715588439043</value>
-                <product>
-                  <value>7.08445136699644e-29</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow41</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow41</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-4.672739084702466</value>
+                <sum>
+                  <value>16.208184594107937</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>-0.2882950312893844</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.06169722427541477</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/vv</property>
-        </product>
-        <product>
-          <value>2.4093912490828493</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <value>2.4093912490828493</value>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>4.64015865098126</value>
+                <sum>
+                  <value>1.8181818181818181</value>
+                  <property>aerosim/mach/m2_0</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <value>2.552087258039693</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup19</property>
-          <property>aerosim/basis/uq</property>
-        </product>
-        <product>
-          <value>0.24193271411889633</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <value>0.24193271411889633</value>
+            <product>
+              <value>-0.01623057625450508</value>
+              <property>aerosim/mach/hsup3</property>
+            </product>
+          </sum>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <value>0.22570213786439125</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/wq</property>
-        </product>
-        <product>
-          <value>1.6141605000837722</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.0843822506773426</value>
-                <product>
-                  <value>1.071932743191052</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.0843822506773426</value>
-                <product>
-                  <value>1.071932743191052</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow42</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow42</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>2.7698300090662604</value>
+                <sqrt>
+                  <sum>
+                    <value>1.9445084254748253</value>
+                    <product>
+                      <property>aerosim/mach/omx19</property>
+                      <property>aerosim/mach/omx19</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>28.361010024046262</value>
+                <sum>
+                  <value>23.7248383635717</value>
+                  <exp>
+                    <product>
+                      <value>5.999999999654714</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>1.1954142569667903</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.04214991835457349</value>
-                <property>aerosim/mach/pow43</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/de-rad</property>
-        </product>
-        <product>
-          <value>-0.5143753073924994</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.9786457434786544</value>
-                <product>
-                  <value>1.2732322559928915</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.9786457434786544</value>
-                <product>
-                  <value>1.2732322559928915</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow44</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow44</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-0.9399758443860814</value>
+                <sqrt>
+                  <sum>
+                    <value>2.339436288594376</value>
+                    <product>
+                      <property>aerosim/mach/omx20</property>
+                      <property>aerosim/mach/omx20</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-0.6414880123504269</value>
+                <sum>
+                  <value>0.66505983481004</value>
+                  <exp>
+                    <product>
+                      <value>1.2623857312357158</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>-0.9645568395115215</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.5036241066724896</value>
-                <property>aerosim/mach/pow45</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/de_alpha</property>
-        </product>
-        <product>
-          <value>-0.4193190516184899</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>6.2044875906844785</value>
-                <product>
-                  <value>0.26908941743434234</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>6.2044875906844785</value>
-                <product>
-                  <value>0.26908941743434234</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow46</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow46</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-2.0566881460073945</value>
+                <sqrt>
+                  <sum>
+                    <value>23.05734521201812</value>
+                    <product>
+                      <property>aerosim/mach/omx21</property>
+                      <property>aerosim/mach/omx21</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-0.6747734393263023</value>
+                <sum>
+                  <value>0.3342166013605124</value>
+                  <exp>
+                    <product>
+                      <value>5.3724777581073955</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
-          <value>-2.0189704418615593</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>2.9920715964714186</value>
-                <property>aerosim/mach/pow47</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/de3</property>
-        </product>
-        <product>
-          <value>1.0</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <value>1.0</value>
+            <product>
+              <value>-0.4</value>
+              <property>aerosim/mach/hsup3</property>
+            </product>
+          </sum>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
-          <value>0.6</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/A2</property>
-        </product>
-        <product>
-          <value>-0.18000000007109965</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>9.988322294389796</value>
-                <product>
-                  <value>1.2749679738264535e-13</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>9.988322294389796</value>
-                <product>
-                  <value>1.2749679738264535e-13</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow48</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow48</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/da2</property>
-        </product>
-        <product>
-          <value>-0.18000000001098487</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.8217721878572603e-23</value>
-                <property>aerosim/mach/pow49</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-1593195.7567403114</value>
+                <sqrt>
+                  <sum>
+                    <value>78341750533644.3</value>
+                    <product>
+                      <property>aerosim/mach/omx22</property>
+                      <property>aerosim/mach/omx22</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-9.880488966224588e+21</value>
+                <sum>
+                  <value>5.48916053645645e+22</value>
+                  <exp>
+                    <product>
+                      <value>0.0011686338460777602</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/da2</property>
         </product>
       </sum>
@@ -2821,357 +2138,235 @@
       <description>Cl, Eq. 31</description>
       <sum>
         <product>
-          <value>-0.042036444455661647</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.8741557102686197</value>
-                <product>
-                  <value>1.0008948583046766</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>1.8741557102686197</value>
-                <product>
-                  <value>1.0008948583046766</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow50</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow50</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-0.07124501627361117</value>
+                <sqrt>
+                  <sum>
+                    <value>1.8724801058955174</value>
+                    <product>
+                      <property>aerosim/mach/omx23</property>
+                      <property>aerosim/mach/omx23</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-1.038819142016332</value>
+                <sum>
+                  <value>50.64188432781616</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>-0.020513042826207358</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.019746500614526468</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uv</property>
-        </product>
-        <product>
-          <value>-0.03777866914539001</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.3254690739602903</value>
-                <product>
-                  <value>0.897862182277834</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.3254690739602903</value>
-                <product>
-                  <value>0.897862182277834</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow23</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow23</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-0.07158042697875816</value>
+                <sqrt>
+                  <sum>
+                    <value>2.5900067068875594</value>
+                    <product>
+                      <property>aerosim/mach/omx10</property>
+                      <property>aerosim/mach/omx10</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-1.3998768817938153e+32</value>
+                <sum>
+                  <value>3.1972189874651346e+33</value>
+                  <exp>
+                    <product>
+                      <value>5.923094289356147</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
-          <value>-0.043784203937300085</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.127718194845435e-34</value>
-                <property>aerosim/mach/pow51</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/vw</property>
-        </product>
-        <product>
-          <value>-0.029466481950133086</value>
-          <property>aerosim/mach/hsub3</property>
-          <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <value>-0.018174418722797132</value>
-          <property>aerosim/mach/hsup3</property>
+          <sum>
+            <value>-0.029466481950133086</value>
+            <product>
+              <value>0.011292063227335954</value>
+              <property>aerosim/mach/hsup3</property>
+            </product>
+          </sum>
           <property>aerosim/basis/up</property>
         </product>
         <product>
           <value>0.00950548870130697</value>
-          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>0.00950548870130697</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/ur</property>
-        </product>
-        <product>
-          <value>-0.003400687734439477</value>
-          <property>aerosim/mach/hsub4</property>
+          <sum>
+            <value>-0.003400687734439477</value>
+            <product>
+              <value>0.0019562813817553416</value>
+              <property>aerosim/mach/hsup4</property>
+            </product>
+          </sum>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>-0.0014444063526841357</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/basis/wp</property>
-        </product>
-        <product>
-          <value>0.019999067118776696</value>
-          <property>aerosim/mach/hsub3</property>
+          <value>0.019999067118776685</value>
           <property>aerosim/basis/wr</property>
         </product>
         <product>
-          <value>0.01999906711877667</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/wr</property>
-        </product>
-        <product>
-          <value>-0.053242102192615576</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.7282978529570894</value>
-                <product>
-                  <value>1.4446033685804747</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.7282978529570894</value>
-                <product>
-                  <value>1.4446033685804747</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow52</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow52</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-0.09048986395712139</value>
+                <sqrt>
+                  <sum>
+                    <value>1.8886137969053918</value>
+                    <product>
+                      <property>aerosim/mach/omx24</property>
+                      <property>aerosim/mach/omx24</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-0.8355158407286861</value>
+                <sum>
+                  <value>20.892815765907525</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>-0.03999058097722108</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.047863342653496226</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/da-rad</property>
-        </product>
-        <product>
-          <value>0.04251718205993035</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.5750756446338916</value>
-                <product>
-                  <value>0.7200034639516458</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>1.5750756446338916</value>
-                <product>
-                  <value>0.7200034639516458</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow53</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow53</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.07590947883250661</value>
+                <sqrt>
+                  <sum>
+                    <value>2.1875945373780463</value>
+                    <product>
+                      <property>aerosim/mach/omx25</property>
+                      <property>aerosim/mach/omx25</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>0.04706537018458818</value>
+                <sum>
+                  <value>0.5134082648677495</value>
+                  <exp>
+                    <product>
+                      <value>0.9222448914439249</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/da-rad</property>
           <property>aero/alpha-rad</property>
         </product>
         <product>
-          <value>0.09167240460515746</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.9477676313948575</value>
-                <property>aerosim/mach/pow54</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/da-rad</property>
-          <property>aero/alpha-rad</property>
-        </product>
-        <product>
-          <value>0.018955131652561904</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>7.7906062163949015</value>
-                <product>
-                  <value>0.36325733135933513</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>7.7906062163949015</value>
-                <product>
-                  <value>0.36325733135933513</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow55</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow55</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.08980516823987218</value>
+                <sqrt>
+                  <sum>
+                    <value>21.44652163589346</value>
+                    <product>
+                      <property>aerosim/mach/omx26</property>
+                      <property>aerosim/mach/omx26</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>0.03185593312468102</value>
+                <sum>
+                  <value>0.2869353507142173</value>
+                  <exp>
+                    <product>
+                      <value>2.2758332106089587</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/da-rad</property>
           <abs>
             <property>aerosim/controls/da-rad</property>
           </abs>
         </product>
         <product>
-          <value>0.111021291191161</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.4851056083221446</value>
-                <property>aerosim/mach/pow56</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/da-rad</property>
-          <abs>
-            <property>aerosim/controls/da-rad</property>
-          </abs>
-        </product>
-        <product>
-          <value>0.0027999799851641206</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>5.514028793094845</value>
-                <product>
-                  <value>0.00037546604876748444</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>5.514028793094845</value>
-                <product>
-                  <value>0.00037546604876748444</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow57</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow57</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/controls/dr-rad</property>
-        </product>
-        <product>
-          <value>0.002801601292588224</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.00058261988592421</value>
-                <property>aerosim/mach/pow58</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.33932737010883013</value>
+                <sqrt>
+                  <sum>
+                    <value>14685.8252861886</value>
+                    <product>
+                      <property>aerosim/mach/omx27</property>
+                      <property>aerosim/mach/omx27</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>4.808626276365496</value>
+                <sum>
+                  <value>1716.3849435274594</value>
+                  <exp>
+                    <product>
+                      <value>0.0021320749147730506</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/dr-rad</property>
         </product>
       </sum>
@@ -3180,472 +2375,412 @@
       <description>Cm, Eq. 31</description>
       <sum>
         <product>
-          <value>-0.019973766783818146</value>
-          <property>aerosim/mach/hsub8</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>3.838949517660713</value>
-                <product>
-                  <value>0.0002547986252337225</value>
-                  <sum>
-                    <value>1.0</value>
-                    <product>
-                      <value>0.09222894163737425</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>0.11347496795150487</value>
-                      <property>aerosim/mach/m3_0</property>
-                    </product>
-                  </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>3.838949517660713</value>
-                <product>
-                  <value>0.0002547986252337225</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow59</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow59</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub8</property>
+              <product>
+                <value>-0.019973766783818146</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>15067.602161370802</value>
+                      <product>
+                        <value>0.09222894163737425</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>0.11347496795150487</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>15066.602161370802</value>
+                      <product>
+                        <property>aerosim/mach/omx28</property>
+                        <property>aerosim/mach/omx28</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
+              </product>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub8</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>-0.05787737438352797</value>
+                  <product>
+                    <value>-0.06504907700603756</value>
+                    <exp>
+                      <product>
+                        <value>0.46333300488457</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>1.2658221243140593</value>
+                    <exp>
+                      <product>
+                        <value>0.00014329175558536758</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uu</property>
         </product>
         <product>
-          <value>-0.05787737438352797</value>
-          <property>aerosim/mach/hsup8</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub9</property>
               <product>
-                <value>1.1239120243255312</value>
-                <property>aerosim/mach/pow60</property>
+                <value>0.05034197427597861</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>2.0066911527434685</value>
+                      <product>
+                        <value>0.0030994592761050504</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>0.14750837644072137</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>1.0066911527434683</value>
+                      <product>
+                        <property>aerosim/mach/omx29</property>
+                        <property>aerosim/mach/omx29</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
               </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>1.2658221243140593</value>
-                <property>aerosim/mach/pow61</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uu</property>
-        </product>
-        <product>
-          <value>0.05034197427597861</value>
-          <property>aerosim/mach/hsub9</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>0.5187731009191181</value>
-                <product>
-                  <value>0.5153249827470325</value>
-                  <sum>
-                    <value>1.0</value>
-                    <product>
-                      <value>0.0030994592761050504</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>0.14750837644072137</value>
-                      <property>aerosim/mach/m3_0</property>
-                    </product>
-                  </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>0.5187731009191181</value>
-                <product>
-                  <value>0.5153249827470325</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow62</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow62</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub9</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>-0.19585340399247902</value>
+                  <product>
+                    <value>-0.13143888982577337</value>
+                    <exp>
+                      <product>
+                        <value>0.0004411127993229144</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>0.37336201842039707</value>
+                    <exp>
+                      <product>
+                        <value>2.0352290287710986</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uw</property>
         </product>
         <product>
-          <value>-0.19585340399247902</value>
-          <property>aerosim/mach/hsup9</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub10</property>
               <product>
-                <value>0.6711085288608043</value>
-                <property>aerosim/mach/pow63</property>
+                <value>-0.08428827004311654</value>
+                <sqrt>
+                  <quotient>
+                    <sum>
+                      <value>1.2255327922284827</value>
+                      <product>
+                        <value>8.400824645371301e-08</value>
+                        <property>aerosim/mach/m2_0</property>
+                      </product>
+                      <product>
+                        <value>5.646214042531517e-09</value>
+                        <property>aerosim/mach/m3_0</property>
+                      </product>
+                    </sum>
+                    <sum>
+                      <value>0.2255327922284827</value>
+                      <product>
+                        <property>aerosim/mach/omx30</property>
+                        <property>aerosim/mach/omx30</property>
+                      </product>
+                    </sum>
+                  </quotient>
+                </sqrt>
               </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.37336201842039707</value>
-                <property>aerosim/mach/pow64</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uw</property>
+            </product>
+            <product>
+              <difference>
+                <value>1.0</value>
+                <property>aerosim/mach/hsub10</property>
+              </difference>
+              <quotient>
+                <sum>
+                  <value>-0.023437549839637226</value>
+                  <product>
+                    <value>-0.11717150880184515</value>
+                    <exp>
+                      <product>
+                        <value>2.4337826868219485</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+                <sum>
+                  <value>1.0</value>
+                  <product>
+                    <value>0.8944191084070076</value>
+                    <exp>
+                      <product>
+                        <value>0.023742192287553303</value>
+                        <property>aerosim/mach/lnmach0</property>
+                      </product>
+                    </exp>
+                  </product>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
+          <property>aerosim/basis/ww</property>
         </product>
         <product>
-          <value>-0.08428827004311654</value>
-          <property>aerosim/mach/hsub10</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>0.5609319690836113</value>
-                <product>
-                  <value>2.4871415085188255</value>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub4</property>
+              <quotient>
+                <value>-177039.04347411348</value>
+                <sqrt>
                   <sum>
-                    <value>1.0</value>
+                    <value>127227362530857.33</value>
                     <product>
-                      <value>8.400824645371301e-08</value>
-                      <property>aerosim/mach/m2_0</property>
-                    </product>
-                    <product>
-                      <value>5.646214042531517e-09</value>
-                      <property>aerosim/mach/m3_0</property>
+                      <property>aerosim/mach/omx31</property>
+                      <property>aerosim/mach/omx31</property>
                     </product>
                   </sum>
-                </product>
-              </sum>
-              <sum>
-                <value>0.5609319690836113</value>
-                <product>
-                  <value>2.4871415085188255</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow65</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow65</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <value>-0.023437549839637226</value>
-          <property>aerosim/mach/hsup10</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>4.999307077896278</value>
-                <property>aerosim/mach/pow66</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.8944191084070076</value>
-                <property>aerosim/mach/pow67</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/ww</property>
-        </product>
-        <product>
-          <value>-0.015695631446878078</value>
-          <property>aerosim/mach/hsub4</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>9.765446284641701</value>
-                <product>
-                  <value>7.675586517226764e-14</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>9.765446284641701</value>
-                <product>
-                  <value>7.675586517226764e-14</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow68</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow68</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup4</property>
+              <quotient>
+                <value>-194762500.53305766</value>
+                <sum>
+                  <value>2470754946.775315</value>
+                  <exp>
+                    <product>
+                      <value>0.009633670932186698</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/vv</property>
         </product>
         <product>
-          <value>-0.07882712155944493</value>
-          <property>aerosim/mach/hsup4</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>4.047345938961456e-10</value>
-                <property>aerosim/mach/pow69</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/vv</property>
-        </product>
-        <product>
-          <value>-3.915260779820967</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <value>-3.915260779820967</value>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-7.540257809193749</value>
+                <sum>
+                  <value>1.8181818181818181</value>
+                  <property>aerosim/mach/m2_0</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uq</property>
         </product>
         <product>
-          <value>-4.147141795056562</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/mach/sup19</property>
-          <property>aerosim/basis/uq</property>
-        </product>
-        <product>
-          <value>-0.393140656391917</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <value>-0.393140656391917</value>
+            <product>
+              <value>0.026374674700452516</value>
+              <property>aerosim/mach/hsup3</property>
+            </product>
+          </sum>
           <property>aerosim/basis/wq</property>
         </product>
         <product>
-          <value>-0.36676598169146446</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/wq</property>
-        </product>
-        <product>
-          <value>-1.283895976620147</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.281266668799387</value>
-                <product>
-                  <value>1.180714292918197</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.281266668799387</value>
-                <product>
-                  <value>1.180714292918197</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow70</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow70</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-2.1984660595029313</value>
+                <sqrt>
+                  <sum>
+                    <value>1.9321072697113857</value>
+                    <product>
+                      <property>aerosim/mach/omx32</property>
+                      <property>aerosim/mach/omx32</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-22.54084959851636</value>
+                <sum>
+                  <value>23.70492240012118</value>
+                  <exp>
+                    <product>
+                      <value>5.999999999855036</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/de-rad</property>
         </product>
         <product>
-          <value>-0.950893203447109</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.04218533109371782</value>
-                <property>aerosim/mach/pow71</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/de-rad</property>
-        </product>
-        <product>
-          <value>0.4104085627967735</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>3.5711027653199228</value>
-                <product>
-                  <value>0.565984707920455</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>3.5711027653199228</value>
-                <product>
-                  <value>0.565984707920455</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow72</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow72</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>1.1095871446026004</value>
+                <sqrt>
+                  <sum>
+                    <value>6.309539313245572</value>
+                    <product>
+                      <property>aerosim/mach/omx33</property>
+                      <property>aerosim/mach/omx33</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>1.1042789467008944</value>
+                <sum>
+                  <value>1.9143956855053539</value>
+                  <exp>
+                    <product>
+                      <value>0.5087702788674051</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/de_alpha</property>
         </product>
         <product>
-          <value>0.5768289988646687</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.5223580514579066</value>
-                <property>aerosim/mach/pow73</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/de_alpha</property>
-        </product>
-        <product>
-          <value>0.3373293336745816</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>4.589161710635558</value>
-                <product>
-                  <value>7.416405573713025e-10</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>4.589161710635558</value>
-                <product>
-                  <value>7.416405573713025e-10</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow74</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow74</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>26535.303140281314</value>
+                <sqrt>
+                  <sum>
+                    <value>6187851601.45711</value>
+                    <product>
+                      <property>aerosim/mach/omx34</property>
+                      <property>aerosim/mach/omx34</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>0.5414364594149114</value>
+                <sum>
+                  <value>0.26880516326441983</value>
+                  <exp>
+                    <product>
+                      <value>5.765220074535413</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/de3</property>
         </product>
         <product>
-          <value>2.014233851908224</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.7201666361457284</value>
-                <property>aerosim/mach/pow75</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/de3</property>
-        </product>
-        <product>
-          <value>-1.0</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <value>-1.0</value>
+            <product>
+              <value>0.19999999999999996</value>
+              <property>aerosim/mach/hsup3</property>
+            </product>
+          </sum>
           <property>aerosim/basis/A2</property>
         </product>
         <product>
-          <value>-0.8</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/A2</property>
-        </product>
-        <product>
-          <value>0.04996089766919587</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>6.410041432267676</value>
-                <product>
-                  <value>0.010667545569023437</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>6.410041432267676</value>
-                <product>
-                  <value>0.010667545569023437</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow76</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow76</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/da2</property>
-        </product>
-        <product>
-          <value>0.05001488332141869</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.00031273937440316833</value>
-                <property>aerosim/mach/pow77</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>1.2257149195884722</value>
+                <sqrt>
+                  <sum>
+                    <value>600.8918725298199</value>
+                    <product>
+                      <property>aerosim/mach/omx35</property>
+                      <property>aerosim/mach/omx35</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>159.92512428876944</value>
+                <sum>
+                  <value>3197.5506822842485</value>
+                  <exp>
+                    <product>
+                      <value>0.06998660543228381</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/da2</property>
         </product>
       </sum>
@@ -3654,349 +2789,231 @@
       <description>Cn, Eq. 31</description>
       <sum>
         <product>
-          <value>0.041941430992143744</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.912604507385516</value>
-                <product>
-                  <value>1.039658166060975</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>1.912604507385516</value>
-                <product>
-                  <value>1.039658166060975</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow78</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow78</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.07067656879915034</value>
+                <sqrt>
+                  <sum>
+                    <value>1.8396474628116792</value>
+                    <product>
+                      <property>aerosim/mach/omx36</property>
+                      <property>aerosim/mach/omx36</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>0.9756486661751334</value>
+                <sum>
+                  <value>47.557642427704046</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/uv</property>
         </product>
         <product>
-          <value>0.02051507636566069</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.02102711465397334</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/uv</property>
-        </product>
-        <product>
-          <value>-0.047053868227420685</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>4.530819211480338</value>
-                <product>
-                  <value>6.240090144455065e-34</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>4.530819211480338</value>
-                <product>
-                  <value>6.240090144455065e-34</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow79</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow79</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/vw</property>
-        </product>
-        <product>
-          <value>-0.1842364292072274</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>2.853880604109355</value>
-                <property>aerosim/mach/pow80</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-4009481987982476.0</value>
+                <sqrt>
+                  <sum>
+                    <value>7.260823332025769e+33</value>
+                    <product>
+                      <property>aerosim/mach/omx37</property>
+                      <property>aerosim/mach/omx37</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-0.06455646005020041</value>
+                <sum>
+                  <value>0.3504000828065763</value>
+                  <exp>
+                    <product>
+                      <value>0.12752417910729708</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/vw</property>
         </product>
         <product>
           <value>-0.004802773238595669</value>
-          <property>aerosim/mach/hsub3</property>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <value>-0.00480277323859567</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <value>-0.03962733779367796</value>
-          <property>aerosim/mach/hsub3</property>
+          <sum>
+            <value>-0.03962733779367796</value>
+            <product>
+              <value>0.015185878131025177</value>
+              <property>aerosim/mach/hsup3</property>
+            </product>
+          </sum>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <value>-0.024441459662652786</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/ur</property>
-        </product>
-        <product>
-          <value>-0.010004791811734508</value>
-          <property>aerosim/mach/hsub3</property>
+          <value>-0.010004791811734517</value>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <value>-0.010004791811734526</value>
-          <property>aerosim/mach/hsup3</property>
-          <property>aerosim/basis/wp</property>
-        </product>
-        <product>
-          <value>-0.004573338677144973</value>
-          <property>aerosim/mach/hsub4</property>
+          <sum>
+            <value>-0.004573338677144973</value>
+            <product>
+              <value>0.0026308611681621855</value>
+              <property>aerosim/mach/hsup4</property>
+            </product>
+          </sum>
           <property>aerosim/basis/wr</property>
         </product>
         <product>
-          <value>-0.001942477508982787</value>
-          <property>aerosim/mach/hsup4</property>
-          <property>aerosim/basis/wr</property>
-        </product>
-        <product>
-          <value>0.002799308389175253</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>6.700984994251779</value>
-                <product>
-                  <value>0.003906087772819504</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>6.700984994251779</value>
-                <product>
-                  <value>0.003906087772819504</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow81</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow81</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.11597799869671847</value>
+                <sqrt>
+                  <sum>
+                    <value>1715.5234044868514</value>
+                    <product>
+                      <property>aerosim/mach/omx38</property>
+                      <property>aerosim/mach/omx38</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>17.207120004856876</value>
+                <sum>
+                  <value>6144.465252481776</value>
+                  <exp>
+                    <product>
+                      <value>0.25511001793694615</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/da-rad</property>
         </product>
         <product>
-          <value>0.002800425960242325</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0001627480926181649</value>
-                <property>aerosim/mach/pow82</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/da-rad</property>
-        </product>
-        <product>
-          <value>-0.03700810364712737</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.6517527540186827</value>
-                <product>
-                  <value>1.3890827074763559</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>2.6517527540186827</value>
-                <product>
-                  <value>1.3890827074763559</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow83</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow83</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>-0.06312019947863091</value>
+                <sqrt>
+                  <sum>
+                    <value>1.9089955837376367</value>
+                    <product>
+                      <property>aerosim/mach/omx39</property>
+                      <property>aerosim/mach/omx39</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>-0.5906755312724985</value>
+                <sum>
+                  <value>21.285408316509965</value>
+                  <property>aerosim/mach/pow22</property>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/controls/dr-rad</property>
         </product>
         <product>
-          <value>-0.027750256066938716</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.04698054108853307</value>
-                <property>aerosim/mach/pow22</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/controls/dr-rad</property>
-        </product>
-        <product>
-          <value>-3.7165824985774594e-05</value>
-          <property>aerosim/mach/hsub4</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>0.26191245318799034</value>
-                <product>
-                  <value>1.4565871869472533</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>0.26191245318799034</value>
-                <product>
-                  <value>1.4565871869472533</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow84</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow84</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub4</property>
+              <quotient>
+                <value>-4.0369210646311394e-05</value>
+                <sqrt>
+                  <sum>
+                    <value>0.1798124104997189</value>
+                    <product>
+                      <property>aerosim/mach/omx40</property>
+                      <property>aerosim/mach/omx40</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup4</property>
+              <quotient>
+                <value>0.0068430244166195085</value>
+                <sum>
+                  <value>148.81769789667783</value>
+                  <exp>
+                    <product>
+                      <value>0.00324871226626014</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/dr_alpha</property>
         </product>
         <product>
-          <value>4.598259826173719e-05</value>
-          <property>aerosim/mach/hsup4</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0067196308915777395</value>
-                <property>aerosim/mach/pow85</property>
-              </product>
-            </sum>
-          </quotient>
-          <property>aerosim/basis/dr_alpha</property>
-        </product>
-        <product>
-          <value>0.010917536247238171</value>
-          <property>aerosim/mach/hsub3</property>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>9.382770061348385</value>
-                <product>
-                  <value>0.39875795816543635</value>
-                  <value>1.0</value>
-                </product>
-              </sum>
-              <sum>
-                <value>9.382770061348385</value>
-                <product>
-                  <value>0.39875795816543635</value>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow55</property>
-                  </difference>
-                  <difference>
-                    <value>1.0</value>
-                    <property>aerosim/mach/pow55</property>
-                  </difference>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
-          <property>aerosim/basis/dr_absdr</property>
-        </product>
-        <product>
-          <value>0.05987761801689014</value>
-          <property>aerosim/mach/hsup3</property>
-          <quotient>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>0.0</value>
-                <property>velocities/mach</property>
-              </product>
-            </sum>
-            <sum>
-              <value>1.0</value>
-              <product>
-                <value>3.5448302960809994</value>
-                <property>aerosim/mach/pow86</property>
-              </product>
-            </sum>
-          </quotient>
+          <sum>
+            <product>
+              <property>aerosim/mach/hsub3</property>
+              <quotient>
+                <value>0.0540721094341025</value>
+                <sqrt>
+                  <sum>
+                    <value>23.529988227735053</value>
+                    <product>
+                      <property>aerosim/mach/omx26</property>
+                      <property>aerosim/mach/omx26</property>
+                    </product>
+                  </sum>
+                </sqrt>
+              </quotient>
+            </product>
+            <product>
+              <property>aerosim/mach/hsup3</property>
+              <quotient>
+                <value>0.016891533025738373</value>
+                <sum>
+                  <value>0.28210095166066307</value>
+                  <exp>
+                    <product>
+                      <value>1.982397754651307</value>
+                      <property>aerosim/mach/lnmach0</property>
+                    </product>
+                  </exp>
+                </sum>
+              </quotient>
+            </product>
+          </sum>
           <property>aerosim/basis/dr_absdr</property>
         </product>
       </sum>

@@ -300,12 +300,6 @@
         <property>aero/alpha-rad</property>
       </product>
     </function>
-    <function name="aerosim/basis/de2">
-      <product>
-        <property>aerosim/controls/de-rad</property>
-        <property>aerosim/controls/de-rad</property>
-      </product>
-    </function>
     <function name="aerosim/basis/de3">
       <product>
         <property>aerosim/controls/de-rad</property>
@@ -337,12 +331,6 @@
       <product>
         <property>aerosim/controls/dr-rad</property>
         <property>aero/alpha-rad</property>
-      </product>
-    </function>
-    <function name="aerosim/basis/dr2">
-      <product>
-        <property>aerosim/controls/dr-rad</property>
-        <property>aerosim/controls/dr-rad</property>
       </product>
     </function>
     <function name="aerosim/basis/dr_absdr">
@@ -924,15 +912,10 @@
           3.0 -0.39136137275535926 0.39136137275535926
         </tableData>
         </table>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/controls/de-rad</independentVar>
-          <tableData>
-          -3.173008580125691 3.173008580125691
-          0.0 -0.005915233802298635 0.005915233802298635
-          3.0 -0.0059152337666197406 0.0059152337666197406
-        </tableData>
-        </table>
+        <product>
+          <value>0.001864235047762063</value>
+          <property>aerosim/controls/de-rad</property>
+        </product>
         <table>
           <independentVar lookup="row">velocities/mach</independentVar>
           <independentVar lookup="column">aerosim/basis/de_alpha</independentVar>
@@ -1077,33 +1060,20 @@
           3.0 3.42030710682021e-11 -3.42030710682021e-11
         </tableData>
         </table>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/basis/de2</independentVar>
-          <tableData>
-          -9.968300445100251 9.968300445100251
-          0.0 -4.505497749773624 4.505497749773624
-          3.0 -4.505497747387958 4.505497747387958
-        </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/basis/da2</independentVar>
-          <tableData>
-          -9.968300445100251 9.968300445100251
-          0.0 -2.6914411189041982 2.6914411189041982
-          3.0 -2.6914409568307756 2.6914409568307756
-        </tableData>
-        </table>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/basis/dr2</independentVar>
-          <tableData>
-          -9.968300445100251 9.968300445100251
-          0.0 -1.8939533621913045 1.8939533621913045
-          3.0 -1.8939743760031194 1.8939743760031194
-        </tableData>
-        </table>
+        <product>
+          <value>0.45198253944913125</value>
+          <property>aerosim/controls/de-rad</property>
+          <property>aerosim/controls/de-rad</property>
+        </product>
+        <product>
+          <value>0.2699999918129041</value>
+          <property>aerosim/basis/da2</property>
+        </product>
+        <product>
+          <value>0.18999909301885434</value>
+          <property>aerosim/controls/dr-rad</property>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
       </sum>
     </function>
     <function name="aerosim/coeff/CS">
@@ -1290,44 +1260,21 @@
         </tableData>
         </table>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 0.050028887903465505
-          3.0 0.050028887903465505
-        </tableData>
-          </table>
+          <value>0.050028887903465505</value>
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 -0.4699999999893249
-          3.0 -0.46999999998932496
-        </tableData>
-          </table>
+          <value>-0.46999999998932496</value>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 0.09525824796630485
-          3.0 0.0952582479663048
-        </tableData>
-          </table>
+          <value>0.09525824796630483</value>
           <property>aerosim/basis/wp</property>
         </product>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/controls/da-rad</independentVar>
-          <tableData>
-          -3.173008580125691 3.173008580125691
-          0.0 -0.0571141544494563 0.0571141544494563
-          3.0 -0.057114154448952965 0.057114154448952965
-        </tableData>
-        </table>
+        <product>
+          <value>0.01800000000221149</value>
+          <property>aerosim/controls/da-rad</property>
+        </product>
         <table>
           <independentVar lookup="row">velocities/mach</independentVar>
           <independentVar lookup="column">aerosim/controls/dr-rad</independentVar>
@@ -2994,15 +2941,10 @@
           </table>
           <property>aerosim/basis/A2</property>
         </product>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/basis/da2</independentVar>
-          <tableData>
-          -9.968300445100251 9.968300445100251
-          0.0 1.7942940808267878 -1.7942940808267878
-          3.0 1.7942940802275458 -1.7942940802275458
-        </tableData>
-        </table>
+        <product>
+          <value>-0.1800000000410426</value>
+          <property>aerosim/basis/da2</property>
+        </product>
       </sum>
     </function>
     <function name="aerosim/coeff/Cl">
@@ -3234,13 +3176,7 @@
           <property>aerosim/basis/up</property>
         </product>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 0.00950548870130697
-          3.0 0.00950548870130697
-        </tableData>
-          </table>
+          <value>0.00950548870130697</value>
           <property>aerosim/basis/ur</property>
         </product>
         <product>
@@ -3318,13 +3254,7 @@
           <property>aerosim/basis/wp</property>
         </product>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 0.019999067118776696
-          3.0 0.01999906711877667
-        </tableData>
-          </table>
+          <value>0.019999067118776685</value>
           <property>aerosim/basis/wr</property>
         </product>
         <table>
@@ -3627,15 +3557,10 @@
           3.0 -0.025459816060904753 0.025459816060904753
         </tableData>
         </table>
-        <table>
-          <independentVar lookup="row">velocities/mach</independentVar>
-          <independentVar lookup="column">aerosim/controls/dr-rad</independentVar>
-          <tableData>
-          -3.173008580125691 3.173008580125691
-          0.0 -0.008884360517551268 0.008884360517551268
-          3.0 -0.008884316621438555 0.008884316621438555
-        </tableData>
-        </table>
+        <product>
+          <value>0.0028000142613325146</value>
+          <property>aerosim/controls/dr-rad</property>
+        </product>
       </sum>
     </function>
     <function name="aerosim/coeff/Cm">
@@ -4627,13 +4552,7 @@
         </tableData>
         </table>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 -0.004802773238595669
-          3.0 -0.00480277323859567
-        </tableData>
-          </table>
+          <value>-0.004802773238595669</value>
           <property>aerosim/basis/up</property>
         </product>
         <product>
@@ -4699,13 +4618,7 @@
           <property>aerosim/basis/ur</property>
         </product>
         <product>
-          <table>
-            <independentVar lookup="row">velocities/mach</independentVar>
-            <tableData>
-          0.0 -0.010004791811734508
-          3.0 -0.010004791811734526
-        </tableData>
-          </table>
+          <value>-0.010004791811734517</value>
           <property>aerosim/basis/wp</property>
         </product>
         <product>
