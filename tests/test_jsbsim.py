@@ -60,6 +60,36 @@ def test_analytic_xml_matches_numpy_to_1e9(tmp_path, vehicle, preflight, random_
         assert len(built.generated.active_gains) == 93
 
 
+def test_every_form_of_an_analytic_gain_matches_numpy(tmp_path, vehicle):
+    """Each way the writer shortens Eq. 16 (MachPieces.gain), one gain per form, to 1e-9."""
+    forms = {"CL.F_uw": dict(F0=2.0, Fsup=2.0),                                      # a number
+             "CL.F_uu": dict(F0=0.05, Fsup=0.02, h=6.0),                             # F0 + (Fsup - F0) Hsup
+             "CL.F_e1": dict(F0=1.5, Fsup=1.1, m=1.2, eps=2.0, xi=5.8, g2=0.05, y2=6.0, h=6.0),
+             "Cm.F_uw": dict(F0=-0.3, Fsup=-0.2, m=0.5, eps=0.6, h1=0.3, h2=0.1, xi=2.7, g1=0.7, y1=0.0,
+                             g2=0.4, y2=2.0, h=9.0),                                  # the general form
+             "Cm.F_e1": dict(F0=-1.2, Fsup=-0.9, g1=-0.4, y1=1.5, h=4.0),            # Fsup (1 + g1 M^y1)
+             "CD.F_uu": dict(F0=0.06, m=2.8, eps=1.2, xi=12.0, h=36.0),              # subsonic part only
+             "CD.F_ww": dict(Fsup=4.0, g1=1.0, y1=1.0, g2=1.8, y2=0.9, h=12.0)}      # supersonic part only
+    params = ParameterSet.zeros(name="every gain form")
+    for gain, values in forms.items():
+        params.set_gain(gain, **values)
+    built = write_aircraft(vehicle, params, "analytic", tmp_path)
+    assert built.report.passed, built.report.failures
+    assert built.report.max_rel_coeff_error <= 1e-9
+    assert sorted(built.generated.active_gains) == sorted(forms)
+
+
+def test_a_gain_constant_within_the_bound_is_a_number_not_a_table(tmp_path, vehicle):
+    params = ParameterSet.zeros(name="two gains").set_gain("CL.F_uw", F0=2.0, Fsup=2.0 * (1 + 1e-6))
+    params.set_gain("Cm.F_uw", F0=-0.3, Fsup=-0.2, h=6.0)
+    built = write_aircraft(vehicle, params, "tabulated", tmp_path, tol=1e-4)
+    tabs = built.generated.tabulation
+    assert tabs["CL.F_uw"].mach.size == 1 and tabs["CL.F_uw"].max_abs_error <= 1e-4 * tabs["CL.F_uw"].scale
+    assert tabs["Cm.F_uw"].mach.size > 2
+    assert built.generated.xml.count("<tableData>") == 1   # Cm's table alone
+    assert built.report.passed, built.report.failures
+
+
 def test_tabulated_xml_within_its_stated_bound(tmp_path, vehicle, random_params):
     built = write_aircraft(vehicle, random_params, "tabulated", tmp_path, tol=1e-3)
     s = built.summary()
