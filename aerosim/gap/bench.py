@@ -3,8 +3,7 @@
 The only part of :mod:`aerosim.gap` that touches :mod:`aerosim.world`, and only to create flights
 and to score the answers afterwards. Protocol, per run (``seed``):
 
-1. the reference model: the two-step identification (:func:`aerosim.ident.identify_flight`, its plain
-   step 2, on which the thresholds were set) of a
+1. the reference model: the two-step identification (:func:`aerosim.ident.identify_flight`) of a
    DTFT1 flight with no effect but light turbulence (seed + 1000) — a model that is as good as
    the structured model and the flight test allow, and knows nothing of the effects;
 2. one DTFT1 flight per scenario, each effect present in the truth and absent from the model,
@@ -75,10 +74,7 @@ def reference_model(seed: int, out: Path):
     vehicle = Vehicle.load(FTB1)
     prior = ParameterSet.load(Path(FTB1) / "params" / "preflight.json")
     flight = fly("dtft1", BACKGROUND, seed=seed + 1000)
-    # the diagnosis' decision thresholds were set on references made by the plain step 2; the
-    # consistent-smoothing step 2 (the default) carries gains that replay DTFT1 less closely, and
-    # with its reference the suite measured 64 % top-1 (9 of 14): to retune before switching
-    params = identify_flight(flight.measured, vehicle, prior, smoothed_regressors=False).params
+    params = identify_flight(flight.measured, vehicle, prior).params
     params.name = f"identified on a clean DTFT1 flight (seed {seed + 1000})"
     params.save(path)
     return params

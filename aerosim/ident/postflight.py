@@ -35,8 +35,14 @@ The updated set: the identifiable parameters take their estimates (with their co
 as 1 sigma); the excited but not identifiable ones of the same coefficients keep their values from
 the joint fit (flagged fixed, prior 1 sigma), so that the coefficient model matches the flight it
 was fitted to — holding them at the preflight values instead, as the paper does, leaves a model
-that replays the flight several times worse (``carry_joint=False`` restores that). Parameters of
-coefficients with nothing identifiable, and those not excited, stay at the prior.
+that replays the flight several times worse (``carry_joint=False`` restores that). With consistent
+smoothing the carried values are those of the same joint fit with their preflight prior added (the
+maximum a-posteriori estimate, each carried parameter's prior 1 sigma weighed against the fit's
+residual variance; the identifiable ones have none): the data alone leave the combinations of them
+that they cannot tell apart free, and on a constant-alpha flight such a combination went 166 prior
+sigma out (Cm's delta_e x alpha gain against its delta_e gain) and broke the diagnosis of other
+flights and manoeuvres. Parameters of coefficients with nothing identifiable, and those not
+excited, stay at the prior.
 
 Selection: starting from the candidates (F0 in the subsonic window, Fsup in the supersonic one),
 a parameter whose term never rises above the step-1 uncertainty of its coefficient is not excited
@@ -372,7 +378,8 @@ class _Smoothed:
 
 def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str],
                      modes: np.ndarray | None = None, control_var: dict[str, float] | None = None,
-                     pred: np.ndarray | None = None, smoothed: _Smoothed | None = None):
+                     pred: np.ndarray | None = None, smoothed: _Smoothed | None = None,
+                     prior_std: dict[str, float] | None = None):
     """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear).
 
     ``modes`` (N, K): common-mode errors of the data (1 sigma each, e.g. from the estimated sensor
@@ -381,6 +388,10 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     constant-alpha flight the control terms are nearly collinear with the static ones, and plain
     least squares is biased by several sigma by 0.05 deg of surface-sensor noise. ``smoothed``:
     regress on L S J instead (module docstring); ``state`` then only names the windows' rows.
+
+    ``prior_std``: parameters held near their current value by a Gaussian prior of that 1 sigma
+    (the maximum a-posteriori estimate, the prior weighed against the residual variance of the fit
+    without it); only the estimate and the residuals are returned then (covariances None).
 
     Returns the estimate, its conventional and corrected covariances (common modes included),
     the residuals, and the corrected covariance from the data alone."""
@@ -399,6 +410,12 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
         S = regressor_noise(model, state, names, control_var, smoothed)
     target = y_c - pred + J @ theta0          # exact for parameters that enter linearly
     theta = lstsq(J, target)[0]
+    if prior_std:
+        noise_var = float(np.mean((target - J @ theta) ** 2))
+        weight = np.array([noise_var / prior_std[n] ** 2 if n in prior_std else 0.0 for n in names])
+        normal = J.T @ J - (S if S is not None else 0.0) + np.diag(weight)
+        theta = np.linalg.solve(normal, J.T @ target + weight * theta0)
+        return theta, None, None, target - J @ theta, None
     if S is not None:
         JtJ = J.T @ J
         try:
@@ -419,7 +436,8 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
 def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma: np.ndarray,
                     candidates: list[str], max_relative_bound: float, max_correlation: float,
                     prior: ParameterSet, min_excitation: float, modes: np.ndarray | None = None,
-                    control_var: dict[str, float] | None = None, smoothed: _Smoothed | None = None):
+                    control_var: dict[str, float] | None = None, smoothed: _Smoothed | None = None,
+                    carried_prior: bool = False):
     rejected: dict[str, str] = {}
     model = StructuredAeroModel(params)
     if smoothed is not None:
@@ -490,6 +508,15 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
                                          f"{max_correlation:g}")
                 ok.remove(drop)
                 changed = True
+        carried = [names[k] for k in range(len(names)) if k not in ok]
+        if carried_prior and carried and ok:
+            # the data leave the carried parameters' combinations that they cannot tell apart free to
+            # wander (e.g. the elevator's Cm terms along delta_e x alpha at DTFT1's constant alpha);
+            # their preflight prior holds those combinations and nothing the data determine
+            theta = _fit_coefficient(model, state, y[:, ci], names, None, control_var, pred, smoothed,
+                                     prior_std={n: float(prior.std[split_name(n)]) for n in carried})[0]
+            for k, n in enumerate(names):
+                est[n] = float(theta[k])
     selected = [n for n in active if n not in rejected]
     return selected, rejected, est, conv_sd, corr_sd, corr_mat, res_rms
 
@@ -533,7 +560,8 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     ``smoothed_regressors``: step 2 regresses the step-1 coefficients on regressors passed through
     the same smoothing (:class:`SmootherTransfer`), with the surfaces as measured; False: the plain
     step 2 of earlier releases — plain regressors, surfaces low-passed (corrected least squares for
-    their noise), the coefficients as step 1 stamps them, accelerometer-bias modes only."""
+    their noise), the coefficients as step 1 stamps them, accelerometer-bias modes only, the carried
+    parameters as the data alone put them."""
     windows = windows or default_windows(flight, vehicle)
     t0 = min(w[0] for w in windows.values())
     t1 = max(w[1] for w in windows.values())
@@ -565,7 +593,8 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     cands = [c for name in windows for c in candidates_for(prior, which_of[name])]
     active, rejected, est, conv_sd, corr_sd, corr_mat, res_rms = _select_and_fit(
         params, state, y, sig, cands, max_relative_bound, max_correlation, prior, min_excitation, modes,
-        control_noise_variance(vehicle, flight, None if smoothed_regressors else SURFACE_CUTOFF_HZ), smoothed)
+        control_noise_variance(vehicle, flight, None if smoothed_regressors else SURFACE_CUTOFF_HZ), smoothed,
+        carried_prior=carry_joint and smoothed_regressors)
     rec.linear = None  # large, and of no use once step 2 is done
     # identifiable parameters take their estimates; with ``carry_joint`` the excited but not
     # identifiable ones keep their joint-fit values too (the coefficient model then matches the
