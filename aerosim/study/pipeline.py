@@ -191,16 +191,12 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
     fl_eff, k_eff = flight("effect_flight", "dtft1", config.effect_seed,
                            (config.effect,) + tuple(config.background), config.dtft1_duration_s)
     eff = fl_eff.measured
-
-    def diagnosis():
-        # the diagnosis' thresholds were set on references from the plain step 2 (aerosim.gap.bench)
-        reference = identify_flight(dtft1, vehicle, pre, smoothed_regressors=False).params
-        return diagnose(eff, vehicle, reference, start=config.diagnose_segment_s[0], end=config.diagnose_segment_s[1],
-                        candidates=list(config.candidates) if config.candidates else None)
-
     diag, _ = cache.run("diagnose", {"flight": k_eff, "identify": k_id, "segment": config.diagnose_segment_s,
-                                     "candidates": config.candidates, "reference": "plain step 2"},
-                        diagnosis, "gap diagnosis of DTFT1 with a withheld effect")
+                                     "candidates": config.candidates},
+                        lambda: diagnose(eff, vehicle, ident.params, start=config.diagnose_segment_s[0],
+                                         end=config.diagnose_segment_s[1],
+                                         candidates=list(config.candidates) if config.candidates else None),
+                        "gap diagnosis of DTFT1 with a withheld effect")
     return StudyResult(config, vehicle, prior, db, pre, pre_report, dtft1, dtft2, fl1.truth, ident, rep1, rep2, eff, diag,
                        cache.records, time.perf_counter() - t_all)
 

@@ -207,9 +207,7 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
         "A second, longer flight to higher Mach with an alpha sweep and sideslip turns, never used for fitting:", "",
         _md_table(rep2, {}, index=True), "", "![DTFT2 prediction](predict_dtft2.png)", "",
         "## 8. Gap diagnosis", "",
-        "The reference model here is DTFT1 identified with the plain step 2 (regressors not smoothed), "
-        "the kind the diagnosis' decision thresholds were set on; the consistent-smoothing step 2 of "
-        "section 4 gives better bounds but carries gains that replay DTFT1 less closely.", "",
+        "The reference model is the DTFT1 model of section 4.", "",
     ]
     gap = re.sub(r"^(#+) ", lambda m: "#" * min(len(m.group(1)) + 2, 6) + " ", gap_md, flags=re.M)
     lines += [gap, ""]
