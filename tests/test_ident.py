@@ -132,6 +132,18 @@ def test_selected_parameters_lie_within_three_sigma_of_the_truth(identified, pre
     assert np.all(np.abs(z) < 3.0), dict(zip(tab["parameter"], z.round(2)))
 
 
+def test_carried_parameters_stay_within_a_few_prior_sigma_of_the_truth(identified, preflight):
+    """Excited but not identifiable parameters keep their joint-fit values with their prior added
+    (MAP): the combinations the data cannot tell apart stay at the prior instead of wandering off
+    (Cm's delta_e and delta_e x alpha gains went 166 prior sigma out without it)."""
+    truth = truth_parameters(preflight)
+    p = identified.params
+    carried = (p.values != preflight.values) & ~p.free
+    assert carried.sum() >= 5
+    z = (p.values[carried] - truth.values[carried]) / preflight.std[carried]
+    assert np.all(np.abs(z) < 4.0), z.round(1)
+
+
 def test_smoother_transfer_reproduces_the_smoother_on_its_own_model(flight, vehicle):
     """Measurements made by step 1's own process and sensor models from a known coefficient
     history: the smoothed coefficients equal the transfer S applied to that history (the lag of a
