@@ -376,10 +376,30 @@ class _Smoothed:
         return self.lowpass(self.transfer.columns(J, ci))[self.rows]
 
 
+@dataclass
+class _Regression:
+    """One coefficient's linear regression target = J theta + residual (``S``: the regressors'
+    noise, taken out of J^T J by corrected least squares; None for none)."""
+
+    J: np.ndarray
+    target: np.ndarray
+    S: np.ndarray | None
+    theta0: np.ndarray
+
+    def map_estimate(self, names: list[str], prior_std: dict[str, float]) -> np.ndarray:
+        """The estimate with a Gaussian prior of 1 sigma ``prior_std[n]`` about theta0 on the
+        parameters named there (maximum a posteriori; each prior weighed against the residual
+        variance of the fit without priors)."""
+        J, target = self.J, self.target
+        noise_var = float(np.mean((target - J @ lstsq(J, target)[0]) ** 2))
+        weight = np.array([noise_var / prior_std[n] ** 2 if n in prior_std else 0.0 for n in names])
+        normal = J.T @ J - (self.S if self.S is not None else 0.0) + np.diag(weight)
+        return np.linalg.solve(normal, J.T @ target + weight * self.theta0)
+
+
 def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarray, names: list[str],
                      modes: np.ndarray | None = None, control_var: dict[str, float] | None = None,
-                     pred: np.ndarray | None = None, smoothed: _Smoothed | None = None,
-                     prior_std: dict[str, float] | None = None):
+                     pred: np.ndarray | None = None, smoothed: _Smoothed | None = None):
     """Least-squares update of the parameters ``names`` (all of one coefficient; F0/Fsup: linear).
 
     ``modes`` (N, K): common-mode errors of the data (1 sigma each, e.g. from the estimated sensor
@@ -389,12 +409,8 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
     least squares is biased by several sigma by 0.05 deg of surface-sensor noise. ``smoothed``:
     regress on L S J instead (module docstring); ``state`` then only names the windows' rows.
 
-    ``prior_std``: parameters held near their current value by a Gaussian prior of that 1 sigma
-    (the maximum a-posteriori estimate, the prior weighed against the residual variance of the fit
-    without it); only the estimate and the residuals are returned then (covariances None).
-
     Returns the estimate, its conventional and corrected covariances (common modes included),
-    the residuals, and the corrected covariance from the data alone."""
+    the residuals, the corrected covariance from the data alone, and the regression itself."""
     theta0 = np.array([model.params.value(n) for n in names])
     if smoothed is None:
         jac = model.jacobian(state, names)
@@ -410,12 +426,6 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
         S = regressor_noise(model, state, names, control_var, smoothed)
     target = y_c - pred + J @ theta0          # exact for parameters that enter linearly
     theta = lstsq(J, target)[0]
-    if prior_std:
-        noise_var = float(np.mean((target - J @ theta) ** 2))
-        weight = np.array([noise_var / prior_std[n] ** 2 if n in prior_std else 0.0 for n in names])
-        normal = J.T @ J - (S if S is not None else 0.0) + np.diag(weight)
-        theta = np.linalg.solve(normal, J.T @ target + weight * theta0)
-        return theta, None, None, target - J @ theta, None
     if S is not None:
         JtJ = J.T @ J
         try:
@@ -430,7 +440,7 @@ def _fit_coefficient(model: StructuredAeroModel, state: AeroState, y_c: np.ndarr
         A = np.linalg.pinv(J.T @ J) @ J.T
         Am = A @ modes
         conv, corr = conv + Am @ Am.T, corr + Am @ Am.T
-    return theta, conv, corr, r, from_data
+    return theta, conv, corr, r, from_data, _Regression(J, target, S, theta0)
 
 
 def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma: np.ndarray,
@@ -472,7 +482,7 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
         names = [n for n in active if split_name(n)[0] in _GAINS_OF[c]]
         if not names:
             continue
-        theta, conv, corr, r, from_data = _fit_coefficient(model, state, y[:, ci], names,
+        theta, conv, corr, r, from_data, regression = _fit_coefficient(model, state, y[:, ci], names,
                                                            None if modes is None else modes[:, ci, :],
                                                            control_var, pred, smoothed)
         sd = np.sqrt(np.maximum(np.diag(corr), 0.0))
@@ -513,8 +523,7 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
             # the data leave the carried parameters' combinations that they cannot tell apart free to
             # wander (e.g. the elevator's Cm terms along delta_e x alpha at DTFT1's constant alpha);
             # their preflight prior holds those combinations and nothing the data determine
-            theta = _fit_coefficient(model, state, y[:, ci], names, None, control_var, pred, smoothed,
-                                     prior_std={n: float(prior.std[split_name(n)]) for n in carried})[0]
+            theta = regression.map_estimate(names, {n: float(prior.std[split_name(n)]) for n in carried})
             for k, n in enumerate(names):
                 est[n] = float(theta[k])
     selected = [n for n in active if n not in rejected]

@@ -330,10 +330,10 @@ def tabulate_gain(theta: np.ndarray, tol: float, mach_range=VALID_MACH_RANGE,
     return Tabulation(mach, values, err, scale)
 
 
-def _table(tab: Tabulation, name: str | None = None) -> ET.Element:
+def _table(tab: Tabulation) -> ET.Element:
     if tab.mach.size == 1:
         return V(float(tab.values[0]))
-    t = ET.Element("table", name=name) if name else ET.Element("table")
+    t = ET.Element("table")
     iv = ET.SubElement(t, "independentVar", lookup="row")
     iv.text = MACH
     data = ET.SubElement(t, "tableData")
