@@ -33,8 +33,9 @@ def _best(fn: Callable[[], object], repeat: int) -> float:
     return min(times)
 
 
-def _jsbsim_baseline(name: str, dt: float):
-    """One of JSBSim's own shipped aircraft at a flying condition (a speed baseline only)."""
+def _jsbsim_baseline(name: str, dt: float, output_dir: Path):
+    """One of JSBSim's own shipped aircraft at a flying condition (a speed baseline only); the
+    output files its ``<output>`` opens (the ball's BallOut.csv) go to ``output_dir``."""
     import jsbsim
 
     from .jsbsim.loader import INTEGRATOR_PROPS, captured_output
@@ -43,9 +44,10 @@ def _jsbsim_baseline(name: str, dt: float):
         fdm = jsbsim.FGFDMExec(None)
         fdm.set_debug_level(0)
         fdm.set_dt(dt)
+        fdm.set_output_path(str(output_dir))
         if not fdm.load_model(name):
             raise RuntimeError(f"JSBSim could not load its shipped aircraft {name!r}")
-        fdm.disable_output()  # the ball's <output> would write BallOut.csv into the working directory
+        fdm.disable_output()
     for prop in INTEGRATOR_PROPS:
         fdm[prop] = 5
     for prop, v in (("ic/h-sl-ft", 50000.0), ("ic/mach", 0.8), ("ic/alpha-rad", 0.08), ("ic/theta-rad", -0.2)):
@@ -54,15 +56,27 @@ def _jsbsim_baseline(name: str, dt: float):
     return fdm
 
 
+def _quiet_run_ic(fdm) -> None:
+    """run_ic of a shipped aircraft without its complaint about the output file it may not open."""
+    from .jsbsim.loader import captured_output
+
+    with captured_output():
+        fdm.run_ic()
+
+
 def jsbsim_steps(vehicle, params, steps: int = 2000, rounds: int = 7, dt: float = 0.005) -> dict:
-    """Bare step loops of the three FTB1 aircraft files and of x24b and ball, rounds interleaved."""
+    """Bare step loops of the three FTB1 aircraft files and of x24b and ball, rounds interleaved.
+
+    Every round starts each aircraft again from its initial condition, so that all rounds time the
+    same ``steps * dt`` of flight (run on, the dives would leave the atmosphere's table and the
+    tables' usual Mach range: at 7 x 2000 steps of 5 ms FTB1 passed below sea level)."""
     from .aero import StructuredAeroModel
     from .jsbsim.build import write_aircraft
     from .jsbsim.simulator import Simulator
 
     model = StructuredAeroModel(params)
     ic = {"h_m": 15000.0, "mach": 0.8, "alpha_rad": 0.087, "theta_rad": -0.26}
-    loops, keep = {}, []
+    loops, resets, keep = {}, {}, []
     with tempfile.TemporaryDirectory(prefix="aerosim-bench-") as tmp:
         for mode in ("analytic", "tabulated", "callback"):
             built = write_aircraft(vehicle, params, mode, Path(tmp) / mode)
@@ -70,13 +84,16 @@ def jsbsim_steps(vehicle, params, steps: int = 2000, rounds: int = 7, dt: float 
             sim.set_initial_conditions(ic)
             keep.append(sim)
             loops[f"FTB1 {mode}"] = sim._callback.step if mode == "callback" else sim.fdm.run
+            resets[f"FTB1 {mode}"] = lambda sim=sim: sim.set_initial_conditions(ic)
         for name in ("x24b", "ball"):
-            fdm = _jsbsim_baseline(name, dt)
+            fdm = _jsbsim_baseline(name, dt, Path(tmp))
             keep.append(fdm)
             loops[name] = fdm.run
+            resets[name] = lambda fdm=fdm: _quiet_run_ic(fdm)
         best = {k: np.inf for k in loops}
         for _ in range(rounds):
             for k, step in loops.items():
+                resets[k]()
                 t = time.perf_counter()
                 for _ in range(steps):
                     step()

@@ -311,7 +311,7 @@ def test_jsbsim_load_failure_is_an_exception_with_its_message(tmp_path):
 def test_jsbsim_crash_in_child_does_not_kill_the_caller(tmp_path, vehicle, preflight):
     # JSBSim segfaults on an unknown operation alone in a function (../shared/notes/jsbsim.md)
     xml = generate(vehicle, preflight, "analytic").xml
-    marker = '<function name="aerosim/state/p-hat">'
+    marker = '<function name="aerosim/state/p-hat"'
     crash = xml.replace(marker, '<function name="aerosim/test/crash"><tanh><value>1.0</value></tanh>'
                                 '</function>\n    ' + marker, 1)
     path = tmp_path / "crash.xml"

@@ -55,6 +55,7 @@ STATE_PROPS = {  # model state field -> JSBSim property written by the pre-funct
 CONTROL_PROPS = {"de": "aerosim/controls/de-rad", "da": "aerosim/controls/da-rad", "dr": "aerosim/controls/dr-rad"}
 COEFF_PROPS = {c: f"aerosim/coeff/{c}" for c in COEFFICIENTS}
 L_OVER_V_PROP = "aerosim/state/l-over-v"
+PLAIN_PREFIX = "aerosim/plain/"
 FCS_EXECUTE_PROP = "aerosim/fcs-execute"
 #: One external force at the CG and one moment, body axes. JSBSim does not normalise a direction
 #: set through its properties, so with magnitude 1 the direction components are the force [lbf]
@@ -234,34 +235,112 @@ class MachPieces:
             return OP("quotient", V(Fsup / g2), OP("sum", V(1.0 / g2), self.power(y2)))
         return OP("quotient", num, OP("sum", V(1.0), OP("product", V(g2), self.power(y2))))
 
-    def gain(self, theta: np.ndarray) -> ET.Element | None:
-        """One gain's Eq. 16 over the shared pieces, H_sub F0 S + H_sup Fsup R, as one element.
+    def gain(self, theta: np.ndarray) -> "GainForm":
+        """One gain's Eq. 16 over the shared pieces, H_sub F0 S + H_sup Fsup R.
 
         A gain whose factors S and R are both 1 is F0 + (Fsup - F0) H_sup (Eq. 17: H_sub + H_sup =
-        1), a number when Fsup = F0; a zero F0 or Fsup drops its addend. None for a zero gain."""
+        1), a number when Fsup = F0: :attr:`GainForm.whole`. Otherwise the two addends without
+        their sigmoid, F0 S and Fsup R (:attr:`GainForm.sub`, :attr:`GainForm.sup`; None when F0
+        or Fsup is 0): a coefficient multiplies the sum of its terms' addends by the sigmoid once
+        per transonic sharpness h (:func:`_analytic_coefficient`), not once per gain."""
         F0, Fsup = float(theta[I_F0]), float(theta[I_FSUP])
-        if F0 == 0.0 and Fsup == 0.0:
-            return None
         h = float(theta[I_H])
         m, g1, g2 = (float(theta[i]) for i in (I_M, I_G1, I_G2))
         if m == 0.0 and g1 == 0.0 and g2 == 0.0:
             d = Fsup - F0
             if abs(d) <= 1e-14 * max(abs(F0), abs(Fsup)):
-                return V(0.5 * (F0 + Fsup))
-            return OP("sum", V(F0), OP("product", V(d), P(self.logistic(h)[1])))
-        hsub, hsup = self.logistic(h)
-        parts = []
+                return GainForm(h, whole=V(0.5 * (F0 + Fsup)))
+            return GainForm(h, whole=OP("sum", V(F0), OP("product", V(d), P(self.logistic(h)[1]))))
+        sub = sup = None
         if F0 != 0.0:
-            parts.append(OP("product", P(hsub), self.subsonic(
-                F0, *(float(theta[i]) for i in (I_M, I_EPS, I_H1, I_H2, I_XI)))))
+            sub = self.subsonic(F0, *(float(theta[i]) for i in (I_M, I_EPS, I_H1, I_H2, I_XI)))
         if Fsup != 0.0:
-            parts.append(OP("product", P(hsup), self.supersonic(
-                Fsup, *(float(theta[i]) for i in (I_G1, I_Y1, I_G2, I_Y2)))))
-        return parts[0] if len(parts) == 1 else OP("sum", *parts)
+            sup = self.supersonic(Fsup, *(float(theta[i]) for i in (I_G1, I_Y1, I_G2, I_Y2)))
+        return GainForm(h, sub=sub, sup=sup)
+
+
+@dataclass
+class GainForm:
+    """One gain of an analytic file: either ``whole`` (the gain itself) or the addends ``sub`` =
+    F0 S(M) and ``sup`` = Fsup R(M) of Eq. 16 that the sigmoids H_sub, H_sup of sharpness ``h``
+    multiply (Eq. 17)."""
+
+    h: float
+    whole: ET.Element | None = None
+    sub: ET.Element | None = None
+    sup: ET.Element | None = None
+
+
+def _analytic_coefficient(terms: list[tuple[GainForm, list[ET.Element]]], pieces: MachPieces) -> ET.Element:
+    """Eq. 31 over the gains' forms and their basis factors: the whole gains' terms, then per
+    sharpness h, H_sub(h) sum(F0 S x basis) + H_sup(h) sum(Fsup R x basis)."""
+    out: list[ET.Element] = []
+    by_h: dict[float, tuple[list, list]] = {}
+    for form, factors in terms:
+        if form.whole is not None:
+            out.append(OP("product", form.whole, *factors))
+            continue
+        sub, sup = by_h.setdefault(form.h, ([], []))
+        if form.sub is not None:
+            sub.append(OP("product", form.sub, *[ET.fromstring(ET.tostring(f)) for f in factors]))
+        if form.sup is not None:
+            sup.append(OP("product", form.sup, *factors))
+    for h, (sub, sup) in by_h.items():
+        hsub, hsup = pieces.logistic(h)
+        for sigmoid, addends in ((hsub, sub), (hsup, sup)):
+            if addends:
+                out.append(OP("product", P(sigmoid), addends[0] if len(addends) == 1 else OP("sum", *addends)))
+    return V(0.0) if not out else (out[0] if len(out) == 1 else OP("sum", *out))
 
 
 _PIECE_KEYS = {"omx": ("xi",), "m2_": (), "m3_": (), "lnmach": (), "pow": ("y",), "e": ("h",), "hsub": ("h",),
                "hsup": ("h",)}
+
+
+def _flatten(e: ET.Element) -> ET.Element:
+    """The same expression with each product inside a product, and sum inside a sum, merged into
+    its parent, and the numbers of one product or sum folded into one: every JSBSim operation is a
+    call per step, whatever it holds. Equal up to rounding (the file is validated to 1e-9)."""
+    for i, child in enumerate(list(e)):
+        e[i] = _flatten(child)
+    if e.tag not in ("product", "sum"):
+        return e
+    children: list[ET.Element] = []
+    for child in e:
+        children.extend(list(child) if child.tag == e.tag else [child])
+    numbers = [float(c.text) for c in children if c.tag == "value"]
+    others = [c for c in children if c.tag != "value"]
+    if len(numbers) > 1:
+        folded = float(np.prod(numbers)) if e.tag == "product" else float(np.sum(numbers))
+        children = [V(folded)] + others
+    out = OP(e.tag, *children)
+    return out if len(children) > 1 else children[0]
+
+
+def plain_prop(name: str) -> str:
+    """The plain property an analytic-file function copies its value to (:func:`_plain_copies`)."""
+    return PLAIN_PREFIX + name.removeprefix("aerosim/")
+
+
+def _plain_copies(aero: ET.Element) -> None:
+    """Make the functions that other functions read write a plain property, and read that.
+
+    JSBSim ties a named function's property to the function, so reading it goes through the
+    property tree's getter; a plain property (declared here, written each step by the function's
+    ``copyto``) reads faster, which is worth 8 % of an analytic file's step (measured). The names
+    themselves stay the functions' (``aerosim/mach/...``, ``aerosim/state/...``) for users; the
+    coefficients, which only the axis functions read, keep no copy."""
+    funcs = [f for f in aero.findall("function") if not f.get("name").startswith("aerosim/coeff/")]
+    copies = {f.get("name"): plain_prop(f.get("name")) for f in funcs}
+    for e in aero.iter("property"):
+        if e.text in copies:
+            e.text = copies[e.text]
+    first = list(aero).index(funcs[0])
+    for i, f in enumerate(funcs):
+        decl = ET.Element("property", value="0.0")
+        decl.text = copies[f.get("name")]
+        aero.insert(first + i, decl)
+        f.set("copyto", copies[f.get("name")])
 
 
 # --------------------------------------------------------------------------- tabulation
@@ -639,15 +718,20 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             # table): one function per coefficient, not one per gain, is what keeps the file fast
             mine = [t for t in CATALOG if t.coefficient == c and t.name in gains]
             if mode == "analytic":
-                terms = [OP("product", gains[t.name], *factors(t.basis)) for t in mine]
+                body = _analytic_coefficient([(gains[t.name], factors(t.basis)) for t in mine], pieces)
             else:
                 terms = [tabulated_term(t) for t in mine]
-            body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
+                body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
             coefficient_functions.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
         if mode == "analytic":
             pieces.inline_single_use(*coefficient_functions)
+            for f in pieces.functions + coefficient_functions:
+                body = [c for c in f if c.tag != "description"][0]
+                f[list(f).index(body)] = _flatten(body)
             aero.extend(pieces.functions)
         aero.extend(coefficient_functions)
+        if mode == "analytic":
+            _plain_copies(aero)
     scale = {"DRAG": ("CD", S_ft2), "SIDE": ("CS", -S_ft2), "LIFT": ("CL", S_ft2),
              "ROLL": ("Cl", S_ft2 * L_ft), "PITCH": ("Cm", S_ft2 * L_ft), "YAW": ("Cn", S_ft2 * L_ft)}
     for axis, (c, k) in scale.items():
