@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import math
 import tomllib
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import pandas as pd
@@ -77,6 +78,56 @@ def test_every_form_of_an_analytic_gain_matches_numpy(tmp_path, vehicle):
     assert built.report.passed, built.report.failures
     assert built.report.max_rel_coeff_error <= 1e-9
     assert sorted(built.generated.active_gains) == sorted(forms)
+
+
+def _evaluate(e, props: dict) -> float:
+    """The function-language subset the writer emits, evaluated in Python."""
+    args = [_evaluate(c, props) for c in e]
+    if e.tag == "value":
+        return float(e.text)
+    if e.tag == "property":
+        return props[e.text]
+    if e.tag == "product":
+        return math.prod(args)
+    if e.tag == "sum":
+        return math.fsum(args)
+    if e.tag == "difference":
+        return args[0] - math.fsum(args[1:])
+    if e.tag == "quotient":
+        return args[0] / args[1]
+    return {"sqrt": math.sqrt, "exp": math.exp}[e.tag](*args)
+
+
+def test_flattened_expressions_equal_the_written_ones():
+    """xmlwriter._flatten (nested products and sums merged, numbers folded, k x e as e / (1/k),
+    sums as differences) changes the operations, not the value."""
+    from aerosim.jsbsim.xmlwriter import OP, P, V, _flatten
+
+    rng = np.random.default_rng(7)
+    props = {f"p{i}": float(rng.uniform(0.5, 2.0)) for i in range(4)}
+
+    def tree(depth: int):
+        if depth == 0 or rng.random() < 0.25:
+            return V(float(rng.uniform(-3, 3))) if rng.random() < 0.4 else P(f"p{rng.integers(4)}")
+        op = str(rng.choice(["product", "sum", "sum", "product", "quotient", "sqrt"]))
+        if op == "sqrt":
+            return OP("sqrt", OP("sum", V(4.0), OP("product", P("p0"), P("p0"))))
+        if op == "quotient":
+            return OP("quotient", tree(depth - 1), OP("sum", V(5.0), P("p1")))
+        return OP(op, *[tree(depth - 1) for _ in range(int(rng.integers(2, 4)))])
+
+    changed = 0
+    for _ in range(300):
+        e = tree(4)
+        before = ET.tostring(e)
+        expected = _evaluate(e, props)
+        flat = _flatten(ET.fromstring(before))
+        changed += ET.tostring(flat) != before
+        assert _evaluate(flat, props) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+        for node in flat.iter():
+            assert not (node.tag in ("product", "sum") and any(c.tag == node.tag for c in node))
+            assert not (node.tag in ("product", "sum") and sum(c.tag == "value" for c in node) > 1)
+    assert changed > 200
 
 
 def test_a_gain_constant_within_the_bound_is_a_number_not_a_table(tmp_path, vehicle):

@@ -300,7 +300,10 @@ _PIECE_KEYS = {"omx": ("xi",), "m2_": (), "m3_": (), "lnmach": (), "pow": ("y",)
 def _flatten(e: ET.Element) -> ET.Element:
     """The same expression with each product inside a product, and sum inside a sum, merged into
     its parent, and the numbers of one product or sum folded into one: every JSBSim operation is a
-    call per step, whatever it holds. Equal up to rounding (the file is validated to 1e-9)."""
+    call per step, whatever it holds. A number times one expression is written as the expression
+    over the number's inverse (JSBSim's product loops over copies of its operands' pointers, its
+    quotient indexes them: 2 ns less per call, measured), and a sum whose addends but one flip sign
+    with a number as a difference. Equal up to rounding (the file is validated to 1e-9)."""
     for i, child in enumerate(list(e)):
         e[i] = _flatten(child)
     if e.tag not in ("product", "sum"):
@@ -313,8 +316,28 @@ def _flatten(e: ET.Element) -> ET.Element:
     if len(numbers) > 1:
         folded = float(np.prod(numbers)) if e.tag == "product" else float(np.sum(numbers))
         children = [V(folded)] + others
+    if e.tag == "product" and len(children) == 2 and children[0].tag == "value":
+        k = float(children[0].text)
+        if k != 0.0 and np.isfinite(1.0 / k):  # JSBSim's quotient is a cheaper call than its product
+            return OP("quotient", children[1], V(1.0 / k))
+    if e.tag == "sum" and len(children) > 1:
+        fixed = [c for c in children if not _negatable(c)]
+        if len(fixed) <= 1:  # a - (-b) - (-c): JSBSim's difference indexes, its sum copies
+            first = fixed[0] if fixed else children[0]
+            return OP("difference", first, *[_negated(c) for c in children if c is not first])
     out = OP(e.tag, *children)
     return out if len(children) > 1 else children[0]
+
+
+def _negatable(e: ET.Element) -> bool:
+    """A number, or an expression over a number, whose sign flips exactly by the number's."""
+    return e.tag == "value" or (e.tag == "quotient" and e[1].tag == "value")
+
+
+def _negated(e: ET.Element) -> ET.Element:
+    if e.tag == "value":
+        return V(-float(e.text))
+    return OP("quotient", e[0], V(-float(e[1].text)))
 
 
 def plain_prop(name: str) -> str:
@@ -327,15 +350,15 @@ def _plain_copies(aero: ET.Element) -> None:
 
     JSBSim ties a named function's property to the function, so reading it goes through the
     property tree's getter; a plain property (declared here, written each step by the function's
-    ``copyto``) reads faster, which is worth 8 % of an analytic file's step (measured). The names
+    ``copyto``) reads faster, which is worth 8-10 % of an analytic file's step (measured). The names
     themselves stay the functions' (``aerosim/mach/...``, ``aerosim/state/...``) for users; the
     coefficients, which only the axis functions read, keep no copy."""
     funcs = [f for f in aero.findall("function") if not f.get("name").startswith("aerosim/coeff/")]
     copies = {f.get("name"): plain_prop(f.get("name")) for f in funcs}
-    for e in aero.iter("property"):
-        if e.text in copies:
+    for e in aero.iter():
+        if e.tag in ("property", "independentVar") and e.text in copies:
             e.text = copies[e.text]
-    first = list(aero).index(funcs[0])
+    first = list(aero).index(aero.find("function"))
     for i, f in enumerate(funcs):
         decl = ET.Element("property", value="0.0")
         decl.text = copies[f.get("name")]
@@ -725,10 +748,10 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             coefficient_functions.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
         if mode == "analytic":
             pieces.inline_single_use(*coefficient_functions)
-            for f in pieces.functions + coefficient_functions:
-                body = [c for c in f if c.tag != "description"][0]
-                f[list(f).index(body)] = _flatten(body)
-            aero.extend(pieces.functions)
+        for f in pieces.functions + coefficient_functions:
+            body = [c for c in f if c.tag != "description"][0]
+            f[list(f).index(body)] = _flatten(body)
+        aero.extend(pieces.functions)
         aero.extend(coefficient_functions)
         if mode == "analytic":
             _plain_copies(aero)

@@ -434,10 +434,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>11.999999772371797</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.08333333491408478</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -460,10 +460,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>4.052519125054479</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.24676009394195192</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -472,10 +472,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>9.464848726880266</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.10565409219483772</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -484,10 +484,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>10.741646995870424</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.09309559329071652</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -496,10 +496,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>1.3448435606733125</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.7435809110015277</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -508,10 +508,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.859367416085929</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.1636466327227015</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -520,10 +520,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>9.091628031752215</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.10999130150370566</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -532,10 +532,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5000579540031997</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.999768210853419</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -544,10 +544,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>1.418639457420519</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.7049007376534402</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -556,20 +556,20 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>6.3135824114828525</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.15838868249842533</value>
+          </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/pow22" copyto="aerosim/plain/mach/pow22">
       <description>pow of {'y': 5.999999999999999}</description>
       <exp>
-        <product>
-          <value>5.999999999999999</value>
+        <quotient>
           <property>aerosim/plain/mach/lnmach0</property>
-        </product>
+          <value>0.16666666666666669</value>
+        </quotient>
       </exp>
     </function>
     <function name="aerosim/mach/omx10" copyto="aerosim/plain/mach/omx10">
@@ -577,10 +577,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5000000000000001</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9999999999999996</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -589,10 +589,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.7912080992997088</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.2638899941558877</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -601,10 +601,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.693613493468727</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.1756353853571414</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -613,10 +613,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>6.441579660260648</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.15524142411359027</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -625,10 +625,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>6.3347914951414905</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.15785839214549627</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -637,10 +637,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.532015505579735</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.18076594308012586</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -649,10 +649,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>6.667862090926545</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.14997310777629524</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -661,10 +661,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>11.999999999947024</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.08333333333370123</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -673,10 +673,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.500022666241222</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9999093391449934</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -684,21 +684,21 @@
       <description>hsub of {'h': 8.0}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>16.0</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.0625</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsup0" copyto="aerosim/plain/mach/hsup0">
@@ -713,10 +713,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.819263431704208</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.17184305397687483</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -725,10 +725,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.997024170047017</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.16674936962813006</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -737,10 +737,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>11.999885238086101</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.08333413029869051</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -749,10 +749,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5023280165418191</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9907310901834785</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -761,10 +761,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>6.324420833161967</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.15811724525928464</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -772,21 +772,21 @@
       <description>hsub of {'h': 10.0}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>20.0</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.05</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsup1" copyto="aerosim/plain/mach/hsup1">
@@ -801,10 +801,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.849576928810436</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.17095253420376147</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -813,10 +813,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.829575799722297</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.17153906808238722</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -825,10 +825,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>11.999999999999998</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.08333333333333334</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -837,10 +837,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>1.6970910964144656</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.589243560415085</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -849,10 +849,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5045315158716156</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9820367381261126</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -861,10 +861,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>2.7513945739120684</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.36345205063705227</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -873,10 +873,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>11.99999999922407</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.08333333333872174</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -885,10 +885,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5008731799630638</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9965133690602952</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -897,10 +897,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.813828885836524</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.17200368632041615</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -909,10 +909,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>7.567149314051423</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.1321501609784681</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -921,10 +921,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5000873647540204</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9996506020340532</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -933,10 +933,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5000007712191329</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9999969151282266</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -945,10 +945,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>6.224816590754622</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.16064730348605694</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -957,10 +957,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5000019196783372</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9999923213161326</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -969,10 +969,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>0.5000291982524931</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>1.9998832138099327</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -981,10 +981,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>5.831451198832161</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.17148390098853364</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -993,10 +993,10 @@
       <difference>
         <value>1.0</value>
         <exp>
-          <product>
-            <value>3.4819623068073047</value>
+          <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-          </product>
+            <value>0.28719437830931727</value>
+          </quotient>
         </exp>
       </difference>
     </function>
@@ -1004,189 +1004,189 @@
       <description>hsub of {'h': 36.181866426289986}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>72.36373285257997</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.013819077051168832</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub3" copyto="aerosim/plain/mach/hsub3">
       <description>hsub of {'h': 5.396583977613291}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>10.793167955226583</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.09265120344168747</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub4" copyto="aerosim/plain/mach/hsub4">
       <description>hsub of {'h': 12.482514149725574}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>24.96502829945115</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.040056033103795234</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub5" copyto="aerosim/plain/mach/hsub5">
       <description>hsub of {'h': 14.265264565813414}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>28.530529131626828</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.035050173636333795</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub6" copyto="aerosim/plain/mach/hsub6">
       <description>hsub of {'h': 16.92882000507347}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>33.85764001014694</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.029535431285237418</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub7" copyto="aerosim/plain/mach/hsub7">
       <description>hsub of {'h': 10.782030566609338}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>21.564061133218676</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.046373454138447755</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub8" copyto="aerosim/plain/mach/hsub8">
       <description>hsub of {'h': 14.437341965262847}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>28.874683930525695</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.03463241372290214</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub9" copyto="aerosim/plain/mach/hsub9">
       <description>hsub of {'h': 6.844368631100646}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>13.688737262201292</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.07305275722993822</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/mach/hsub10" copyto="aerosim/plain/mach/hsub10">
       <description>hsub of {'h': 5.125810386905437}</description>
       <quotient>
         <value>1.0</value>
-        <sum>
-          <value>1.0</value>
+        <difference>
           <exp>
             <min>
-              <product>
-                <value>10.251620773810874</value>
+              <quotient>
                 <difference>
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-              </product>
+                <value>0.0975455512902538</value>
+              </quotient>
               <value>700.0</value>
             </min>
           </exp>
-        </sum>
+          <value>-1.0</value>
+        </difference>
       </quotient>
     </function>
     <function name="aerosim/coeff/CD">
@@ -1194,29 +1194,31 @@
       <sum>
         <product>
           <property>aerosim/plain/mach/hsub2</property>
-          <value>0.060233293586876</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.4437695591964517</value>
-                <product>
-                  <value>7.69094191399703e-05</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>0.00012889178120588092</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>0.44376955919645167</value>
-                <product>
-                  <property>aerosim/plain/mach/omx0</property>
-                  <property>aerosim/plain/mach/omx0</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>1.4437695591964517</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-13002.308575235278</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-7758.446587084431</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx0</property>
+                    <property>aerosim/plain/mach/omx0</property>
+                  </product>
+                  <value>-0.44376955919645167</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>16.602113888354367</value>
+          </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
         <product>
@@ -1225,58 +1227,60 @@
             <property>aerosim/plain/mach/hsub2</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>-4.5478733058751315</value>
-              <product>
-                <value>5.368013881392667</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.0017213128029354885</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>580.9519329052931</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>-0.1862886389817908</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>4.999983277531353</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>1.831298841199545</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.546060521364703</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.20000066890098303</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub3</property>
-          <value>0.014051696913319185</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.013585577593046</value>
-                <product>
-                  <value>2.587429972602241e-05</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>0.002586756906604419</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>0.013585577593046022</value>
-                <product>
-                  <property>aerosim/plain/mach/omx1</property>
-                  <property>aerosim/plain/mach/omx1</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>1.013585577593046</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-38648.38896467895</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-386.58445153730304</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx1</property>
+                    <property>aerosim/plain/mach/omx1</property>
+                  </product>
+                  <value>-0.013585577593046022</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>71.16578205242456</value>
+          </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
         <product>
@@ -1285,58 +1289,60 @@
             <property>aerosim/plain/mach/hsub3</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>0.37468474150448583</value>
-              <product>
-                <value>-0.6776574655751143</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.792354348528272</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>1.2620616039495605</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>1.475671782279149</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>2.5753365087202225</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>5.978680638788574</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.16726098288511768</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.3882987705155999</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub4</property>
-          <value>4.242861980846775</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>4.5243374333381166</value>
-                <product>
-                  <value>2.4167505710128725</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>2.722667189042433</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>3.5243374333381166</value>
-                <product>
-                  <property>aerosim/plain/mach/omx2</property>
-                  <property>aerosim/plain/mach/omx2</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>4.5243374333381166</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-0.4137787374478182</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-0.3672869030870063</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx2</property>
+                    <property>aerosim/plain/mach/omx2</property>
+                  </product>
+                  <value>-3.5243374333381166</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>0.2356899669407638</value>
+          </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
         <product>
@@ -1345,30 +1351,30 @@
             <property>aerosim/plain/mach/hsub4</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>11.893444223955148</value>
-              <product>
-                <value>12.217189257981198</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.0004306546318739908</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>2322.0463127228113</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>-0.08185188744184542</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>4.160903037722971</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.8871282508489636</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>1.1272327299271785</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.24033244488851246</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
@@ -1379,13 +1385,13 @@
               <quotient>
                 <value>1.6615991791517213</value>
                 <sqrt>
-                  <sum>
-                    <value>5.792258555458552</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx3</property>
                       <property>aerosim/plain/mach/omx3</property>
                     </product>
-                  </sum>
+                    <value>-5.792258555458552</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/vv</property>
@@ -1394,13 +1400,13 @@
               <quotient>
                 <value>43.28097180108985</value>
                 <sqrt>
-                  <sum>
-                    <value>539004845.3687803</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx4</property>
                       <property>aerosim/plain/mach/omx4</property>
                     </product>
-                  </sum>
+                    <value>-539004845.3687803</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
@@ -1409,13 +1415,13 @@
               <quotient>
                 <value>2.817709999549912e-06</value>
                 <sqrt>
-                  <sum>
-                    <value>268176778842.46844</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx5</property>
                       <property>aerosim/plain/mach/omx5</property>
                     </product>
-                  </sum>
+                    <value>-268176778842.46844</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
@@ -1424,13 +1430,13 @@
               <quotient>
                 <value>73439.82944719998</value>
                 <sqrt>
-                  <sum>
-                    <value>26400977276.411278</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx6</property>
                       <property>aerosim/plain/mach/omx6</property>
                     </product>
-                  </sum>
+                    <value>-26400977276.411278</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
@@ -1440,13 +1446,13 @@
               <quotient>
                 <value>9440145.98430793</value>
                 <sqrt>
-                  <sum>
-                    <value>1222446588331098.2</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx7</property>
                       <property>aerosim/plain/mach/omx7</property>
                     </product>
-                  </sum>
+                    <value>-1222446588331098.2</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
@@ -1455,13 +1461,13 @@
               <quotient>
                 <value>32.98997955631099</value>
                 <sqrt>
-                  <sum>
-                    <value>30147.643071702125</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx8</property>
                       <property>aerosim/plain/mach/omx8</property>
                     </product>
-                  </sum>
+                    <value>-30147.643071702125</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -1475,60 +1481,60 @@
             <product>
               <quotient>
                 <value>1.1875324781729553</value>
-                <sum>
-                  <value>0.59287435477253</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.823729814653164</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>1.2139902941610237</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.59287435477253</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/vv</property>
             </product>
             <product>
               <quotient>
                 <value>215281.0809185533</value>
-                <sum>
-                  <value>115479578.44344307</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.8548278632207323</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>1.169826163869183</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-115479578.44344307</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
             </product>
             <product>
               <quotient>
                 <value>-3.425225006518488e-11</value>
-                <sum>
-                  <value>3.171479749883452</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>1.74634994589067</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.5726229169320253</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-3.171479749883452</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
             </product>
             <product>
               <quotient>
                 <value>689705284.6034801</value>
-                <sum>
-                  <value>1525955592.5476465</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.7841873022373856</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>1.2752055499328712</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-1525955592.5476465</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
               <property>aerosim/plain/controls/de-rad</property>
@@ -1536,30 +1542,30 @@
             <product>
               <quotient>
                 <value>574772895.9381555</value>
-                <sum>
-                  <value>2128788501.666618</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>4.437640127295713</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.2253449967357758</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-2128788501.666618</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
             </product>
             <product>
               <quotient>
                 <value>119112.68309847235</value>
-                <sum>
-                  <value>626908.7535270873</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.0012970983217951734</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>770.9515795348561</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-626908.7535270873</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -1571,18 +1577,18 @@
     <function name="aerosim/coeff/CS">
       <description>CS, Eq. 31</description>
       <sum>
-        <product>
-          <value>0.050028887903465505</value>
+        <quotient>
           <property>aerosim/plain/basis/up</property>
-        </product>
-        <product>
-          <value>-0.46999999998932496</value>
+          <value>19.988451510846595</value>
+        </quotient>
+        <quotient>
           <property>aerosim/plain/basis/ur</property>
-        </product>
-        <product>
-          <value>0.09525824796630483</value>
+          <value>-2.1276595745164104</value>
+        </quotient>
+        <quotient>
           <property>aerosim/plain/basis/wp</property>
-        </product>
+          <value>10.497778631764511</value>
+        </quotient>
         <product>
           <property>aerosim/plain/mach/hsub0</property>
           <sum>
@@ -1590,13 +1596,13 @@
               <quotient>
                 <value>1.451859788029241</value>
                 <sqrt>
-                  <sum>
-                    <value>1.869362010415747</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx9</property>
                       <property>aerosim/plain/mach/omx9</property>
                     </product>
-                  </sum>
+                    <value>-1.869362010415747</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
@@ -1605,13 +1611,13 @@
               <quotient>
                 <value>0.26596091231742425</value>
                 <sqrt>
-                  <sum>
-                    <value>0.8363422653175623</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx10</property>
                       <property>aerosim/plain/mach/omx10</property>
                     </product>
-                  </sum>
+                    <value>-0.8363422653175623</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
@@ -1620,13 +1626,13 @@
               <quotient>
                 <value>8145.221546166993</value>
                 <sqrt>
-                  <sum>
-                    <value>204767388947.85806</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx11</property>
                       <property>aerosim/plain/mach/omx11</property>
                     </product>
-                  </sum>
+                    <value>-204767388947.85806</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -1635,13 +1641,13 @@
               <quotient>
                 <value>-0.45929599897796386</value>
                 <sqrt>
-                  <sum>
-                    <value>1.9596686762612212</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx12</property>
                       <property>aerosim/plain/mach/omx12</property>
                     </product>
-                  </sum>
+                    <value>-1.9596686762612212</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -1654,50 +1660,50 @@
             <product>
               <quotient>
                 <value>21.177770892376625</value>
-                <sum>
-                  <value>50.66001329746098</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-50.66001329746098</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
             </product>
             <product>
               <quotient>
                 <value>4.750050103433089e+31</value>
-                <sum>
-                  <value>1.710564491525047e+32</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.997754007930912</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.16672907869807368</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-1.710564491525047e+32</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
             </product>
             <product>
               <quotient>
                 <value>329327741.8123831</value>
-                <sum>
-                  <value>18295985652.89289</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.17152511228136524</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>5.8300501116106345</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-18295985652.89289</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
             </product>
             <product>
               <quotient>
                 <value>-4.696890909747509</value>
-                <sum>
-                  <value>23.491521636883217</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-23.491521636883217</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
             </product>
@@ -1710,13 +1716,13 @@
               <quotient>
                 <value>-0.0016201341309774239</value>
                 <sqrt>
-                  <sum>
-                    <value>0.0013246814053316045</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx13</property>
                       <property>aerosim/plain/mach/omx13</property>
                     </product>
-                  </sum>
+                    <value>-0.0013246814053316045</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/dr_alpha</property>
@@ -1725,13 +1731,13 @@
               <quotient>
                 <value>0.05262200373608537</value>
                 <sqrt>
-                  <sum>
-                    <value>13.25518978038659</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx14</property>
                       <property>aerosim/plain/mach/omx14</property>
                     </product>
-                  </sum>
+                    <value>-13.25518978038659</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/dr_absdr</property>
@@ -1744,30 +1750,30 @@
             <product>
               <quotient>
                 <value>0.01150954770070831</value>
-                <sum>
-                  <value>0.2801034261120869</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.718743256866407</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.17486359416455974</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.2801034261120869</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/dr_alpha</property>
             </product>
             <product>
               <quotient>
                 <value>0.03603806513984007</value>
-                <sum>
-                  <value>0.27151611566530015</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.942730953901236</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.1682728038265855</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.27151611566530015</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/dr_absdr</property>
             </product>
@@ -1779,50 +1785,52 @@
       <description>CL, Eq. 31</description>
       <sum>
         <product>
-          <sum>
+          <difference>
             <value>0.24193271411889633</value>
-            <product>
-              <value>-0.01623057625450508</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-            </product>
-          </sum>
+              <value>61.6121069467532</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/wq</property>
         </product>
         <product>
-          <sum>
+          <difference>
             <value>1.0</value>
-            <product>
-              <value>-0.4</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-            </product>
-          </sum>
+              <value>2.5</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/A2</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub5</property>
-          <value>0.039995482298831944</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>24.467821484930113</value>
-                <product>
-                  <value>0.0014578714413836032</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>0.04883343755033284</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>23.467821484930113</value>
-                <product>
-                  <property>aerosim/plain/mach/omx15</property>
-                  <property>aerosim/plain/mach/omx15</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>24.467821484930113</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-685.9315380037508</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-20.477771997297868</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx15</property>
+                    <property>aerosim/plain/mach/omx15</property>
+                  </product>
+                  <value>-23.467821484930113</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>25.002823882166428</value>
+          </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
         <product>
@@ -1831,58 +1839,60 @@
             <property>aerosim/plain/mach/hsub5</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>-1.0194554232608142</value>
-              <product>
-                <value>0.4702001983203997</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.15937777072158493</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>6.274400723968512</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>-2.1267536755026817</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>2.1275200883078775</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>1.2201420891321626</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.8195766779189293</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.47003081451294293</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub6</property>
-          <value>4.569485238438813</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>5.197475381969</value>
-                <product>
-                  <value>2.3375770528684394</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>2.9999841544134767</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>4.197475381969</value>
-                <product>
-                  <property>aerosim/plain/mach/omx16</property>
-                  <property>aerosim/plain/mach/omx16</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>5.197475381969</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-0.4277933849380069</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-0.33333509396335753</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx16</property>
+                    <property>aerosim/plain/mach/omx16</property>
+                  </product>
+                  <value>-4.197475381969</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>0.21884303106790534</value>
+          </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
         <product>
@@ -1891,58 +1901,60 @@
             <property>aerosim/plain/mach/hsub6</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>12.82774030239449</value>
-              <product>
-                <value>8.539150023323522</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>3.557085460688586</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.28112903416338453</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>-0.11710767433159466</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>3.054414527078765</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>3.4893553932930343</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.2865858840065766</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.3273949855641885</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub7</property>
-          <value>0.30787829492984237</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.0172385710584841</value>
-                <product>
-                  <value>2.312571840695249e-06</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>1.3007782682698258e-06</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>0.0172385710584842</value>
-                <product>
-                  <property>aerosim/plain/mach/omx17</property>
-                  <property>aerosim/plain/mach/omx17</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>1.0172385710584841</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-432418.9987971838</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-768770.5309915016</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx17</property>
+                    <property>aerosim/plain/mach/omx17</property>
+                  </product>
+                  <value>-0.0172385710584842</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>3.248036696539048</value>
+          </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
         <product>
@@ -1951,30 +1963,30 @@
             <property>aerosim/plain/mach/hsub7</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>-30.548793312565206</value>
-              <product>
-                <value>28.568532136262956</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.8430033848743566</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>1.1862348573476282</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>-0.03500354849280716</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>2.771610012277791</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>5.999999992215148</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.16666666688291254</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.3608011212148027</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
@@ -1985,32 +1997,32 @@
               <quotient>
                 <value>-11832751246563.656</value>
                 <sqrt>
-                  <sum>
-                    <value>1.3071888151538349e+29</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx18</property>
                       <property>aerosim/plain/mach/omx18</property>
                     </product>
-                  </sum>
+                    <value>-1.3071888151538349e+29</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/vv</property>
             </product>
-            <product>
-              <value>2.4093912490828493</value>
+            <quotient>
               <property>aerosim/plain/basis/uq</property>
-            </product>
+              <value>0.4150425964984544</value>
+            </quotient>
             <product>
               <quotient>
                 <value>2.7698300090662604</value>
                 <sqrt>
-                  <sum>
-                    <value>1.9445084254748253</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx19</property>
                       <property>aerosim/plain/mach/omx19</property>
                     </product>
-                  </sum>
+                    <value>-1.9445084254748253</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
@@ -2019,13 +2031,13 @@
               <quotient>
                 <value>-0.9399758443860814</value>
                 <sqrt>
-                  <sum>
-                    <value>2.339436288594376</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx20</property>
                       <property>aerosim/plain/mach/omx20</property>
                     </product>
-                  </sum>
+                    <value>-2.339436288594376</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
@@ -2034,13 +2046,13 @@
               <quotient>
                 <value>-2.0566881460073945</value>
                 <sqrt>
-                  <sum>
-                    <value>23.05734521201812</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx21</property>
                       <property>aerosim/plain/mach/omx21</property>
                     </product>
-                  </sum>
+                    <value>-23.05734521201812</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/de3</property>
@@ -2049,13 +2061,13 @@
               <quotient>
                 <value>-1593195.7567403114</value>
                 <sqrt>
-                  <sum>
-                    <value>78341750533644.3</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx22</property>
                       <property>aerosim/plain/mach/omx22</property>
                     </product>
-                  </sum>
+                    <value>-78341750533644.3</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
@@ -2068,80 +2080,80 @@
             <product>
               <quotient>
                 <value>-4.672739084702466</value>
-                <sum>
-                  <value>16.208184594107937</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-16.208184594107937</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/vv</property>
             </product>
             <product>
               <quotient>
                 <value>4.64015865098126</value>
-                <sum>
-                  <value>1.8181818181818181</value>
+                <difference>
                   <property>aerosim/plain/mach/m2_0</property>
-                </sum>
+                  <value>-1.8181818181818181</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/uq</property>
             </product>
             <product>
               <quotient>
                 <value>28.361010024046262</value>
-                <sum>
-                  <value>23.7248383635717</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.999999999654714</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.16666666667625793</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-23.7248383635717</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
             </product>
             <product>
               <quotient>
                 <value>-0.6414880123504269</value>
-                <sum>
-                  <value>0.66505983481004</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>1.2623857312357158</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.7921509054297743</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.66505983481004</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
             </product>
             <product>
               <quotient>
                 <value>-0.6747734393263023</value>
-                <sum>
-                  <value>0.3342166013605124</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.3724777581073955</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.1861338557411316</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.3342166013605124</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/de3</property>
             </product>
             <product>
               <quotient>
                 <value>-9.880488966224588e+21</value>
-                <sum>
-                  <value>5.48916053645645e+22</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.0011686338460777602</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>855.700015326666</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-5.48916053645645e+22</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
             </product>
@@ -2153,33 +2165,33 @@
       <description>Cl, Eq. 31</description>
       <sum>
         <product>
-          <sum>
+          <difference>
             <value>-0.029466481950133086</value>
-            <product>
-              <value>0.011292063227335954</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-            </product>
-          </sum>
+              <value>-88.55777548067466</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/up</property>
         </product>
-        <product>
-          <value>0.00950548870130697</value>
+        <quotient>
           <property>aerosim/plain/basis/ur</property>
-        </product>
+          <value>105.20237637676678</value>
+        </quotient>
         <product>
-          <sum>
+          <difference>
             <value>-0.003400687734439477</value>
-            <product>
-              <value>0.0019562813817553416</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup1</property>
-            </product>
-          </sum>
+              <value>-511.17390848074996</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/wp</property>
         </product>
-        <product>
-          <value>0.019999067118776685</value>
+        <quotient>
           <property>aerosim/plain/basis/wr</property>
-        </product>
+          <value>50.002332311846786</value>
+        </quotient>
         <product>
           <property>aerosim/plain/mach/hsub0</property>
           <sum>
@@ -2187,13 +2199,13 @@
               <quotient>
                 <value>-0.07124501627361117</value>
                 <sqrt>
-                  <sum>
-                    <value>1.8724801058955174</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx23</property>
                       <property>aerosim/plain/mach/omx23</property>
                     </product>
-                  </sum>
+                    <value>-1.8724801058955174</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
@@ -2202,13 +2214,13 @@
               <quotient>
                 <value>-0.07158042697875816</value>
                 <sqrt>
-                  <sum>
-                    <value>2.5900067068875594</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx10</property>
                       <property>aerosim/plain/mach/omx10</property>
                     </product>
-                  </sum>
+                    <value>-2.5900067068875594</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
@@ -2217,13 +2229,13 @@
               <quotient>
                 <value>-0.09048986395712139</value>
                 <sqrt>
-                  <sum>
-                    <value>1.8886137969053918</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx24</property>
                       <property>aerosim/plain/mach/omx24</property>
                     </product>
-                  </sum>
+                    <value>-1.8886137969053918</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -2232,13 +2244,13 @@
               <quotient>
                 <value>0.07590947883250661</value>
                 <sqrt>
-                  <sum>
-                    <value>2.1875945373780463</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx25</property>
                       <property>aerosim/plain/mach/omx25</property>
                     </product>
-                  </sum>
+                    <value>-2.1875945373780463</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -2248,13 +2260,13 @@
               <quotient>
                 <value>0.08980516823987218</value>
                 <sqrt>
-                  <sum>
-                    <value>21.44652163589346</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx26</property>
                       <property>aerosim/plain/mach/omx26</property>
                     </product>
-                  </sum>
+                    <value>-21.44652163589346</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -2266,13 +2278,13 @@
               <quotient>
                 <value>0.33932737010883013</value>
                 <sqrt>
-                  <sum>
-                    <value>14685.8252861886</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx27</property>
                       <property>aerosim/plain/mach/omx27</property>
                     </product>
-                  </sum>
+                    <value>-14685.8252861886</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -2285,50 +2297,50 @@
             <product>
               <quotient>
                 <value>-1.038819142016332</value>
-                <sum>
-                  <value>50.64188432781616</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-50.64188432781616</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
             </product>
             <product>
               <quotient>
                 <value>-1.3998768817938153e+32</value>
-                <sum>
-                  <value>3.1972189874651346e+33</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.923094289356147</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.16883067382482986</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-3.1972189874651346e+33</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
             </product>
             <product>
               <quotient>
                 <value>-0.8355158407286861</value>
-                <sum>
-                  <value>20.892815765907525</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-20.892815765907525</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
             </product>
             <product>
               <quotient>
                 <value>0.04706537018458818</value>
-                <sum>
-                  <value>0.5134082648677495</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.9222448914439249</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>1.0843106958655384</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.5134082648677495</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
               <property>aero/alpha-rad</property>
@@ -2336,15 +2348,15 @@
             <product>
               <quotient>
                 <value>0.03185593312468102</value>
-                <sum>
-                  <value>0.2869353507142173</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>2.2758332106089587</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.43939951106189534</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.2869353507142173</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
               <abs>
@@ -2354,15 +2366,15 @@
             <product>
               <quotient>
                 <value>4.808626276365496</value>
-                <sum>
-                  <value>1716.3849435274594</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.0021320749147730506</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>469.0266711882614</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-1716.3849435274594</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
             </product>
@@ -2374,50 +2386,52 @@
       <description>Cm, Eq. 31</description>
       <sum>
         <product>
-          <sum>
+          <difference>
             <value>-0.393140656391917</value>
-            <product>
-              <value>0.026374674700452516</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-            </product>
-          </sum>
+              <value>-37.915159574758384</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/wq</property>
         </product>
         <product>
-          <sum>
+          <difference>
             <value>-1.0</value>
-            <product>
-              <value>0.19999999999999996</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-            </product>
-          </sum>
+              <value>-5.000000000000001</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/A2</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub8</property>
-          <value>-0.019973766783818146</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>15067.602161370802</value>
-                <product>
-                  <value>0.09222894163737425</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>0.11347496795150487</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>15066.602161370802</value>
-                <product>
-                  <property>aerosim/plain/mach/omx28</property>
-                  <property>aerosim/plain/mach/omx28</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>15067.602161370802</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-10.842583491110632</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-8.812516258452385</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx28</property>
+                    <property>aerosim/plain/mach/omx28</property>
+                  </product>
+                  <value>-15066.602161370802</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>-50.065669176139345</value>
+          </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
         <product>
@@ -2426,58 +2440,60 @@
             <property>aerosim/plain/mach/hsub8</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>-0.05787737438352797</value>
-              <product>
-                <value>-0.06504907700603756</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.46333300488457</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>2.158274911257681</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>15.373008288913686</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>1.2658221243140593</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.00014329175558536758</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>6978.768568469659</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-0.7900004122158107</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub9</property>
-          <value>0.05034197427597861</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>2.0066911527434685</value>
-                <product>
-                  <value>0.0030994592761050504</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>0.14750837644072137</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>1.0066911527434683</value>
-                <product>
-                  <property>aerosim/plain/mach/omx29</property>
-                  <property>aerosim/plain/mach/omx29</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>2.0066911527434685</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-322.6369217719339</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-6.779276025737198</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx29</property>
+                    <property>aerosim/plain/mach/omx29</property>
+                  </product>
+                  <value>-1.0066911527434683</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>19.864139505493416</value>
+          </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
         <product>
@@ -2486,58 +2502,60 @@
             <property>aerosim/plain/mach/hsub9</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>-0.19585340399247902</value>
-              <product>
-                <value>-0.13143888982577337</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.0004411127993229144</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>2266.993842697262</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>7.60809834384278</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>0.37336201842039707</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>2.0352290287710986</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.4913451930291181</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-2.6783656362014385</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub10</property>
-          <value>-0.08428827004311654</value>
-          <sqrt>
-            <quotient>
-              <sum>
-                <value>1.2255327922284827</value>
-                <product>
-                  <value>8.400824645371301e-08</value>
-                  <property>aerosim/plain/mach/m2_0</property>
-                </product>
-                <product>
-                  <value>5.646214042531517e-09</value>
-                  <property>aerosim/plain/mach/m3_0</property>
-                </product>
-              </sum>
-              <sum>
-                <value>0.2255327922284827</value>
-                <product>
-                  <property>aerosim/plain/mach/omx30</property>
-                  <property>aerosim/plain/mach/omx30</property>
-                </product>
-              </sum>
-            </quotient>
-          </sqrt>
+          <quotient>
+            <sqrt>
+              <quotient>
+                <difference>
+                  <value>1.2255327922284827</value>
+                  <quotient>
+                    <property>aerosim/plain/mach/m2_0</property>
+                    <value>-11903593.304390438</value>
+                  </quotient>
+                  <quotient>
+                    <property>aerosim/plain/mach/m3_0</property>
+                    <value>-177109828.36769032</value>
+                  </quotient>
+                </difference>
+                <difference>
+                  <product>
+                    <property>aerosim/plain/mach/omx30</property>
+                    <property>aerosim/plain/mach/omx30</property>
+                  </product>
+                  <value>-0.2255327922284827</value>
+                </difference>
+              </quotient>
+            </sqrt>
+            <value>-11.864047031555677</value>
+          </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
         <product>
@@ -2546,30 +2564,30 @@
             <property>aerosim/plain/mach/hsub10</property>
           </difference>
           <quotient>
-            <sum>
+            <difference>
               <value>-0.023437549839637226</value>
-              <product>
-                <value>-0.11717150880184515</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>2.4337826868219485</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>0.4108830280594228</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
-            <sum>
+                <value>8.534497935766554</value>
+              </quotient>
+            </difference>
+            <difference>
               <value>1.0</value>
-              <product>
-                <value>0.8944191084070076</value>
+              <quotient>
                 <exp>
-                  <product>
-                    <value>0.023742192287553303</value>
+                  <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                  </product>
+                    <value>42.11910963775</value>
+                  </quotient>
                 </exp>
-              </product>
-            </sum>
+                <value>-1.1180440920823302</value>
+              </quotient>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
@@ -2578,13 +2596,13 @@
           <quotient>
             <value>-177039.04347411348</value>
             <sqrt>
-              <sum>
-                <value>127227362530857.33</value>
+              <difference>
                 <product>
                   <property>aerosim/plain/mach/omx31</property>
                   <property>aerosim/plain/mach/omx31</property>
                 </product>
-              </sum>
+                <value>-127227362530857.33</value>
+              </difference>
             </sqrt>
           </quotient>
           <property>aerosim/plain/basis/vv</property>
@@ -2593,36 +2611,36 @@
           <property>aerosim/plain/mach/hsup1</property>
           <quotient>
             <value>-194762500.53305766</value>
-            <sum>
-              <value>2470754946.775315</value>
+            <difference>
               <exp>
-                <product>
-                  <value>0.009633670932186698</value>
+                <quotient>
                   <property>aerosim/plain/mach/lnmach0</property>
-                </product>
+                  <value>103.80259062606522</value>
+                </quotient>
               </exp>
-            </sum>
+              <value>-2470754946.775315</value>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/vv</property>
         </product>
         <product>
           <property>aerosim/plain/mach/hsub0</property>
           <sum>
-            <product>
-              <value>-3.915260779820967</value>
+            <quotient>
               <property>aerosim/plain/basis/uq</property>
-            </product>
+              <value>-0.2554108286104322</value>
+            </quotient>
             <product>
               <quotient>
                 <value>-2.1984660595029313</value>
                 <sqrt>
-                  <sum>
-                    <value>1.9321072697113857</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx32</property>
                       <property>aerosim/plain/mach/omx32</property>
                     </product>
-                  </sum>
+                    <value>-1.9321072697113857</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
@@ -2631,13 +2649,13 @@
               <quotient>
                 <value>1.1095871446026004</value>
                 <sqrt>
-                  <sum>
-                    <value>6.309539313245572</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx33</property>
                       <property>aerosim/plain/mach/omx33</property>
                     </product>
-                  </sum>
+                    <value>-6.309539313245572</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
@@ -2646,13 +2664,13 @@
               <quotient>
                 <value>26535.303140281314</value>
                 <sqrt>
-                  <sum>
-                    <value>6187851601.45711</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx34</property>
                       <property>aerosim/plain/mach/omx34</property>
                     </product>
-                  </sum>
+                    <value>-6187851601.45711</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/de3</property>
@@ -2661,13 +2679,13 @@
               <quotient>
                 <value>1.2257149195884722</value>
                 <sqrt>
-                  <sum>
-                    <value>600.8918725298199</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx35</property>
                       <property>aerosim/plain/mach/omx35</property>
                     </product>
-                  </sum>
+                    <value>-600.8918725298199</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
@@ -2680,70 +2698,70 @@
             <product>
               <quotient>
                 <value>-7.540257809193749</value>
-                <sum>
-                  <value>1.8181818181818181</value>
+                <difference>
                   <property>aerosim/plain/mach/m2_0</property>
-                </sum>
+                  <value>-1.8181818181818181</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/uq</property>
             </product>
             <product>
               <quotient>
                 <value>-22.54084959851636</value>
-                <sum>
-                  <value>23.70492240012118</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.999999999855036</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.16666666667069344</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-23.70492240012118</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
             </product>
             <product>
               <quotient>
                 <value>1.1042789467008944</value>
-                <sum>
-                  <value>1.9143956855053539</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.5087702788674051</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>1.965523619473492</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-1.9143956855053539</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
             </product>
             <product>
               <quotient>
                 <value>0.5414364594149114</value>
-                <sum>
-                  <value>0.26880516326441983</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>5.765220074535413</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.17345391625498086</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.26880516326441983</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/de3</property>
             </product>
             <product>
               <quotient>
                 <value>159.92512428876944</value>
-                <sum>
-                  <value>3197.5506822842485</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.06998660543228381</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>14.288448394136779</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-3197.5506822842485</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
             </product>
@@ -2754,32 +2772,32 @@
     <function name="aerosim/coeff/Cn">
       <description>Cn, Eq. 31</description>
       <sum>
-        <product>
-          <value>-0.004802773238595669</value>
+        <quotient>
           <property>aerosim/plain/basis/up</property>
-        </product>
+          <value>-208.21303657725886</value>
+        </quotient>
         <product>
-          <sum>
+          <difference>
             <value>-0.03962733779367796</value>
-            <product>
-              <value>0.015185878131025177</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-            </product>
-          </sum>
+              <value>-65.85065357247744</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/ur</property>
         </product>
-        <product>
-          <value>-0.010004791811734517</value>
+        <quotient>
           <property>aerosim/plain/basis/wp</property>
-        </product>
+          <value>-99.9521048331171</value>
+        </quotient>
         <product>
-          <sum>
+          <difference>
             <value>-0.004573338677144973</value>
-            <product>
-              <value>0.0026308611681621855</value>
+            <quotient>
               <property>aerosim/plain/mach/hsup1</property>
-            </product>
-          </sum>
+              <value>-380.10367559553134</value>
+            </quotient>
+          </difference>
           <property>aerosim/plain/basis/wr</property>
         </product>
         <product>
@@ -2789,13 +2807,13 @@
               <quotient>
                 <value>0.07067656879915034</value>
                 <sqrt>
-                  <sum>
-                    <value>1.8396474628116792</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx36</property>
                       <property>aerosim/plain/mach/omx36</property>
                     </product>
-                  </sum>
+                    <value>-1.8396474628116792</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
@@ -2804,13 +2822,13 @@
               <quotient>
                 <value>-4009481987982476.0</value>
                 <sqrt>
-                  <sum>
-                    <value>7.260823332025769e+33</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx37</property>
                       <property>aerosim/plain/mach/omx37</property>
                     </product>
-                  </sum>
+                    <value>-7.260823332025769e+33</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
@@ -2819,13 +2837,13 @@
               <quotient>
                 <value>0.11597799869671847</value>
                 <sqrt>
-                  <sum>
-                    <value>1715.5234044868514</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx38</property>
                       <property>aerosim/plain/mach/omx38</property>
                     </product>
-                  </sum>
+                    <value>-1715.5234044868514</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -2834,13 +2852,13 @@
               <quotient>
                 <value>-0.06312019947863091</value>
                 <sqrt>
-                  <sum>
-                    <value>1.9089955837376367</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx39</property>
                       <property>aerosim/plain/mach/omx39</property>
                     </product>
-                  </sum>
+                    <value>-1.9089955837376367</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -2849,13 +2867,13 @@
               <quotient>
                 <value>0.0540721094341025</value>
                 <sqrt>
-                  <sum>
-                    <value>23.529988227735053</value>
+                  <difference>
                     <product>
                       <property>aerosim/plain/mach/omx26</property>
                       <property>aerosim/plain/mach/omx26</property>
                     </product>
-                  </sum>
+                    <value>-23.529988227735053</value>
+                  </difference>
                 </sqrt>
               </quotient>
               <property>aerosim/plain/basis/dr_absdr</property>
@@ -2868,65 +2886,65 @@
             <product>
               <quotient>
                 <value>0.9756486661751334</value>
-                <sum>
-                  <value>47.557642427704046</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-47.557642427704046</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
             </product>
             <product>
               <quotient>
                 <value>-0.06455646005020041</value>
-                <sum>
-                  <value>0.3504000828065763</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.12752417910729708</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>7.841650163916083</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.3504000828065763</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
             </product>
             <product>
               <quotient>
                 <value>17.207120004856876</value>
-                <sum>
-                  <value>6144.465252481776</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>0.25511001793694615</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>3.919877424206694</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-6144.465252481776</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
             </product>
             <product>
               <quotient>
                 <value>-0.5906755312724985</value>
-                <sum>
-                  <value>21.285408316509965</value>
+                <difference>
                   <property>aerosim/plain/mach/pow22</property>
-                </sum>
+                  <value>-21.285408316509965</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
             </product>
             <product>
               <quotient>
                 <value>0.016891533025738373</value>
-                <sum>
-                  <value>0.28210095166066307</value>
+                <difference>
                   <exp>
-                    <product>
-                      <value>1.982397754651307</value>
+                    <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                    </product>
+                      <value>0.5044396351104093</value>
+                    </quotient>
                   </exp>
-                </sum>
+                  <value>-0.28210095166066307</value>
+                </difference>
               </quotient>
               <property>aerosim/plain/basis/dr_absdr</property>
             </product>
@@ -2937,13 +2955,13 @@
           <quotient>
             <value>-4.0369210646311394e-05</value>
             <sqrt>
-              <sum>
-                <value>0.1798124104997189</value>
+              <difference>
                 <product>
                   <property>aerosim/plain/mach/omx40</property>
                   <property>aerosim/plain/mach/omx40</property>
                 </product>
-              </sum>
+                <value>-0.1798124104997189</value>
+              </difference>
             </sqrt>
           </quotient>
           <property>aerosim/plain/basis/dr_alpha</property>
@@ -2952,15 +2970,15 @@
           <property>aerosim/plain/mach/hsup1</property>
           <quotient>
             <value>0.0068430244166195085</value>
-            <sum>
-              <value>148.81769789667783</value>
+            <difference>
               <exp>
-                <product>
-                  <value>0.00324871226626014</value>
+                <quotient>
                   <property>aerosim/plain/mach/lnmach0</property>
-                </product>
+                  <value>307.8142716379072</value>
+                </quotient>
               </exp>
-            </sum>
+              <value>-148.81769789667783</value>
+            </difference>
           </quotient>
           <property>aerosim/plain/basis/dr_alpha</property>
         </product>

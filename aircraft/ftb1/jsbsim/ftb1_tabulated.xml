@@ -912,10 +912,10 @@
           3.0 -0.39136137275535926 0.39136137275535926
         </tableData>
         </table>
-        <product>
-          <value>0.001864235047762063</value>
+        <quotient>
           <property>aerosim/controls/de-rad</property>
-        </product>
+          <value>536.4130457693403</value>
+        </quotient>
         <table>
           <independentVar lookup="row">velocities/mach</independentVar>
           <independentVar lookup="column">aerosim/basis/de_alpha</independentVar>
@@ -1065,10 +1065,10 @@
           <property>aerosim/controls/de-rad</property>
           <property>aerosim/controls/de-rad</property>
         </product>
-        <product>
-          <value>0.2699999918129041</value>
+        <quotient>
           <property>aerosim/basis/da2</property>
-        </product>
+          <value>3.703703816009549</value>
+        </quotient>
         <product>
           <value>0.18999909301885434</value>
           <property>aerosim/controls/dr-rad</property>
@@ -1259,22 +1259,22 @@
           3.0 -0.28046592971131834 0.28046592971131834
         </tableData>
         </table>
-        <product>
-          <value>0.050028887903465505</value>
+        <quotient>
           <property>aerosim/basis/up</property>
-        </product>
-        <product>
-          <value>-0.46999999998932496</value>
+          <value>19.988451510846595</value>
+        </quotient>
+        <quotient>
           <property>aerosim/basis/ur</property>
-        </product>
-        <product>
-          <value>0.09525824796630483</value>
+          <value>-2.1276595745164104</value>
+        </quotient>
+        <quotient>
           <property>aerosim/basis/wp</property>
-        </product>
-        <product>
-          <value>0.01800000000221149</value>
+          <value>10.497778631764511</value>
+        </quotient>
+        <quotient>
           <property>aerosim/controls/da-rad</property>
-        </product>
+          <value>55.55555554872997</value>
+        </quotient>
         <table>
           <independentVar lookup="row">velocities/mach</independentVar>
           <independentVar lookup="column">aerosim/controls/dr-rad</independentVar>
@@ -2941,10 +2941,10 @@
           </table>
           <property>aerosim/basis/A2</property>
         </product>
-        <product>
-          <value>-0.1800000000410426</value>
+        <quotient>
           <property>aerosim/basis/da2</property>
-        </product>
+          <value>-5.555555554288809</value>
+        </quotient>
       </sum>
     </function>
     <function name="aerosim/coeff/Cl">
@@ -3175,10 +3175,10 @@
           </table>
           <property>aerosim/basis/up</property>
         </product>
-        <product>
-          <value>0.00950548870130697</value>
+        <quotient>
           <property>aerosim/basis/ur</property>
-        </product>
+          <value>105.20237637676678</value>
+        </quotient>
         <product>
           <table>
             <independentVar lookup="row">velocities/mach</independentVar>
@@ -3253,10 +3253,10 @@
           </table>
           <property>aerosim/basis/wp</property>
         </product>
-        <product>
-          <value>0.019999067118776685</value>
+        <quotient>
           <property>aerosim/basis/wr</property>
-        </product>
+          <value>50.002332311846786</value>
+        </quotient>
         <table>
           <independentVar lookup="row">velocities/mach</independentVar>
           <independentVar lookup="column">aerosim/controls/da-rad</independentVar>
@@ -3557,10 +3557,10 @@
           3.0 -0.025459816060904753 0.025459816060904753
         </tableData>
         </table>
-        <product>
-          <value>0.0028000142613325146</value>
+        <quotient>
           <property>aerosim/controls/dr-rad</property>
-        </product>
+          <value>357.1410381046075</value>
+        </quotient>
       </sum>
     </function>
     <function name="aerosim/coeff/Cm">
@@ -4551,10 +4551,10 @@
           3.0 0.0434451790565729 -0.0434451790565729
         </tableData>
         </table>
-        <product>
-          <value>-0.004802773238595669</value>
+        <quotient>
           <property>aerosim/basis/up</property>
-        </product>
+          <value>-208.21303657725886</value>
+        </quotient>
         <product>
           <table>
             <independentVar lookup="row">velocities/mach</independentVar>
@@ -4617,10 +4617,10 @@
           </table>
           <property>aerosim/basis/ur</property>
         </product>
-        <product>
-          <value>-0.010004791811734517</value>
+        <quotient>
           <property>aerosim/basis/wp</property>
-        </product>
+          <value>-99.9521048331171</value>
+        </quotient>
         <product>
           <table>
             <independentVar lookup="row">velocities/mach</independentVar>
