@@ -138,9 +138,15 @@ class MachPieces:
 
     and a gain is then hsub F0 S + hsup Fsup R (:meth:`gain`), each factor written with the fewest
     operations: F0 S = F0 sqrt(eps/m + 1) / sqrt(eps/m + omx^2) when h1 = h2 = 0, Fsup R = (Fsup/g2)
-    / (1/g2 + M^y2) when g1 = 0, F0 + (Fsup - F0) hsup when S = R = 1. These equal the formulas of
-    :mod:`aerosim.mach` up to rounding (the file is validated to 1e-9 relative). A piece that one
-    place alone reads is then written into that place (:meth:`inline_single_use`).
+    / (1/g2 + M^y2) when g1 = 0, F0 + (Fsup - F0) hsup when S = R = 1; a coefficient multiplies
+    hsub and hsup once per h, not once per gain (:func:`_analytic_coefficient`). These equal the
+    formulas of :mod:`aerosim.mach` up to rounding (the file is validated to 1e-9 relative). A piece
+    that one place alone reads is then written into that place (:meth:`inline_single_use`).
+
+    What a step of the analytic file costs is JSBSim's per-operation call (4-6 ns for any operation
+    or property read, measured, more than the arithmetic save exp's): the file is shaped to have
+    few operations (:func:`_flatten`, :func:`_plain_copies`), and its speed is bounded by the ~20
+    operations each Mach-shaped gain needs.
     """
 
     def __init__(self):
