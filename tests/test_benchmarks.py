@@ -1,4 +1,4 @@
-"""Benchmarks for the closing notes (``pytest -m benchmark -s``); they measure, they do not assert
+"""Benchmarks for the closing notes (``pytest -m benchmark -s -n 0``); they measure, they do not assert
 speed. The measurements are :mod:`aerosim.bench`'s (``aerosim bench`` runs them all in one go)."""
 
 from __future__ import annotations
