@@ -76,7 +76,7 @@ def jsbsim_steps(vehicle, params, steps: int = 2000, rounds: int = 7, dt: float 
 
     model = StructuredAeroModel(params)
     ic = {"h_m": 15000.0, "mach": 0.8, "alpha_rad": 0.087, "theta_rad": -0.26}
-    loops, resets, keep = {}, {}, []
+    loops, resets, fdms, keep = {}, {}, {}, []
     with tempfile.TemporaryDirectory(prefix="aerosim-bench-") as tmp:
         for mode in ("analytic", "tabulated", "callback"):
             built = write_aircraft(vehicle, params, mode, Path(tmp) / mode)
@@ -85,11 +85,13 @@ def jsbsim_steps(vehicle, params, steps: int = 2000, rounds: int = 7, dt: float 
             keep.append(sim)
             loops[f"FTB1 {mode}"] = sim._callback.step if mode == "callback" else sim.fdm.run
             resets[f"FTB1 {mode}"] = lambda sim=sim: sim.set_initial_conditions(ic)
+            fdms[f"FTB1 {mode}"] = sim.fdm
         for name in ("x24b", "ball"):
             fdm = _jsbsim_baseline(name, dt, Path(tmp))
             keep.append(fdm)
             loops[name] = fdm.run
             resets[name] = lambda fdm=fdm: _quiet_run_ic(fdm)
+            fdms[name] = fdm
         best = {k: np.inf for k in loops}
         for _ in range(rounds):
             for k, step in loops.items():
@@ -98,8 +100,18 @@ def jsbsim_steps(vehicle, params, steps: int = 2000, rounds: int = 7, dt: float 
                 for _ in range(steps):
                     step()
                 best[k] = min(best[k], time.perf_counter() - t)
+        flown = {}  # what one round flies, sampled after the timing
+        for k, step in loops.items():
+            resets[k]()
+            mach = []
+            for i in range(steps):
+                step()
+                if i % 50 == 0:
+                    mach.append(fdms[k]["velocities/mach"])
+            flown[k] = (float(min(mach)), float(max(mach)))
     rate = {k: steps / v for k, v in best.items()}
     return {"steps_per_s": rate, "ratio_to_x24b": {k: r / rate["x24b"] for k, r in rate.items()},
+            "mach_flown": flown, "seconds_flown": steps * dt,
             "targets_ratio_to_x24b": {"FTB1 tabulated": 0.8, "FTB1 analytic": 0.5, "FTB1 callback": 0.1}}
 
 
@@ -285,10 +297,13 @@ def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | 
 def table(r: dict) -> str:
     """The benchmark as Markdown."""
     j = r["jsbsim"]
-    lines = ["| JSBSim aircraft | steps/s | x24b = 1 | target |", "|---|---:|---:|---:|"]
+    lines = [f"| JSBSim aircraft | steps/s | x24b = 1 | target | Mach over the {j['seconds_flown']:g} s timed |",
+             "|---|---:|---:|---:|---|"]
     for k, v in j["steps_per_s"].items():
         tgt = j["targets_ratio_to_x24b"].get(k)
-        lines.append(f"| {k} | {v:,.0f} | {j['ratio_to_x24b'][k]:.2f} | {f'≥ {tgt}' if tgt else ''} |")
+        lo, hi = j["mach_flown"][k]
+        lines.append(f"| {k} | {v:,.0f} | {j['ratio_to_x24b'][k]:.2f} | {f'≥ {tgt}' if tgt else ''} "
+                     f"| {lo:.2f}-{hi:.2f} |")
     m, rp, u, pf, d, mc = r["model"], r["replay"], r["ukf"], r["preflight_fit"], r["diagnosis"], r["montecarlo"]
     lines += ["", "| measurement | value | against | target |", "|---|---:|---|---:|",
               f"| model, batch | {m['batch_states_per_s']:,.0f} states/s | | ≥ 200,000 |",

@@ -67,7 +67,8 @@ def test_bench_table_renders_every_measurement():
     r = {"cpu_count": 2, "quick": True, "wall_seconds": 1.0,
          "jsbsim": {"steps_per_s": {"FTB1 tabulated": 2.0, "x24b": 4.0}, "ratio_to_x24b": {"FTB1 tabulated": 0.5,
                                                                                           "x24b": 1.0},
-                    "targets_ratio_to_x24b": {"FTB1 tabulated": 0.8}},
+                    "targets_ratio_to_x24b": {"FTB1 tabulated": 0.8},
+                    "mach_flown": {"FTB1 tabulated": (0.74, 0.81), "x24b": (0.8, 0.9)}, "seconds_flown": 10.0},
          "model": {"batch_states_per_s": 1e6, "single_state_us": 10.0},
          "replay": {"replay_s": 0.05, "bare_jsbsim_s": 0.02, "replay_over_bare": 2.5},
          "ukf": {"us_per_step": 500.0, "plain_filterpy_us_per_step": 15000.0, "speedup_over_plain_filterpy": 30.0,
@@ -77,7 +78,7 @@ def test_bench_table_renders_every_measurement():
          "montecarlo": {"n": 10, "workers_1": {"seconds": 2.0}, "workers_2": {"seconds": 1.1, "peak_worker_rss_mb": 200},
                         "speedup_2_over_1": 1.8, "seconds_per_1000_on_2": 110.0, "parent_peak_rss_mb": 300}}
     md = bench.table(r)
-    for text in ("FTB1 tabulated", "0.50", "≥ 0.8", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s"):
+    for text in ("FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s"):
         assert text in md, text
 
 

@@ -78,7 +78,19 @@ def test_shipped_preflight_is_the_fit_of_the_shipped_database(preflight):
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     params, report = mod.build()
-    assert params.to_dict() == preflight.to_dict()
+    # Bit for bit only on the CPU type that wrote the file: the stages end at their evaluation
+    # budget, so the last bits of the BLAS kernels move the poorly determined shape parameters
+    # (seen: C_S predictions 0.7 % of its range apart, with the same fit errors). What must not
+    # move is how well the fit matches the database, and what it predicts beyond that error.
+    db = AeroDatabase.load(FTB1 / "adb")
+    span = np.ptp(db.coefficients(), axis=0)
+    new, shipped = (StructuredAeroModel(p).coefficients(db.states()).as_array() for p in (params, preflight))
+    assert np.all(np.max(np.abs(new - shipped), axis=0) <= 0.01 * span), np.max(np.abs(new - shipped), axis=0) / span
+    errors = fit_errors(db, preflight)
+    for c in COEFFICIENTS:
+        assert abs(report.max_error_pct[c] - errors.max_error_pct[c]) <= 0.05, c
+        assert abs(report.rms_error_pct[c] - errors.rms_error_pct[c]) <= 0.02, c
+    assert params.free_names == preflight.free_names  # the same gains carried into step 2
     assert report.seconds < 300
 
 

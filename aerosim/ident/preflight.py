@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 from scipy.optimize import least_squares
+from threadpoolctl import threadpool_limits
 
 from ..adb import AeroDatabase
 from ..aero import StructuredAeroModel
@@ -113,7 +114,18 @@ def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], 
 
 def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, starts: int = 3,
                   seed: int = 0, progress=None) -> tuple[ParameterSet, FitReport]:
-    """Fit ``prior``'s gains to ``db`` stage by stage; returns the fitted set and its report."""
+    """Fit ``prior``'s gains to ``db`` stage by stage; returns the fitted set and its report.
+
+    The linear algebra runs on one BLAS thread: the stages end at their evaluation budget, where
+    the last bits of a threaded BLAS (which depend on the machine's core count) would move the
+    result, and on these small matrices one thread is also faster (51 s against 77 s on 2 cores,
+    measured). Across CPU types the last bits still differ, and with them the poorly determined
+    shape parameters; what the fit predicts does not (tests/test_ident.py)."""
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _fit_preflight(db, prior, shapes, starts, seed, progress)
+
+
+def _fit_preflight(db, prior, shapes, starts, seed, progress):
     t_all = time.perf_counter()
     params = prior.copy()
     params.name = f"preflight fit to {db.meta.get('description', db.source or 'database')}"
