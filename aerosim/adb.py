@@ -31,7 +31,7 @@ import pandas as pd
 
 from .aero import AeroState
 from .catalog import COEFFICIENTS
-from .errors import AerosimError
+from .errors import AerosimError, check_keys
 from .fileio import atomic_write_json, atomic_write_text
 
 FORMAT = "aerosim.adb"
@@ -39,6 +39,9 @@ VERSION = 1
 STATE_COLUMNS = ("mach", "alpha_rad", "beta_rad", "p_hat", "q_hat", "r_hat", "de_rad", "da_rad", "dr_rad")
 SIGMA_COLUMNS = tuple(f"sigma_{c}" for c in COEFFICIENTS)
 COLUMNS = ("sweep",) + STATE_COLUMNS + COEFFICIENTS + SIGMA_COLUMNS
+#: The keys adb.json may hold (anything else is refused, naming the nearest).
+META_KEYS = ("format", "version", "vehicle", "description", "synthetic", "reference", "columns", "sweeps",
+             "uncertainty", "made_by", "source", "notes")
 _STATE_FIELD = {"mach": "mach", "alpha_rad": "alpha", "beta_rad": "beta", "p_hat": "p_hat", "q_hat": "q_hat",
                 "r_hat": "r_hat", "de_rad": "de", "da_rad": "da", "dr_rad": "dr"}
 
@@ -90,6 +93,8 @@ class AeroDatabase:
     def load(cls, path: str | os.PathLike) -> "AeroDatabase":
         """Read a database folder (or its ``adb.csv``); errors name the file, column and row."""
         path = Path(path)
+        if not path.exists():
+            raise AerosimError(f"{path}: database folder not found (a database is a folder with adb.csv and adb.json)")
         folder = path if path.is_dir() else path.parent
         csv, meta_path = folder / "adb.csv", folder / "adb.json"
         for p in (csv, meta_path):
@@ -99,6 +104,9 @@ class AeroDatabase:
             meta = json.loads(meta_path.read_text(encoding="utf-8"))
         except json.JSONDecodeError as exc:
             raise AerosimError(f"{meta_path}: not valid JSON ({exc})") from None
+        if not isinstance(meta, dict):
+            raise AerosimError(f"{meta_path}: top level must be a JSON object")
+        check_keys(meta, META_KEYS, f"{meta_path}: top level")
         if meta.get("format") != FORMAT or meta.get("version") != VERSION:
             raise AerosimError(f"{meta_path}: expected format {FORMAT!r} version {VERSION}, got "
                                f"{meta.get('format')!r} version {meta.get('version')!r}")
@@ -130,6 +138,17 @@ class AeroDatabase:
             if name not in sweeps:
                 raise AerosimError(f"{where}: sweep {name!r} is not described in adb.json 'sweeps'")
         for name, grid in sweeps.items():
+            if not isinstance(grid, dict):
+                raise AerosimError(f"{where}: adb.json sweeps.{name} must be an object of column: [values]")
+            check_keys(grid, STATE_COLUMNS, f"{where}: adb.json sweeps.{name}")
+            for col, values in grid.items():
+                v = np.asarray(values, float) if isinstance(values, list) and values else np.array([np.nan])
+                if not np.all(np.isfinite(v)):
+                    raise AerosimError(f"{where}: adb.json sweeps.{name}.{col} must be a non-empty list of "
+                                       "finite numbers")
+                if (k := np.flatnonzero(np.diff(v) <= 0)).size:
+                    raise AerosimError(f"{where}: adb.json sweeps.{name}.{col} is not strictly increasing "
+                                       f"({v[k[0]]:g} then {v[k[0] + 1]:g} at places {k[0] + 1}-{k[0] + 2})")
             rows = f[f["sweep"] == name]
             expected = grid_rows(grid)
             if len(rows) != len(expected):
@@ -139,6 +158,14 @@ class AeroDatabase:
             exp = np.round(expected, 8)
             if not np.array_equal(np.unique(got, axis=0), np.unique(exp, axis=0)):
                 raise AerosimError(f"{where}: sweep {name!r} rows are not the grid adb.json declares")
+            if not np.array_equal(got, exp):
+                k = int(np.flatnonzero(np.any(got != exp, axis=1))[0])
+                row = int(rows.index[k]) + 2
+                col = STATE_COLUMNS[int(np.flatnonzero(got[k] != exp[k])[0])]
+                raise AerosimError(f"{where}: sweep {name!r} is out of order at row {row} ({col} = "
+                                   f"{got[k][STATE_COLUMNS.index(col)]:g} where the grid's order has "
+                                   f"{exp[k][STATE_COLUMNS.index(col)]:g}); rows run through the grid of "
+                                   "adb.json with the last column fastest")
 
     def save(self, folder: str | os.PathLike, readme: str | None = None) -> Path:
         """Write ``adb.csv``, ``adb.json`` (and ``README.md``) into ``folder``, each atomically."""

@@ -43,7 +43,7 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from .errors import AerosimError
+from .errors import AerosimError, did_you_mean
 from .fileio import atomic_write_bytes
 from .flightdata import CHANNELS, FlightData
 
@@ -157,11 +157,15 @@ class ChannelMap:
     def from_dict(cls, data: Mapping[str, Any], source: str = "<map>") -> "ChannelMap":
         unknown = set(data) - {"time", "channels", "options"}
         if unknown:
-            raise AerosimError(f"{source}: unknown table(s) {', '.join(sorted(unknown))}; expected time, "
+            raise AerosimError(f"{source}: unknown table(s) {', '.join(sorted(unknown))}"
+                               f"{did_you_mean(sorted(unknown)[0], ('time', 'channels', 'options'))}; expected time, "
                                f"channels, options")
         time = data.get("time")
         if not isinstance(time, Mapping):
             raise AerosimError(f"{source}: table [time] missing: give column = \"...\" (and unit) or rate_hz")
+        from .errors import check_keys
+
+        check_keys(time, ("column", "unit", "rate_hz"), f"{source}: [time]")
         t_col, t_rate = time.get("column"), time.get("rate_hz")
         if (t_col is None) == (t_rate is None):
             raise AerosimError(f"{source}: [time] needs exactly one of column or rate_hz")
@@ -187,7 +191,8 @@ class ChannelMap:
                 raise AerosimError(f"{where}: expected {{ column = \"...\", unit = \"...\" }}")
             bad = set(spec) - {"column", "unit", "scale", "offset"}
             if bad:
-                raise AerosimError(f"{where}: unknown key(s) {', '.join(sorted(bad))}")
+                raise AerosimError(f"{where}: unknown key(s) {', '.join(sorted(bad))}"
+                                   f"{did_you_mean(sorted(bad)[0], ('column', 'unit', 'scale', 'offset'))}")
             target = canonical_unit(name)
             unit = str(spec.get("unit", "1" if target == "dimensionless" else ""))
             if not unit and target != "dimensionless":
@@ -201,7 +206,8 @@ class ChannelMap:
             raise AerosimError(f"{source}: [options] must be a table")
         bad = set(opts) - {"rate_hz", "max_gap_s"}
         if bad:
-            raise AerosimError(f"{source}: options: unknown key(s) {', '.join(sorted(bad))}")
+            raise AerosimError(f"{source}: options: unknown key(s) {', '.join(sorted(bad))}"
+                               f"{did_you_mean(sorted(bad)[0], ('rate_hz', 'max_gap_s'))}")
         rate = _positive(opts["rate_hz"], f"{source}: options.rate_hz") if "rate_hz" in opts else None
         gap = _number(opts.get("max_gap_s", 0.2), f"{source}: options.max_gap_s")
         if gap < 0:
@@ -238,9 +244,44 @@ def read_table(path: str | os.PathLike) -> pd.DataFrame:
         except Exception as exc:  # pyarrow raises its own ArrowInvalid / OSError
             raise AerosimError(f"{path}: not a readable Parquet file ({exc})") from None
     try:
-        return pd.read_csv(path)
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise AerosimError(f"{path}: cannot read ({exc.strerror})") from None
+    _check_fields(raw, path)
+    try:
+        return pd.read_csv(io.BytesIO(raw))
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise AerosimError(f"{path}: not a readable CSV file ({exc})") from None
+        raise AerosimError(f"{path}: not a readable CSV file ({' '.join(str(exc).split())})") from None
+
+
+def _check_fields(raw: bytes, path: Path) -> None:
+    """Refuse a CSV row with fewer or more cells than the header (a truncated or damaged row).
+
+    pandas would fill the missing cells of a row cut short with NaN, and a last cell cut inside
+    its number (``0.`` for ``0.8123``) cannot be told from a real value: the row is refused, named
+    by its line number. Files with quoted cells are left to the CSV parser.
+    """
+    if b'"' in raw:
+        return
+    lines = raw.split(b"\n")
+    if lines and not lines[-1].strip():
+        lines.pop()
+    if not lines:
+        return
+    width = lines[0].count(b",") + 1
+    for i, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        cells = line.count(b",") + 1
+        if cells != width:
+            last = i == len(lines)
+            why = " (the file ends inside it: truncated)" if last and not raw.endswith(b"\n") else ""
+            raise AerosimError(f"{path}: row {i} has {cells} cells where the header has {width}{why}; "
+                               "repair or remove the row")
+    if not raw.endswith(b"\n") and len(lines) > 1 and lines[-1].rstrip(b"\r").endswith((b".", b",", b"-", b"e", b"E")):
+        raise AerosimError(f"{path}: row {len(lines)}, the last, ends inside a number "
+                           f"({lines[-1][-12:].decode('ascii', 'replace')!r}, no line end): truncated; "
+                           "repair or remove the row")
 
 
 def _numeric(raw: pd.Series, path, column: str) -> np.ndarray:

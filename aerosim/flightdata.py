@@ -127,6 +127,9 @@ class FlightData:
 
         path = Path(path)
         frame = read_table(path)
+        if len(frame) < 2:
+            raise AerosimError(f"{path}: {'no data rows' if frame.empty else 'one data row'} under the header "
+                               "(a flight needs at least two samples)")
         for col in frame.columns:
             if not pd.api.types.is_numeric_dtype(frame[col]):
                 bad = pd.to_numeric(frame[col], errors="coerce").isna() & frame[col].notna()
@@ -135,7 +138,17 @@ class FlightData:
                                    f"{frame[col].iloc[row]!r})")
         if "time_s" not in frame.columns:
             raise AerosimError(f"{path}: no 'time_s' column (columns: {', '.join(map(str, frame.columns))})")
-        return cls(frame.astype(float), {"source": str(path)})
+        frame = frame.astype(float)
+        values = frame.to_numpy()
+        bad = ~np.isfinite(values)
+        if bad.any():
+            row, col = (int(k) for k in np.argwhere(bad)[0])
+            what = "empty or NaN" if np.isnan(values[row, col]) else f"{values[row, col]:+g}"
+            more = int(bad.sum()) - 1
+            raise AerosimError(f"{path}: column {frame.columns[col]!r} is {what} at row {row + 2} of the file"
+                               f"{f' ({more} more non-finite cells)' if more else ''}; a flight's channels must "
+                               "be finite (aerosim import bridges short gaps: options.max_gap_s)")
+        return cls(frame, {"source": str(path)})
 
     read_csv = read
 
@@ -160,7 +173,10 @@ def read_initial_conditions(path: str | os.PathLike) -> dict[str, float]:
     out = {}
     for k, v in data.items():
         if k not in IC_ORDER:
-            raise AerosimError(f"{path}: {k!r} is not an initial-condition channel; expected any of "
+            from .errors import did_you_mean
+
+            raise AerosimError(f"{path}: {k!r} is not an initial-condition channel{did_you_mean(k, IC_ORDER)}; "
+                               f"expected any of "
                                f"{', '.join(IC_ORDER)}")
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
             raise AerosimError(f"{path}: {k} must be a finite number, got {v!r}")

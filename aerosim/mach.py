@@ -291,7 +291,8 @@ def check_mach_parameters(theta, names=None, mach_range=VALID_MACH_RANGE) -> Non
                 f"(square root of Eq. 16 not real)")
         # denominator of the subsonic root: eps + m (1 - M^xi)^2
         dgrid = np.array([lo, hi, 1.0]) if lo <= 1.0 <= hi else np.array([lo, hi])
-        den = eps + m * (1.0 - dgrid**xi) ** 2
+        with np.errstate(over="ignore"):
+            den = eps + m * (1.0 - dgrid**xi) ** 2
         k = int(np.argmin(den))
         if not den[k] > 0:
             raise ParameterError(

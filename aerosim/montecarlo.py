@@ -25,7 +25,7 @@ from __future__ import annotations
 import os
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -37,6 +37,7 @@ from .flightdata import FlightData
 from .params import ParameterSet
 from .replay import _EXTRA, CHANNELS, check_flight, replay_windows, run_windows
 from .vehicle import Vehicle
+from .workers import process_pool
 
 PERCENTILES = (2.5, 25.0, 50.0, 75.0, 97.5)
 CHANNEL_LIST = tuple(CHANNELS)
@@ -203,7 +204,7 @@ def run_montecarlo(flight: FlightData, vehicle: Vehicle, params: ParameterSet, n
         if scheduler is None:
             workers = int(workers or os.cpu_count() or 1)
             executor = "process pool"
-            with ProcessPoolExecutor(max_workers=workers, initializer=_pool_init, initargs=(spec,)) as pool:
+            with process_pool(workers, _pool_init, (spec,)) as pool:
                 futures = [pool.submit(_pool_chunk, c) for c in chunks]
                 for fut in as_completed(futures):
                     i, arr = fut.result()

@@ -38,13 +38,18 @@ from typing import Any, Iterable, Mapping
 import numpy as np
 
 from .catalog import CATALOG, GAIN_INDEX, GAIN_NAMES, term
-from .errors import ParameterError
+from .errors import ParameterError, check_keys, did_you_mean
 from .fileio import atomic_write_json
-from .mach import N_PARAMS, NEUTRAL_SHAPE, PARAM_NAMES, check_mach_parameters
+from .mach import N_PARAMS, NEUTRAL_SHAPE, PARAM_NAMES, VALID_MACH_RANGE, check_mach_parameters, mach_function
 
 FORMAT = "aerosim.parameters"
 VERSION = 1
+#: Largest magnitude of any value or std: beyond it a number is a typo or a unit slip, and the
+#: model's sums would overflow (a gain of 1e300 replays as inf, then NaN).
+ABSURD = 1e6
+_TOP_KEYS = ("format", "version", "name", "description", "gains")
 _PARAM_INDEX = {p: i for i, p in enumerate(PARAM_NAMES)}
+_VALIDITY_GRID = np.linspace(*VALID_MACH_RANGE, 121)
 
 
 def split_name(name: str) -> tuple[int, int]:
@@ -115,6 +120,7 @@ class ParameterSet:
         where = source
         if not isinstance(data, Mapping):
             raise ParameterError(f"{where}: top level must be a JSON object")
+        check_keys(data, _TOP_KEYS, f"{where}: top level", ParameterError)
         if data.get("format") != FORMAT:
             raise ParameterError(f"{where}: field 'format' must be {FORMAT!r}, got {data.get('format')!r}")
         if data.get("version") != VERSION:
@@ -143,8 +149,8 @@ class ParameterSet:
                 raise ParameterError(f"{where}: gains.{gname} must be an object of parameters")
             extra = [k for k in entry if k not in _PARAM_INDEX]
             if extra:
-                raise ParameterError(f"{where}: gains.{gname}: unknown parameter(s) {', '.join(extra)}; "
-                                     f"expected {', '.join(PARAM_NAMES)}")
+                raise ParameterError(f"{where}: gains.{gname}: unknown parameter(s) {', '.join(extra)}"
+                                     f"{did_you_mean(extra[0], PARAM_NAMES)}; expected {', '.join(PARAM_NAMES)}")
             for pname, pi in _PARAM_INDEX.items():
                 fld = f"{where}: gains.{gname}.{pname}"
                 if pname not in entry:
@@ -157,7 +163,8 @@ class ParameterSet:
                         raise ParameterError(f"{fld}.{key}: missing")
                 extra = [k for k in p if k not in ("value", "std", "free")]
                 if extra:
-                    raise ParameterError(f"{fld}: unknown field(s) {', '.join(extra)}")
+                    raise ParameterError(f"{fld}: unknown field(s) {', '.join(extra)}"
+                                         f"{did_you_mean(extra[0], ('value', 'std', 'free'))}")
                 for key in ("value", "std"):
                     v = p[key]
                     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
@@ -214,10 +221,24 @@ class ParameterSet:
         if neg.size:
             gi, pi = neg[0]
             raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.std negative")
+        for label, arr in (("value", self.values), ("std", self.std)):
+            big = np.argwhere(np.abs(arr) > ABSURD)
+            if big.size:
+                gi, pi = big[0]
+                raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.{label} = "
+                                     f"{arr[gi, pi]:.4g} is numerically absurd (|{label}| > {ABSURD:g})")
         try:
             check_mach_parameters(self.values, names=GAIN_NAMES)
         except ParameterError as exc:
             raise ParameterError(f"{where}: {exc}") from None
+        with np.errstate(all="ignore"):
+            gains = mach_function(_VALIDITY_GRID, self.values)
+        bad = np.argwhere(~np.isfinite(gains) | (np.abs(gains) > ABSURD))
+        if bad.size:
+            k, gi = bad[0]
+            raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}: Eq. 16 gives {gains[k, gi]:.4g} at Mach "
+                                 f"{_VALIDITY_GRID[k]:.2f} (not finite or |F| > {ABSURD:g}); check its shape "
+                                 f"parameters")
 
     def copy(self) -> "ParameterSet":
         return ParameterSet(self.values.copy(), self.std.copy(), self.free.copy(),

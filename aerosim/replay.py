@@ -147,7 +147,11 @@ def check_flight(flight: FlightData, vehicle: Vehicle, start: float, end: float)
                            f"(more than a few samples of {step:.3f} s): replay each side separately")
     bad = [c for c in REQUIRED + tuple(surf) if not np.all(np.isfinite(part[c]))]
     if bad:
-        raise AerosimError(f"flight data: channel(s) {', '.join(bad)} not finite inside the replay window")
+        k = int(np.flatnonzero(~np.isfinite(part[bad[0]].to_numpy(float)))[0])
+        row = int(np.flatnonzero(sel)[k])
+        raise AerosimError(f"{flight.meta.get('source', 'flight data')}: channel(s) {', '.join(bad)} not finite "
+                           f"inside the replay window (first: {bad[0]} at t = {part['time_s'].iloc[k]:.3f} s, "
+                           f"data row {row + 1})")
     if (m := float(part["mach"].max())) > vehicle.max_mach:
         k = int(np.argmax(part["mach"].to_numpy()))
         raise AerosimError(f"flight data: Mach {m:.3f} at t = {part['time_s'].iloc[k]:.2f} s is beyond the model's "

@@ -25,7 +25,20 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .errors import VehicleError
+from .errors import VehicleError, check_keys
+
+#: The keys vehicle.toml may hold, per table; anything else is refused (a number in other units
+#: such as ``mass_lb`` would otherwise be silently lost).
+KNOWN_KEYS: dict[str, tuple[str, ...]] = {
+    "": ("vehicle", "reference", "mass", "surfaces", "controls", "sensors", "propulsion", "model"),
+    "vehicle": ("name", "description"),
+    "reference": ("area_m2", "length_m", "span_m", "mrp_m"),
+    "mass": ("mass_kg", "cg_m", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "ixz_kg_m2"),
+    "surfaces": ("name", "min_deg", "max_deg", "tau_s", "rate_limit_deg_s"),
+    "sensors": ("name", "position_m", "rate_hz", "noise"),
+    "propulsion": ("position_m", "direction_body"),
+    "model": ("max_mach",),
+}
 
 PSEUDO_CONTROLS = ("de", "da", "dr")
 
@@ -185,6 +198,7 @@ class Vehicle:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], source: str = "<dict>") -> "Vehicle":
+        _check_known_keys(data, source)
         r = _Reader(data, source)
         name = r.string("vehicle.name")
         if not name.replace("_", "").replace("-", "").isalnum():
@@ -229,6 +243,10 @@ class Vehicle:
             if not isinstance(noise, Mapping):
                 raise VehicleError(f"{source}: sensors[{i}].noise must be a table")
             nr = _Reader(noise, source, prefix=f"sensors[{i}].noise.")
+            from .flightdata import CHANNELS
+
+            check_keys(noise, [c for c in CHANNELS if c != "time_s"] + [f"{n}_rad" for n in sorted(seen)],
+                       f"{source}: sensors[{i}].noise (channel names)", VehicleError)
             sensors.append(Sensor(sr.string("name"), sr.vector("position_m"),
                                   sr.number("rate_hz", minimum=0.0, strict=True),
                                   {k: nr.number(k, minimum=0.0) for k in noise}))
@@ -254,6 +272,19 @@ class Vehicle:
             izz_kg_m2=r.number("mass.izz_kg_m2", minimum=0.0, strict=True),
             ixz_kg_m2=r.number("mass.ixz_kg_m2", default=0.0),
             surfaces=tuple(surfaces), mixing=mixing, sensors=tuple(sensors), source=source)
+
+
+def _check_known_keys(data: Mapping[str, Any], source: str) -> None:
+    check_keys(data, KNOWN_KEYS[""], f"{source}: top level", VehicleError)
+    for table in ("vehicle", "reference", "mass", "propulsion", "model"):
+        if isinstance(data.get(table), Mapping):
+            check_keys(data[table], KNOWN_KEYS[table], f"{source}: [{table}]", VehicleError)
+    for table in ("surfaces", "sensors"):
+        items = data.get(table)
+        if isinstance(items, list):
+            for i, item in enumerate(items):
+                if isinstance(item, Mapping):
+                    check_keys(item, KNOWN_KEYS[table], f"{source}: {table}[{i}]", VehicleError)
 
 
 class _Reader:

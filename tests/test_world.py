@@ -173,7 +173,8 @@ def test_database_errors_name_the_file_and_row(tmp_path):
 
 # --------------------------------------------------------------------------- the wall
 def test_no_module_outside_world_imports_it():
-    """Only aerosim.world holds a truth; the CLI may reach it only in its `aerosim world` commands,
+    """Only aerosim.world holds a truth; the CLI may reach it only in its `aerosim world` commands
+    (aerosim/cli/world.py),
     the diagnosis only in its benchmark (aerosim.gap.bench: to fly scenarios and score answers) and
     the study only in its data source (aerosim.study.data: to make the data, and the truth column),
     the speed benchmark (aerosim.bench) only to make a flight to time things on."""
@@ -191,7 +192,8 @@ def test_no_module_outside_world_imports_it():
                 names = [a.name for a in node.names]
             if any(n.startswith(("aerosim.world", ".world", "..world")) for n in names):
                 offenders.append((str(rel), node.lineno))
-    allowed = {("cli.py", n.lineno) for n in ast.walk(ast.parse((ROOT / "aerosim" / "cli.py").read_text()))
+    commands = ROOT / "aerosim" / "cli" / "world.py"
+    allowed = {("cli/world.py", n.lineno) for n in ast.walk(ast.parse(commands.read_text()))
                if isinstance(n, ast.FunctionDef) and n.name.startswith("cmd_world_")
                for n in ast.walk(n) if isinstance(n, ast.ImportFrom)}
     assert [o for o in offenders if o not in allowed] == []

@@ -32,10 +32,11 @@ from __future__ import annotations
 import os
 import tempfile
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
+
+from ..workers import process_pool
 
 #: scenario -> (world effect specs, candidate names that are a right answer)
 SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -127,7 +128,7 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         jobs = [(n, list(SCENARIOS).index(n), seed, str(ref_path)) for n in names]
         workers = workers or min(len(jobs), os.cpu_count() or 1)
         rows = []
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        with process_pool(workers) as pool:
             for row in pool.map(_run_scenario, jobs):
                 rows.append(row)
                 say(f"{row['scenario']:24s} top {row['top']:22s} score {row['top_score']:.3f} "

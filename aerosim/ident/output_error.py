@@ -438,13 +438,13 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
 
     pool = None
     if workers > 1 and P > 1:
-        from concurrent.futures import ProcessPoolExecutor
+        from ..workers import open_pool
 
-        pool = ProcessPoolExecutor(max_workers=workers - 1, initializer=_pool_init,
-                                   initargs=(vehicle, params, names, dt, chans, segs))
+        pool = open_pool(workers - 1, _pool_init, (vehicle, params, names, dt, chans, segs))
     x = np.concatenate([model.theta0, np.zeros(K * len(windows))])
     bound = np.concatenate([np.full(P, np.inf), np.tile([IC_BOUNDS[c] for c in initial], len(windows))])
     history, iterations = [], 0
+    failed = True
     try:
         ys = simulate(x)
         def noise_estimate(ys):   # R of the relaxation: each channel's residual RMS (at least its noise)
@@ -469,10 +469,13 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         cache.clear()
         v = residual(x)
         J = jacobian(x)
+        failed = False
     finally:
         model.close()
         if pool is not None:
-            pool.shutdown()
+            from ..workers import close_pool
+
+            close_pool(pool, failed)
     # bounds of the parameters with the initial states as nuisance: the parameter block of the inverse
     M_inv_full, blind = information_inverse(J)
     S_blocks, v_blocks, row = [], [], 0

@@ -1,0 +1,108 @@
+"""Flight-data commands: ``aerosim import`` (a log through a channel map) and ``aerosim check``
+(data compatibility by kinematic consistency)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .common import add_aircraft, add_out, aircraft_dir, finite, flight_file, resolve
+
+
+def cmd_import(args) -> dict:
+    """Import a flight log (CSV or Parquet) through a channel map (TOML): canonical channels in SI.
+
+    The map names, for each canonical channel, the source column and its unit; time comes from a
+    column or a fixed rate; ``[options] rate_hz`` resamples. Every problem is reported with the file,
+    the column and the row range, and nothing is written unless the whole log passes.
+    """
+    import numpy as np
+
+    from ..dataimport import JOB_CHANNELS, ChannelMap, export, import_flight
+    from ..vehicle import Vehicle
+
+    cmap = ChannelMap.load(args.map)
+    need: tuple[str, ...] = ()
+    for job in args.for_job or ():
+        need += tuple(c for c in JOB_CHANNELS[job] if c not in need)
+    if args.for_job and args.aircraft is not None:
+        vehicle = Vehicle.load(args.aircraft)
+        need += tuple(f"{s.name}_rad" for s in vehicle.surfaces)
+        if vehicle.thrust is not None:
+            need += ("thrust_n",)
+    flight = import_flight(args.log, cmap, require=need)
+    name = f"flight.{args.format}"
+    export(flight, args.out / name)
+    t = flight.time_s
+    dt = np.diff(t)
+    return {"command": "import", "log": str(args.log), "map": str(args.map), "rows": int(t.size),
+            "start_s": float(t[0]), "end_s": float(t[-1]), "median_rate_hz": float(1.0 / np.median(dt)),
+            "channels": [c for c in flight.frame.columns if c != "time_s"], "checked_for": list(args.for_job or ()),
+            "outputs": [name, "summary.json"]}
+
+
+def cmd_check(args) -> dict:
+    """Data compatibility check: IMU biases, air-data biases, scale factors and delay, and wind,
+    from the flight's kinematic consistency; writes the corrected flight."""
+    from ..fileio import atomic_write_text
+    from ..flightdata import FlightData
+    from ..ident.compatibility import ERRORS, check_compatibility
+    from ..report import plot_compatibility, save_figure
+    from ..vehicle import Vehicle
+
+    aircraft, _ = resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    path = Path(args.flight)
+    flight = FlightData.read(flight_file(path))
+    estimate = None
+    if args.estimate:
+        estimate = tuple(n.strip() for n in args.estimate.split(","))
+    res = check_compatibility(flight, vehicle, args.start, args.end, estimate=estimate)
+    out = args.out
+    table = res.table
+    atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
+    md = ["| parameter | unit | estimate | σ conventional | σ corrected |", "|---|---|---:|---:|---:|"]
+    md += [f"| {r.parameter} | {r.unit} | {r.estimate:.5g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} |"
+           for r in table.itertuples()]
+    atomic_write_text(out / "table.md", "\n".join(md) + "\n")
+    corrected = res.corrected(flight)
+    corrected.to_csv(out / "flight.csv")
+    from ..fileio import atomic_write_json
+
+    atomic_write_json(out / "flight.json", {"format": "aerosim.flight", "version": 1, "source": str(path),
+                                            "corrected_by": "aerosim check",
+                                            "compatibility": corrected.meta["compatibility"]})
+    save_figure(plot_compatibility(res), out / "compatibility.png")
+    errors = table[table.parameter.isin(list(ERRORS))]
+    return {"command": "check", "flight": str(path), "start_s": res.start_s, "end_s": res.end_s,
+            "seconds": round(res.seconds, 2), "iterations": res.iterations,
+            "estimates": {r.parameter: {"unit": r.unit, "estimate": float(r.estimate),
+                                        "std_conventional": float(r.std_conventional),
+                                        "std_corrected": float(r.std_corrected)} for r in errors.itertuples()},
+            "residual_rms": res.residual_rms,
+            "outputs": ["flight.csv (corrected)", "flight.json", "table.csv", "table.md", "compatibility.png",
+                        "summary.json"]}
+
+
+def register(sub) -> None:
+    p = sub.add_parser("import", help="import a flight log (CSV/Parquet) through a channel map", description=cmd_import.__doc__)
+    p.add_argument("log", type=Path, help="the log: .csv, or .parquet/.pq")
+    p.add_argument("--map", type=Path, required=True, help="channel map (TOML): source column and unit of each channel")
+    p.add_argument("--for", dest="for_job", action="append", choices=("replay", "identify", "check", "output-error"),
+                   help="check that the channels this job needs are present (repeatable; with --aircraft, "
+                        "also the vehicle's surfaces and thrust)")
+    p.add_argument("--aircraft", type=aircraft_dir, default=None, help="vehicle folder, for --for")
+    p.add_argument("--format", choices=("csv", "parquet"), default="csv", help="output format (default csv)")
+    add_out(p, "output folder (flight.csv or flight.parquet, summary.json)")
+    p.set_defaults(func=cmd_import, command="import")
+
+    p = sub.add_parser("check", help="data compatibility: sensor biases, scale factors, delays from the kinematics",
+                       description=cmd_check.__doc__)
+    p.add_argument("flight", type=Path, help="flight folder (flight.csv) or CSV/Parquet file")
+    add_aircraft(p, params=False)
+    p.add_argument("--start", type=finite, default=None, help="start of the stretch checked [s] (default: flight start)")
+    p.add_argument("--end", type=finite, default=None, help="end [s] (default: flight end)")
+    p.add_argument("--estimate", default=None, metavar="NAME,...",
+                   help="error parameters to estimate (default all: b_p,b_q,b_r,b_ax,b_ay,b_az,b_alpha,k_alpha,"
+                        "b_beta,k_beta,b_tas,k_tas,tau_air,w_n,w_e)")
+    add_out(p, "output folder (corrected flight.csv, table, figure)")
+    p.set_defaults(func=cmd_check, command="check")

@@ -1,0 +1,213 @@
+"""Identification commands: ``aerosim identify preflight`` (fit to a database, Eq. 32) and
+``aerosim identify flight`` (the two-step method, Eq. 33-34, or output error)."""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+from .common import AerosimError, add_aircraft, add_out, count, flight_file, json_number, positive, resolve
+
+
+def cmd_identify_preflight(args) -> dict:
+    """Fit the structured model to a tabular aerodynamic database (Eq. 32), stage by stage."""
+    from ..adb import AeroDatabase
+    from ..fileio import atomic_write_text
+    from ..ident.preflight import fit_preflight
+    from ..params import ParameterSet
+    from ..report import plot_database_fit, save_figure
+    from ..vehicle import Vehicle
+
+    aircraft, _ = resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    adb_dir = args.adb or aircraft / "adb"
+    db = AeroDatabase.load(adb_dir)
+    prior_path = args.prior or aircraft / "params" / "prior.json"
+    prior = ParameterSet.load(prior_path)
+    params, report = fit_preflight(db, prior, progress=lambda stage, r: print(
+        f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.seconds:5.1f} s",
+        file=sys.stderr, flush=True))
+    params.name = f"{vehicle.name} preflight (fit to {Path(adb_dir).name})"
+    out = args.out
+    params.save(out / "params.json")
+    atomic_write_text(out / "fit_report.csv", report.table().to_csv(float_format="%.4f"))
+    atomic_write_text(out / "fit_report.md", report.markdown() + "\n")
+    save_figure(plot_database_fit(db, params), out / "database_fit.png")
+    return {"command": "identify preflight", "vehicle": vehicle.name, "database": str(adb_dir),
+            "prior": str(prior_path), "rows": len(db),
+            "fit_error_pct": {c: {"max": round(report.max_error_pct[c], 4), "rms": round(report.rms_error_pct[c], 4)}
+                              for c in report.max_error_pct},
+            "stages": [{"stage": r.name, "parameters": len(r.parameters), "rows": r.rows,
+                        "seconds": round(r.seconds, 2)} for r in report.stages],
+            "outputs": ["params.json", "fit_report.csv", "fit_report.md", "database_fit.png", "summary.json"]}
+
+
+def _corrected_by_check(path: Path) -> bool:
+    """Whether ``path`` (a flight folder or file) was written by ``aerosim check`` (its flight.json says so)."""
+    import json
+
+    meta = (path if path.is_dir() else path.parent) / "flight.json"
+    try:
+        return json.loads(meta.read_text(encoding="utf-8")).get("corrected_by") == "aerosim check"
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+def _segments(args, flights) -> list:
+    """The manoeuvres of ``--segment START:END`` (repeatable) over the flights given."""
+    from ..ident.output_error import Manoeuvre
+
+    segs = []
+    for text in args.segment or []:
+        try:
+            a, b = (float(x) for x in text.split(":"))
+        except ValueError:
+            raise AerosimError(f"--segment {text!r}: expected START:END in seconds, e.g. 2.5:60") from None
+        segs.append((a, b))
+    if not segs:
+        return [Manoeuvre(f, float(f.time_s[0]), float(f.time_s[-1]), p.stem if p.is_file() else p.name)
+                for p, f in flights]
+    if len(flights) == 1:
+        (p, f), = flights
+        return [Manoeuvre(f, a, b, f"{p.name} {a:g}-{b:g} s") for a, b in segs]
+    if len(segs) != len(flights):
+        raise AerosimError(f"{len(flights)} flights and {len(segs)} --segment: give one segment per flight, "
+                           "or several segments of one flight")
+    return [Manoeuvre(f, a, b, f"{p.name} {a:g}-{b:g} s") for (p, f), (a, b) in zip(flights, segs)]
+
+
+def cmd_identify_flight(args) -> dict:
+    """Postflight identification from flight data: the paper's two-step method (UKF reconstruction,
+    Cramér-Rao selection, update) or output error (replay residuals, Gauss-Newton / LM)."""
+    from ..fileio import atomic_write_text
+    from ..flightdata import FlightData
+    from ..ident.postflight import identify_flight, window_half
+    from ..params import ParameterSet
+    from ..report import plot_reconstruction, save_figure
+    from ..vehicle import Vehicle
+
+    aircraft, params_path = resolve(args)
+    vehicle = Vehicle.load(aircraft)
+    prior = ParameterSet.load(params_path)
+    flights = [(Path(p), FlightData.read(flight_file(Path(p)))) for p in args.flight]
+    if args.method == "output-error":
+        return _identify_output_error(args, vehicle, prior, params_path, flights)
+    if len(flights) > 1:
+        raise AerosimError("the two-step method identifies from one flight; give one, or use --method output-error")
+    path, flight = flights[0]
+    windows = None
+    if args.segment:
+        windows = {f"segment {i + 1}": (m.start, m.end, window_half(flight, vehicle, m.start, m.end))
+                   for i, m in enumerate(_segments(args, flights))}
+    res = identify_flight(flight, vehicle, prior, windows=windows, max_relative_bound=args.max_relative_bound,
+                          max_correlation=args.max_correlation, carry_joint=not args.hold_unidentified)
+    out = args.out
+    res.params.save(out / "params.json")
+    table = res.table()
+    atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
+    md = ["| parameter | window | preflight | estimate | σ conventional | σ corrected |", "|---|---|---:|---:|---:|---:|"]
+    md += [f"| {r.parameter} | {r.window} | {r.preflight:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | "
+           f"{r.std_corrected:.2g} |" for r in table.itertuples()]
+    atomic_write_text(out / "table.md", "\n".join(md) + "\n")
+    rej = [{"parameter": n, "window": w.name, "reason": why} for w in res.windows.values() for n, why in w.rejected.items()]
+    import pandas as pd
+
+    atomic_write_text(out / "rejected.csv", pd.DataFrame(rej).to_csv(index=False))
+    FlightData(res.reconstruction.frame, {}).to_csv(out / "reconstruction.csv")
+    save_figure(plot_reconstruction(res, vehicle, flight), out / "coefficients.png")
+    return {"command": "identify flight", "flight": str(path), "prior": str(params_path),
+            "reconstruction_s": round(res.reconstruction.seconds, 3),
+            "covariance_repairs": res.reconstruction.repairs,
+            "selected": int(len(table)), "rejected": len(rej),
+            "table": [{k: (float(v) if isinstance(v, (int, float)) else v) for k, v in r.items()}
+                      for r in table.to_dict("records")],
+            "outputs": ["params.json", "table.csv", "table.md", "rejected.csv", "reconstruction.csv",
+                        "coefficients.png", "summary.json"]}
+
+
+def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
+    import pandas as pd
+
+    from ..fileio import atomic_write_text
+    from ..ident.output_error import identify_output_error
+    from ..report import plot_output_error, save_figure
+
+    manoeuvres = _segments(args, flights)
+    names = [n.strip() for n in args.estimate.split(",")] if args.estimate else None
+    t0 = time.perf_counter()
+
+    def progress(k, cost, replays):
+        print(f"  pass {k + 1}: cost {cost:.4g} per residual, {replays} replays, {time.perf_counter() - t0:.1f} s",
+              file=sys.stderr, flush=True)
+
+    kw = {}
+    if args.biases is not None:
+        kw["biases"] = () if args.biases.strip().lower() == "none" else tuple(c.strip() for c in args.biases.split(","))
+    elif all(_corrected_by_check(p) for p, _ in flights):
+        kw["biases"] = ()   # the compatibility check removed the sensor biases: estimating them again
+        print("  flights corrected by aerosim check: no output biases estimated (--biases to choose)",
+              file=sys.stderr)
+    res = identify_output_error(manoeuvres, vehicle, prior, names=names, window_s=args.window, **kw,
+                                max_relative_bound=args.max_relative_bound, max_correlation=args.max_correlation,
+                                workers=args.workers, progress=progress)
+    out = args.out
+    res.params.save(out / "params.json")
+    table = res.table()
+    table["identified"] = [n in res.identified for n in res.names]
+    table["note"] = [res.rejected.get(n, "") for n in res.names]
+    atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
+    md = ["| parameter | start | estimate | σ conventional | σ corrected | identified |",
+          "|---|---:|---:|---:|---:|---|"]
+    md += [f"| {r.parameter} | {r.start:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} | "
+           f"{'yes' if r.identified else 'no: ' + r.note} |" for r in table.itertuples()]
+    atomic_write_text(out / "table.md", "\n".join(md) + "\n")
+    atomic_write_text(out / "correlation.csv", pd.DataFrame(res.correlation, index=res.names,
+                                                           columns=res.names).to_csv(float_format="%.4f"))
+    save_figure(plot_output_error(res), out / "output_error.png")
+    return {"command": "identify flight", "method": "output-error", "prior": str(params_path),
+            "manoeuvres": [{"label": m.label, "start_s": m.start, "end_s": m.end} for m in manoeuvres],
+            "estimated": len(res.names), "identified": len(res.identified), "replays": res.replays,
+            "iterations": res.iterations, "fit_seconds": round(res.seconds, 2),
+            "cost_per_residual": res.cost_history, "tic": res.tic, "residual_rms": res.residual_rms,
+            "table": [{k: json_number(v) for k, v in r.items()} for r in table.to_dict("records")],
+            "outputs": ["params.json", "table.csv", "table.md", "correlation.csv", "output_error.png", "summary.json"]}
+
+
+def register(sub) -> None:
+    ident = sub.add_parser("identify", help="preflight fit to a database; postflight update from a flight",
+                           description="Identification of the structured model (the paper's Sec. IV).")
+    isub = ident.add_subparsers(dest="identify_command", required=True, metavar="IDENTIFY_COMMAND")
+    p = isub.add_parser("preflight", help="fit the model to the preflight database (Eq. 32)",
+                        description=cmd_identify_preflight.__doc__)
+    add_aircraft(p, params=False)
+    p.add_argument("--adb", type=Path, default=None, help="database folder (default: <aircraft>/adb)")
+    p.add_argument("--prior", type=Path, default=None, help="starting parameter set (default: <aircraft>/params/prior.json)")
+    add_out(p)
+    p.set_defaults(func=cmd_identify_preflight, command="identify preflight")
+
+    p = isub.add_parser("flight", help="postflight identification from flight data (two-step or output error)",
+                        description=cmd_identify_flight.__doc__)
+    p.add_argument("flight", type=Path, nargs="+", help="flight folder(s) (flight.csv) or CSV/Parquet file(s)")
+    add_aircraft(p)
+    p.add_argument("--method", choices=("two-step", "output-error"), default="two-step",
+                   help="the paper's two-step UKF method (default) or output error on the replay")
+    p.add_argument("--segment", action="append", metavar="START:END",
+                   help="manoeuvre(s) to fit [s] (repeatable; default: each flight whole)")
+    p.add_argument("--window", type=positive, default=None,
+                   help="output error: restart the replay from the flight's state every WINDOW s (unstable vehicles)")
+    p.add_argument("--estimate", default=None, metavar="NAME,...",
+                   help="output error: the parameters to estimate (default: every free F0/Fsup the manoeuvres excite)")
+    p.add_argument("--workers", type=count(1), default=None,
+                   help="output error: processes for the sensitivities (default 2)")
+    p.add_argument("--biases", default=None, metavar="CHANNEL,...|none",
+                   help="output error: channels whose output bias is estimated (default: the vanes, airspeed, gyros "
+                        "and accelerometers; none for a flight aerosim check has corrected)")
+    p.add_argument("--max-relative-bound", type=positive, default=0.2,
+                   help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
+    p.add_argument("--max-correlation", type=positive, default=0.9, help="largest |correlation| kept")
+    p.add_argument("--hold-unidentified", action="store_true",
+                   help="keep the excited but not identifiable parameters at their prior values, as the "
+                        "paper does (default: their joint-fit values, which replay the flight better)")
+    add_out(p)
+    p.set_defaults(func=cmd_identify_flight, command="identify flight")
