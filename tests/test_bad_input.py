@@ -523,6 +523,22 @@ def test_an_unwritable_out_is_refused_before_any_work(tmp_path, monkeypatch, cap
     assert list(parent.iterdir()) == []
 
 
+def test_a_bug_is_one_line_and_exit_code_1_and_out_is_unchanged(tmp_path, monkeypatch, capsys):
+    from aerosim.cli import model
+
+    def broken(args):
+        (args.out / "gains.csv").write_text("half\n")
+        raise TypeError("unsupported operand")
+    monkeypatch.setattr(model, "cmd_model", broken)
+    out = tmp_path / "out"
+    _write(out / "summary.json", json.dumps({"command": "model"}))
+    before = _snapshot(tmp_path)
+    assert main(["model", "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "internal error: TypeError: unsupported operand" in err and "--debug" in err
+    assert _snapshot(tmp_path) == before
+
+
 def test_debug_shows_the_traceback(tmp_path):
     from aerosim.errors import ParameterError
 
