@@ -30,7 +30,7 @@ from .errors import VehicleError, check_keys
 #: The keys vehicle.toml may hold, per table; anything else is refused (a number in other units
 #: such as ``mass_lb`` would otherwise be silently lost).
 KNOWN_KEYS: dict[str, tuple[str, ...]] = {
-    "": ("vehicle", "reference", "mass", "surfaces", "controls", "sensors", "propulsion", "model"),
+    "": ("vehicle", "reference", "mass", "surfaces", "controls", "sensors", "propulsion", "model", "known"),
     "vehicle": ("name", "description"),
     "reference": ("area_m2", "length_m", "span_m", "mrp_m"),
     "mass": ("mass_kg", "cg_m", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "ixz_kg_m2"),
@@ -38,6 +38,7 @@ KNOWN_KEYS: dict[str, tuple[str, ...]] = {
     "sensors": ("name", "position_m", "rate_hz", "noise"),
     "propulsion": ("position_m", "direction_body"),
     "model": ("max_mach",),
+    "known": ("mass", "inertia", "cg"),
 }
 
 PSEUDO_CONTROLS = ("de", "da", "dr")
@@ -116,6 +117,8 @@ class Vehicle:
     thrust : Thrust or None — a measured thrust input ([propulsion]); None for a glider
     max_mach : float — the structured model is used up to this Mach number ([model] max_mach;
         a subsonic-only vehicle sets it below 1 and its supersonic parameters stay fixed)
+    known : the mass properties known exactly (``[known] mass = true``, ``inertia``, ``cg``, e.g.
+        from weighing): the gap diagnosis offers no candidate that contradicts them
     source : str — the file it was read from
     """
 
@@ -136,6 +139,7 @@ class Vehicle:
     description: str = ""
     thrust: Thrust | None = None
     max_mach: float = 3.0
+    known: frozenset[str] = frozenset()
     source: str = ""
 
     @property
@@ -258,8 +262,11 @@ class Vehicle:
                 raise VehicleError(f"{source}: field propulsion.direction_body must not be zero")
             thrust = Thrust(pr.vector("propulsion.position_m"), d / np.linalg.norm(d))
         max_mach = r.number("model.max_mach", minimum=0.0, strict=True, default=3.0)
+        known = data.get("known", {})
+        if not isinstance(known, Mapping) or not all(isinstance(v, bool) for v in known.values()):
+            raise VehicleError(f"{source}: [known] must be a table of mass, inertia, cg = true or false")
         return cls(
-            name=name, thrust=thrust, max_mach=max_mach,
+            name=name, thrust=thrust, max_mach=max_mach, known=frozenset(k for k, v in known.items() if v),
             description=str(data.get("vehicle", {}).get("description", "")),
             area_m2=r.number("reference.area_m2", minimum=0.0, strict=True),
             length_m=r.number("reference.length_m", minimum=0.0, strict=True),
@@ -276,7 +283,7 @@ class Vehicle:
 
 def _check_known_keys(data: Mapping[str, Any], source: str) -> None:
     check_keys(data, KNOWN_KEYS[""], f"{source}: top level", VehicleError)
-    for table in ("vehicle", "reference", "mass", "propulsion", "model"):
+    for table in ("vehicle", "reference", "mass", "propulsion", "model", "known"):
         if isinstance(data.get(table), Mapping):
             check_keys(data[table], KNOWN_KEYS[table], f"{source}: [{table}]", VehicleError)
     for table in ("surfaces", "sensors"):

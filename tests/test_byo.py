@@ -180,3 +180,39 @@ def test_output_error_over_two_manoeuvres_at_once(chain, world_truth, tmp_path):
     ident = table[table.identified]
     z = (ident.estimate - [truth.value(n) for n in ident.parameter]) / ident.std_corrected
     assert len(ident) >= 15 and np.mean(np.abs(z) < 3.0) >= 0.8, dict(zip(ident.parameter, z.round(2)))
+
+
+def test_output_error_reports_its_biases_and_initial_states(chain):
+    s = json.loads((chain / "oe" / "summary.json").read_text())
+    assert s["biases_estimated"] == [] and s["output_biases"] == {}     # a flight aerosim check corrected
+    assert s["initial_state"] == "estimated" and s["initial_state_corrections"]
+    first = s["initial_state_corrections"][0]
+    assert {"window_start_s", "alpha_rad", "q_rad_s", "theta_rad", "mach"} <= set(first)
+    md = (chain / "oe" / "table.md").read_text()
+    assert "Outputs fitted: alpha_rad" in md and "Initial-state corrections" in md
+
+
+def test_output_error_choices_on_a_record_without_lateral_excitation(tmp_path, chain):
+    """The elevator 3-2-1-1 alone (before the aileron doublet): a longitudinal-only fit with q-dot
+    as an output, the measured initial state, and the airspeed bias asked for by name."""
+    out = tmp_path / "lon"
+    args = ["identify", "flight", str(chain / "check"), "--aircraft", str(C172), "--method", "output-error",
+            "--segment", "1:13", "--axes", "longitudinal", "--outputs", "alpha,q,theta,tas,az,qdot",
+            "--initial-state", "fixed", "--biases", "alpha,q,az", "--out", str(out)]
+    assert main(args) == 0
+    s = json.loads((out / "summary.json").read_text())
+    assert s["outputs_fitted"] == ["alpha_rad", "q_rad_s", "theta_rad", "tas_m_s", "az_m_s2", "qdot_rad_s2"]
+    assert "Savitzky-Golay" in s["outputs_derived"]["qdot_rad_s2"]
+    assert s["initial_state"].startswith("fixed") and s["initial_state_corrections"] == []
+    assert s["biases_estimated"] == ["alpha_rad", "q_rad_s", "az_m_s2"]
+    names = [r["parameter"] for r in s["table"]]
+    assert names and all(n.split(".")[0] in ("CD", "CL", "Cm") for n in names)
+    cm = {r["parameter"]: r for r in s["table"]}["Cm.F_uw.F0"]
+    assert cm["identified"] and abs(cm["estimate"] - (-0.92)) < 0.1
+    assert s["tic"]["q_rad_s"] < 0.2
+    md = (out / "table.md").read_text()
+    assert "qdot_rad_s2 = d/dt of q_rad_s" in md and "not estimated (--initial-state fixed)" in md
+    bad = tmp_path / "bad"
+    assert main(args[:-2] + ["--outputs", "alpha,banana", "--out", str(bad)]) == 2
+    assert main(args[:-2] + ["--biases", "mach", "--out", str(bad)]) == 2
+    assert not bad.exists()

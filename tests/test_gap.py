@@ -16,6 +16,8 @@ from aerosim.gap.bench import BACKGROUND, reference_model
 from aerosim.gap.where import ljung_box, runs_test
 from aerosim.world import fly
 
+from conftest import ROOT
+
 SEGMENT = (17.0, 41.0)
 
 
@@ -180,3 +182,22 @@ def test_the_full_benchmark_meets_its_targets(tmp_path):
     assert all(top == "none" for top in summary["own_null_false_alarms"].values()), summary["own_null_false_alarms"]
     assert summary["top1_accuracy"] >= 0.9
     assert summary["median_tic_shrink"] >= 0.7
+
+
+def test_known_mass_properties_rule_out_the_candidates_that_contradict_them(tmp_path):
+    from aerosim.errors import VehicleError
+    from aerosim.gap.candidates import CANDIDATES
+    from aerosim.gap.diagnose import offered
+    from aerosim.vehicle import Vehicle
+
+    text = (ROOT / "aircraft" / "c172" / "vehicle.toml").read_text()
+    (tmp_path / "vehicle.toml").write_text(text + "\n[known]\nmass = true\ninertia = true\n")
+    vehicle = Vehicle.load(tmp_path)
+    assert vehicle.known == {"mass", "inertia"}
+    names, excluded = offered(list(CANDIDATES), vehicle)
+    assert "mass_error" not in names and "cg_offset" in names
+    assert list(excluded) == ["mass_error"] and "[known] inertia, mass = true" in excluded["mass_error"]
+    assert offered(list(CANDIDATES), Vehicle.load(ROOT / "aircraft" / "c172"))[1] == {}
+    (tmp_path / "vehicle.toml").write_text(text + "\n[known]\nweight = true\n")
+    with pytest.raises(VehicleError, match="unknown key 'weight'"):
+        Vehicle.load(tmp_path)

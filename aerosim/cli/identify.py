@@ -126,6 +126,17 @@ def cmd_identify_flight(args) -> dict:
                         "coefficients.png", "summary.json"]}
 
 
+#: Short names of the output channels (``--outputs alpha,q,qdot``) and of the bias channels.
+_SHORT = {"alpha": "alpha_rad", "beta": "beta_rad", "p": "p_rad_s", "q": "q_rad_s", "r": "r_rad_s",
+          "phi": "phi_rad", "theta": "theta_rad", "tas": "tas_m_s", "ax": "ax_m_s2", "ay": "ay_m_s2",
+          "az": "az_m_s2", "pdot": "pdot_rad_s2", "qdot": "qdot_rad_s2", "rdot": "rdot_rad_s2"}
+
+
+def _channel(name: str) -> str:
+    name = name.strip()
+    return _SHORT.get(name, name)
+
+
 def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
     import pandas as pd
 
@@ -141,13 +152,22 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
         print(f"  pass {k + 1}: cost {cost:.4g} per residual, {replays} replays, {time.perf_counter() - t0:.1f} s",
               file=sys.stderr, flush=True)
 
-    kw = {}
-    if args.biases is not None:
-        kw["biases"] = () if args.biases.strip().lower() == "none" else tuple(c.strip() for c in args.biases.split(","))
+    kw = {"axes": args.axes}
+    choice = (args.biases or "auto").strip().lower()
+    if choice == "none":
+        kw["biases"] = ()
+    elif choice != "auto":
+        kw["biases"] = tuple(_channel(c) for c in args.biases.split(","))
     elif all(_corrected_by_check(p) for p, _ in flights):
         kw["biases"] = ()   # the compatibility check removed the sensor biases: estimating them again
         print("  flights corrected by aerosim check: no output biases estimated (--biases to choose)",
               file=sys.stderr)
+    if args.outputs:
+        kw["channels"] = tuple(_channel(c) for c in args.outputs.split(","))
+    if args.initial_state == "fixed":
+        kw["initial"] = ()
+    if args.input_lowpass is not None:
+        kw["lowpass"] = args.input_lowpass
     res = identify_output_error(manoeuvres, vehicle, prior, names=names, window_s=args.window, **kw,
                                 max_relative_bound=args.max_relative_bound, max_correlation=args.max_correlation,
                                 workers=args.workers, progress=progress)
@@ -161,6 +181,23 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
           "|---|---:|---:|---:|---:|---|"]
     md += [f"| {r.parameter} | {r.start:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} | "
            f"{'yes' if r.identified else 'no: ' + r.note} |" for r in table.itertuples()]
+    biases = {}
+    for (label, channel), value in res.biases.items():
+        if value != 0.0:
+            biases.setdefault(label, {})[channel] = value
+    md += ["", "Outputs fitted: " + ", ".join(res.channels)
+           + "".join(f"; {c} = {how}" for c, how in res.derived.items()) + "."]
+    md += ["", "Output biases estimated with the parameters (measured minus simulated, per manoeuvre):", "",
+           "| manoeuvre | channel | bias |", "|---|---|---:|"]
+    md += [f"| {label} | {c} | {v:.4g} |" for label, chans in biases.items() for c, v in chans.items()] or ["| - | none | |"]
+    if res.initial_channels:
+        md += ["", "Initial-state corrections estimated per replay window (added to the measured state):", "",
+               "| window start [s] | " + " | ".join(res.initial_channels) + " |",
+               "|---:|" + "---:|" * len(res.initial_channels)]
+        md += [f"| {w['window_start_s']:.4g} | " + " | ".join(f"{w[c]:.4g}" for c in res.initial_channels) + " |"
+               for w in res.initial]
+    else:
+        md += ["", "Initial state: the measured one, not estimated (--initial-state fixed)."]
     atomic_write_text(out / "table.md", "\n".join(md) + "\n")
     atomic_write_text(out / "correlation.csv", pd.DataFrame(res.correlation, index=res.names,
                                                            columns=res.names).to_csv(float_format="%.4f"))
@@ -171,6 +208,11 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
             "iterations": res.iterations, "fit_seconds": round(res.seconds, 2),
             "cost_per_residual": res.cost_history, "tic": res.tic, "residual_rms": res.residual_rms,
             "table": [{k: json_number(v) for k, v in r.items()} for r in table.to_dict("records")],
+            "outputs_fitted": res.channels, "outputs_derived": res.derived,
+            "output_biases": biases, "biases_estimated": list(res.bias_channels),
+            "initial_state": "estimated" if res.initial_channels else "fixed (the measured state)",
+            "input_lowpass_hz": args.input_lowpass,
+            "initial_state_corrections": res.initial if res.initial_channels else [],
             "outputs": ["params.json", "table.csv", "table.md", "correlation.csv", "output_error.png", "summary.json"]}
 
 
@@ -200,9 +242,22 @@ def register(sub) -> None:
                    help="output error: the parameters to estimate (default: every free F0/Fsup the manoeuvres excite)")
     p.add_argument("--workers", type=count(1), default=None,
                    help="output error: processes for the sensitivities (default 2)")
-    p.add_argument("--biases", default=None, metavar="CHANNEL,...|none",
-                   help="output error: channels whose output bias is estimated (default: the vanes, airspeed, gyros "
-                        "and accelerometers; none for a flight aerosim check has corrected)")
+    p.add_argument("--biases", default=None, metavar="auto|none|CHANNEL,...",
+                   help="output error: channels whose constant output bias is estimated per manoeuvre (auto, the "
+                        "default: the vanes, gyros and accelerometers, not the airspeed, whose level sets the dynamic "
+                        "pressure; none for a flight aerosim check has corrected)")
+    p.add_argument("--outputs", default=None, metavar="CHANNEL,...",
+                   help="output error: the outputs fitted, e.g. alpha,q,theta,tas,ax,az,qdot (default: every one the "
+                        "flight has, of --axes; a rate derivative is the measured one or the rate differentiated)")
+    p.add_argument("--initial-state", choices=("estimate", "fixed"), default="estimate",
+                   help="output error: estimate each window's initial state with the parameters (default), or take "
+                        "the measured one as it is")
+    p.add_argument("--input-lowpass", type=positive, default=None, metavar="HZ",
+                   help="output error: zero-phase low-pass of the measured surfaces and thrust (default: none, "
+                        "the inputs as measured)")
+    p.add_argument("--axes", choices=("auto", "both", "longitudinal", "lateral"), default="auto",
+                   help="output error: the axis whose parameters are estimated (auto: lateral too when the data "
+                        "excite it)")
     p.add_argument("--max-relative-bound", type=positive, default=0.2,
                    help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
     p.add_argument("--max-correlation", type=positive, default=0.9, help="largest |correlation| kept")

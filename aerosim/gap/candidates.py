@@ -103,6 +103,7 @@ class Candidate:
     grid: Callable[["Candidate", Context], list[np.ndarray]] | None = None  # alternative starts
     axes: tuple[str, ...] = ("longitudinal", "lateral")  # whose derivatives absorb it while it is missing
     excited: Callable[["Candidate", Context], str | None] | None = None  # why the flight cannot show it
+    contradicts: tuple[str, ...] = ()  # vehicle.toml [known] quantities it would change (mass, inertia, cg)
 
     @property
     def names(self) -> list[str]:
@@ -589,9 +590,10 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               (_p("delay_s", 0.02, 0.0, 0.4, 0.01, "s"),), _air_data_delay,
               sensor_channels=("alpha_rad", "beta_rad", "mach")),
     Candidate("cg_offset", "vehicle", "the CG is not where the mass properties say",
-              (_p("dx_m", 0, -0.6, 0.6, 0.02, "m"), _p("dz_m", 0, -0.3, 0.3, 0.02, "m")), _cg_offset),
+              (_p("dx_m", 0, -0.6, 0.6, 0.02, "m"), _p("dz_m", 0, -0.3, 0.3, 0.02, "m")), _cg_offset,
+              contradicts=("cg",)),
     Candidate("mass_error", "vehicle", "mass and inertias off by a ratio",
-              (_p("mass_ratio", 1.0, 0.7, 1.4, 0.01, "1"),), _mass_error),
+              (_p("mass_ratio", 1.0, 0.7, 1.4, 0.01, "1"),), _mass_error, contradicts=("mass", "inertia")),
     Candidate("wind_shear", "environment", "a horizontal wind changing linearly with altitude",
               (_p("north_m_s_per_km", 0, -20, 20, 0.5, "m/s/km"), _p("east_m_s_per_km", 0, -20, 20, 0.5, "m/s/km")),
               _wind_shear, _wind_start),

@@ -65,6 +65,7 @@ class Diagnosis:
     heldout: pd.DataFrame = field(repr=False)   # time, channel, measured, before, after on held-out rows
     seconds: float = 0.0
     replays: int = 0
+    excluded: dict[str, str] = field(default_factory=dict)   # candidates not offered, and why
 
     @property
     def ranking(self) -> list[Score]:
@@ -87,7 +88,20 @@ class Diagnosis:
             "gap_model": self.gap_model, "gap_before": self.gap_before,
             "gap_after_effect": self.gap_after_effect, "gap_after": self.gap_after,
             "seconds": round(self.seconds, 2), "replay_windows_run": self.replays,
+            "not_offered": self.excluded,
         }
+
+
+def offered(names: list[str], vehicle: Vehicle) -> tuple[list[str], dict[str, str]]:
+    """The candidates of ``names`` the diagnosis may offer, and why the others are not: a
+    candidate that would change a quantity ``vehicle.toml`` declares known (``[known] mass``,
+    ``inertia``, ``cg``) cannot be the answer."""
+    excluded = {}
+    for n in names:
+        clash = sorted(set(CANDIDATES[n].contradicts) & vehicle.known)
+        if clash:
+            excluded[n] = f"{vehicle.source or 'vehicle.toml'} [known] {', '.join(clash)} = true"
+    return [n for n in names if n not in excluded], excluded
 
 
 def default_segment(flight: FlightData) -> tuple[float, float]:
@@ -145,6 +159,9 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
     unknown = [n for n in names if n not in CANDIDATES]
     if unknown:
         raise AerosimError(f"unknown candidate effect(s) {', '.join(unknown)}; candidates are {', '.join(CANDIDATES)}")
+    names, excluded = offered(names, vehicle)
+    for n, why in excluded.items():
+        say(f"not offered: {n} ({why})")
     seg0 = default_segment(flight)
     seg = (float(start if start is not None else seg0[0]), float(end if end is not None else seg0[1]))
     if split_s is not None and not seg[0] + window_s <= split_s <= seg[1] - window_s:
@@ -242,7 +259,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         for e in engines:
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
-                     reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays)
+                     reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
+                     excluded)
 
 
 def rank(scores: list[Score]) -> list[Score]:

@@ -143,6 +143,9 @@ def markdown(diag, flight_label: str) -> str:
              f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
     answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
     lines += [f"**Answer:** {answer}.", ""]
+    if getattr(diag, "excluded", None):
+        lines += ["Not offered, as they contradict what the vehicle description declares known: "
+                  + "; ".join(f"{n} ({why})" for n, why in diag.excluded.items()) + ".", ""]
     if diag.corrections is not None:
         lines += ["The parameter set left some axes unidentified; their derivatives were refitted into the base "
                   "model first (a parameter error is not an unmodelled effect): "

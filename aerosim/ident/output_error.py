@@ -55,6 +55,8 @@ from ..vehicle import Vehicle
 OE_CHANNELS: dict[str, float] = {
     "alpha_rad": 1e-3, "beta_rad": 1e-3, "p_rad_s": 5e-4, "q_rad_s": 5e-4, "r_rad_s": 5e-4,
     "phi_rad": 5e-4, "theta_rad": 5e-4, "tas_m_s": 0.1, "ax_m_s2": 0.01, "ay_m_s2": 0.01, "az_m_s2": 0.01}
+#: Channels fitted only when asked for (``channels=``), with their noise floor.
+OPTIONAL_CHANNELS: dict[str, float] = {"pdot_rad_s2": 0.01, "qdot_rad_s2": 0.01, "rdot_rad_s2": 0.01}
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,8 @@ class OutputErrorResult:
     initial : per replay window, the initial-state corrections estimated with the parameters
     iterations, replays, seconds : cost
     cost_history : J at each R-relaxation pass
+    channels : the outputs fitted; derived : those computed from others (how)
+    initial_channels, bias_channels : the initial-state and output-bias channels estimated
     """
 
     params: ParameterSet
@@ -101,6 +105,10 @@ class OutputErrorResult:
     replays: int
     seconds: float
     cost_history: list[float] = field(default_factory=list)
+    channels: list[str] = field(default_factory=list)
+    derived: dict[str, str] = field(default_factory=dict)
+    initial_channels: tuple[str, ...] = ()
+    bias_channels: tuple[str, ...] = ()
 
     def table(self, truth: ParameterSet | None = None) -> pd.DataFrame:
         rows = {"parameter": self.names, "start": self.start, "estimate": self.estimate,
@@ -113,12 +121,27 @@ class OutputErrorResult:
 #: The relaxation stops when no channel's noise estimate changed by more than this (relative).
 R_TOLERANCE = 0.05
 
-#: Cut-off of the zero-phase low-pass on the measured inputs [Hz] (None: raw inputs).
-INPUT_CUTOFF_HZ = 5.0
+#: Cut-off of the zero-phase low-pass on the measured inputs [Hz] (None: raw inputs, the default).
+#: A 5 Hz low-pass made C_L_de 3-11 % large on the c172 multistep (seeds 32-34), the raw inputs
+#: left it unbiased: the filter reshapes the elevator steps the normal force follows at once, and
+#: the surfaces' noise (0.05 deg) integrated by the dynamics is small beside it.
+INPUT_CUTOFF_HZ = None
 
 #: Channels whose output bias is estimated by default: the sensors that carry one (vanes, airspeed,
 #: gyros, accelerometers), not the attitude, whose offset would let a pitching-moment error hide.
-BIAS_CHANNELS = ("alpha_rad", "beta_rad", "tas_m_s", "p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2")
+#: Not the airspeed: with its bias free the airspeed level, so the dynamic pressure, is left to the
+#: weak kinematic coupling, and every derivative trades with it (a 0.75 % airspeed offset against
+#: all derivatives 1.5 % large fitted the c172 multistep as well as the truth).
+BIAS_CHANNELS = ("alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2")
+#: Every channel whose bias may be estimated on request (``biases=``).
+BIASABLE = BIAS_CHANNELS + ("tas_m_s", "phi_rad", "theta_rad", "qdot_rad_s2", "pdot_rad_s2", "rdot_rad_s2")
+#: Output channels by axis, for a longitudinal-only or lateral-only fit.
+AXIS_CHANNELS = {"longitudinal": ("alpha_rad", "q_rad_s", "theta_rad", "tas_m_s", "ax_m_s2", "az_m_s2", "qdot_rad_s2"),
+                 "lateral": ("beta_rad", "p_rad_s", "r_rad_s", "phi_rad", "ay_m_s2", "pdot_rad_s2", "rdot_rad_s2")}
+#: Rate derivatives that can be fitted as outputs: measured if the flight has them, else the rate
+#: differentiated by a Savitzky-Golay filter (quadratic, :data:`DERIVATIVE_WINDOW_S` long).
+RATE_DERIVATIVES = {"pdot_rad_s2": "p_rad_s", "qdot_rad_s2": "q_rad_s", "rdot_rad_s2": "r_rad_s"}
+DERIVATIVE_WINDOW_S = 0.11
 
 #: Initial-state channels that can be estimated per window, and their finite-difference step.
 IC_STEPS = {"alpha_rad": 2e-3, "beta_rad": 2e-3, "p_rad_s": 2e-3, "q_rad_s": 2e-3, "r_rad_s": 2e-3,
@@ -156,6 +179,12 @@ class _Segment:
             filt = surface_lowpass(t, lowpass)
             for c in input_channels(vehicle):
                 self.part[c] = filt(self.part[c].to_numpy())
+        self.derived = {}
+        for c in channels:
+            if c in RATE_DERIVATIVES and c not in self.part.columns:
+                self.part[c] = differentiate(t, self.part[RATE_DERIVATIVES[c]].to_numpy())
+                self.derived[c] = (f"d/dt of {RATE_DERIVATIVES[c]} (Savitzky-Golay, quadratic, "
+                                   f"{DERIVATIVE_WINDOW_S:g} s)")
         step = max(int(round(1.0 / (rate_hz * np.median(np.diff(t))))), 1)
         self.times = t[::step]
         self.channels = [c for c in channels if c in self.part.columns]
@@ -171,6 +200,15 @@ class _Segment:
             self.windows.append(_Window(i, a, b, slice(int(sel[0]), int(sel[-1]) + 1), self.times[sel],
                                         s[s["time_s"] >= -1e-9], thrust_loads(self.part, vehicle, a),
                                         initial_state(self.part, a, vehicle, None)))
+
+
+def differentiate(t: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """dy/dt by a quadratic Savitzky-Golay filter over :data:`DERIVATIVE_WINDOW_S` (scipy)."""
+    from scipy.signal import savgol_filter
+
+    dt = float(np.median(np.diff(t)))
+    n = max(int(round(DERIVATIVE_WINDOW_S / dt)) | 1, 5)
+    return savgol_filter(np.asarray(y, float), n, 2, deriv=1, delta=dt)
 
 
 class _Model:
@@ -249,14 +287,20 @@ def lateral_excited(manoeuvres: list[Manoeuvre]) -> bool:
     return False
 
 
-def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre]) -> list[str]:
-    """F0 / Fsup of the free gains that the flights' Mach range weights (H_sub, H_sup > 5 %), the
-    lateral terms only when the manoeuvres excite the lateral motion (:func:`lateral_excited`)."""
-    from ..catalog import CATALOG, GAIN_INDEX
+AXES = ("auto", "both", "longitudinal", "lateral")
 
+
+def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: str = "auto") -> list[str]:
+    """F0 / Fsup of the free gains that the flights' Mach range weights (H_sub, H_sup > 5 %): with
+    ``axes="auto"`` the lateral terms only when the manoeuvres excite the lateral motion
+    (:func:`lateral_excited`); ``"longitudinal"`` or ``"lateral"``: that axis's terms only."""
+    from ..catalog import CATALOG, GAIN_INDEX, LATERAL
+
+    if axes not in AXES:
+        raise AerosimError(f"axes must be one of {', '.join(AXES)}, got {axes!r}")
     mach = np.concatenate([m.flight["mach"][(m.flight.time_s >= m.start) & (m.flight.time_s <= m.end)]
                            for m in manoeuvres])
-    lateral = lateral_excited(manoeuvres)
+    lateral = lateral_excited(manoeuvres) if axes == "auto" else axes in ("both", "lateral")
     out = []
     for n in params.free_names:
         gain, which = n.rsplit(".", 1)
@@ -264,6 +308,8 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre]) -> lis
         if which not in ("F0", "Fsup") or params.std[gi, pi] <= 0 or params.value(n) == 0.0:
             continue
         if not lateral and CATALOG[GAIN_INDEX[gain]].basis not in LONGITUDINAL_BASES:
+            continue
+        if axes == "lateral" and gain.split(".")[0] not in LATERAL:
             continue
         theta = params.values[gi].copy()
         theta[0], theta[6] = (1.0, 0.0) if which == "F0" else (0.0, 1.0)
@@ -333,17 +379,24 @@ def classify(names: list[str], theta: np.ndarray, sd: np.ndarray, correlation: n
 
 def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params: ParameterSet,
                           names: list[str] | None = None, window_s: float | None = None,
-                          rate_hz: float = 25.0, dt: float = 1.0 / 120.0, biases=BIAS_CHANNELS,
-                          initial: tuple[str, ...] | None = None, channels=tuple(OE_CHANNELS), lowpass: float | None = INPUT_CUTOFF_HZ,
+                          rate_hz: float = 25.0, dt: float = 1.0 / 120.0, biases="auto",
+                          initial: tuple[str, ...] | None = None, channels=None, axes: str = "auto",
+                          lowpass: float | None = INPUT_CUTOFF_HZ,
                           passes: int = 3, max_nfev: int = 15, max_relative_bound: float = 0.2, max_correlation: float = 0.95,
                           workers: int | None = None, progress=None) -> OutputErrorResult:
     """Estimate ``names`` (default: :func:`select_parameters`) by output error over ``manoeuvres``.
 
     ``initial`` lists the initial-state channels corrected per window (default: the longitudinal
-    ones, and the lateral ones too when a lateral parameter is estimated; ``()``: none).
+    ones, and the lateral ones too when a lateral parameter is estimated; ``()``: none, the
+    measured state is taken as it is). ``channels`` are the outputs fitted (default: those of
+    :data:`OE_CHANNELS` the flight has, of one axis with ``axes`` ``"longitudinal"``/``"lateral"``;
+    a rate derivative such as ``qdot_rad_s2`` is measured if the flight has it, else the rate
+    differentiated, :func:`differentiate`). ``biases``: the channels whose constant output bias is
+    estimated per manoeuvre, ``"auto"`` (:data:`BIAS_CHANNELS`) or ``()``.
     ``lowpass`` [Hz] smooths the measured inputs (surfaces, thrust) with the zero-phase low-pass of the
-    two-step method before they drive the replay: their sensor noise, integrated by the dynamics,
-    would otherwise dominate the output residuals (errors in the variables).
+    two-step method before they drive the replay, for inputs whose noise, integrated by the
+    dynamics, would dominate the output residuals (errors in the variables); off by default
+    (:data:`INPUT_CUTOFF_HZ`).
 
     All ``names`` are estimated together, so that none held at a wrong prior value biases the
     others; then the Cramér-Rao selection (the paper's Eq. 33-34 criterion) keeps as identified
@@ -357,7 +410,20 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     t_start = time.perf_counter()
     if not manoeuvres:
         raise AerosimError("output error needs at least one manoeuvre")
-    names = list(names) if names is not None else default_parameters(params, manoeuvres)
+    if channels is None:
+        channels = tuple(c for c in OE_CHANNELS if axes in ("auto", "both") or c in AXIS_CHANNELS[axes])
+    unknown = [c for c in channels if c not in OE_CHANNELS and c not in OPTIONAL_CHANNELS]
+    if unknown:
+        raise AerosimError(f"output channel(s) {', '.join(unknown)} cannot be fitted; choose from "
+                           f"{', '.join(list(OE_CHANNELS) + list(OPTIONAL_CHANNELS))}")
+    if isinstance(biases, str):
+        if biases != "auto":
+            raise AerosimError(f"biases must be 'auto' or a list of channels, got {biases!r}")
+        biases = BIAS_CHANNELS
+    bad = [c for c in (biases if not isinstance(biases, bool) else ()) if c not in BIASABLE]
+    if bad:
+        raise AerosimError(f"no output bias can be estimated on {', '.join(bad)}; choose from {', '.join(BIASABLE)}")
+    names = list(names) if names is not None else default_parameters(params, manoeuvres, axes)
     if not names:
         raise AerosimError(f"{params.source or 'parameter set'}: no free F0/Fsup parameter to estimate "
                            f"over the manoeuvres' Mach range")
@@ -386,7 +452,8 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     prior_sd = np.array([params.std[split_name(n)] for n in names])
     scale = np.concatenate([np.where(prior_sd > 0, prior_sd, np.maximum(np.abs(model.theta0) * 0.1, 1e-3)),
                             np.tile([IC_STEPS[c] * 5 for c in initial], len(windows))])
-    noise = np.array([max([OE_CHANNELS.get(c, 0.0)] + [s.noise.get(c, 0.0) for s in vehicle.sensors]) for c in chans])
+    floor = {**OE_CHANNELS, **OPTIONAL_CHANNELS}
+    noise = np.array([max([floor.get(c, 0.0)] + [s.noise.get(c, 0.0) for s in vehicle.sensors]) for c in chans])
 
     def split(x):
         return x[:P], [dict(zip(initial, x[P + K * i:P + K * (i + 1)])) for i in range(len(windows))]
@@ -519,4 +586,6 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
                    for i, w in enumerate(windows)]
     return OutputErrorResult(out, names, theta.copy(), sd_conv, sd_corr, correlation, model.theta0.copy(),
                              rms, tics, bias, initial_out, identified, rejected, iterations, model.replays,
-                             time.perf_counter() - t_start, history)
+                             time.perf_counter() - t_start, history, list(chans),
+                             {c: d for seg in segs for c, d in seg.derived.items()}, tuple(initial),
+                             tuple(c for c in chans if c in biases))
