@@ -72,6 +72,10 @@ class Spec:
     names: list[str]             # the drawn parameters
     mean: np.ndarray             # their values in the aircraft file
     dt: float
+    initial: dict = field(default_factory=dict)   # window start -> initial-state correction
+
+    def initial_correction(self, a: float) -> dict:
+        return self.initial.get(a, {})
 
 
 class _Worker:
@@ -97,7 +101,7 @@ class _Worker:
             for prop, d in zip(self.props, theta - self.spec.mean):
                 self.sim.fdm[prop] = float(d)
             frame, _, _ = run_windows(self.sim, self.spec.part, self.spec.vehicle, self.spec.windows,
-                                      self.spec.reconstruction)
+                                      self.spec.reconstruction, initial_correction=self.spec.initial_correction)
             t = frame["time_s"].to_numpy()
             for j, c in enumerate(CHANNEL_LIST):
                 out[i, j] = np.interp(self.times, t, frame[c].to_numpy(), left=np.nan, right=np.nan)
@@ -168,7 +172,7 @@ def run_montecarlo(flight: FlightData, vehicle: Vehicle, params: ParameterSet, n
                    start: float, end: float, window: float | None = None,
                    reconstruction: pd.DataFrame | None = None, seed: int = 0, scheduler=None,
                    workers: int | None = None, chunk: int = 20, dt: float = 1.0 / 120.0,
-                   progress: bool = False) -> MonteCarloResult:
+                   progress: bool = False, initial_correction=None) -> MonteCarloResult:
     """Replay ``flight`` with ``n`` parameter sets drawn from ``params``' uncertainty (module docstring).
 
     scheduler : None (local process pool of ``workers``, default all cores), a Dask scheduler
@@ -188,8 +192,9 @@ def run_montecarlo(flight: FlightData, vehicle: Vehicle, params: ParameterSet, n
         built = write_aircraft(vehicle, params, "tabulated", tmp, dispersion=gains)
         xml = built.path.read_text(encoding="utf-8")
     windows = replay_windows(start, end, window)
+    initial = {a: dict(initial_correction(a)) for a, _ in windows} if initial_correction is not None else {}
     spec = Spec(xml, model_name(vehicle, "tabulated"), vehicle, part, windows, reconstruction, names,
-                np.array([params.value(nm) for nm in names]), dt)
+                np.array([params.value(nm) for nm in names]), dt, initial)
     times = part["time_s"].to_numpy()
     times = times[(times >= windows[0][0] - 1e-9) & (times <= windows[-1][1] + 1e-9)]
     out = Path(out_dir)

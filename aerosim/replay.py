@@ -182,8 +182,12 @@ def initial_state(part: pd.DataFrame, t0: float, vehicle: Vehicle, reconstructio
 
 def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: float, end: float,
            window: float | None = None, label: str | None = None, mode: str = "tabulated",
-           dt: float = 1.0 / 120.0, reconstruction: pd.DataFrame | None = None, aircraft_dir=None) -> ReplayRun:
-    """Replay ``flight`` from ``start`` to ``end`` with ``params`` (windowed when ``window`` is set)."""
+           dt: float = 1.0 / 120.0, reconstruction: pd.DataFrame | None = None, aircraft_dir=None,
+           initial_correction=None) -> ReplayRun:
+    """Replay ``flight`` from ``start`` to ``end`` with ``params`` (windowed when ``window`` is set).
+
+    ``initial_correction``: callable(window start) -> dict added to each window's initial state
+    (an output-error fit's, :meth:`aerosim.corrections.Corrections.initial_correction`)."""
     part = check_flight(flight, vehicle, start, end)
     windows = replay_windows(start, end, window)
     t_build = time.perf_counter()
@@ -192,7 +196,8 @@ def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: fl
         sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA, max_rate_rad_s=5.0)
         build_seconds = time.perf_counter() - t_build
         t_start = time.perf_counter()
-        frame, diverged, steps = run_windows(sim, part, vehicle, windows, reconstruction)
+        frame, diverged, steps = run_windows(sim, part, vehicle, windows, reconstruction,
+                                             initial_correction=initial_correction)
         seconds = time.perf_counter() - t_start
     return ReplayRun(label or params.name or "parameters", frame, windows, diverged, seconds, steps, build_seconds)
 
@@ -205,7 +210,7 @@ def replay_windows(start: float, end: float, window: float | None) -> list[tuple
 
 def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: list[tuple[float, float]],
                 reconstruction: pd.DataFrame | None = None, channels=tuple(CHANNELS),
-                times: np.ndarray | None = None) -> tuple[pd.DataFrame, list[dict], int]:
+                times: np.ndarray | None = None, initial_correction=None) -> tuple[pd.DataFrame, list[dict], int]:
     """Run ``sim`` over each window from the flight's state, driven by the measured inputs; the
     simulated ``channels`` at the flight's times (``part``, from :func:`check_flight`, or ``times``)."""
     surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
@@ -218,6 +223,10 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
         surfaces["time_s"] = surfaces["time_s"] - a
         surfaces = surfaces[surfaces["time_s"] >= -1e-9]
         ic = initial_state(part, a, vehicle, reconstruction)
+        if initial_correction is not None:
+            for c, d in initial_correction(a).items():
+                if c in ic:
+                    ic[c] = ic[c] + d
         try:
             res = sim.run(ic, b - a, surfaces, surface_input="position", external=shifted(thrust, a))
             sim_frame, stop = res.data.frame, res.stop_reason

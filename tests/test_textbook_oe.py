@@ -102,3 +102,27 @@ def test_output_error_against_the_textbook_on_a_c172_multistep(c172, tmp_path):
     t = np.array([truth.value(n) for n in names])
     assert np.mean(np.abs((res.estimate - t) / sd) < 2.0) >= 0.8
     assert np.mean(np.abs((ref.estimate - t) / sd) < 2.0) >= 0.8
+
+
+@pytest.mark.slow
+def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s(c172):
+    """The elevator 3-2-1-1 of the c172 multistep (1-13 s, longitudinal fit) on 20 seeds: the
+    corrected Cramér-Rao bounds cover the truth at 2 sigma for 80-99 % of the identified parameters,
+    the conventional ones for fewer. Measured: 86.7 % corrected, 78.3 % conventional (180
+    identified estimates). The whole multistep (all axes) is not there yet: 74.6 % and 57.9 %."""
+    from aerosim.ident.output_error import Manoeuvre, identify_output_error
+    from aerosim.world import fly
+
+    vehicle, prior = c172
+    z_corr, z_conv = [], []
+    for seed in range(100, 120):
+        f = fly("multistep", seed=seed, aircraft_dir=C172)
+        truth = ParameterSet.from_dict(f.truth["parameters"])
+        res = identify_output_error([Manoeuvre(f.measured, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
+        for n, e, sk, sc in zip(res.names, res.estimate, res.std_corrected, res.std_conventional):
+            if n in res.identified:
+                z_corr.append((e - truth.value(n)) / sk)
+                z_conv.append((e - truth.value(n)) / sc)
+    cover = np.mean(np.abs(z_corr) < 2.0)
+    assert 0.80 <= cover <= 0.99, cover
+    assert np.mean(np.abs(z_conv) < 2.0) < cover

@@ -173,6 +173,9 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
                                 workers=args.workers, progress=progress)
     out = args.out
     res.params.save(out / "params.json")
+    from ..corrections import FILENAME, from_output_error
+
+    from_output_error(res, manoeuvres).save(out / FILENAME)
     table = res.table()
     table["identified"] = [n in res.identified for n in res.names]
     table["note"] = [res.rejected.get(n, "") for n in res.names]
@@ -213,7 +216,8 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
             "initial_state": "estimated" if res.initial_channels else "fixed (the measured state)",
             "input_lowpass_hz": args.input_lowpass,
             "initial_state_corrections": res.initial if res.initial_channels else [],
-            "outputs": ["params.json", "table.csv", "table.md", "correlation.csv", "output_error.png", "summary.json"]}
+            "outputs": ["params.json", "corrections.json", "table.csv", "table.md", "correlation.csv",
+                        "output_error.png", "summary.json"]}
 
 
 def register(sub) -> None:

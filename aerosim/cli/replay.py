@@ -29,10 +29,24 @@ def cmd_replay(args) -> dict:
         while label in labels:
             label += "'"
         labels.append(label)
-    runs = [replay(flight, vehicle, ParameterSet.load(p), start, end, window=args.window, label=lab,
-                   mode=args.mode, reconstruction=recon) for p, lab in zip(param_files, labels)]
-    overall = compare(flight, runs)
-    per_window = compare(flight, runs, per_window=True) if args.window else pd.DataFrame()
+    runs, flights, applied = [], [], {}
+    for p, lab in zip(param_files, labels):
+        corr = _corrections(args, p)
+        seen = flight if corr is None else corr.unbiased(flight, start)
+        runs.append(replay(seen, vehicle, ParameterSet.load(p), start, end, window=args.window, label=lab,
+                           mode=args.mode, reconstruction=recon,
+                           initial_correction=None if corr is None else corr.initial_correction))
+        flights.append(seen)
+        if corr is not None:
+            windows = [a for a, _ in runs[-1].windows]
+            m = corr.manoeuvre_at(start)
+            applied[lab] = {"file": corr.source, "output_biases": m.output_biases if m else {},
+                            "initial_state_windows": corr.windows_matched(windows), "windows": len(windows)}
+    overall = pd.concat([compare(f, [r]) for f, r in zip(flights, runs)], ignore_index=True)
+    per_window = (pd.concat([compare(f, [r], per_window=True) for f, r in zip(flights, runs)], ignore_index=True)
+                  if args.window else pd.DataFrame())
+    shown = flights[0] if len({id(f) for f in flights}) == 1 or not applied else flight
+    flight = shown
     out = args.out
     atomic_write_text(out / "metrics.csv", pd.concat([overall, per_window], ignore_index=True)
                       .to_csv(index=False, float_format="%.6g"))
@@ -45,8 +59,20 @@ def cmd_replay(args) -> dict:
             "mode": args.mode, "params": [str(p) for p in param_files], "metrics": table,
             "diverged": {r.label: r.diverged for r in runs},
             "replay_seconds": {r.label: round(r.seconds, 4) for r in runs},
-            "steps": {r.label: r.steps for r in runs},
+            "steps": {r.label: r.steps for r in runs}, "corrections": applied,
             "outputs": ["replay.png", "residuals.png", "metrics.csv", "summary.json"]}
+
+
+def _corrections(args, params_path):
+    """The output-error corrections to apply with ``params_path``: ``--corrections FILE``, else
+    the corrections.json its fit wrote beside it; none with ``--no-corrections``."""
+    from ..corrections import Corrections
+
+    if getattr(args, "no_corrections", False):
+        return None
+    if getattr(args, "corrections", None) is not None:
+        return Corrections.load(args.corrections)
+    return Corrections.beside(params_path) if params_path is not None else None
 
 
 def cmd_diagnose(args) -> dict:
@@ -85,6 +111,11 @@ def cmd_diagnose(args) -> dict:
     flight = read(Path(args.flight))
     holdout = read(Path(args.holdout)) if args.holdout is not None else None
     params = ParameterSet.load(params_path)
+    corr = _corrections(args, params_path)
+    if corr is not None:   # the sensor biases the fit found; its initial states belong to its own windows
+        flight = corr.unbiased(flight, args.start if args.start is not None else float(flight.time_s[0]))
+        if holdout is not None:
+            holdout = corr.unbiased(holdout, float(holdout.time_s[0]))
     diag = diagnose(flight, vehicle, params, holdout=holdout, split_s=args.split, start=args.start, end=args.end,
                     candidates=args.candidate, max_effects=args.max_effects,
                     progress=lambda m: print(f"  {m}", flush=True))
@@ -96,6 +127,7 @@ def cmd_diagnose(args) -> dict:
     atomic_write_text(out / "regions.csv", __import__("pandas").DataFrame(diag.regions).to_csv(index=False))
     summary = json.loads(json.dumps(diag.summary(), default=lambda x: x.item() if hasattr(x, "item") else str(x)))
     return {"command": "diagnose", "flight": str(args.flight), "params": str(params_path),
+            "corrections": corr.source if corr is not None else None,
             "holdout": str(args.holdout) if args.holdout else None, **summary,
             "outputs": ["report.md", "residual_map.png", "hysteresis.png", "ranking.png", "before_after.png",
                         "regions.csv",
@@ -117,15 +149,27 @@ def cmd_montecarlo(args) -> dict:
     vehicle = Vehicle.load(aircraft)
     params = ParameterSet.load(params_path)
     path, flight, start, end, recon = flight_segment(args)
+    corr = _corrections(args, params_path)
+    if corr is not None:
+        flight = corr.unbiased(flight, start)
     out = args.out
     res = run_montecarlo(flight, vehicle, params, args.n, out, start, end, window=args.window,
                          reconstruction=recon, seed=args.seed, scheduler=args.scheduler, workers=args.workers,
-                         progress=True)
+                         progress=True, initial_correction=None if corr is None else corr.initial_correction)
     atomic_write_text(out / "bands.csv", res.bands_frame().to_csv(index=False, float_format="%.7g"))
     save_figure(plot_bands(res), out / "bands.png")
     return {"command": "montecarlo", "flight": str(path), "params": str(params_path), "seed": args.seed,
             "start_s": start, "end_s": end, "window_s": args.window, **res.summary(),
+            "corrections": corr.source if corr is not None else None,
             "outputs": ["bands.png", "bands.csv", "draws.npy", "summary.json"]}
+
+
+def _add_corrections(p) -> None:
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--corrections", type=Path, default=None,
+                       help="output biases and initial states an output-error fit estimated (its corrections.json; "
+                            "default: the one beside the --params file, if that fit wrote one)")
+    group.add_argument("--no-corrections", action="store_true", help="apply no corrections")
 
 
 def register(sub) -> None:
@@ -141,6 +185,7 @@ def register(sub) -> None:
     p.add_argument("--reconstruction", type=Path, default=None,
                    help="step-1 reconstruction CSV (identify flight's reconstruction.csv) for the initial states")
     p.add_argument("--mode", choices=("analytic", "tabulated"), default="tabulated")
+    _add_corrections(p)
     add_out(p)
     p.set_defaults(func=cmd_replay, command="replay")
 
@@ -159,6 +204,7 @@ def register(sub) -> None:
     p.add_argument("--end", type=finite, default=None, help="end [s]")
     p.add_argument("--candidate", action="append", default=None, metavar="NAME",
                    help="restrict to these candidate effects (repeatable; default: the whole library)")
+    _add_corrections(p)
     p.add_argument("--max-effects", type=count(0), default=2,
                    help="effects added one after the other at most (default 2)")
     p.add_argument("--bench", action="store_true", help="run the withheld-effect benchmark instead")
@@ -180,5 +226,6 @@ def register(sub) -> None:
     p.add_argument("--seed", type=count(0), default=0)
     p.add_argument("--scheduler", default=None, help="Dask scheduler address (default: a local process pool)")
     p.add_argument("--workers", type=count(1), default=None, help="local pool size (default: all cores)")
+    _add_corrections(p)
     add_out(p)
     p.set_defaults(func=cmd_montecarlo, command="montecarlo")
