@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
 from pathlib import Path
 
 from ..errors import AerosimError
@@ -24,12 +23,16 @@ def aircraft_dir(value: str) -> Path:
     return path
 
 
-def positive(value: str) -> float:
-    """A finite number > 0."""
+def _number(value: str) -> float:
     try:
-        x = float(value)
+        return float(value)
     except ValueError:
         raise argparse.ArgumentTypeError(f"{value!r} is not a number") from None
+
+
+def positive(value: str) -> float:
+    """A finite number > 0."""
+    x = _number(value)
     if not (x > 0 and math.isfinite(x)):
         raise argparse.ArgumentTypeError(f"{value!r} must be a finite number > 0")
     return x
@@ -37,10 +40,7 @@ def positive(value: str) -> float:
 
 def finite(value: str) -> float:
     """A finite number (a time, a Mach number)."""
-    try:
-        x = float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{value!r} is not a number") from None
+    x = _number(value)
     if not math.isfinite(x):
         raise argparse.ArgumentTypeError(f"{value!r} must be a finite number")
     return x
@@ -121,10 +121,5 @@ def json_number(v):
     return x if math.isfinite(x) else None
 
 
-def say(message: str) -> None:
-    """Progress on stderr (stdout is left to the command's results)."""
-    print(message, file=sys.stderr, flush=True)
-
-
 __all__ = ["Parser", "AerosimError", "aircraft_dir", "positive", "finite", "count", "add_out", "add_aircraft",
-           "resolve", "flight_file", "flight_segment", "json_number", "say", "default_aircraft"]
+           "resolve", "flight_file", "flight_segment", "json_number", "default_aircraft"]
