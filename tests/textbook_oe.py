@@ -69,7 +69,10 @@ class Fit:
 
 
 class TextbookOutputError:
-    """Output error of ``names`` (F0 of the gains) over ``flight`` [start, end], at ``rate_hz``."""
+    """Output error of ``names`` (F0 of the gains) over ``flight`` [start, end], at ``rate_hz``.
+
+    ``input_lead_s`` reads the inputs that much later than their time stamps: how sensitive the
+    estimates are to the input timing (+-2 ms moved them by 5-7 sigma on the c172 multistep)."""
 
     def __init__(self, flight: pd.DataFrame, vehicle: Vehicle, params: ParameterSet, names: list[str],
                  start: float, end: float, rate_hz: float = 25.0, dt: float = 0.02, input_lead_s: float = 0.0):

@@ -45,8 +45,8 @@ def cmd_replay(args) -> dict:
     overall = pd.concat([compare(f, [r]) for f, r in zip(flights, runs)], ignore_index=True)
     per_window = (pd.concat([compare(f, [r], per_window=True) for f, r in zip(flights, runs)], ignore_index=True)
                   if args.window else pd.DataFrame())
-    shown = flights[0] if len({id(f) for f in flights}) == 1 or not applied else flight
-    flight = shown
+    if len({id(f) for f in flights}) == 1:   # the figures show the flight as every run saw it
+        flight = flights[0]
     out = args.out
     atomic_write_text(out / "metrics.csv", pd.concat([overall, per_window], ignore_index=True)
                       .to_csv(index=False, float_format="%.6g"))

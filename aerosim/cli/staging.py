@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Iterable
 
 from ..errors import AerosimError
+from ..fileio import current_umask
 
 #: The file every command writes last; its presence marks a folder as an aerosim output.
 SUMMARY = "summary.json"
@@ -108,7 +109,7 @@ class StagedOutput:
                 self._created.append(p)
             self._lock()
             self.path = Path(tempfile.mkdtemp(prefix=f".{out.name}.staging-", dir=out.parent))
-            os.chmod(self.path, 0o777 & ~_umask())
+            os.chmod(self.path, 0o777 & ~current_umask())
         except PermissionError as exc:
             self._cleanup()
             raise OutputError(f"--out {out}: cannot write in {exc.filename or out.parent} (permission denied)") from None
@@ -198,9 +199,3 @@ class StagedOutput:
                 except OSError:
                     break
         self._created = []
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
