@@ -105,8 +105,12 @@ def test_bad_input_names_file_column_rows_and_writes_nothing(tmp_path, case, edi
 
 def test_missing_channels_for_a_job_are_named(tmp_path):
     log, cmap = _write(tmp_path, _log())
-    with pytest.raises(AerosimError, match=r"the job needs channel\(s\) beta_rad, p_rad_s"):
+    with pytest.raises(AerosimError, match=r"the job needs beta_rad, p_rad_s \(file"):
         import_flight(log, cmap, require=("alpha_rad", "beta_rad", "p_rad_s"))
+    # a longitudinal record: replay needs no lateral channel; what it lacks comes with the option that gives it
+    with pytest.raises(AerosimError, match=r"the job needs theta_rad, mach \(\[derived\] mach = \"tas\"") as e:
+        import_flight(log, cmap, jobs=("replay",))
+    assert "beta_rad" not in str(e.value) and "psi_rad" not in str(e.value)
     out = tmp_path / "out"
     assert main(["import", str(log), "--map", str(tmp_path / "map.toml"), "--for", "replay", "--out", str(out)]) == 2
     assert not out.exists()

@@ -17,26 +17,31 @@ def cmd_import(args) -> dict:
     """
     import numpy as np
 
-    from ..dataimport import JOB_CHANNELS, ChannelMap, export, import_flight
+    from ..dataimport import ChannelMap, export, import_flight
     from ..vehicle import Vehicle
 
     cmap = ChannelMap.load(args.map)
     need: tuple[str, ...] = ()
-    for job in args.for_job or ():
-        need += tuple(c for c in JOB_CHANNELS[job] if c not in need)
     if args.for_job and args.aircraft is not None:
         vehicle = Vehicle.load(args.aircraft)
         need += tuple(f"{s.name}_rad" for s in vehicle.surfaces)
         if vehicle.thrust is not None:
             need += ("thrust_n",)
-    flight = import_flight(args.log, cmap, require=need)
+    flight = import_flight(args.log, cmap, require=need, jobs=tuple(args.for_job or ()))
     name = f"flight.{args.format}"
     export(flight, args.out / name)
     t = flight.time_s
     dt = np.diff(t)
+    repairs = flight.meta.get("repairs", [])
+    for r in repairs:
+        print(f"repaired {r['channel']} at t = {r['time_s']:.3f} s (row {r['first_row']}): "
+              f"{r['samples']} smeared sample(s) replaced, {r['turns']:+d} turn(s)")
+    for c, how in flight.meta.get("derived", {}).items():
+        print(f"derived {c}: {how}")
     return {"command": "import", "log": str(args.log), "map": str(args.map), "rows": int(t.size),
             "start_s": float(t[0]), "end_s": float(t[-1]), "median_rate_hz": float(1.0 / np.median(dt)),
             "channels": [c for c in flight.frame.columns if c != "time_s"], "checked_for": list(args.for_job or ()),
+            "derived": flight.meta.get("derived", {}), "repairs": repairs,
             "outputs": [name, "summary.json"]}
 
 
@@ -88,7 +93,8 @@ def register(sub) -> None:
     p.add_argument("log", type=Path, help="the log: .csv, or .parquet/.pq")
     p.add_argument("--map", type=Path, required=True, help="channel map (TOML): source column and unit of each channel")
     p.add_argument("--for", dest="for_job", action="append", choices=("replay", "identify", "check", "output-error"),
-                   help="check that the channels this job needs are present (repeatable; with --aircraft, "
+                   help="check that the channels this job needs are present, mapped or derived (repeatable; "
+                        "a record with no lateral channel is longitudinal and needs none; with --aircraft, "
                         "also the vehicle's surfaces and thrust)")
     p.add_argument("--aircraft", type=aircraft_dir, default=None, help="vehicle folder, for --for")
     p.add_argument("--format", choices=("csv", "parquet"), default="csv", help="output format (default csv)")
