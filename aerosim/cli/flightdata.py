@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from .common import add_aircraft, add_out, aircraft_dir, finite, flight_file, resolve
@@ -61,12 +62,21 @@ def cmd_check(args) -> dict:
     estimate = None
     if args.estimate:
         estimate = tuple(n.strip() for n in args.estimate.split(","))
-    res = check_compatibility(flight, vehicle, args.start, args.end, estimate=estimate)
+    res = check_compatibility(flight, vehicle, args.start, args.end, estimate=estimate, wind=args.wind,
+                              plausible=dict(args.plausible or ()))
     out = args.out
     table = res.table
     atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
-    md = ["| parameter | unit | estimate | σ conventional | σ corrected |", "|---|---|---:|---:|---:|"]
-    md += [f"| {r.parameter} | {r.unit} | {r.estimate:.5g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} |"
+
+    def num(v, fmt):
+        return "—" if v != v else format(v, fmt)
+
+    md = [f"Data compatibility of {path}, {res.start_s:g}–{res.end_s:g} s.", ""]
+    md += [f"* {a}" for a in res.assumed]
+    md += ["", "| parameter | unit | estimate | σ conventional | σ corrected | applied | status |",
+           "|---|---|---:|---:|---:|---|---|"]
+    md += [f"| {r.parameter} | {r.unit} | {r.estimate:.5g} | {num(r.std_conventional, '.2g')} | "
+           f"{num(r.std_corrected, '.2g')} | {'yes' if r.applied else 'no'} | {r.status} |"
            for r in table.itertuples()]
     atomic_write_text(out / "table.md", "\n".join(md) + "\n")
     corrected = res.corrected(flight)
@@ -77,15 +87,54 @@ def cmd_check(args) -> dict:
                                             "corrected_by": "aerosim check",
                                             "compatibility": corrected.meta["compatibility"]})
     save_figure(plot_compatibility(res), out / "compatibility.png")
+    for a in res.assumed:
+        print(f"assumed: {a}")
+    for r in table[~table.status.isin(["estimated"])].itertuples():
+        if r.parameter in ERRORS:
+            print(f"{r.parameter}: {r.status} (not applied)")
     errors = table[table.parameter.isin(list(ERRORS))]
     return {"command": "check", "flight": str(path), "start_s": res.start_s, "end_s": res.end_s,
-            "seconds": round(res.seconds, 2), "iterations": res.iterations,
+            "seconds": round(res.seconds, 2), "iterations": res.iterations, "assumed": res.assumed,
             "estimates": {r.parameter: {"unit": r.unit, "estimate": float(r.estimate),
                                         "std_conventional": float(r.std_conventional),
-                                        "std_corrected": float(r.std_corrected)} for r in errors.itertuples()},
+                                        "std_corrected": float(r.std_corrected), "applied": bool(r.applied),
+                                        "status": r.status} for r in errors.itertuples()},
+            "not_applied": [r.parameter for r in errors.itertuples() if not r.applied],
             "residual_rms": res.residual_rms,
             "outputs": ["flight.csv (corrected)", "flight.json", "table.csv", "table.md", "compatibility.png",
                         "summary.json"]}
+
+
+def _wind(text: str) -> tuple[float, float]:
+    import math
+
+    parts = text.split(",")
+    try:
+        n, e = (float(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: give the wind as NORTH,EAST in m/s (e.g. 3.5,-1.2)") from None
+    if not (math.isfinite(n) and math.isfinite(e)):
+        raise argparse.ArgumentTypeError(f"{text!r}: the wind must be finite")
+    return n, e
+
+
+def _plausible(text: str) -> tuple[str, tuple[float, float]]:
+    import math
+
+    from ..errors import did_you_mean
+    from ..ident.compatibility import ERRORS
+
+    name, _, rng = text.partition("=")
+    lo, _, hi = rng.partition(":")
+    if name not in ERRORS:
+        raise argparse.ArgumentTypeError(f"{text!r}: unknown parameter {name!r}{did_you_mean(name, ERRORS)}")
+    try:
+        a, b = float(lo), float(hi)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: give NAME=LOW:HIGH (e.g. k_tas=-0.05:0.05)") from None
+    if not (math.isfinite(a) and math.isfinite(b) and a < b):
+        raise argparse.ArgumentTypeError(f"{text!r}: LOW must be below HIGH, both finite")
+    return name, (a, b)
 
 
 def register(sub) -> None:
@@ -109,6 +158,13 @@ def register(sub) -> None:
     p.add_argument("--end", type=finite, default=None, help="end [s] (default: flight end)")
     p.add_argument("--estimate", default=None, metavar="NAME,...",
                    help="error parameters to estimate (default all: b_p,b_q,b_r,b_ax,b_ay,b_az,b_alpha,k_alpha,"
-                        "b_beta,k_beta,b_tas,k_tas,tau_air,w_n,w_e)")
+                        "b_beta,k_beta,b_tas,k_tas,tau_air,w_n,w_e; what the flight cannot show is held and "
+                        "said so)")
+    p.add_argument("--wind", type=_wind, default=None, metavar="NORTH,EAST",
+                   help="a known constant wind [m/s], held instead of estimated (without GPS velocities the "
+                        "wind is unobservable and held at zero unless given)")
+    p.add_argument("--plausible", type=_plausible, action="append", metavar="NAME=LOW:HIGH",
+                   help="plausible range of an error parameter (SI; repeatable): an estimate outside it is "
+                        "reported as implausible and not applied (defaults: aerosim.ident.compatibility.PLAUSIBLE)")
     add_out(p, "output folder (corrected flight.csv, table, figure)")
     p.set_defaults(func=cmd_check, command="check")
