@@ -594,6 +594,9 @@ def import_flight(path: str | os.PathLike, cmap: ChannelMap, require: tuple[str,
     derived = _derive(cmap, out, cols, path, first)
     _check_accelerometers(cmap, out, path)
     frame = pd.DataFrame({"time_s": t, **out})
+    from .unitcheck import check_kinematic_units
+
+    check_kinematic_units(frame, f"{path} through {cmap.source}")
     if cmap.rate_hz is not None:
         frame = resample(frame, cmap.rate_hz)
     return FlightData(frame, {"source": str(path), "channel_map": cmap.source, "repairs": repairs,

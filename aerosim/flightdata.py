@@ -120,7 +120,9 @@ class FlightData:
     def read(cls, path: str | os.PathLike) -> "FlightData":
         """Read canonical channels from a CSV or Parquet file (by extension) with a ``time_s`` column.
 
-        Errors name the file, the column and the row. A log in other columns or units goes
+        Errors name the file, the column and the row; an angle or rate column whose unit the
+        kinematics contradict (degrees in a ``_rad`` column) is refused
+        (:func:`aerosim.unitcheck.check_kinematic_units`). A log in other columns or units goes
         through :func:`aerosim.dataimport.import_flight` first.
         """
         from .dataimport import read_table
@@ -148,6 +150,9 @@ class FlightData:
             raise AerosimError(f"{path}: column {frame.columns[col]!r} is {what} at row {row + 2} of the file"
                                f"{f' ({more} more non-finite cells)' if more else ''}; a flight's channels must "
                                "be finite (aerosim import bridges short gaps: options.max_gap_s)")
+        from .unitcheck import check_kinematic_units
+
+        check_kinematic_units(frame, str(path))
         return cls(frame, {"source": str(path)})
 
     read_csv = read
