@@ -112,6 +112,25 @@ def flight_no_mach(m, tmp):
     return path
 
 
+def _scaled(m, tmp, name, column, factor):
+    import pandas as pd
+
+    frame = pd.read_csv(m["flight"])
+    frame[column] = frame[column] * factor
+    path = tmp / name
+    frame.to_csv(path, index=False, float_format="%.12g")
+    return path
+
+
+def flight_theta_degrees(m, tmp):
+    """theta in degrees under a _rad name: a 3-s doublet keeps it inside +-pi rad, only physics sees it."""
+    return _scaled(m, tmp, "theta_deg.csv", "theta_rad", 57.29577951308232)
+
+
+def flight_q_degrees(m, tmp):
+    return _scaled(m, tmp, "q_deg.csv", "q_rad_s", 57.29577951308232)
+
+
 def _params(m, tmp, name, edit: Callable[[dict], None]):
     data = json.loads(_text(m["params"]))
     edit(data)
@@ -321,6 +340,12 @@ for cmd in ("replay", "identify"):
                       flight_truncated_number))
 for cmd in ("identify", "replay", "montecarlo", "oe", "diagnose"):
     CASES.append(Case(f"{cmd}-inf", FLIGHT_COMMANDS[cmd], ("inf.csv", "'q_rad_s'", "row 58"), flight_inf_q))
+for cmd in FLIGHT_COMMANDS:
+    CASES.append(Case(f"{cmd}-theta-in-degrees", FLIGHT_COMMANDS[cmd], ("theta_deg.csv", "'theta_rad' holds degrees"),
+                      flight_theta_degrees))
+for cmd in ("replay", "check", "oe"):
+    CASES.append(Case(f"{cmd}-q-in-deg-s", FLIGHT_COMMANDS[cmd], ("q_deg.csv", "'q_rad_s'", "hold deg/s"),
+                      flight_q_degrees))
 for cmd in ("check", "replay"):
     CASES.append(Case(f"{cmd}-nan", FLIGHT_COMMANDS[cmd], ("nan.csv", "'alpha_rad'", "row 81"), flight_nan_alpha))
 CASES += [

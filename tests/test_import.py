@@ -204,3 +204,126 @@ def test_a_parquet_flight_folder_feeds_the_other_commands(tmp_path):
     assert main(["replay", str(out), "--aircraft", str(C172), "--params", str(C172 / "params" / "preflight.json"),
                  "--start", "0", "--end", "10", "--out", str(rep)]) == 0
     assert (rep / "metrics.csv").is_file()
+
+
+# --- what other data systems write (issue 24) -------------------------------------------------
+
+def _text_log(tmp_path, frame: pd.DataFrame, sep: str = " ", header: bool = False, preamble: str = "") -> Path:
+    log = tmp_path / "log.dat"
+    body = frame.to_csv(sep=sep, index=False, header=header, float_format="%.6f")
+    if sep == " ":
+        body = "\n".join("   ".join(line.split(" ")) for line in body.splitlines()) + "\n"
+    log.write_text(preamble + body)
+    return log
+
+
+FILE_MAP = MAP.replace('[time]', '[file]\nformat = "whitespace"\nheader = false\ncolumns = '
+                       '["T", "AOA", "Q", "NZ", "NX", "NY", "ALT", "V", "PS"]\nskip_rows = 2\n\n[time]')
+
+
+def test_whitespace_without_header_and_a_preamble(tmp_path):
+    frame = _log()
+    log = _text_log(tmp_path, frame, preamble="RECORDER 7 FLIGHT 12\nCHANNELS 9\n")
+    f = import_flight(log, ChannelMap.from_dict(__import__("tomllib").loads(FILE_MAP), "map"))
+    assert f.frame.shape[0] == len(frame)
+    assert np.allclose(f["alpha_rad"], np.radians(frame["AOA"]), atol=1e-8)
+    # a cut row is named by its file row (the preamble counted)
+    log.write_text(log.read_text().replace(log.read_text().splitlines()[10] + "\n",
+                                           " ".join(log.read_text().splitlines()[10].split()[:5]) + "\n"))
+    with pytest.raises(AerosimError, match=r"log.dat: row 11 has 5 cells where \[file\] columns names 9"):
+        import_flight(log, ChannelMap.from_dict(__import__("tomllib").loads(FILE_MAP), "map"))
+
+
+def test_a_first_row_of_numbers_is_not_taken_for_a_header(tmp_path):
+    log = tmp_path / "log.csv"
+    _log().to_csv(log, index=False, header=False)
+    with pytest.raises(AerosimError, match=r"log.csv: the header \(row 1\) is all numbers .* header = false and "
+                                           r"columns = "):
+        import_flight(log, ChannelMap.from_dict(__import__("tomllib").loads(MAP), "map"))
+
+
+def test_fixed_width_and_semicolons(tmp_path):
+    frame = _log(50)
+    widths = [12] * frame.shape[1]
+    log = tmp_path / "log.fw"
+    log.write_text("".join("".join(f"{v:12.5f}" for v in row) + "\n" for row in frame.to_numpy()))
+    text = MAP.replace('[time]', f'[file]\nformat = "fixed"\nheader = false\nwidths = {widths}\ncolumns = '
+                       f'{list(frame.columns)}\n\n[time]'.replace("'", '"'))
+    f = import_flight(log, ChannelMap.from_dict(__import__("tomllib").loads(text), "map"))
+    assert np.allclose(f["q_rad_s"], np.radians(frame["Q"]), atol=1e-7)
+    semi = tmp_path / "log.csv"
+    frame.to_csv(semi, index=False, sep=";")
+    f2 = import_flight(semi, ChannelMap.from_dict(__import__("tomllib").loads(
+        MAP.replace("[time]", '[file]\ndelimiter = ";"\n\n[time]')), "map"))
+    assert np.allclose(f2["q_rad_s"], np.radians(frame["Q"]))
+
+
+def test_a_channel_as_an_expression_of_columns(tmp_path):
+    frame = _log().assign(**{"FN-L": 900.0, "FN_R": 850.0})
+    text = MAP + 'thrust_n = { expr = "`FN-L` + FN_R", unit = "lbf" }\n'
+    log, cmap = _write(tmp_path, frame, text)
+    f = import_flight(log, cmap)
+    assert np.allclose(f["thrust_n"], 1750.0 * 4.4482216152605)
+    for expr, msg in (("FN_R + __import__('os')", r"unknown function '__import__'"),
+                      ("FN_R.real", r"only columns, numbers"), ("FN_R +", r"not valid"),
+                      ("sqr(FN_R)", r"unknown function 'sqr' \(did you mean 'sqrt'\?\)"), ("FN_X + FN_R", r"'FN_X'")):
+        p = tmp_path / "bad.toml"
+        p.write_text(MAP + f'thrust_n = {{ expr = "{expr}", unit = "lbf" }}\n')
+        with pytest.raises(AerosimError, match=msg):
+            import_flight(log, ChannelMap.load(p))
+
+
+def test_derived_channels_through_the_standard_atmosphere(tmp_path):
+    from ambiance import Atmosphere
+
+    h = 3000.0 + 20 * np.arange(200) / 50.0
+    atm = Atmosphere(h)
+    frame = _log().assign(PS=atm.pressure / 100.0, V=150.0 + 0 * h, SAT=atm.temperature - 273.15 + 10.0,
+                          RHO=atm.density)
+    text = (MAP.replace('h_m = { column = "ALT", unit = "ft" }\n', "")
+            + '\n[derived]\nh_m = "static_pressure"\n'
+              'mach = { from = "tas", temperature = { column = "SAT", unit = "degC" } }\n')
+    log, cmap = _write(tmp_path, frame, text)
+    f = import_flight(log, cmap)
+    assert np.allclose(f["h_m"], h, atol=0.5)
+    # ISA+10: the speed of sound of the recorded temperature, not of ISA at the altitude
+    assert np.allclose(f["mach"], 150 * 0.514444 / np.sqrt(1.4 * 287.05287 * (atm.temperature + 10.0)), rtol=1e-6)
+    dens = (MAP.replace('h_m = { column = "ALT", unit = "ft" }\n', "").replace('tas_m_s = { column = "V", unit = "kt" }\n',
+                                                                              'mach = { column = "V", scale = 0.002 }\n')
+            + '\n[derived]\nh_m = { from = "density", density = { column = "RHO", unit = "kg/m^3" } }\n'
+              'tas_m_s = "mach"\n')
+    log, cmap = _write(tmp_path, frame, dens)
+    f = import_flight(log, cmap)
+    assert np.allclose(f["h_m"], h, atol=0.5)
+    assert np.allclose(f["tas_m_s"], 0.3 * atm.speed_of_sound, rtol=1e-4)
+    for bad, msg in (('h_m = "barometric"', r"unknown method 'barometric'"),
+                     ('h_m = { from = "density" }', r"give the air density"),
+                     ('q_rad_s = "tas"', r"q_rad_s cannot be derived")):
+        with pytest.raises(AerosimError, match=msg):
+            ChannelMap.from_dict(__import__("tomllib").loads(MAP.replace('h_m = { column = "ALT", unit = "ft" }\n', "")
+                                                             + f"\n[derived]\n{bad}\n"), "map")
+    # a job that needs Mach names the derivation that would give it
+    with pytest.raises(AerosimError, match=r'mach \(\[derived\] mach = "tas"'):
+        import_flight(log, ChannelMap.from_dict(__import__("tomllib").loads(MAP), "map"), jobs=("check", "replay"))
+
+
+def test_heading_wraps_are_unwrapped_and_smeared_wraps_repaired():
+    from aerosim.angles import repair_wraps
+
+    t = np.arange(400) / 10.0
+    true = np.radians(10.0 - 1.0 * t)                # a turn through north at 1 deg/s
+    wrapped = np.radians(np.degrees(true) % 360.0)
+    k = int(np.flatnonzero(np.abs(np.diff(wrapped)) > np.pi)[0])
+    smeared = wrapped.copy()
+    smeared[k + 1], smeared[k + 2] = np.radians(240.0), np.radians(120.0)
+    x, reps = repair_wraps(t, smeared, "psi_rad", "log")
+    assert len(reps) == 1 and reps[0].samples == 2 and reps[0].turns == -1 and reps[0].first_row == k + 3
+    assert np.allclose(x - x[0] + true[0], true, atol=1e-9)
+    spike = wrapped.copy()
+    spike[50] += np.pi                               # a one-sample 180 deg glitch
+    x, reps = repair_wraps(t, spike, "psi_rad", "log")
+    assert [r.turns for r in reps] == [0, -1] and abs(x[50] - true[50] - (x[0] - true[0])) < 1e-9
+    flip = wrapped.copy()
+    flip[200:] += np.pi                              # a jump that stays: not a wrap
+    with pytest.raises(AerosimError, match=r"log: psi_rad jumps by -?1[78]\d\.\d deg at rows 201-202"):
+        repair_wraps(t, flip, "psi_rad", "log")
