@@ -90,11 +90,18 @@ def explain_missing(channels, job: str) -> str:
     return f"{job} needs " + ", ".join(parts)
 
 
-def prepare(flight: FlightData, job: str) -> tuple[FlightData, list[str]]:
+def lateral_surfaces(vehicle) -> tuple[str, ...]:
+    """The surface channels that drive only the lateral pseudo-controls (ailerons, rudder)."""
+    lon = set(vehicle.mixing.get("de", {}))
+    return tuple(f"{s.name}_rad" for s in vehicle.surfaces if s.name not in lon)
+
+
+def prepare(flight: FlightData, job: str, vehicle=None) -> tuple[FlightData, list[str]]:
     """``flight`` with what ``job`` takes as given filled in, and one line per assumption.
 
-    A longitudinal record gets its lateral channels as zero; an absent heading is north. Missing
-    required channels raise, naming the map option that would supply them.
+    A longitudinal record gets its lateral channels as zero (with ``vehicle``, also the positions
+    of the surfaces that act only laterally); an absent heading is north. Missing required
+    channels raise, naming the map option that would supply them.
     """
     cols = set(flight.frame.columns)
     lon = is_longitudinal(cols)
@@ -109,6 +116,8 @@ def prepare(flight: FlightData, job: str) -> tuple[FlightData, list[str]]:
     notes = []
     frame = flight.frame
     fill = [c for c in JOBS[job].lateral if lon and c not in cols]
+    if lon and vehicle is not None and job != "check":
+        fill += [c for c in lateral_surfaces(vehicle) if c not in cols]
     if "psi_rad" not in cols and job != "identify":
         fill.append("psi_rad")
     if fill:
@@ -117,7 +126,7 @@ def prepare(flight: FlightData, job: str) -> tuple[FlightData, list[str]]:
             frame[c] = np.zeros(len(frame))
         if lon:
             notes.append(f"longitudinal record: {', '.join(c for c in fill if c != 'psi_rad')} taken as zero "
-                         "(symmetric, wings-level flight)")
+                         "(symmetric, wings-level flight, lateral surfaces neutral)")
         if "psi_rad" in fill:
             notes.append("no psi_rad: " + _HEADING)
     meta = dict(flight.meta)

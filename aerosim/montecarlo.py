@@ -35,7 +35,7 @@ import pandas as pd
 from .errors import AerosimError
 from .flightdata import FlightData
 from .params import ParameterSet
-from .replay import _EXTRA, CHANNELS, check_flight, replay_windows, run_windows
+from .replay import _EXTRA, CHANNELS, check_flight, measured_channels, replay_windows, run_windows
 from .vehicle import Vehicle
 from .workers import process_pool
 
@@ -164,7 +164,8 @@ class MonteCarloResult:
                 cols[f"{c}_p{p:g}"] = b[k]
             if c in self.predictive:
                 cols[f"{c}_p2.5_predictive"], cols[f"{c}_p97.5_predictive"] = self.predictive[c]
-            cols[f"{c}_flight"] = self.measured[c]
+            if c in self.measured:
+                cols[f"{c}_flight"] = self.measured[c]
         return pd.DataFrame(cols)
 
 
@@ -240,7 +241,7 @@ def run_montecarlo(flight: FlightData, vehicle: Vehicle, params: ParameterSet, n
         if c in noise:  # what the sensor would read: each draw plus its seeded noise
             rng = np.random.default_rng([seed, j])
             predictive[c] = np.nanpercentile(y + noise[c] * rng.standard_normal(y.shape), (2.5, 97.5), axis=0)
-        if c in f.columns:
+        if c in measured_channels(flight):
             m = np.interp(times, f["time_s"], f[c])
             measured[c] = m
             coverage[c] = _inside(m, bands[c][0], bands[c][-1])

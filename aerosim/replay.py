@@ -258,6 +258,12 @@ def tic(sim: np.ndarray, meas: np.ndarray) -> float:
     return float(np.sqrt(np.mean((s - m) ** 2)) / den) if den > 0 else 0.0
 
 
+def measured_channels(flight: FlightData) -> list[str]:
+    """The compared channels the flight measured (not those a job filled in: :func:`aerosim.jobs.prepare`)."""
+    assumed = set(flight.meta.get("assumed_channels", ()))
+    return [c for c in CHANNELS if c in flight.frame.columns and c not in assumed]
+
+
 def compare(flight: FlightData, runs: list[ReplayRun], channels=tuple(CHANNELS),
             per_window: bool = False) -> pd.DataFrame:
     """Metrics per parameter set, channel (and window): rms, max, bias, correlation, TIC, coverage."""
@@ -268,7 +274,7 @@ def compare(flight: FlightData, runs: list[ReplayRun], channels=tuple(CHANNELS),
         for key, g in groups:
             t = g["time_s"].to_numpy()
             for c in channels:
-                if c not in f.columns or c not in g.columns:
+                if c not in measured_channels(flight) or c not in g.columns:
                     continue
                 m = np.interp(t, f["time_s"], f[c])
                 s = g[c].to_numpy()
@@ -288,7 +294,7 @@ def plot_replays(flight: FlightData, runs: list[ReplayRun], title: str = ""):
     from .report import _finish_grid, _pyplot
 
     plt = _pyplot()
-    chans = [c for c in CHANNELS if c in flight.frame.columns]
+    chans = measured_channels(flight)
     ncol = 3
     nrow = int(np.ceil(len(chans) / ncol))
     fig, axes = plt.subplots(nrow, ncol, figsize=(13, 2.2 * nrow), sharex=True, squeeze=False)

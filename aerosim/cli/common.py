@@ -99,13 +99,26 @@ def flight_file(path: Path) -> Path:
     return path
 
 
-def flight_segment(args):
-    """The flight of ``args.flight`` (folder or CSV), its ``--start``/``--end`` (default: all of it)
-    and the ``--reconstruction`` frame (or None)."""
+def read_flight(path: Path, job: str, vehicle=None):
+    """The flight of a folder or file, with what ``job`` takes as given filled in
+    (:func:`aerosim.jobs.prepare`: a longitudinal record's lateral channels, an absent heading),
+    each assumption printed."""
+    from ..flightdata import FlightData
+    from ..jobs import prepare
+
+    flight, notes = prepare(FlightData.read(flight_file(Path(path))), job, vehicle)
+    for n in notes:
+        print(f"{path}: {n}")
+    return flight
+
+
+def flight_segment(args, job: str = "replay", vehicle=None):
+    """The flight of ``args.flight`` (folder or CSV) prepared for ``job``, its ``--start``/``--end``
+    (default: all of it) and the ``--reconstruction`` frame (or None)."""
     from ..flightdata import FlightData
 
     path = Path(args.flight)
-    flight = FlightData.read(flight_file(path))
+    flight = read_flight(path, job, vehicle)
     t = flight.time_s
     start = args.start if args.start is not None else float(t[0])
     end = args.end if args.end is not None else float(t[-1])

@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from .common import AerosimError, add_aircraft, add_out, count, flight_file, json_number, positive, resolve
+from .common import AerosimError, add_aircraft, add_out, count, json_number, positive, read_flight, resolve
 
 
 def cmd_identify_preflight(args) -> dict:
@@ -90,7 +90,8 @@ def cmd_identify_flight(args) -> dict:
     aircraft, params_path = resolve(args)
     vehicle = Vehicle.load(aircraft)
     prior = ParameterSet.load(params_path)
-    flights = [(Path(p), FlightData.read(flight_file(Path(p)))) for p in args.flight]
+    job = "output-error" if args.method == "output-error" else "identify"
+    flights = [(Path(p), read_flight(Path(p), job, vehicle)) for p in args.flight]
     if args.method == "output-error":
         return _identify_output_error(args, vehicle, prior, params_path, flights)
     if len(flights) > 1:

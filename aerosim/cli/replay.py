@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import (AerosimError, add_aircraft, add_out, aircraft_dir, count, finite, flight_file, flight_segment,
-                     positive, resolve)
+from .common import (AerosimError, add_aircraft, add_out, aircraft_dir, count, finite, flight_segment,
+                     positive, read_flight, resolve)
 
 
 def cmd_replay(args) -> dict:
@@ -21,7 +21,7 @@ def cmd_replay(args) -> dict:
 
     aircraft, _ = resolve(args)
     vehicle = Vehicle.load(aircraft)
-    path, flight, start, end, recon = flight_segment(args)
+    path, flight, start, end, recon = flight_segment(args, "replay", vehicle)
     param_files = args.params or [aircraft / "params" / "preflight.json"]
     labels = []
     for p in param_files:
@@ -106,7 +106,7 @@ def cmd_diagnose(args) -> dict:
     vehicle = Vehicle.load(aircraft)
 
     def read(path: Path) -> FlightData:
-        return FlightData.read(flight_file(path))
+        return read_flight(path, "output-error", vehicle)
 
     flight = read(Path(args.flight))
     holdout = read(Path(args.holdout)) if args.holdout is not None else None
@@ -148,7 +148,7 @@ def cmd_montecarlo(args) -> dict:
     aircraft, params_path = resolve(args)
     vehicle = Vehicle.load(aircraft)
     params = ParameterSet.load(params_path)
-    path, flight, start, end, recon = flight_segment(args)
+    path, flight, start, end, recon = flight_segment(args, "replay", vehicle)
     corr = _corrections(args, params_path)
     if corr is not None:
         flight = corr.unbiased(flight, start)

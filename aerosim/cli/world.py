@@ -83,9 +83,9 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_world_adb, command="world adb")
     p = wsub.add_parser("fly", help="fly a synthetic DTFT1/DTFT2 flight", description=cmd_world_fly.__doc__)
     add_aircraft(p, params=False)
-    p.add_argument("--scenario", choices=("dtft1", "dtft2", "stall", "multistep"), default="dtft1",
+    p.add_argument("--scenario", choices=("dtft1", "dtft2", "stall", "multistep", "longitudinal"), default="dtft1",
                    help="DTFT1, the DTFT2-like flight, the quasi-steady stall manoeuvre, or (a powered vehicle) "
-                        "the multistep manoeuvre")
+                        "the multistep manoeuvre, or its longitudinal part alone")
     p.add_argument("--effect", action="append", metavar="NAME[=VALUE]",
                    help="include an effect (repeatable); 'aerosim world effects' lists them")
     p.add_argument("--seed", type=count(0), default=0, help="sensor-noise seed (default 0)")

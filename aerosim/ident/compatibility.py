@@ -271,7 +271,7 @@ def check_compatibility(flight: FlightData, vehicle: Vehicle, start: float | Non
     for _ in range(len(names) + 1):
         fixed = {k: v for k, (v, _) in held.items()} | {k: 0.0 for k in rejected}
         free = [n for n in names if n not in rejected]
-        x, sd_conv, sd_corr, res, evaluations = fits.run(free, fixed, warm)
+        x, sd_conv, sd_corr, res, evaluations, corr = fits.run(free, fixed, warm)
         iterations += evaluations
         warm = dict(zip(free, x)) | {"init": x[len(free):]}
         new = {}
@@ -289,8 +289,15 @@ def check_compatibility(flight: FlightData, vehicle: Vehicle, start: float | Non
         if implausible:
             rejected.update(implausible)
         else:
-            worst = min(new, key=lambda k: abs(new[k][0]) / max(new[k][2], 1e-300))
-            rejected[worst] = new[worst]
+            # every undetermined estimate uncorrelated with the other undetermined ones goes at once; of a
+            # correlated group only the least significant (a pair may be separable with one of them held)
+            order = sorted(new, key=lambda k: abs(new[k][0]) / max(new[k][2], 1e-300))
+            idx = {n: i for i, n in enumerate(free)}
+            kept: list[str] = []
+            for k in order:
+                if all(abs(corr[idx[k], idx[j]]) < 0.5 for j in kept):
+                    kept.append(k)
+            rejected.update({k: new[k] for k in kept})
     n_err = len(free)
     rows = []
     for i, nm in enumerate(free):
@@ -453,7 +460,9 @@ class _Fit:
                   "b_az": "az_m_s2"}.get(nm)
             if ch is not None and imu is not None:
                 sd_corr[i] = math.hypot(sd_corr[i], imu.noise.get(ch, 0.0) * math.sqrt(dt_imu / T))
-        return x, np.sqrt(np.maximum(np.diag(M_inv), 0.0)), sd_corr, res, iterations
+        sd = np.sqrt(np.maximum(np.diag(M_inv), 0.0))
+        correlation = M_inv / np.outer(np.where(sd > 0, sd, 1.0), np.where(sd > 0, sd, 1.0))
+        return x, sd, sd_corr, res, iterations, correlation
 
 
 def _gravity(h: np.ndarray, lat: float) -> np.ndarray:

@@ -410,8 +410,19 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     t_start = time.perf_counter()
     if not manoeuvres:
         raise AerosimError("output error needs at least one manoeuvre")
+    # channels a job filled in (a longitudinal record's lateral ones: aerosim.jobs.prepare) are not data
+    assumed = {c for m in manoeuvres for c in m.flight.meta.get("assumed_channels", ())}
+    if assumed & {"beta_rad", "p_rad_s", "r_rad_s"}:
+        if axes in ("both", "lateral"):
+            raise AerosimError(f"the record is longitudinal (no {', '.join(sorted(assumed))}): the lateral axis "
+                               f"cannot be fitted (axes = {axes!r}); use axes 'longitudinal' or 'auto'")
+        axes = "longitudinal"
     if channels is None:
-        channels = tuple(c for c in OE_CHANNELS if axes in ("auto", "both") or c in AXIS_CHANNELS[axes])
+        channels = tuple(c for c in OE_CHANNELS if (axes in ("auto", "both") or c in AXIS_CHANNELS[axes])
+                         and c not in assumed)
+    elif assumed & set(channels):
+        raise AerosimError(f"output channel(s) {', '.join(sorted(assumed & set(channels)))} are not in the record "
+                           "(taken as zero for a longitudinal record); leave them out of the outputs")
     unknown = [c for c in channels if c not in OE_CHANNELS and c not in OPTIONAL_CHANNELS]
     if unknown:
         raise AerosimError(f"output channel(s) {', '.join(unknown)} cannot be fitted; choose from "

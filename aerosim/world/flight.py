@@ -39,7 +39,7 @@ from .missions import MISSIONS, mission_for
 from .sensors import SensorSuite
 from .truth import truth_parameters
 
-SCENARIOS = tuple(MISSIONS) + ("multistep",)
+SCENARIOS = tuple(MISSIONS) + ("multistep", "longitudinal")
 FTB1 = Path(__file__).resolve().parents[2] / "aircraft" / "ftb1"
 G0 = 9.80665
 

@@ -15,6 +15,8 @@ Multistep (a powered aircraft's classic identification manoeuvre, :func:`multist
 level flight at 55 m/s and 1500 m, then open loop (no FCS, as a pilot flies it): an elevator
 3-2-1-1, an aileron doublet, a rudder doublet, a thrust step and an elevator doublet, 60 s in all.
 It needs a vehicle with a thrust line; the trim is the true vehicle's (what the pilot trims to).
+Longitudinal: the same without the lateral inputs (3-2-1-1, thrust step at 16 s, elevator doublet at
+28 s, 40 s in all), the kind of record a longitudinal flight test writes.
 
 Stall (quasi-steady): release at 20 km, a dive to gain speed, then alpha ramped slowly (0.45 deg/s)
 from 5 deg to 16 deg, held, and ramped back down to 5 deg, wings level: the manoeuvre that shows
@@ -104,8 +106,13 @@ def _pulse(t: float, t0: float, steps: tuple[tuple[float, float], ...]) -> float
     return 0.0
 
 
-def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0) -> Mission:
-    """The open-loop multistep manoeuvre about level-flight trim (see the module docstring)."""
+def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0,
+                      lateral: bool = True) -> Mission:
+    """The open-loop multistep manoeuvre about level-flight trim (see the module docstring).
+
+    ``lateral=False`` is the longitudinal record of a business jet's test (scenario
+    ``longitudinal``): the elevator 3-2-1-1, the thrust step and the elevator pulse, no lateral input.
+    """
     from ..trim import trim_level_flight
 
     if vehicle.thrust is None:
@@ -114,30 +121,36 @@ def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0
     alpha, de0, thrust = trim_level_flight(model, vehicle, tas_m_s, h_m)
     e, a, r = D(2.0), D(5.0), D(4.0)
     u = 0.45                                                       # 3-2-1-1 time unit [s]
+    t_thrust, t_pulse, duration = (36.0, 48.0, 60.0) if lateral else (16.0, 28.0, 40.0)
 
     def commands(t: float) -> Commands:
         de = de0 + _pulse(t, 4.0, ((3 * u, e), (2 * u, -e), (u, e), (u, -e)))
-        de += _pulse(t, 48.0, ((1.0, -e), (1.0, e)))
-        da = _pulse(t, 14.0, ((1.5, a), (1.5, -a)))
-        dr = _pulse(t, 26.0, ((1.5, r), (1.5, -r)))
+        de += _pulse(t, t_pulse, ((1.0, -e), (1.0, e)))
+        da = _pulse(t, 14.0, ((1.5, a), (1.5, -a))) if lateral else 0.0
+        dr = _pulse(t, 26.0, ((1.5, r), (1.5, -r))) if lateral else 0.0
         return Commands(alpha, direct=(de, da, dr))
 
     def thrust_n(t: float) -> float:
-        return thrust * (1.0 + _pulse(t, 36.0, ((6.0, 0.25),)))
+        return thrust * (1.0 + _pulse(t, t_thrust, ((6.0, 0.25),)))
 
     initial = {"h_m": h_m, "tas_m_s": tas_m_s, "alpha_rad": alpha, "beta_rad": 0.0, "phi_rad": 0.0,
                "theta_rad": alpha, "psi_rad": 0.0, "p_rad_s": 0.0, "q_rad_s": 0.0, "r_rad_s": 0.0}
-    return Mission("multistep", f"multistep about level trim at {tas_m_s:g} m/s, {h_m:g} m: elevator 3-2-1-1, "
-                   "aileron and rudder doublets, thrust step +25 %, elevator doublet", initial, 60.0, commands,
-                   {"elevator_3211_s": 4.0, "aileron_doublet_s": 14.0, "rudder_doublet_s": 26.0,
-                    "thrust_step_s": 36.0, "elevator_doublet_s": 48.0}, thrust_n)
+    events = {"elevator_3211_s": 4.0, "thrust_step_s": t_thrust, "elevator_doublet_s": t_pulse}
+    if lateral:
+        events |= {"aileron_doublet_s": 14.0, "rudder_doublet_s": 26.0}
+        what = "elevator 3-2-1-1, aileron and rudder doublets, thrust step +25 %, elevator doublet"
+    else:
+        what = "elevator 3-2-1-1, thrust step +25 %, elevator doublet; no lateral input"
+    return Mission("multistep" if lateral else "longitudinal",
+                   f"multistep about level trim at {tas_m_s:g} m/s, {h_m:g} m: {what}", initial, duration, commands,
+                   events, thrust_n)
 
 
 def mission_for(scenario: str, effects, vehicle=None, model=None) -> Mission:
     """The mission of ``scenario`` for a truth with ``effects`` (DTFT2's sweep deepens with flow separation);
     ``multistep`` is built for ``vehicle`` about the level-flight trim of ``model``."""
-    if scenario == "multistep":
-        return multistep_mission(vehicle, model)
+    if scenario in ("multistep", "longitudinal"):
+        return multistep_mission(vehicle, model, lateral=scenario == "multistep")
     m = MISSIONS[scenario]
     if scenario == "dtft2" and "flow_separation" in effects:
         return Mission(m.name, m.description + "; alpha sweep to 13.5 deg", m.initial, m.duration_s, _dtft2_deep,
