@@ -284,7 +284,7 @@ def compare(flight: FlightData, runs: list[ReplayRun], channels=tuple(CHANNELS),
                              "rms": float(np.sqrt(np.mean(e ** 2))) if e.size else np.nan,
                              "max": float(np.max(np.abs(e))) if e.size else np.nan,
                              "bias": float(np.mean(e)) if e.size else np.nan,
-                             "correlation": float(np.corrcoef(s[ok], m[ok])[0, 1]) if e.size > 2 and np.std(s[ok]) > 0 else np.nan,
+                             "correlation": float(np.corrcoef(s[ok], m[ok])[0, 1]) if e.size > 2 and np.std(s[ok]) > 0 and np.std(m[ok]) > 0 else np.nan,
                              "tic": tic(s, m), "coverage": float(ok.mean())})
     return pd.DataFrame(rows)
 

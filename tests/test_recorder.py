@@ -197,3 +197,66 @@ def test_corrected_mach_follows_the_corrected_airspeed(recorder, chain):
     assert np.allclose(c["tas_m_s"], (shifted["tas_m_s"] - 3.0) / 1.02, rtol=1e-12)
     assert np.allclose(c["tas_m_s"] / c["mach"], shifted["tas_m_s"] / shifted["mach"], rtol=1e-9)
     assert np.all(c["mach"] < shifted["mach"])
+
+
+LONGITUDINAL_MAP = """
+[time]
+column = "t"
+unit = "s"
+
+[channels]
+alpha_rad = { column = "aoa_deg", unit = "deg" }
+q_rad_s = { column = "q_dps", unit = "deg/s" }
+theta_rad = { column = "theta_deg", unit = "deg" }
+ax_m_s2 = { column = "nx", unit = "g" }
+az_m_s2 = { column = "nz", unit = "g", scale = -1.0 }
+tas_m_s = { column = "vtas_kt", unit = "kt" }
+elevator_rad = { column = "de_deg", unit = "deg" }
+thrust_n = { column = "fn_lbf", unit = "lbf" }
+
+[derived]
+h_m = { from = "density", density_kg_m3 = %(rho)r }
+mach = "tas"
+"""
+
+
+@pytest.fixture(scope="module")
+def longitudinal(tmp_path_factory):
+    """A business jet's kind of record: longitudinal only, no heading, no GPS, no Mach or altitude,
+    the air density known from the test conditions."""
+    from aerosim.airdata import standard_atmosphere
+
+    flight = fly("longitudinal", seed=11, aircraft_dir=C172)
+    m = flight.measured.frame
+    out = tmp_path_factory.mktemp("longitudinal")
+    pd.DataFrame({"t": m["time_s"], "aoa_deg": m["alpha_rad"] * DEG, "q_dps": m["q_rad_s"] * DEG,
+                  "theta_deg": m["theta_rad"] * DEG, "nx": m["ax_m_s2"] / 9.80665, "nz": -m["az_m_s2"] / 9.80665,
+                  "vtas_kt": m["tas_m_s"] / KT, "de_deg": m["elevator_rad"] * DEG,
+                  "fn_lbf": m["thrust_n"] / LBF}).to_csv(out / "log.csv", index=False, float_format="%.7g")
+    rho = float(standard_atmosphere().density(1500.0))           # the test condition: 1500 m
+    (out / "map.toml").write_text(LONGITUDINAL_MAP % {"rho": rho})
+    return flight, out
+
+
+def test_a_longitudinal_record_needs_no_heading_lateral_channels_or_gps(longitudinal):
+    flight, out = longitudinal
+    ac = ["--aircraft", str(C172)]
+    assert main(["import", str(out / "log.csv"), "--map", str(out / "map.toml"), "--for", "check", "--for",
+                 "output-error", "--for", "replay", *ac, "--out", str(out / "flight")]) == 0
+    assert main(["check", str(out / "flight"), *ac, "--end", "20", "--out", str(out / "check")]) == 0
+    chk = json.loads((out / "check" / "summary.json").read_text())
+    assert any("longitudinal record" in a for a in chk["assumed"]) and any("no psi_rad" in a for a in chk["assumed"])
+    for k in ("b_p", "b_r", "b_ay", "b_beta", "k_beta", "w_n", "w_e"):
+        assert chk["estimates"][k]["status"].startswith("held") and not chk["estimates"][k]["applied"]
+    assert main(["identify", "flight", str(out / "check"), *ac, "--method", "output-error", "--segment", "0:20",
+                 "--out", str(out / "oe")]) == 0
+    oe = json.loads((out / "oe" / "summary.json").read_text())
+    assert set(oe["outputs_fitted"]) <= {"alpha_rad", "q_rad_s", "theta_rad", "tas_m_s", "ax_m_s2", "az_m_s2"}
+    assert all(r["parameter"].split(".")[0] in ("CD", "CL", "Cm") for r in oe["table"])
+    assert main(["replay", str(out / "check"), *ac, "--params", str(out / "oe" / "params.json"), "--end", "20",
+                 "--out", str(out / "replay")]) == 0
+    metrics = json.loads((out / "replay" / "summary.json").read_text())["metrics"]["oe"]
+    assert "beta_rad" not in metrics and "p_rad_s" not in metrics        # filled channels are not compared
+    assert metrics["q_rad_s"]["tic"] < 0.1 and metrics["theta_rad"]["tic"] < 0.1, metrics
+    # the two-step method needs the six degrees of freedom, and says which channels and how to get them
+    assert main(["identify", "flight", str(out / "check"), *ac, "--out", str(out / "two")]) == 2

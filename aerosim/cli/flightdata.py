@@ -24,8 +24,11 @@ def cmd_import(args) -> dict:
     cmap = ChannelMap.load(args.map)
     need: tuple[str, ...] = ()
     if args.for_job and args.aircraft is not None:
+        from ..jobs import is_longitudinal, lateral_surfaces
+
         vehicle = Vehicle.load(args.aircraft)
-        need += tuple(f"{s.name}_rad" for s in vehicle.surfaces)
+        skip = lateral_surfaces(vehicle) if is_longitudinal(cmap.provides) else ()
+        need += tuple(f"{s.name}_rad" for s in vehicle.surfaces if f"{s.name}_rad" not in skip)
         if vehicle.thrust is not None:
             need += ("thrust_n",)
     flight = import_flight(args.log, cmap, require=need, jobs=tuple(args.for_job or ()))
