@@ -77,10 +77,15 @@ class Augmentation:
 
 
 class _Loads:
-    """A step context whose external loads add up over several hooks (the last would win)."""
+    """A step context whose external loads add up over several hooks (the last would win).
 
-    def __init__(self, ctx: StepContext):
-        self.ctx, self.loads = ctx, {}
+    The step's ``k``, ``t`` and ``sim`` are plain slots (a hook reads them every step); the
+    context's other methods pass through."""
+
+    __slots__ = ("ctx", "loads", "k", "t", "sim")
+
+    def __init__(self, ctx):
+        self.ctx, self.loads, self.k, self.t, self.sim = ctx, {}, ctx.k, ctx.t, ctx.sim
 
     def __getattr__(self, name):
         return getattr(self.ctx, name)
@@ -91,15 +96,25 @@ class _Loads:
 
 
 def _with_loads(hook, external: pd.DataFrame):
-    """``hook`` plus prescribed external loads (time from the window start), added per step."""
+    """``hook`` plus prescribed external loads (time from the window start), added per step.
+
+    The loads are interpolated once onto the simulator's step times ``k dt`` (the times a step
+    sees), not once per step."""
     te = external["time_s"].to_numpy()
     cols = {c: external[c].to_numpy() for c in external.columns if c != "time_s"}
+    grid: dict[str, list[float]] = {}
 
     def step(ctx):
+        if not grid:
+            dt = ctx.sim.dt
+            k = np.arange(int(te[-1] / dt) + 3)
+            grid.update({c: np.interp(k * dt, te, y).tolist() for c, y in cols.items()})
         acc = _Loads(ctx)
         hook(acc)
-        for c, y in cols.items():
-            acc.loads[c] = acc.loads.get(c, 0.0) + float(np.interp(ctx.t, te, y))
+        k = ctx.k
+        for c, y in grid.items():
+            v = y[k] if k < len(y) else y[-1]
+            acc.loads[c] = acc.loads.get(c, 0.0) + v
         ctx.external(**acc.loads)
     return step
 
