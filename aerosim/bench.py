@@ -198,10 +198,22 @@ def preflight_fit(prior, starts: int = 3, every: int = 1) -> dict:
 
 
 def diagnosis(vehicle, params, effect_flight) -> dict:
+    """One diagnosis of the DTFT1 window, the whole library, with its candidates on one process
+    and on two (the answers are the same), and the profile of the two-process run by stage."""
     from .gap import diagnose
 
-    d = diagnose(effect_flight, vehicle, params, start=17.0, end=45.0)
-    return {"seconds": d.seconds, "answer": d.top, "replay_windows": d.replays, "target_s": 120}
+    out = {}
+    for w in (1, 2):
+        d = diagnose(effect_flight, vehicle, params, start=17.0, end=45.0, workers=w)
+        out[f"workers_{w}"] = {"seconds": d.seconds, "answer": d.top, "replay_windows": d.replays,
+                               "steps": sum(p["steps"] for p in d.profile),
+                               "ranking": [(s.name, s.score) for s in d.ranking]}
+    out["same_answers"] = out["workers_1"]["ranking"] == out["workers_2"]["ranking"]
+    out["speedup_2_over_1"] = out["workers_1"]["seconds"] / out["workers_2"]["seconds"]
+    out["seconds"], out["answer"], out["replay_windows"] = d.seconds, d.top, d.replays
+    out["profile"] = d.profile
+    out["target_s"] = 40
+    return out
 
 
 def montecarlo(flight, vehicle, params, reconstruction, n: int, out: Path) -> dict:
@@ -315,7 +327,8 @@ def table(r: dict) -> str:
               f"| step 1 over 27 s at 100 Hz (filter + smoother; linearised for step 2) | "
               f"{u['step1_seconds']:.2f} s; {u['step1_linearised_seconds']:.2f} s | | < 10 s |",
               f"| preflight fit ({pf['rows']} rows, {pf['starts']} starts) | {pf['seconds']:.1f} s | | |",
-              f"| one diagnosis, whole library | {d['seconds']:.1f} s (answer {d['answer']}) | | < 120 s |",
+              f"| one diagnosis, whole library, 2 workers | {d['seconds']:.1f} s (answer {d['answer']}) | "
+              f"{d['speedup_2_over_1']:.2f}x over 1 worker (same answers: {d['same_answers']}) | < 40 s |",
               f"| Monte Carlo, {mc['n']} replays, 1 worker | {mc['workers_1']['seconds']:.1f} s | | |",
               f"| Monte Carlo, {mc['n']} replays, 2 workers | {mc['workers_2']['seconds']:.1f} s | "
               f"×{mc['speedup_2_over_1']:.2f} over 1 worker | ≥ 1.7× |",
@@ -330,5 +343,9 @@ def table(r: dict) -> str:
                   f"({two['replays']} replays) | " + (f"1 process {one['seconds']:.1f} s (×{oe['speedup_2_over_1']:.2f})"
                                                       if one else "") + " | < 30 s |",
                   f"| compatibility check, same flight | {oe['compatibility_check_s']:.1f} s | | |"]
+    if d.get("profile"):
+        lines += ["", "Where one diagnosis spends its time (2 workers):", "",
+                  "| stage | seconds | replay windows | JSBSim steps |", "|---|---:|---:|---:|"]
+        lines += [f"| {p['stage']} | {p['seconds']:.1f} | {p['replays']} | {p['steps']:,} |" for p in d["profile"]]
     lines += ["", f"wall time {r['wall_seconds']:.0f} s on {r['cpu_count']} cores"]
     return "\n".join(lines) + "\n"

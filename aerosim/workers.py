@@ -22,9 +22,18 @@ def _init(initializer: Callable | None, initargs: tuple) -> None:
         initializer(*initargs)
 
 
-def open_pool(max_workers: int, initializer: Callable | None = None, initargs: tuple = ()) -> ProcessPoolExecutor:
-    """A pool whose workers ignore SIGINT; close it with :func:`close_pool`."""
-    return ProcessPoolExecutor(max_workers=max_workers, initializer=_init, initargs=(initializer, initargs))
+def open_pool(max_workers: int, initializer: Callable | None = None, initargs: tuple = (),
+              fork: bool = False) -> ProcessPoolExecutor:
+    """A pool whose workers ignore SIGINT; close it with :func:`close_pool`.
+
+    ``fork=True`` starts the workers by forking: each inherits the parent's state as it is when
+    the pool starts (a loaded JSBSim aircraft, a prepared problem), which nothing needs to pickle.
+    """
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork") if fork else None
+    return ProcessPoolExecutor(max_workers=max_workers, initializer=_init, initargs=(initializer, initargs),
+                               mp_context=ctx)
 
 
 def close_pool(pool: ProcessPoolExecutor, failed: bool) -> None:
@@ -43,12 +52,68 @@ def close_pool(pool: ProcessPoolExecutor, failed: bool) -> None:
 
 @contextmanager
 def process_pool(max_workers: int, initializer: Callable | None = None,
-                 initargs: tuple = ()) -> Iterator[ProcessPoolExecutor]:
+                 initargs: tuple = (), fork: bool = False) -> Iterator[ProcessPoolExecutor]:
     """``with process_pool(n, init, args) as pool:`` — see the module docstring."""
-    pool = open_pool(max_workers, initializer, initargs)
+    pool = open_pool(max_workers, initializer, initargs, fork)
     try:
         yield pool
     except BaseException:
         close_pool(pool, failed=True)
         raise
     close_pool(pool, failed=False)
+
+
+def _forked(fn: Callable, item, conn) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    try:
+        conn.send((True, fn(item)))
+    except BaseException as exc:  # sent to the parent, which raises it
+        try:
+            conn.send((False, exc))
+        except Exception:
+            conn.send((False, RuntimeError(f"{type(exc).__name__}: {exc}")))
+    finally:
+        conn.close()
+
+
+def fork_map(fn: Callable, items: list, workers: int) -> Iterator[tuple[int, object]]:
+    """``(index, fn(item))`` for every item as it finishes, each in a process forked for it alone.
+
+    Every call starts from this process's state as it is now (a loaded JSBSim aircraft keeps
+    bits of its history from run to run): the results do not depend on the order the items run
+    in, nor on ``workers``, the number run at once. A child's exception is raised here; on any
+    exception or interrupt the running children are terminated.
+    """
+    import multiprocessing
+    from multiprocessing.connection import wait
+
+    ctx = multiprocessing.get_context("fork")
+    pending = list(enumerate(items))
+    running: dict = {}       # connection -> (index, process)
+    try:
+        while pending or running:
+            while pending and len(running) < max(int(workers), 1):
+                i, item = pending.pop(0)
+                recv, send = ctx.Pipe(duplex=False)
+                p = ctx.Process(target=_forked, args=(fn, item, send), daemon=True)
+                p.start()
+                send.close()
+                running[recv] = (i, p)
+            for conn in wait(list(running)):
+                i, p = running.pop(conn)
+                try:
+                    ok, value = conn.recv()
+                except EOFError:
+                    ok, value = False, RuntimeError(f"worker for item {i} died (exit code {p.exitcode})")
+                conn.close()
+                p.join()
+                if not ok:
+                    raise value
+                yield i, value
+    finally:
+        for conn, (_, p) in running.items():
+            if p.is_alive():
+                p.terminate()
+            p.join(timeout=5)
+            conn.close()

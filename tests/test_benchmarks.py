@@ -74,11 +74,14 @@ def test_bench_table_renders_every_measurement():
          "ukf": {"us_per_step": 500.0, "plain_filterpy_us_per_step": 15000.0, "speedup_over_plain_filterpy": 30.0,
                  "step1_seconds": 1.5, "step1_linearised_seconds": 3.25},
          "preflight_fit": {"rows": 10, "starts": 1, "seconds": 1.0},
-         "diagnosis": {"seconds": 50.0, "answer": "none"},
+         "diagnosis": {"seconds": 50.0, "answer": "none", "speedup_2_over_1": 1.6, "same_answers": True,
+                       "profile": [{"stage": "which, round 1: 15 candidates", "seconds": 30.0, "replays": 3000,
+                                    "steps": 1500000}]},
          "montecarlo": {"n": 10, "workers_1": {"seconds": 2.0}, "workers_2": {"seconds": 1.1, "peak_worker_rss_mb": 200},
                         "speedup_2_over_1": 1.8, "seconds_per_1000_on_2": 110.0, "parent_peak_rss_mb": 300}}
     md = bench.table(r)
-    for text in ("FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s"):
+    for text in ("FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s",
+                 "1.60x over 1 worker", "which, round 1: 15 candidates | 30.0 | 3000 | 1,500,000"):
         assert text in md, text
 
 

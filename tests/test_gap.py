@@ -201,3 +201,51 @@ def test_known_mass_properties_rule_out_the_candidates_that_contradict_them(tmp_
     (tmp_path / "vehicle.toml").write_text(text + "\n[known]\nweight = true\n")
     with pytest.raises(VehicleError, match="unknown key 'weight'"):
         Vehicle.load(tmp_path)
+
+
+def test_candidate_scores_do_not_depend_on_their_order_or_the_workers(reference, vehicle):
+    """Each candidate is scored in a process forked for it from the prepared problem: the same
+    scores, bit for bit, on one worker or two and in either order (a JSBSim aircraft keeps
+    1e-12-sized traces of its earlier runs, which a fit's finite differences amplify)."""
+    flight = fly("dtft1", ("unsteady",) + BACKGROUND, seed=5, duration_s=31.0)
+    names = ["wake_lag", "unsteady_alphadot", "air_data_delay"]
+    kw = dict(start=17.0, end=29.0, max_effects=1, reidentify=False, refit_unidentified=False)
+    runs = {(w, tuple(c)): diagnose(flight.measured, vehicle, reference, candidates=c, workers=w, **kw)
+            for w, c in ((1, names), (2, names), (2, names[::-1]))}
+    scores = {k: {s.name: (s.score, s.p_value, tuple(s.parameters.values())) for s in d.ranking}
+              for k, d in runs.items()}
+    first = scores[(1, tuple(names))]
+    assert all(s == first for s in scores.values()), scores
+    d = runs[(2, tuple(names))]
+    stages = [p["stage"] for p in d.profile]
+    assert stages[0] == "reconstruction" and any(s.startswith("which, round 1") for s in stages)
+    assert sum(p["replays"] for p in d.profile) == d.replays > 0
+    assert sum(p["steps"] for p in d.profile) > 100 * d.replays
+
+
+@pytest.mark.slow
+def test_the_parallel_diagnosis_gives_the_answers_of_the_serial_one(tmp_path):
+    """The README's DTFT1 example (identified on seed 1, diagnosed on seed 3 with alpha-dot
+    aerodynamics withheld), against the answers the serial implementation gave before candidates
+    were forked (measured 2026-12-16): the same top two, the winner's parameters and the gaps
+    within 1 %."""
+    from aerosim.flightdata import FlightData
+    from aerosim.params import ParameterSet
+    from aerosim.vehicle import Vehicle
+
+    for args in (["world", "fly", "--scenario", "dtft1", "--seed", "1", "--out", str(tmp_path / "f1")],
+                 ["world", "fly", "--scenario", "dtft1", "--seed", "3", "--effect", "unsteady", "--out",
+                  str(tmp_path / "f3")],
+                 ["identify", "flight", str(tmp_path / "f1"), "--out", str(tmp_path / "ident")]):
+        assert main(args) == 0
+    d = diagnose(FlightData.read(tmp_path / "f3" / "flight.csv"), Vehicle.load(ROOT / "aircraft" / "ftb1"),
+                 ParameterSet.load(tmp_path / "ident" / "params.json"), start=17.0, end=45.0)
+    assert [s.name for s in d.ranking[:2]] == ["unsteady_alphadot", "wake_lag"]
+    assert d.ranking[0].score == pytest.approx(0.40121535, rel=1e-3)
+    assert d.ranking[1].score == pytest.approx(0.39989868, rel=1e-3)
+    best = d.accepted[0].parameters
+    assert best["dCL_dalphadot_hat"] == pytest.approx(9.4959882, rel=0.01)
+    assert best["dCm_dalphadot_hat"] == pytest.approx(-6.4159763, rel=0.01)
+    serial_after = {"alpha_rad": 0.011848121, "q_rad_s": 0.023359110, "theta_rad": 0.000498082, "az_m_s2": 0.002666098}
+    for c, v in serial_after.items():
+        assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.01), c

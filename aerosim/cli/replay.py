@@ -117,7 +117,7 @@ def cmd_diagnose(args) -> dict:
         if holdout is not None:
             holdout = corr.unbiased(holdout, float(holdout.time_s[0]))
     diag = diagnose(flight, vehicle, params, holdout=holdout, split_s=args.split, start=args.start, end=args.end,
-                    candidates=args.candidate, max_effects=args.max_effects,
+                    candidates=args.candidate, max_effects=args.max_effects, workers=args.workers,
                     progress=lambda m: print(f"  {m}", flush=True))
     save_figure(plot_residual_map(diag), out / "residual_map.png")
     save_figure(plot_ranking(diag), out / "ranking.png")
@@ -207,6 +207,9 @@ def register(sub) -> None:
     _add_corrections(p)
     p.add_argument("--max-effects", type=count(0), default=2,
                    help="effects added one after the other at most (default 2)")
+    p.add_argument("--workers", type=count(1), default=None,
+                   help="processes the candidates are fitted on (default: up to 2; the answers do not depend "
+                        "on it)")
     p.add_argument("--bench", action="store_true", help="run the withheld-effect benchmark instead")
     p.add_argument("--scenario", action="append", default=None, help="--bench: only these scenarios (repeatable)")
     p.add_argument("--seed", type=count(0), default=0, help="--bench: seed of the run (default 0)")

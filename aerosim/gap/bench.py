@@ -93,12 +93,13 @@ def _run_scenario(args) -> dict:
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     vehicle, ref = Vehicle.load(FTB1), ParameterSet.load(ref_path)
     flight = fly(mission, effects + BACKGROUND, seed=seed + index)
-    d = diagnose(flight.measured, vehicle, ref, start=segment[0], end=segment[1], max_effects=1)
+    # the scenarios run side by side on the cores; within one, its candidates one at a time
+    d = diagnose(flight.measured, vehicle, ref, start=segment[0], end=segment[1], max_effects=1, workers=1)
     top = d.ranking[0] if d.ranking else None
     own_null = None
     if mission != "dtft1":  # its own null flight: the TIC the effect added, and the candidate's false alarm
         n = diagnose(fly(mission, BACKGROUND, seed=seed + index).measured, vehicle, ref, start=segment[0],
-                     end=segment[1], max_effects=1, candidates=list(right))
+                     end=segment[1], max_effects=1, candidates=list(right), workers=1)
         own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right,

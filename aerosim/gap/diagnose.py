@@ -66,6 +66,7 @@ class Diagnosis:
     seconds: float = 0.0
     replays: int = 0
     excluded: dict[str, str] = field(default_factory=dict)   # candidates not offered, and why
+    profile: list[dict] = field(default_factory=list)   # per stage: seconds, replay windows, JSBSim steps
 
     @property
     def ranking(self) -> list[Score]:
@@ -87,7 +88,7 @@ class Diagnosis:
             "corrections": self.corrections.as_dict() if self.corrections is not None else None,
             "gap_model": self.gap_model, "gap_before": self.gap_before,
             "gap_after_effect": self.gap_after_effect, "gap_after": self.gap_after,
-            "seconds": round(self.seconds, 2), "replay_windows_run": self.replays,
+            "seconds": round(self.seconds, 2), "replay_windows_run": self.replays, "profile": self.profile,
             "not_offered": self.excluded,
         }
 
@@ -142,7 +143,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
              candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
              block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.07,
              reconstruction: pd.DataFrame | None = None, refit_unidentified: bool = True,
-             reidentify: bool = True, progress=None) -> Diagnosis:
+             reidentify: bool = True, progress=None, workers: int | None = None) -> Diagnosis:
     """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
 
     holdout : a second flight: candidates are fitted on ``flight`` and scored on it
@@ -151,7 +152,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
     refit_unidentified : refit the derivatives of the axes ``params`` did not identify into the base first
     reidentify : refit the main derivatives of the axes an accepted effect acts on together with it (else the
         effect joins the base with the base held)
-    progress : callable(message) for a line per stage
+    progress : callable(message) for a line per stage and per candidate (with the time left)
+    workers : processes the candidates are fitted on (default: up to 2); the answers do not depend on it
     """
     t_start = time.perf_counter()
     say = progress or (lambda msg: None)
@@ -173,6 +175,18 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         hseg = default_segment(holdout) if start is None else seg
         engines.append(GapReplay(holdout, vehicle, params, hseg[0], hseg[1], _reconstruct(holdout, vehicle, *hseg),
                                  window_s))
+    profile: list[dict] = []
+    mark = {"t": time.perf_counter(), "runs": 0, "steps": 0}
+
+    def stage(name: str) -> None:
+        """Close the stage that ran since the last mark: its time, replay windows and JSBSim steps."""
+        runs, steps = sum(e.runs for e in engines), sum(e.steps for e in engines)
+        now = time.perf_counter()
+        profile.append({"stage": name, "seconds": round(now - mark["t"], 3), "replays": runs - mark["runs"],
+                        "steps": steps - mark["steps"]})
+        mark.update(t=now, runs=runs, steps=steps)
+
+    profile.append({"stage": "reconstruction", "seconds": round(mark["t"] - t_start, 3), "replays": 0, "steps": 0})
     try:
         problem = Problem(engines)
         folds = make_folds(problem, seg, split_s, block_s)
@@ -189,6 +203,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                                 dict(zip(corr.names, fit.std.tolist())), {p.name: p.unit for p in corr.parameters})
             base_augs.append(corr.augmentation(fit.theta, vehicle))
             problem.set_base(compose(base_augs))
+        stage("base replay and refit of the unidentified derivatives")
         say("where: residuals by time and regime")
         coef = coefficient_residuals(rec, flight, vehicle, params, *seg)
         rep = replay_residuals(engines[0])
@@ -202,12 +217,11 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         pool = names
         for round_ in range(max(max_effects, 1)):
             ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec)
-            scores = []
-            for i, n in enumerate(pool):
-                say(f"which (round {round_ + 1}): {n} [{i + 1}/{len(pool)}]")
-                s = score_candidate(problem, CANDIDATES[n], r_base, folds, ctx, seg, len(names), alpha, min_score)
+            scores = _score_candidates(problem, pool, (r_base, folds, ctx, seg, len(names), alpha, min_score),
+                                       workers, say, f"which (round {round_ + 1})")
+            for s in scores:
                 s.heldout_simulated = problem.simulated(s.heldout_residual)
-                scores.append(s)
+            stage(f"which, round {round_ + 1}: {len(pool)} candidates")
             scores = rank(scores)
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
@@ -223,6 +237,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 joint = with_reidentification(effect, np.array(list(best.parameters.values())), axes)
                 re = score_candidate(problem, joint, r_base, folds, ctx, seg, 1, alpha, 0.0)
                 re.heldout_simulated = problem.simulated(re.heldout_residual)
+                stage(f"how far: {best.name} re-identified")
                 # the refitted derivatives must predict the held-out data significantly better than
                 # the effect alone on the base as given; else the base parameters stand
                 n_eff = problem.effective_samples(best.heldout_residual, held)
@@ -255,12 +270,46 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                                 "measured": problem.measured, "model": sim_model, "before": sim_base,
                                 "effect": sim_effect, "after": sim_after})
         replays = sum(e.runs for e in engines)
+        stage("gaps before and after")
     finally:
         for e in engines:
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
-                     excluded)
+                     excluded, profile)
+
+
+def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: int | None, say,
+                      label: str) -> list[Score]:
+    """Every candidate of ``pool`` scored, in ``pool``'s order, on up to ``workers`` processes.
+
+    Each candidate is scored in a process forked for it from this one once the problem is ready,
+    so each starts from the same base model, folds and JSBSim aircraft: the scores do not depend
+    on the order the candidates run in or on ``workers``. One line per finished candidate, with
+    the time spent and an estimate of the time left.
+    """
+    import os
+
+    from ..workers import fork_map
+
+    workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
+    t0 = time.perf_counter()
+
+    def score(name: str):
+        before = [(e.runs, e.steps) for e in problem.engines]
+        s = score_candidate(problem, CANDIDATES[name], *args)
+        return s, [(e.runs - r, e.steps - k) for e, (r, k) in zip(problem.engines, before)]
+
+    got: dict[int, Score] = {}
+    for i, (s, runs) in fork_map(score, pool, workers):
+        for e, (r, k) in zip(problem.engines, runs):
+            e.runs += r
+            e.steps += k
+        got[i] = s
+        spent = time.perf_counter() - t0
+        say(f"{label}: {pool[i]} [{len(got)}/{len(pool)}], {spent:.0f} s, about "
+            f"{spent / len(got) * (len(pool) - len(got)):.0f} s left")
+    return [got[i] for i in range(len(pool))]
 
 
 def rank(scores: list[Score]) -> list[Score]:

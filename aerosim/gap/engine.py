@@ -94,6 +94,13 @@ class _Loads:
         for k, v in loads.items():
             self.loads[k] = self.loads.get(k, 0.0) + v
 
+    def body_loads(self, fx: float, fy: float, fz: float, mx: float, my: float, mz: float) -> None:
+        """:meth:`external` of all six components, without the keyword packing (every step)."""
+        d = self.loads
+        g = d.get
+        d["fx_n"], d["fy_n"], d["fz_n"] = g("fx_n", 0.0) + fx, g("fy_n", 0.0) + fy, g("fz_n", 0.0) + fz
+        d["mx_nm"], d["my_nm"], d["mz_nm"] = g("mx_nm", 0.0) + mx, g("my_nm", 0.0) + my, g("mz_nm", 0.0) + mz
+
 
 def _with_loads(hook, external: pd.DataFrame):
     """``hook`` plus prescribed external loads (time from the window start), added per step.
@@ -207,7 +214,7 @@ def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, 
             fx = -qs * (ca * cb * dCD - ca * sb * dCS - sa * dCL)
             fy = -qs * (sb * dCD + cb * dCS)
             fz = -qs * (sa * cb * dCD - sa * sb * dCS + ca * dCL)
-            ctx.external(fx_n=fx, fy_n=fy, fz_n=fz, mx_nm=qs * b * dCl, my_nm=qs * L * dCm, mz_nm=qs * b * dCn)
+            ctx.body_loads(fx, fy, fz, qs * b * dCl, qs * L * dCm, qs * b * dCn)
 
         return hook
 
@@ -263,6 +270,7 @@ class GapReplay:
                              max_rate_rad_s=5.0)
         self.dt = dt
         self.runs = 0
+        self.steps = 0          # JSBSim steps of all its runs (the unit of the diagnosis' cost)
         self.base_aug = Augmentation()
         self.base_raw = self._simulate(Augmentation())
         self.base = self.base_raw
@@ -377,6 +385,7 @@ class GapReplay:
             except JSBSimError as exc:
                 raise AerosimError(f"diagnosis replay from t = {a:g} s: {exc}") from None
             self.runs += 1
+            self.steps += len(sim) - 1 if sim is not None else 0
             frames.append(self._sample(sim, a, self.times[w]))
         return ReplayOutputs(frames, diverged)
 

@@ -85,7 +85,8 @@ class StepContext:
 
     ``get(prop)`` reads a JSBSim property (nodes cached), ``set(prop, value)`` writes one;
     ``surface(name, value)`` sets a surface's position or command (as the run's surface_input);
-    ``external(fx_n=..., ..., mz_nm=...)`` sets the external body-axis load [N, N m].
+    ``external(fx_n=..., ..., mz_nm=...)`` sets the external body-axis load [N, N m]
+    (``body_loads(fx, fy, fz, mx, my, mz)`` all six at once).
     """
 
     __slots__ = ("sim", "k", "t", "_nodes")
@@ -114,6 +115,13 @@ class StepContext:
             if c not in self.sim._ext_nodes:
                 raise JSBSimError(f"unknown external load {c!r}; expected {', '.join(self.sim._ext_nodes)}")
             n, factor = self.sim._ext_nodes[c]
+            n.set_double_value(v * factor)
+
+    def body_loads(self, fx: float, fy: float, fz: float, mx: float, my: float, mz: float) -> None:
+        """``external`` of all six components [N, N m] (a hook that sets them every step)."""
+        e = self.sim._ext_nodes
+        for c, v in (("fx_n", fx), ("fy_n", fy), ("fz_n", fz), ("mx_nm", mx), ("my_nm", my), ("mz_nm", mz)):
+            n, factor = e[c]
             n.set_double_value(v * factor)
 
 
