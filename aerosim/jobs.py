@@ -90,6 +90,24 @@ def explain_missing(channels, job: str) -> str:
     return f"{job} needs " + ", ".join(parts)
 
 
+def _refuse_smeared_wraps(flight: FlightData) -> None:
+    """A heading or bank angle whose wrap a recorder smeared over a few samples reads as an
+    impossibly fast turn (a compatibility check explains it with a 150 m/s wind): refuse it,
+    naming the rows, and point at the import that repairs it. Clean wraps are harmless."""
+    from .angles import repair_wraps
+
+    for c in ("psi_rad", "phi_rad"):
+        if c in flight.frame.columns:
+            _, found = repair_wraps(flight.time_s, flight[c], c, flight.meta.get("source", "flight data"))
+            smeared = [r for r in found if r.samples]
+            if smeared:
+                r = smeared[0]
+                raise AerosimError(f"{flight.meta.get('source', 'flight data')}: {c} wraps through a turn smeared "
+                                   f"over {r.samples} sample(s) at row {r.first_row} (t = {r.time_s:.3f} s)"
+                                   f"{f' and {len(smeared) - 1} more place(s)' if len(smeared) > 1 else ''}: an "
+                                   "impossibly fast turn; aerosim import repairs it (options.unwrap)")
+
+
 def lateral_surfaces(vehicle) -> tuple[str, ...]:
     """The surface channels that drive only the lateral pseudo-controls (ailerons, rudder)."""
     lon = set(vehicle.mixing.get("de", {}))
@@ -113,6 +131,7 @@ def prepare(flight: FlightData, job: str, vehicle=None) -> tuple[FlightData, lis
             why = (f"; the record has {', '.join(some)} but not the other lateral channels (a longitudinal record "
                    "has none of them)")
         raise AerosimError(f"{flight.meta.get('source', 'flight data')}: {explain_missing(absent, job)}{why}")
+    _refuse_smeared_wraps(flight)
     notes = []
     frame = flight.frame
     fill = [c for c in JOBS[job].lateral if lon and c not in cols]

@@ -260,3 +260,15 @@ def test_a_longitudinal_record_needs_no_heading_lateral_channels_or_gps(longitud
     assert metrics["q_rad_s"]["tic"] < 0.1 and metrics["theta_rad"]["tic"] < 0.1, metrics
     # the two-step method needs the six degrees of freedom, and says which channels and how to get them
     assert main(["identify", "flight", str(out / "check"), *ac, "--out", str(out / "two")]) == 2
+
+
+def test_a_smeared_heading_not_imported_is_refused_by_the_jobs(recorder, tmp_path):
+    """The recorder's heading fed to check/replay as it is (no import): refused, naming the row."""
+    flight, _, _, _ = recorder
+    frame = flight.measured.frame.copy()
+    frame["psi_rad"] = np.radians(_smeared_heading(frame["psi_rad"].to_numpy())[0])
+    path = tmp_path / "flight.csv"
+    FlightData(frame, {}).to_csv(path)
+    for cmd in (["check", str(path)], ["replay", str(path), "--params", str(C172 / "params" / "preflight.json")]):
+        assert main([*cmd, "--aircraft", str(C172), "--out", str(tmp_path / "out")]) == 2
+        assert not (tmp_path / "out").exists()
