@@ -35,17 +35,29 @@ class WrapRepair:
                 "samples": self.samples, "turns": self.turns}
 
 
+#: Near a vertical attitude heading and bank are singular (psi' and phi' grow as 1/cos(theta)) and
+#: flip by 180 deg as theta passes +-90 deg: their fast steps there are the kinematics, not a glitch.
+VERTICAL_RAD = np.radians(80.0)
+
+
 def repair_wraps(t: np.ndarray, x: np.ndarray, channel: str, where: str, max_step_rad: float = 0.5,
-                 max_samples: int = 8, first_row: int = 2) -> tuple[np.ndarray, list[WrapRepair]]:
+                 max_samples: int = 8, first_row: int = 2,
+                 theta: np.ndarray | None = None) -> tuple[np.ndarray, list[WrapRepair]]:
     """``x`` [rad] unwrapped, with every smeared wrap or spike repaired.
 
     ``max_step_rad``: the largest change between two samples the vehicle can make (a wrap or
     glitch is faster); ``max_samples``: the longest smear repaired. A fast run that does not end a
     whole number of turns from where it started, or is longer, is refused with its rows named.
-    ``first_row`` is the file row of sample 0 (for the messages).
+    ``first_row`` is the file row of sample 0 (for the messages). With the pitch angle ``theta``,
+    steps within 10 deg of a vertical attitude (and 4 samples either side) are left as they are.
     """
     x = np.asarray(x, float).copy()
     fast = np.abs(np.diff(x)) > max_step_rad
+    if theta is not None:
+        steep = np.abs(np.asarray(theta, float)) > VERTICAL_RAD
+        if steep.any():
+            near = np.convolve(steep.astype(float), np.ones(9), mode="same") > 0
+            fast &= ~(near[:-1] | near[1:])
     repairs: list[WrapRepair] = []
     if not fast.any():
         return x, repairs

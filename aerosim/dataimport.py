@@ -589,7 +589,7 @@ def import_flight(path: str | os.PathLike, cmap: ChannelMap, require: tuple[str,
     for c in cmap.unwrap:
         if c in out:
             out[c], found = repair_wraps(t, out[c], c, f"{path}: column {_source_of(cmap, c)!r} (-> {c})",
-                                         cmap.wrap_step_rad, first_row=first)
+                                         cmap.wrap_step_rad, first_row=first, theta=out.get("theta_rad"))
             repairs += [r.as_dict() for r in found]
     derived = _derive(cmap, out, cols, path, first)
     _check_accelerometers(cmap, out, path)

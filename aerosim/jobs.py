@@ -98,7 +98,12 @@ def _refuse_smeared_wraps(flight: FlightData) -> None:
 
     for c in ("psi_rad", "phi_rad"):
         if c in flight.frame.columns:
-            _, found = repair_wraps(flight.time_s, flight[c], c, flight.meta.get("source", "flight data"))
+            theta = flight["theta_rad"] if "theta_rad" in flight.frame.columns else None
+            try:
+                _, found = repair_wraps(flight.time_s, flight[c], c, flight.meta.get("source", "flight data"),
+                                        theta=theta)
+            except AerosimError:
+                continue        # a jump that is no wrap: not this check's business (the units and the fit see it)
             smeared = [r for r in found if r.samples]
             if smeared:
                 r = smeared[0]

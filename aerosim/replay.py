@@ -46,6 +46,10 @@ CHANNELS = {"alpha_rad": (180 / np.pi, "deg"), "beta_rad": (180 / np.pi, "deg"),
 #: Channels the replay needs from the flight data.
 REQUIRED = ("time_s", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "phi_rad", "theta_rad",
             "psi_rad", "h_m", "mach")
+#: What a replay records each step: the compared channels and what the sensors' view needs (the
+#: simulator reads every recorded property every step; fewer is faster).
+REPLAY_RECORD = ("time_s", "h_m", "tas_m_s", "mach", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s",
+                 "phi_rad", "theta_rad", "psi_rad", "ax_m_s2", "ay_m_s2", "az_m_s2")
 _EXTRA = {"pdot_rad_s2": ("accelerations/pdot-rad_sec2", 1.0), "qdot_rad_s2": ("accelerations/qdot-rad_sec2", 1.0),
           "rdot_rad_s2": ("accelerations/rdot-rad_sec2", 1.0)}
 
@@ -193,7 +197,8 @@ def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: fl
     t_build = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="aerosim-replay-") as tmp:
         built = write_aircraft(vehicle, params, mode, aircraft_dir or tmp)
-        sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA, max_rate_rad_s=5.0)
+        sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA, max_rate_rad_s=5.0,
+                        record=REPLAY_RECORD)
         build_seconds = time.perf_counter() - t_build
         t_start = time.perf_counter()
         frame, diverged, steps = run_windows(sim, part, vehicle, windows, reconstruction,

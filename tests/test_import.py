@@ -327,3 +327,16 @@ def test_heading_wraps_are_unwrapped_and_smeared_wraps_repaired():
     flip[200:] += np.pi                              # a jump that stays: not a wrap
     with pytest.raises(AerosimError, match=r"log: psi_rad jumps by -?1[78]\d\.\d deg at rows 201-202"):
         repair_wraps(t, flip, "psi_rad", "log")
+
+
+def test_a_vertical_passage_is_not_taken_for_a_wrap():
+    """Through theta = -90 deg heading and bank flip by 180 deg (a DTFT1 dive does): kinematics, kept."""
+    from aerosim.angles import repair_wraps
+
+    t = np.arange(200) / 100.0
+    theta = np.radians(-89.0 - 0.5 * np.sin(np.pi * t))          # passes -89.5 deg ... stays near vertical
+    psi = np.where(t < 1.0, 0.01, np.pi + 0.01)                    # the 180-deg flip
+    with pytest.raises(AerosimError, match="not a whole number of turns"):
+        repair_wraps(t, psi, "psi_rad", "log")
+    x, reps = repair_wraps(t, psi, "psi_rad", "log", theta=theta)
+    assert reps == [] and np.array_equal(x, psi)

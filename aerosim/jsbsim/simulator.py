@@ -71,6 +71,9 @@ _RECORD = {
     "dr_rad": (CONTROL_PROPS["dr"], 1.0),
     **{c: (COEFF_PROPS[c], 1.0) for c in COEFFICIENTS},
 }
+#: Recorded whatever a run asks for: the step loop's divergence check and report, the specific forces.
+_ALWAYS_RECORDED = ("time_s", "h_m", "mach", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s",
+                    "fx_total_lbf", "fy_total_lbf", "fz_total_lbf")
 _F, _M = f"external_reactions/{EXTERNAL_FORCE}", f"external_reactions/{EXTERNAL_MOMENT}"
 _EXTERNAL_COLUMNS = {"fx_n": (f"{_F}/x", 1 / LBF), "fy_n": (f"{_F}/y", 1 / LBF), "fz_n": (f"{_F}/z", 1 / LBF),
                      "mx_nm": (f"{_M}/l", 1 / LBF_FT), "my_nm": (f"{_M}/m", 1 / LBF_FT),
@@ -179,7 +182,8 @@ class Simulator:
 
     def __init__(self, aircraft_xml, vehicle: Vehicle, model: StructuredAeroModel | None = None,
                  dt: float = 0.005, integrator: str = "ab4", check_load: bool = True,
-                 max_rate_rad_s: float = 20.0, extra_channels: Mapping[str, tuple[str, float]] | None = None):
+                 max_rate_rad_s: float = 20.0, extra_channels: Mapping[str, tuple[str, float]] | None = None,
+                 record: tuple[str, ...] | None = None):
         self.path = Path(aircraft_xml)
         self.vehicle = vehicle
         self.dt = float(dt)
@@ -203,13 +207,18 @@ class Simulator:
             return n
 
         self._node = node
-        self._rec_nodes = [(ch, node(prop), k) for ch, (prop, k) in _RECORD.items()]
+        keep = None if record is None else set(record) | set(_ALWAYS_RECORDED) | (
+            {"alphadot_rad_s", "betadot_rad_s"} if self.coupling == "callback" else set())
+        unknown = sorted(set(record or ()) - set(_RECORD) - {"ax_m_s2", "ay_m_s2", "az_m_s2"})
+        if unknown:
+            raise JSBSimError(f"cannot record {', '.join(unknown)}; channels are {', '.join(_RECORD)}")
+        self._rec_nodes = [(ch, node(prop), k) for ch, (prop, k) in _RECORD.items() if keep is None or ch in keep]
         self._surf_names = [s.name for s in vehicle.surfaces]
         self._rec_nodes += [(f"{s}_rad", node(surface_pos_prop(s)), 1.0) for s in self._surf_names]
         self._rec_nodes += [(ch, node(prop), k) for ch, (prop, k) in (extra_channels or {}).items()]
         names = [ch for ch, _, _ in self._rec_nodes]
         self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
-        self._adot_cols = [names.index("alphadot_rad_s"), names.index("betadot_rad_s")]
+        self._adot_cols = [names.index(c) for c in ("alphadot_rad_s", "betadot_rad_s") if c in names]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
         self._ext_nodes = {c: (node(prop), k) for c, (prop, k) in _EXTERNAL_COLUMNS.items()}
         self._ext_magnitudes = [node(prop) for prop in _EXTERNAL_MAGNITUDES]
