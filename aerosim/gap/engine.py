@@ -29,7 +29,7 @@ from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
 from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS
 from ..params import ParameterSet
-from ..replay import _EXTRA, SensorView, check_flight, initial_state, shifted, thrust_loads
+from ..replay import _EXTRA, REPLAY_RECORD, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
 
 #: Channels the diagnosis compares, with the display factor and unit.
@@ -267,7 +267,7 @@ class GapReplay:
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
         built = write_aircraft(vehicle, params, "tabulated", self._tmp.name)
         self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
-                             max_rate_rad_s=5.0)
+                             max_rate_rad_s=5.0, record=REPLAY_RECORD)
         self.dt = dt
         self.runs = 0
         self.steps = 0          # JSBSim steps of all its runs (the unit of the diagnosis' cost)
