@@ -591,7 +591,7 @@ def import_flight(path: str | os.PathLike, cmap: ChannelMap, require: tuple[str,
             out[c], found = repair_wraps(t, out[c], c, f"{path}: column {_source_of(cmap, c)!r} (-> {c})",
                                          cmap.wrap_step_rad, first_row=first, theta=out.get("theta_rad"))
             repairs += [r.as_dict() for r in found]
-    derived = _derive(cmap, out, cols, path, first)
+    derived = _derive(cmap, out, cols, path, first, t.size)
     _check_accelerometers(cmap, out, path)
     frame = pd.DataFrame({"time_s": t, **out})
     from .unitcheck import check_kinematic_units
@@ -607,7 +607,8 @@ def _source_of(cmap: ChannelMap, channel: str) -> str:
     return next(s.column for s in cmap.channels if s.channel == channel)
 
 
-def _derive(cmap: ChannelMap, out: dict[str, np.ndarray], cols: dict[str, np.ndarray], path, first: int) -> dict:
+def _derive(cmap: ChannelMap, out: dict[str, np.ndarray], cols: dict[str, np.ndarray], path, first: int,
+            n: int) -> dict:
     """Fill ``out`` with the map's derived channels (altitudes first: Mach may need one)."""
     order = sorted(cmap.derived, key=lambda d: 0 if d.channel in ("h_m", "p_static_pa") else 1)
     done = {}
@@ -626,7 +627,7 @@ def _derive(cmap: ChannelMap, out: dict[str, np.ndarray], cols: dict[str, np.nda
         if d.method == "static_pressure":
             x = airdata.pressure_altitude(out["p_static_pa"])
         elif d.method == "density":
-            rho = (np.full(len(next(iter(out.values()))), d.density) if isinstance(d.density, float)
+            rho = (np.full(n, d.density) if isinstance(d.density, float)
                    else cols[d.density[0]] * unit_factor(d.density[1], "kg/m**3", f"{cmap.source}: derived.h_m"))
             x = airdata.density_altitude(rho)
         elif d.method == "altitude":

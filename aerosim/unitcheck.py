@@ -25,6 +25,9 @@ DEG = 180.0 / np.pi
 #: |log(factor)| beyond this is a unit slip (halfway between 1 and 57.3 in log)
 _LOG_LIMIT = 0.5 * np.log(DEG)
 _MIN_CORRELATION = 0.8
+#: The channels the relations read (the others are not smoothed).
+_USED = ("p_rad_s", "q_rad_s", "r_rad_s", "phi_rad", "theta_rad", "psi_rad", "alpha_rad", "beta_rad", "ay_m_s2",
+         "tas_m_s", "h_m", "vn_m_s", "ve_m_s", "vd_m_s")
 
 
 def _smooth(x: np.ndarray, window: int, deriv: int, dt: float) -> np.ndarray:
@@ -62,8 +65,9 @@ def check_kinematic_units(frame: pd.DataFrame, source: str) -> list[dict]:
     window = int(max(5, 2 * int(0.25 / dt) + 1))
     if window >= t.size:
         return []
-    get = {c: frame[c].to_numpy(float) for c in cols}
-    sm = {c: _smooth(v, window, 0, dt) for c, v in get.items() if c != "time_s"}
+    used = cols & set(_USED)
+    get = {c: frame[c].to_numpy(float) for c in used}
+    sm = {c: _smooth(v, window, 0, dt) for c, v in get.items()}
     zero = np.zeros(t.size)
     p, q, r = (sm.get(c, zero) for c in ("p_rad_s", "q_rad_s", "r_rad_s"))
     phi, theta = sm.get("phi_rad", zero), sm.get("theta_rad", zero)
