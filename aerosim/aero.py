@@ -16,12 +16,13 @@ right) is therefore ``-qbar S C_S``; the JSBSim writer maps that sign.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from .catalog import CATALOG, COEFFICIENTS, GAIN_NAMES, BASIS_FORMULAS
+from .catalog import COEFFICIENTS, BASIS_FORMULAS, INPUT_BASIS_PREFIX, Term
 from .errors import StateError
 from .mach import N_PARAMS, GainSet, mach_function_jacobian
 from .params import ParameterSet
@@ -41,6 +42,8 @@ class AeroState:
     p_hat, q_hat, r_hat : body rates made non-dimensional with L/V, p L / V (Eq. 10) [-]
     alphadot_hat, betadot_hat : (d alpha/dt) L / V and (d beta/dt) L / V (Eq. 25) [-]
     de, da, dr : elevator (symmetric elevon), aileron (differential elevon) and rudder [rad]
+    inputs : dict — additional inputs (vehicle.toml ``[inputs]``): surface name → position [rad];
+        an input the model has and the state lacks is taken as 0
     """
 
     mach: np.ndarray
@@ -54,9 +57,12 @@ class AeroState:
     de: np.ndarray
     da: np.ndarray
     dr: np.ndarray
+    inputs: dict[str, np.ndarray] = field(default_factory=dict)
 
     def __post_init__(self):
         arrays = {f: np.atleast_1d(np.asarray(getattr(self, f), dtype=float)) for f in STATE_FIELDS}
+        arrays.update({f"inputs.{k}": np.atleast_1d(np.asarray(v, dtype=float)) for k, v in self.inputs.items()})
+        self.inputs = dict(self.inputs)
         n = arrays["mach"].size  # every other field has this length or is a scalar
         for f, a in arrays.items():
             if a.ndim != 1:
@@ -68,7 +74,10 @@ class AeroState:
             bad = np.flatnonzero(~np.isfinite(a))
             if bad.size:
                 raise StateError(f"state field {f!r} not finite at row {bad[0]}")
-            setattr(self, f, a)
+            if f.startswith("inputs."):
+                self.inputs[f[len("inputs."):]] = a
+            else:
+                setattr(self, f, a)
         neg = np.flatnonzero(self.mach < 0)
         if neg.size:
             raise StateError(f"state field 'mach' negative at row {neg[0]} ({self.mach[neg[0]]:g})")
@@ -78,12 +87,18 @@ class AeroState:
         return self.mach.size
 
     @classmethod
-    def from_mapping(cls, data: Mapping[str, Any], defaults_zero: bool = True) -> "AeroState":
-        """Build from a dict or DataFrame holding the :data:`STATE_FIELDS` columns.
+    def from_mapping(cls, data: Mapping[str, Any], defaults_zero: bool = True,
+                     inputs: Sequence[str] = ()) -> "AeroState":
+        """Build from a dict or DataFrame holding the :data:`STATE_FIELDS` columns, and a column
+        per additional input named in ``inputs``.
 
         ``mach`` and ``alpha`` are required; other fields default to 0 unless
         ``defaults_zero=False``.
         """
+        given = {k: np.asarray(data[k], dtype=float) for k in inputs if k in data}
+        missing = [k for k in inputs if k not in data]
+        if missing and not defaults_zero:
+            raise StateError(f"additional input {missing[0]!r} missing")
         kwargs = {}
         for f in STATE_FIELDS:
             if f in data:
@@ -92,23 +107,32 @@ class AeroState:
                 kwargs[f] = 0.0
             else:
                 raise StateError(f"state field {f!r} missing; expected {', '.join(STATE_FIELDS)}")
-        return cls(**kwargs)
+        return cls(**kwargs, inputs=given)
 
     @classmethod
     def from_dimensional(cls, mach, alpha, beta, p, q, r, alphadot, betadot, tas, length,
-                         de=0.0, da=0.0, dr=0.0) -> "AeroState":
+                         de=0.0, da=0.0, dr=0.0, inputs: Mapping[str, Any] | None = None) -> "AeroState":
         """Build from dimensional rates [rad/s] and true airspeed ``tas`` [m/s] with reference
         length ``length`` [m] (Eq. 10, 25)."""
         k = np.asarray(length, float) / np.asarray(tas, float)
         return cls(mach, alpha, beta, np.multiply(p, k), np.multiply(q, k), np.multiply(r, k),
-                   np.multiply(alphadot, k), np.multiply(betadot, k), de, da, dr)
+                   np.multiply(alphadot, k), np.multiply(betadot, k), de, da, dr, dict(inputs or {}))
+
+    def take(self, rows) -> "AeroState":
+        """The states at ``rows`` (an index array, a mask or a slice)."""
+        return AeroState(**{f: getattr(self, f)[rows] for f in STATE_FIELDS},
+                         inputs={k: v[rows] for k, v in self.inputs.items()})
 
     def row(self, i: int) -> dict[str, float]:
-        return {f: float(getattr(self, f)[i]) for f in STATE_FIELDS}
+        out = {f: float(getattr(self, f)[i]) for f in STATE_FIELDS}
+        if self.inputs:
+            out["inputs"] = {k: float(v[i]) for k, v in self.inputs.items()}
+        return out
 
 
-def _basis_values(s: AeroState) -> dict[str, np.ndarray]:
-    """Every basis function of :data:`aerosim.catalog.BASIS_FORMULAS` at the states ``s``."""
+def _basis_values(s: AeroState, inputs: Sequence[str] = ()) -> dict[str, np.ndarray]:
+    """Every basis function of :data:`aerosim.catalog.BASIS_FORMULAS` at the states ``s``, and the
+    position of each additional input in ``inputs`` (0 where the state has none)."""
     ca, sa = np.cos(s.alpha), np.sin(s.alpha)
     cb, sb = np.cos(s.beta), np.sin(s.beta)
     cacb, sacb = ca * cb, sa * cb
@@ -123,25 +147,41 @@ def _basis_values(s: AeroState) -> dict[str, np.ndarray]:
         "de": s.de, "de_alpha": s.de * s.alpha, "de2": s.de * s.de, "de3": s.de ** 3,
         "da": s.da, "da_alpha": s.da * s.alpha, "da2": s.da * s.da, "da_absda": s.da * np.abs(s.da),
         "dr": s.dr, "dr_alpha": s.dr * s.alpha, "dr2": s.dr * s.dr, "dr_absdr": s.dr * np.abs(s.dr),
+        **{INPUT_BASIS_PREFIX + k: s.inputs[k] if k in s.inputs else np.zeros_like(s.mach) for k in inputs},
     }
 
 
-_BASIS_KEYS: tuple[str, ...] = tuple(BASIS_FORMULAS)
-_BASIS_OF_TERM = np.array([_BASIS_KEYS.index(t.basis) for t in CATALOG])
-_COEF_OF_TERM = np.array([COEFFICIENTS.index(t.coefficient) for t in CATALOG])
-#: (G, 6) 0/1 matrix summing term contributions into coefficients (Eq. 31).
-_SUM = np.zeros((len(CATALOG), len(COEFFICIENTS)))
-_SUM[np.arange(len(CATALOG)), _COEF_OF_TERM] = 1.0
+@dataclass(frozen=True)
+class _Layout:
+    """How a catalog's terms map onto the basis functions and the coefficients (Eq. 31)."""
+
+    inputs: tuple[str, ...]        # additional inputs, in basis order
+    basis_keys: tuple[str, ...]    # every basis function: the paper's, then the inputs'
+    basis_of_term: np.ndarray      # (G,) index into basis_keys
+    coef_of_term: np.ndarray       # (G,) index into COEFFICIENTS
+    sum: np.ndarray                # (G, 6) 0/1 matrix summing term contributions into coefficients
+
+
+@lru_cache(maxsize=32)
+def _layout(catalog: tuple[Term, ...]) -> _Layout:
+    inputs = tuple(dict.fromkeys(t.basis[len(INPUT_BASIS_PREFIX):] for t in catalog
+                                 if t.basis.startswith(INPUT_BASIS_PREFIX)))
+    keys = tuple(BASIS_FORMULAS) + tuple(INPUT_BASIS_PREFIX + k for k in inputs)
+    coef = np.array([COEFFICIENTS.index(t.coefficient) for t in catalog])
+    total = np.zeros((len(catalog), len(COEFFICIENTS)))
+    total[np.arange(len(catalog)), coef] = 1.0
+    return _Layout(inputs, keys, np.array([keys.index(t.basis) for t in catalog]), coef, total)
 
 
 class _Slice:
     """Rows ``sl`` of an :class:`AeroState`, without re-validation."""
 
-    __slots__ = STATE_FIELDS
+    __slots__ = STATE_FIELDS + ("inputs",)
 
     def __init__(self, state: AeroState, sl: slice):
         for f in STATE_FIELDS:
             setattr(self, f, getattr(state, f)[sl])
+        self.inputs = {k: v[sl] for k, v in state.inputs.items()}
 
 
 def wind_to_body(CD, CS, CL, alpha, beta):
@@ -252,6 +292,7 @@ class StructuredAeroModel:
     def __init__(self, params: ParameterSet):
         params.validate(params.source or "parameter set")
         self.params = params
+        self._layout = _layout(params.catalog)
         self._theta = np.ascontiguousarray(params.values)
         self._gainset = GainSet(self._theta)
         # per-parameter 1-D copies for the single-state path (contiguous, no strided slicing)
@@ -271,12 +312,17 @@ class StructuredAeroModel:
         _, jac = mach_function_jacobian(np.atleast_1d(np.asarray(mach, float)), self._theta)
         return np.sqrt(np.sum((jac * self.params.std) ** 2, axis=-1))
 
-    @staticmethod
-    def basis(state: AeroState) -> np.ndarray:
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        """The additional inputs the model reads (vehicle.toml ``[inputs]``), in order."""
+        return self._layout.inputs
+
+    def basis(self, state: AeroState) -> np.ndarray:
         """Every term's basis function at the states, shape (N, G), catalog order."""
-        b = _basis_values(state)
-        stacked = np.column_stack([b[k] for k in _BASIS_KEYS])
-        return stacked[:, _BASIS_OF_TERM]
+        lay = self._layout
+        b = _basis_values(state, lay.inputs)
+        stacked = np.column_stack([b[k] for k in lay.basis_keys])
+        return stacked[:, lay.basis_of_term]
 
     def contributions(self, state: AeroState) -> np.ndarray:
         """Per-term contributions gain(M) * basis(state), shape (N, G), catalog order."""
@@ -287,18 +333,19 @@ class StructuredAeroModel:
 
         Evaluated in chunks of states so that no (N, G) array is ever formed (cache-sized work).
         """
+        lay = self._layout
         c = np.empty((state.n, len(COEFFICIENTS)))
         step = GainSet.chunk
-        gains = np.empty((step, len(CATALOG)))
+        gains = np.empty((step, len(lay.coef_of_term)))
         for start in range(0, state.n, step):
             sl = slice(start, start + step)
             view = _Slice(state, sl)
             g = gains[: view.mach.size]
             g.fill(0.0)
             self._gainset._values_into(view.mach[:, None], g)
-            b = _basis_values(view)
-            basis = np.column_stack([b[k] for k in _BASIS_KEYS])[:, _BASIS_OF_TERM]
-            np.matmul(g * basis, _SUM, out=c[sl])
+            b = _basis_values(view, lay.inputs)
+            basis = np.column_stack([b[k] for k in lay.basis_keys])[:, lay.basis_of_term]
+            np.matmul(g * basis, lay.sum, out=c[sl])
         return AeroCoefficients(*(c[:, i] for i in range(len(COEFFICIENTS))),
                                 alpha=state.alpha, beta=state.beta)
 
@@ -306,7 +353,7 @@ class StructuredAeroModel:
         """Per-term contributions as a pandas DataFrame with one column per gain name."""
         import pandas as pd
 
-        return pd.DataFrame(self.contributions(state), columns=list(GAIN_NAMES))
+        return pd.DataFrame(self.contributions(state), columns=list(self.params.gain_names))
 
     def jacobian(self, state: AeroState, parameters: Sequence[str] | None = None) -> ModelJacobian:
         """Analytic derivatives of the coefficients w.r.t. parameters (default: the free ones).
@@ -316,9 +363,7 @@ class StructuredAeroModel:
         if parameters is None:
             idx = self.params.free_indices
         else:
-            from .params import split_name
-
-            idx = np.array([split_name(n) for n in parameters], dtype=int).reshape(-1, 2)
+            idx = np.array([self.params.index(n) for n in parameters], dtype=int).reshape(-1, 2)
         names = self.params.names(map(tuple, idx))
         if idx.size == 0:
             return ModelJacobian(np.zeros((state.n, 0)), names, np.zeros(0, int))
@@ -327,17 +372,19 @@ class StructuredAeroModel:
         basis = self.basis(state)[:, gains_used]
         pos = np.searchsorted(gains_used, idx[:, 0])
         values = dF[:, pos, idx[:, 1]] * basis[:, pos]
-        return ModelJacobian(values, names, _COEF_OF_TERM[idx[:, 0]])
+        return ModelJacobian(values, names, self._layout.coef_of_term[idx[:, 0]])
 
     # ------------------------------------------------------------------ single-state path
     def coefficients_one(self, mach: float, alpha: float, beta: float = 0.0, p_hat: float = 0.0,
                          q_hat: float = 0.0, r_hat: float = 0.0, alphadot_hat: float = 0.0,
                          betadot_hat: float = 0.0, de: float = 0.0, da: float = 0.0,
-                         dr: float = 0.0) -> tuple[float, float, float, float, float, float]:
+                         dr: float = 0.0, inputs: Sequence[float] = ()
+                         ) -> tuple[float, float, float, float, float, float]:
         """(C_D, C_S, C_L, C_l, C_m, C_n) at one state; the per-step path of the JSBSim callback.
 
         Same mathematics as :meth:`coefficients`, arranged for one state: scalar trigonometry and
-        one vectorised Eq. 16 over the gains.
+        one vectorised Eq. 16 over the gains. ``inputs`` holds the additional inputs' positions
+        [rad] in the order of :attr:`inputs` (missing ones are 0).
         """
         F0, m, eps, h1, h2, xi, Fsup, g1, y1, g2, y2, h = self._cols
         lnM = math.log(mach) if mach > 0 else math.log(1e-300)
@@ -359,7 +406,10 @@ class StructuredAeroModel:
              de, de * alpha, de * de, de * de * de,
              da, da * alpha, da * da, da * abs(da),
              dr, dr * alpha, dr * dr, dr * abs(dr))
-        c = (gain * np.array(b)[_BASIS_OF_TERM]) @ _SUM
+        lay = self._layout
+        if lay.inputs:
+            b = b + tuple(inputs) + (0.0,) * (len(lay.inputs) - len(inputs))
+        c = (gain * np.array(b)[lay.basis_of_term]) @ lay.sum
         return float(c[0]), float(c[1]), float(c[2]), float(c[3]), float(c[4]), float(c[5])
 
 

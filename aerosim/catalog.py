@@ -208,3 +208,44 @@ def table1_gain(symbol: str) -> tuple[str, str]:
         if t.number == number:
             return t.name, ("F0" if which == "0" else "Fsup")
     raise KeyError(f"{symbol}: coefficient {coef} has no gain number {number}")
+
+
+# --------------------------------------------------------------------------- additional inputs
+#: Prefix of the basis key of an additional input's term: the input's own position.
+INPUT_BASIS_PREFIX = "input:"
+
+
+def input_gain(coefficient: str, surface: str) -> str:
+    """The full gain name of an additional input's term, e.g. ``Cm.F_stabiliser``."""
+    return f"{coefficient}.F_{surface}"
+
+
+def input_terms(inputs: dict[str, tuple[str, ...]]) -> tuple[Term, ...]:
+    """The terms of the additional inputs (vehicle.toml ``[inputs.<surface>]``), one per input and
+    coefficient it acts on, numbered after the coefficient's paper terms.
+
+    Each is the linear term ``F_<surface>(M) * delta_<surface>`` of the control family of Eq. 29-30:
+    a trim stabiliser, flap, spoiler or speed brake enters the model as its own input with its own
+    gain, never folded into delta_e, delta_a, delta_r.
+    """
+    terms: list[Term] = []
+    count = {c: sum(1 for t in CATALOG if t.coefficient == c) for c in COEFFICIENTS}
+    for surface, coefficients in inputs.items():
+        for c in COEFFICIENTS:
+            if c not in coefficients:
+                continue
+            count[c] += 1
+            terms.append(Term(c, f"F_{surface}", count[c], INPUT_BASIS_PREFIX + surface,
+                              "Eq. 29-30 (additional input)", "input",
+                              f"additional input {surface!r} (vehicle.toml [inputs.{surface}])"))
+    return tuple(terms)
+
+
+def catalog_with(inputs: dict[str, tuple[str, ...]] | None = None) -> tuple[Term, ...]:
+    """The paper's catalog followed by the terms of the additional inputs (none: the paper's)."""
+    return CATALOG + input_terms(inputs) if inputs else CATALOG
+
+
+def input_of(t: Term) -> str | None:
+    """The surface of an additional input's term, None for a term of the paper."""
+    return t.basis[len(INPUT_BASIS_PREFIX):] if t.basis.startswith(INPUT_BASIS_PREFIX) else None

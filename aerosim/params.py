@@ -21,6 +21,11 @@ File format (``format: aerosim.parameters``, ``version: 1``)::
       }
     }
 
+A vehicle with additional inputs (vehicle.toml ``[inputs.<surface>]``) has their gains after the
+paper's, and the file says which inputs act on which coefficients::
+
+      "inputs": {"stabiliser": ["CD", "CL", "Cm"]},
+
 Every gain of the catalog must be present, with all 12 parameters, each with ``value`` (finite),
 ``std`` (finite, >= 0) and ``free`` (boolean). Anything else is refused with a message naming the
 file and the field.
@@ -37,7 +42,9 @@ from typing import Any, Iterable, Mapping
 
 import numpy as np
 
-from .catalog import CATALOG, GAIN_INDEX, GAIN_NAMES, term
+from functools import lru_cache
+
+from .catalog import COEFFICIENTS, Term, catalog_with, input_of, term
 from .errors import ParameterError, check_keys, did_you_mean
 from .fileio import atomic_write_json
 from .mach import N_PARAMS, NEUTRAL_SHAPE, PARAM_NAMES, VALID_MACH_RANGE, check_mach_parameters, mach_function
@@ -47,27 +54,64 @@ VERSION = 1
 #: Largest magnitude of any value or std: beyond it a number is a typo or a unit slip, and the
 #: model's sums would overflow (a gain of 1e300 replays as inf, then NaN).
 ABSURD = 1e6
-_TOP_KEYS = ("format", "version", "name", "description", "gains")
+_TOP_KEYS = ("format", "version", "name", "description", "inputs", "gains")
 _PARAM_INDEX = {p: i for i, p in enumerate(PARAM_NAMES)}
 _VALIDITY_GRID = np.linspace(*VALID_MACH_RANGE, 121)
 
 
-def split_name(name: str) -> tuple[int, int]:
-    """(gain index, parameter index) of a full parameter name such as ``CL.F_uw.Fsup``."""
+def split_name(name: str, inputs: Mapping[str, tuple[str, ...]] | None = None) -> tuple[int, int]:
+    """(gain index, parameter index) of a full parameter name such as ``CL.F_uw.Fsup``, in the
+    catalog of the paper extended by the additional ``inputs`` (:func:`aerosim.catalog.catalog_with`)."""
     gain, _, param = name.rpartition(".")
     if not gain or param not in _PARAM_INDEX:
         raise ParameterError(f"{name!r} is not a parameter name '<coefficient>.<gain>.<parameter>' "
                              f"with parameter one of {', '.join(PARAM_NAMES)}")
-    try:
-        term(gain)
-    except KeyError as exc:
-        raise ParameterError(f"parameter {name!r}: {exc.args[0]}") from None
-    return GAIN_INDEX[gain], _PARAM_INDEX[param]
+    index = _gain_index(_inputs_key(inputs))
+    if gain not in index:
+        if inputs:
+            import difflib
+
+            close = difflib.get_close_matches(gain, list(index), n=3)
+            hint = f"; did you mean {', '.join(close)}?" if close else ""
+            raise ParameterError(f"parameter {name!r}: unknown gain {gain!r}{hint}")
+        try:
+            term(gain)
+        except KeyError as exc:
+            raise ParameterError(f"parameter {name!r}: {exc.args[0]}") from None
+    return index[gain], _PARAM_INDEX[param]
 
 
-def all_parameter_names() -> list[str]:
+def _inputs_key(inputs: Mapping[str, tuple[str, ...]] | None) -> tuple:
+    return tuple((k, tuple(v)) for k, v in (inputs or {}).items())
+
+
+@lru_cache(maxsize=64)
+def _catalog(key: tuple) -> tuple[Term, ...]:
+    return catalog_with(dict(key))
+
+
+@lru_cache(maxsize=64)
+def _gain_index(key: tuple) -> dict[str, int]:
+    return {t.name: i for i, t in enumerate(_catalog(key))}
+
+
+def all_parameter_names(inputs: Mapping[str, tuple[str, ...]] | None = None) -> list[str]:
     """Full names of all parameters, gain-major in catalog order."""
-    return [f"{g}.{p}" for g in GAIN_NAMES for p in PARAM_NAMES]
+    return [f"{t.name}.{p}" for t in _catalog(_inputs_key(inputs)) for p in PARAM_NAMES]
+
+
+def _check_inputs(inputs: Any, where: str) -> dict[str, tuple[str, ...]]:
+    """The ``inputs`` field: surface name -> the coefficients it acts on."""
+    if not isinstance(inputs, Mapping):
+        raise ParameterError(f"{where}: field 'inputs' must be an object of surface: [coefficients]")
+    out = {}
+    for surface, coefs in inputs.items():
+        if (not isinstance(coefs, (list, tuple)) or not coefs
+                or not all(isinstance(c, str) and c in COEFFICIENTS for c in coefs) or len(set(coefs)) < len(coefs)):
+            raise ParameterError(f"{where}: inputs.{surface} must list distinct coefficients among "
+                                 f"{', '.join(COEFFICIENTS)}, got {coefs!r}")
+        out[str(surface)] = tuple(c for c in COEFFICIENTS if c in coefs)
+    return out
 
 
 @dataclass
@@ -87,6 +131,9 @@ class ParameterSet:
         Whether identification may change the parameter.
     name, description : str
         Human labels, kept in the file.
+    inputs : dict
+        Additional inputs (surface -> coefficients it acts on), whose gains follow the paper's
+        (:func:`aerosim.catalog.catalog_with`); empty for the paper's catalog.
     """
 
     values: np.ndarray
@@ -95,9 +142,11 @@ class ParameterSet:
     name: str = ""
     description: str = ""
     source: str = field(default="", compare=False)
+    inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     def __post_init__(self):
-        shape = (len(CATALOG), N_PARAMS)
+        self.inputs = _check_inputs(self.inputs, self.source or "parameter set")
+        shape = (len(self.catalog), N_PARAMS)
         self.values = np.array(self.values, dtype=float)
         self.std = np.array(self.std, dtype=float)
         self.free = np.array(self.free, dtype=bool)
@@ -106,13 +155,48 @@ class ParameterSet:
                 raise ParameterError(f"parameter set {label} must have shape {shape}, got {arr.shape}")
 
     # ------------------------------------------------------------------ construction
+    @property
+    def catalog(self) -> tuple[Term, ...]:
+        """The terms whose gains this set holds, in row order: the paper's, then the inputs'."""
+        return _catalog(_inputs_key(self.inputs))
+
+    @property
+    def gain_names(self) -> tuple[str, ...]:
+        return tuple(t.name for t in self.catalog)
+
+    def index(self, name: str) -> tuple[int, int]:
+        """(gain row, parameter column) of a full parameter name in this set."""
+        return split_name(name, self.inputs)
+
     @classmethod
-    def zeros(cls, name: str = "", description: str = "") -> "ParameterSet":
+    def zeros(cls, name: str = "", description: str = "",
+              inputs: Mapping[str, tuple[str, ...]] | None = None) -> "ParameterSet":
         """A parameter set whose gains are all identically zero (F0 = Fsup = 0, neutral shape)."""
-        values = np.zeros((len(CATALOG), N_PARAMS))
+        values = np.zeros((len(_catalog(_inputs_key(inputs))), N_PARAMS))
         for key, v in NEUTRAL_SHAPE.items():
             values[:, _PARAM_INDEX[key]] = v
-        return cls(values, np.zeros_like(values), np.zeros(values.shape, bool), name, description)
+        return cls(values, np.zeros_like(values), np.zeros(values.shape, bool), name, description,
+                   inputs=dict(inputs or {}))
+
+    def with_inputs(self, inputs: Mapping[str, tuple[str, ...]], std: float | Mapping[str, float] = 1.0,
+                    supersonic: bool = True) -> "ParameterSet":
+        """A copy whose catalog has exactly the additional ``inputs``: gains already held keep their
+        values; a new input's gains start at zero with ``F0`` free (and ``Fsup`` free for a
+        ``supersonic`` vehicle) and prior 1-sigma ``std`` per unit of the input (a number, or one
+        per input)."""
+        out = ParameterSet.zeros(self.name, self.description, inputs)
+        out.source = self.source
+        mine = {n: i for i, n in enumerate(self.gain_names)}
+        for gi, t in enumerate(out.catalog):
+            if t.name in mine:
+                k = mine[t.name]
+                out.values[gi], out.std[gi], out.free[gi] = self.values[k], self.std[k], self.free[k]
+            else:
+                sd = std.get(input_of(t), 1.0) if isinstance(std, Mapping) else std
+                for p in ("F0",) + (("Fsup",) if supersonic else ()):
+                    out.free[gi, _PARAM_INDEX[p]] = True
+                    out.std[gi, _PARAM_INDEX[p]] = sd
+        return out
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], source: str = "<dict>") -> "ParameterSet":
@@ -128,7 +212,12 @@ class ParameterSet:
         gains = data.get("gains")
         if not isinstance(gains, Mapping):
             raise ParameterError(f"{where}: field 'gains' missing or not an object")
-        unknown = [g for g in gains if g not in GAIN_INDEX]
+        inputs = _check_inputs(data.get("inputs", {}), where)
+        index = _gain_index(_inputs_key(inputs))
+        unknown = [g for g in gains if g not in index]
+        if unknown and inputs:
+            raise ParameterError(f"{where}: gains: unknown gain(s) {', '.join(unknown[:5])}"
+                                 f"{did_you_mean(unknown[0], list(index))}")
         if unknown:
             details = []
             for g in unknown[:5]:
@@ -137,14 +226,14 @@ class ParameterSet:
                 except KeyError as exc:
                     details.append(exc.args[0])
             raise ParameterError(f"{where}: gains: {'; '.join(details)}")
-        missing = [g for g in GAIN_NAMES if g not in gains]
+        missing = [g for g in index if g not in gains]
         if missing:
             more = f" and {len(missing) - 5} more" if len(missing) > 5 else ""
             raise ParameterError(f"{where}: gains: missing {', '.join(missing[:5])}{more}")
-        shape = (len(CATALOG), N_PARAMS)
+        shape = (len(index), N_PARAMS)
         values, std, free = np.zeros(shape), np.zeros(shape), np.zeros(shape, bool)
         for gname, entry in gains.items():
-            gi = GAIN_INDEX[gname]
+            gi = index[gname]
             if not isinstance(entry, Mapping):
                 raise ParameterError(f"{where}: gains.{gname} must be an object of parameters")
             extra = [k for k in entry if k not in _PARAM_INDEX]
@@ -174,7 +263,8 @@ class ParameterSet:
                 if not isinstance(p["free"], bool):
                     raise ParameterError(f"{fld}.free: must be true or false, got {p['free']!r}")
                 values[gi, pi], std[gi, pi], free[gi, pi] = p["value"], p["std"], p["free"]
-        pset = cls(values, std, free, str(data.get("name", "")), str(data.get("description", "")), source)
+        pset = cls(values, std, free, str(data.get("name", "")), str(data.get("description", "")), source,
+                   inputs=inputs)
         pset.validate(where)
         return pset
 
@@ -197,12 +287,14 @@ class ParameterSet:
     def to_dict(self) -> dict:
         """The JSON structure of the module docstring."""
         gains = {}
-        for gi, gname in enumerate(GAIN_NAMES):
+        for gi, gname in enumerate(self.gain_names):
             gains[gname] = {p: {"value": float(self.values[gi, pi]), "std": float(self.std[gi, pi]),
                                 "free": bool(self.free[gi, pi])}
                             for pi, p in enumerate(PARAM_NAMES)}
-        return {"format": FORMAT, "version": VERSION, "name": self.name,
-                "description": self.description, "gains": gains}
+        out = {"format": FORMAT, "version": VERSION, "name": self.name, "description": self.description}
+        if self.inputs:
+            out["inputs"] = {k: list(v) for k, v in self.inputs.items()}
+        return {**out, "gains": gains}
 
     def save(self, path: str | os.PathLike) -> Path:
         """Validate, then write the set to ``path`` atomically (temporary file, then rename)."""
@@ -212,23 +304,24 @@ class ParameterSet:
     # ------------------------------------------------------------------ checks and access
     def validate(self, where: str = "parameter set") -> None:
         """Refuse non-finite entries and gains for which Eq. 16 is undefined on Mach [0, 3]."""
+        rows = self.gain_names
         for label, arr in (("value", self.values), ("std", self.std)):
             bad = np.argwhere(~np.isfinite(arr))
             if bad.size:
                 gi, pi = bad[0]
-                raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.{label} not finite")
+                raise ParameterError(f"{where}: gains.{rows[gi]}.{PARAM_NAMES[pi]}.{label} not finite")
         neg = np.argwhere(self.std < 0)
         if neg.size:
             gi, pi = neg[0]
-            raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.std negative")
+            raise ParameterError(f"{where}: gains.{rows[gi]}.{PARAM_NAMES[pi]}.std negative")
         for label, arr in (("value", self.values), ("std", self.std)):
             big = np.argwhere(np.abs(arr) > ABSURD)
             if big.size:
                 gi, pi = big[0]
-                raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}.{PARAM_NAMES[pi]}.{label} = "
+                raise ParameterError(f"{where}: gains.{rows[gi]}.{PARAM_NAMES[pi]}.{label} = "
                                      f"{arr[gi, pi]:.4g} is numerically absurd (|{label}| > {ABSURD:g})")
         try:
-            check_mach_parameters(self.values, names=GAIN_NAMES)
+            check_mach_parameters(self.values, names=rows)
         except ParameterError as exc:
             raise ParameterError(f"{where}: {exc}") from None
         with np.errstate(all="ignore"):
@@ -236,22 +329,22 @@ class ParameterSet:
         bad = np.argwhere(~np.isfinite(gains) | (np.abs(gains) > ABSURD))
         if bad.size:
             k, gi = bad[0]
-            raise ParameterError(f"{where}: gains.{GAIN_NAMES[gi]}: Eq. 16 gives {gains[k, gi]:.4g} at Mach "
+            raise ParameterError(f"{where}: gains.{rows[gi]}: Eq. 16 gives {gains[k, gi]:.4g} at Mach "
                                  f"{_VALIDITY_GRID[k]:.2f} (not finite or |F| > {ABSURD:g}); check its shape "
                                  f"parameters")
 
     def copy(self) -> "ParameterSet":
         return ParameterSet(self.values.copy(), self.std.copy(), self.free.copy(),
-                            self.name, self.description, self.source)
+                            self.name, self.description, self.source, dict(self.inputs))
 
     def value(self, name: str) -> float:
-        gi, pi = split_name(name)
+        gi, pi = self.index(name)
         return float(self.values[gi, pi])
 
     def set(self, name: str, value: float | None = None, std: float | None = None,
             free: bool | None = None) -> "ParameterSet":
         """Set a parameter's value, std and/or free flag in place; returns self for chaining."""
-        gi, pi = split_name(name)
+        gi, pi = self.index(name)
         if value is not None:
             self.values[gi, pi] = value
         if std is not None:
@@ -268,8 +361,9 @@ class ParameterSet:
 
     def names(self, which: Iterable[tuple[int, int]] | None = None) -> list[str]:
         if which is None:
-            return all_parameter_names()
-        return [f"{GAIN_NAMES[g]}.{PARAM_NAMES[p]}" for g, p in which]
+            return all_parameter_names(self.inputs)
+        names = self.gain_names
+        return [f"{names[g]}.{PARAM_NAMES[p]}" for g, p in which]
 
     @property
     def free_indices(self) -> np.ndarray:

@@ -13,6 +13,15 @@ The control mixing maps surface positions to the model's pseudo-controls (Eq. 29
 
 so ``de = 0.5 elevon_left + 0.5 elevon_right``. Any vehicle with named surfaces (elevator, ailerons,
 rudder, elevons) is described the same way.
+
+Further control inputs (a trim stabiliser, flaps, spoilers, a speed brake) are surfaces that are
+not mixed into a pseudo-control but act through their own gains (:func:`aerosim.catalog.input_terms`)::
+
+    [inputs.stabiliser]
+    coefficients = ["CD", "CL", "Cm"]   # the coefficients it acts on
+    prior_std = 1.0                     # prior 1-sigma of its gains per rad (default 1)
+
+The surface is replayed from its recorded channel ``stabiliser_rad`` like every other surface.
 """
 
 from __future__ import annotations
@@ -30,7 +39,8 @@ from .errors import VehicleError, check_keys
 #: The keys vehicle.toml may hold, per table; anything else is refused (a number in other units
 #: such as ``mass_lb`` would otherwise be silently lost).
 KNOWN_KEYS: dict[str, tuple[str, ...]] = {
-    "": ("vehicle", "reference", "mass", "surfaces", "controls", "sensors", "propulsion", "model", "known"),
+    "": ("vehicle", "reference", "mass", "surfaces", "controls", "inputs", "sensors", "propulsion", "model",
+         "known"),
     "vehicle": ("name", "description"),
     "reference": ("area_m2", "length_m", "span_m", "mrp_m"),
     "mass": ("mass_kg", "cg_m", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "ixz_kg_m2"),
@@ -39,6 +49,7 @@ KNOWN_KEYS: dict[str, tuple[str, ...]] = {
     "propulsion": ("position_m", "direction_body"),
     "model": ("max_mach",),
     "known": ("mass", "inertia", "cg"),
+    "inputs": ("coefficients", "prior_std"),
 }
 
 PSEUDO_CONTROLS = ("de", "da", "dr")
@@ -117,6 +128,9 @@ class Vehicle:
     thrust : Thrust or None — a measured thrust input ([propulsion]); None for a glider
     max_mach : float — the structured model is used up to this Mach number ([model] max_mach;
         a subsonic-only vehicle sets it below 1 and its supersonic parameters stay fixed)
+    inputs : dict — additional input (a surface not in the mixing) → the coefficients it acts on
+        through its own gains ([inputs.<surface>]), in file order
+    input_prior_std : dict — additional input → prior 1-sigma of its gains per rad
     known : the mass properties known exactly (``[known] mass = true``, ``inertia``, ``cg``, e.g.
         from weighing): the gap diagnosis offers no candidate that contradicts them
     source : str — the file it was read from
@@ -141,10 +155,24 @@ class Vehicle:
     max_mach: float = 3.0
     known: frozenset[str] = frozenset()
     source: str = ""
+    inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    input_prior_std: dict[str, float] = field(default_factory=dict)
 
     @property
     def subsonic_only(self) -> bool:
         return self.max_mach < 1.0
+
+    def parameters_for(self, params):
+        """``params`` with the gains of exactly this vehicle's additional inputs: the gains it holds
+        are kept, a missing input's start at zero, free, with the input's ``prior_std``; F0 only
+        for a subsonic vehicle (:meth:`aerosim.params.ParameterSet.with_inputs`)."""
+        if params.inputs == self.inputs:
+            return params
+        return params.with_inputs(self.inputs, std=self.input_prior_std, supersonic=not self.subsonic_only)
+
+    def input_channels(self) -> list[str]:
+        """The recorded channels of the additional inputs (``<surface>_rad``)."""
+        return [f"{name}_rad" for name in self.inputs]
 
     def thrust_loads(self, thrust_n) -> dict[str, np.ndarray]:
         """Body-axis force [N] and moment about the CG [N m] of a thrust history along the thrust line."""
@@ -240,6 +268,7 @@ class Vehicle:
                 if isinstance(w, bool) or not isinstance(w, (int, float)) or not np.isfinite(w):
                     raise VehicleError(f"{source}: controls.{ctrl}.{surf} must be a finite number")
                 mixing[ctrl][surf] = float(w)
+        inputs, input_std = _read_inputs(data.get("inputs", {}), mixing, seen, source)
         sensors = []
         for i, s in enumerate(r.table_list("sensors", required=False)):
             sr = _Reader(s, source, prefix=f"sensors[{i}].")
@@ -278,7 +307,51 @@ class Vehicle:
             iyy_kg_m2=r.number("mass.iyy_kg_m2", minimum=0.0, strict=True),
             izz_kg_m2=r.number("mass.izz_kg_m2", minimum=0.0, strict=True),
             ixz_kg_m2=r.number("mass.ixz_kg_m2", default=0.0),
-            surfaces=tuple(surfaces), mixing=mixing, sensors=tuple(sensors), source=source)
+            surfaces=tuple(surfaces), mixing=mixing, sensors=tuple(sensors), source=source,
+            inputs=inputs, input_prior_std=input_std)
+
+
+def _read_inputs(table: Any, mixing: dict[str, dict[str, float]], surfaces: set[str],
+                 source: str) -> tuple[dict[str, tuple[str, ...]], dict[str, float]]:
+    """The ``[inputs.<surface>]`` tables: each a surface of its own, with its coefficients."""
+    from .catalog import COEFFICIENTS, GAIN_NAMES, input_gain
+
+    if not isinstance(table, Mapping):
+        raise VehicleError(f"{source}: [inputs] must be a table of [inputs.<surface>] tables")
+    inputs: dict[str, tuple[str, ...]] = {}
+    prior: dict[str, float] = {}
+    for name, entry in table.items():
+        where = f"{source}: inputs.{name}"
+        if name not in surfaces:
+            raise VehicleError(f"{where}: no such surface (surfaces: {', '.join(sorted(surfaces))}); "
+                               f"an additional input is a [[surfaces]] entry with its own gains")
+        mixed = [c for c, w in mixing.items() if name in w]
+        if mixed:
+            raise VehicleError(f"{where}: the surface is also mixed into {', '.join(mixed)} "
+                               f"([controls.{mixed[0]}]); an additional input has its own gains and is "
+                               f"not folded into a pseudo-control")
+        if not isinstance(entry, Mapping):
+            raise VehicleError(f"{where} must be a table with coefficients = [...]")
+        check_keys(entry, KNOWN_KEYS["inputs"], where, VehicleError)
+        coefs = entry.get("coefficients")
+        if (not isinstance(coefs, list) or not coefs or not all(isinstance(c, str) for c in coefs)
+                or len(set(coefs)) < len(coefs)):
+            raise VehicleError(f"{where}.coefficients must be a non-empty list of distinct names among "
+                               f"{', '.join(COEFFICIENTS)}, got {coefs!r}")
+        bad = [c for c in coefs if c not in COEFFICIENTS]
+        if bad:
+            raise VehicleError(f"{where}.coefficients: unknown coefficient {bad[0]!r}; expected "
+                               f"{', '.join(COEFFICIENTS)}")
+        clash = [input_gain(c, name) for c in coefs if input_gain(c, name) in GAIN_NAMES]
+        if clash:
+            raise VehicleError(f"{where}: its gain {clash[0]} would be a gain of the paper's model; "
+                               f"rename the surface")
+        inputs[name] = tuple(c for c in COEFFICIENTS if c in coefs)
+        sd = entry.get("prior_std", 1.0)
+        if isinstance(sd, bool) or not isinstance(sd, (int, float)) or not np.isfinite(sd) or sd <= 0:
+            raise VehicleError(f"{where}.prior_std must be a finite number > 0, got {sd!r}")
+        prior[name] = float(sd)
+    return inputs, prior
 
 
 def _check_known_keys(data: Mapping[str, Any], source: str) -> None:

@@ -14,7 +14,6 @@ def cmd_model(args) -> dict:
     import pandas as pd
 
     from ..aero import StructuredAeroModel
-    from ..catalog import GAIN_INDEX, GAIN_NAMES
     from ..fileio import atomic_write_text
     from ..params import ParameterSet
     from ..report import MAIN_GAINS, plot_characteristic_functions, save_figure
@@ -24,6 +23,8 @@ def cmd_model(args) -> dict:
     vehicle = Vehicle.load(aircraft)
     params = ParameterSet.load(params_path)
     model = StructuredAeroModel(params)
+    GAIN_NAMES = params.gain_names  # noqa: N806
+    GAIN_INDEX = {n: i for i, n in enumerate(GAIN_NAMES)}  # noqa: N806
     from ..mach import VALID_MACH_RANGE
 
     lo, hi = VALID_MACH_RANGE

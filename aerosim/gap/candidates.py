@@ -483,11 +483,8 @@ def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | Non
     base model once an effect acting on them has joined it (the identified derivatives absorbed the
     effect while it was missing).
     """
-    from ..catalog import CATALOG
-    from ..params import split_name
-
     if axes is None:
-        identified = {CATALOG[split_name(n)[0]].coefficient for n in params.free_names}
+        identified = {params.catalog[params.index(n)[0]].coefficient for n in params.free_names}
         axes = tuple(a for a, coeffs in AXES.items() if not identified & coeffs)
     unknown = set(axes) - set(AXES)
     if unknown:

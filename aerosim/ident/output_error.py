@@ -45,7 +45,7 @@ from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import Simulator
 from ..jsbsim.xmlwriter import dispersion_prop
 from ..mach import mach_function
-from ..params import ParameterSet, split_name
+from ..params import ParameterSet
 from ..jsbsim.simulator import SimulationError
 from ..replay import _EXTRA, SensorView, check_flight, initial_state, input_channels, replay_windows, thrust_loads
 from .postflight import coloured_bounds, surface_lowpass
@@ -294,7 +294,7 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: 
     """F0 / Fsup of the free gains that the flights' Mach range weights (H_sub, H_sup > 5 %): with
     ``axes="auto"`` the lateral terms only when the manoeuvres excite the lateral motion
     (:func:`lateral_excited`); ``"longitudinal"`` or ``"lateral"``: that axis's terms only."""
-    from ..catalog import CATALOG, GAIN_INDEX, LATERAL
+    from ..catalog import LATERAL, LONGITUDINAL, input_of
 
     if axes not in AXES:
         raise AerosimError(f"axes must be one of {', '.join(AXES)}, got {axes!r}")
@@ -304,10 +304,12 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: 
     out = []
     for n in params.free_names:
         gain, which = n.rsplit(".", 1)
-        gi, pi = split_name(n)
-        if which not in ("F0", "Fsup") or params.std[gi, pi] <= 0 or params.value(n) == 0.0:
+        gi, pi = params.index(n)
+        t = params.catalog[gi]
+        new_input = input_of(t) is not None  # an additional input's gain may start at zero
+        if which not in ("F0", "Fsup") or params.std[gi, pi] <= 0 or (params.value(n) == 0.0 and not new_input):
             continue
-        if not lateral and CATALOG[GAIN_INDEX[gain]].basis not in LONGITUDINAL_BASES:
+        if not lateral and (t.basis not in LONGITUDINAL_BASES if not new_input else t.coefficient not in LONGITUDINAL):
             continue
         if axes == "lateral" and gain.split(".")[0] not in LATERAL:
             continue
@@ -439,7 +441,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         raise AerosimError(f"{params.source or 'parameter set'}: no free F0/Fsup parameter to estimate "
                            f"over the manoeuvres' Mach range")
     for n in names:
-        split_name(n)
+        params.index(n)
         if n.rsplit(".", 1)[1] not in ("F0", "Fsup"):
             raise AerosimError(f"{n}: output error estimates gains' F0 and Fsup only (shape parameters stay fixed)")
     if initial is None:
@@ -460,7 +462,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
     model = _Model(vehicle, params, names, dt, len(windows))
     P, K = len(names), len(initial)
-    prior_sd = np.array([params.std[split_name(n)] for n in names])
+    prior_sd = np.array([params.std[params.index(n)] for n in names])
     scale = np.concatenate([np.where(prior_sd > 0, prior_sd, np.maximum(np.abs(model.theta0) * 0.1, 1e-3)),
                             np.tile([IC_STEPS[c] * 5 for c in initial], len(windows))])
     floor = {**OE_CHANNELS, **OPTIONAL_CHANNELS}

@@ -64,12 +64,12 @@ import numpy as np
 import pandas as pd
 from scipy.linalg import lstsq
 
-from ..aero import AeroState, StructuredAeroModel, body_to_wind_matrix
+from ..aero import STATE_FIELDS, AeroState, StructuredAeroModel, body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
-from ..catalog import CATALOG, COEFFICIENTS
+from ..catalog import COEFFICIENTS, input_of
 from ..errors import AerosimError
 from ..flightdata import FlightData
-from ..params import ParameterSet, split_name
+from ..params import ParameterSet
 from ..vehicle import Vehicle
 from .reconstruction import FlightPathReconstruction, Reconstruction, ReconstructionSettings
 
@@ -151,7 +151,8 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     if missing:
         raise AerosimError(f"flight data lacks surface channel(s) {', '.join(s + '_rad' for s in missing)}")
     ctrl = vehicle.pseudo_controls(surf)
-    state = AeroState(mach=f["mach"].to_numpy(), alpha=alpha, beta=beta,
+    state = AeroState(inputs={name: surf[name] for name in vehicle.inputs},
+                      mach=f["mach"].to_numpy(), alpha=alpha, beta=beta,
                       p_hat=f["p_rad_s"].to_numpy() * L / V, q_hat=f["q_rad_s"].to_numpy() * L / V,
                       r_hat=f["r_rad_s"].to_numpy() * L / V,
                       alphadot_hat=np.gradient(alpha, t) * L / V, betadot_hat=np.gradient(beta, t) * L / V,
@@ -314,8 +315,8 @@ def _noise_columns(model: StructuredAeroModel, state: AeroState, names: list[str
 
     cols = []
     for n in names:
-        gi, pi = split_name(n)
-        basis = CATALOG[gi].basis
+        gi, pi = model.params.index(n)
+        basis = model.params.catalog[gi].basis
         if basis not in _CONTROL_BASIS:
             cols.append(None)
             continue
@@ -479,7 +480,7 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
     est, conv_sd, corr_sd, corr_mat, res_rms = {}, {}, {}, {}, {}
     pred = model.coefficients(state).as_array()
     for ci, c in enumerate(COEFFICIENTS):
-        names = [n for n in active if split_name(n)[0] in _GAINS_OF[c]]
+        names = [n for n in active if model.params.catalog[model.params.index(n)[0]].coefficient == c]
         if not names:
             continue
         theta, conv, corr, r, from_data, regression = _fit_coefficient(model, state, y[:, ci], names,
@@ -523,14 +524,13 @@ def _select_and_fit(params: ParameterSet, state: AeroState, y: np.ndarray, sigma
             # the data leave the carried parameters' combinations that they cannot tell apart free to
             # wander (e.g. the elevator's Cm terms along delta_e x alpha at DTFT1's constant alpha);
             # their preflight prior holds those combinations and nothing the data determine
-            theta = regression.map_estimate(names, {n: float(prior.std[split_name(n)]) for n in carried})
+            theta = regression.map_estimate(names, {n: float(prior.std[prior.index(n)]) for n in carried})
             for k, n in enumerate(names):
                 est[n] = float(theta[k])
     selected = [n for n in active if n not in rejected]
     return selected, rejected, est, conv_sd, corr_sd, corr_mat, res_rms
 
 
-_GAINS_OF = {c: {gi for gi, t in enumerate(CATALOG) if t.coefficient == c} for c in COEFFICIENTS}
 
 
 def window_half(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> str:
@@ -553,9 +553,11 @@ def default_windows(flight: FlightData, vehicle: Vehicle) -> dict[str, tuple[flo
 
 
 def candidates_for(params: ParameterSet, which: str) -> list[str]:
-    """F0 or Fsup of every gain whose value in ``params`` is not identically zero."""
+    """F0 or Fsup of every gain whose value in ``params`` is not identically zero, and of every
+    additional input's gain left free (a new input's gains start at zero)."""
     k = 0 if which == "F0" else 6
-    return [f"{t.name}.{which}" for gi, t in enumerate(CATALOG) if params.values[gi, k] != 0.0]
+    return [f"{t.name}.{which}" for gi, t in enumerate(params.catalog)
+            if params.values[gi, k] != 0.0 or (input_of(t) is not None and params.free[gi, k])]
 
 
 def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
@@ -583,12 +585,12 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
         filt = surface_lowpass(t_all, STEP2_CUTOFF_HZ)
         lowpass = lambda a: filt(np.asarray(a), axis=0)  # noqa: E731
         smoothed = _Smoothed(SmootherTransfer(rec), state_all, rows, lowpass)
-        state = AeroState(**{k: getattr(state_all, k)[rows] for k in AeroState.__dataclass_fields__})
+        state = state_all.take(rows)
         y, sig = lowpass(y_all)[rows], sig_all[rows]
     else:
         data = [aero_states(rec, flight, vehicle, a, b, moments_at_sample_times=False) for (a, b, _) in windows.values()]
-        state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data])
-                             for k in AeroState.__dataclass_fields__})
+        state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data]) for k in STATE_FIELDS},
+                          inputs={k: np.concatenate([d[0].inputs[k] for d in data]) for k in vehicle.inputs})
         y = np.concatenate([d[1] for d in data])
         sig = np.concatenate([d[2] for d in data])
     modes = np.concatenate([bias_modes(rec, vehicle, a, b) for (a, b, _) in windows.values()])
@@ -608,11 +610,12 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     # identifiable parameters take their estimates; with ``carry_joint`` the excited but not
     # identifiable ones keep their joint-fit values too (the coefficient model then matches the
     # flight it was fitted to), otherwise they return to the prior, as in the paper
-    informed = {CATALOG[split_name(n)[0]].coefficient for n in active}
+    coefficient_of = lambda n: params.catalog[params.index(n)[0]].coefficient  # noqa: E731
+    informed = {coefficient_of(n) for n in active}
     for n in est:
-        carry = carry_joint and CATALOG[split_name(n)[0]].coefficient in informed
+        carry = carry_joint and coefficient_of(n) in informed
         if n in active or carry:
-            params.set(n, est[n], std=corr_sd[n] if n in active else prior.std[split_name(n)])
+            params.set(n, est[n], std=corr_sd[n] if n in active else prior.std[prior.index(n)])
     results: dict[str, WindowResult] = {}
     for name, (a, b, which) in windows.items():
         mine = lambda n: n.endswith("." + which)  # noqa: E731

@@ -165,18 +165,15 @@ def _fit_preflight(db, prior, shapes, starts, seed, progress):
 
 def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, rng, max_nfev=200):
     ci = [COEFFICIENTS.index(c) for c in coefs]
-    from ..aero import AeroState
-    from ..params import split_name
-
     def sub(idx):
-        return AeroState(**{k: getattr(states_all, k)[idx] for k in states_all.__dataclass_fields__})
+        return states_all.take(idx)
 
     s_row = sub(rows)
     s_base = sub(base_rows) if base_rows is not None else None
     target = C_db[rows][:, ci] - (C_db[base_rows][:, ci] if base_rows is not None else 0.0)
     # each coefficient's change over the stage, floored at 1 % of its range over the whole database
     scale = np.maximum(np.ptp(target, axis=0), 0.01 * np.ptp(C_db[:, ci], axis=0) + 1e-12)
-    idx = np.array([split_name(n) for n in names])
+    idx = np.array([params.index(n) for n in names])
     lower = np.array([SHAPE_BOUNDS.get(PARAM_NAMES[p], (-np.inf, np.inf))[0] for _, p in idx])
     upper = np.array([SHAPE_BOUNDS.get(PARAM_NAMES[p], (-np.inf, np.inf))[1] for _, p in idx])
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 from ..aero import StructuredAeroModel
 from ..catalog import COEFFICIENTS
 from ..errors import JSBSimError
-from .xmlwriter import COEFF_PROPS, CONTROL_PROPS, FCS_EXECUTE_PROP, STATE_PROPS
+from .xmlwriter import COEFF_PROPS, CONTROL_PROPS, FCS_EXECUTE_PROP, STATE_PROPS, surface_pos_prop
 
 
 class CallbackCoupling:
@@ -40,6 +40,8 @@ class CallbackCoupling:
                         node(STATE_PROPS["phat"]), node(STATE_PROPS["qhat"]), node(STATE_PROPS["rhat"]),
                         node(STATE_PROPS["adothat"]), node(STATE_PROPS["bdothat"]),
                         node(CONTROL_PROPS["de"]), node(CONTROL_PROPS["da"]), node(CONTROL_PROPS["dr"])]
+        #: the additional inputs' surface positions (vehicle.toml [inputs]), in the model's order
+        self._extra = [node(surface_pos_prop(k)) for k in getattr(model, "inputs", ())]
         self._fcs = node(FCS_EXECUTE_PROP)
         self._rates = (node("aero/alphadot-rad_sec"), node("aero/betadot-rad_sec"))
         #: alpha-dot and beta-dot [rad/s] the coefficients of the last step used. The re-run
@@ -48,7 +50,11 @@ class CallbackCoupling:
 
     def _feed(self) -> None:
         self.alphadot_betadot = (self._rates[0].get_double_value(), self._rates[1].get_double_value())
-        values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs))
+        if self._extra:
+            values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs),
+                                                 inputs=tuple(n.get_double_value() for n in self._extra))
+        else:
+            values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs))
         for n, v in zip(self._coeff, values):
             n.set_double_value(v)
 

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..aero import AeroState, StructuredAeroModel, wind_to_body
-from ..catalog import CATALOG, COEFFICIENTS
+from ..catalog import COEFFICIENTS
 from ..errors import JSBSimError
 from ..params import ParameterSet
 from ..vehicle import Vehicle
@@ -104,7 +104,8 @@ def _probe_child(xml_path: str, states: list[dict], coupling: str, params_path: 
         for _ in range(4):  # alpha-dot converges over run_ic passes (see Simulator.ic_passes)
             fdm.run_ic()
             if model is not None:
-                c = model.coefficients_one(*(inputs[k].get_double_value() for k in PROBE_INPUTS))
+                extra = tuple(node(surface_pos_prop(k)).get_double_value() for k in model.inputs)
+                c = model.coefficients_one(*(inputs[k].get_double_value() for k in PROBE_INPUTS), inputs=extra)
                 for name, v in zip(COEFFICIENTS, c):
                     coeff[name].set_double_value(v)
         if model is not None:
@@ -112,6 +113,7 @@ def _probe_child(xml_path: str, states: list[dict], coupling: str, params_path: 
             fdm.run()
             fdm.resume_integration()
         rows.append({"inputs": {k: n.get_double_value() for k, n in inputs.items()},
+                     "surfaces": {k: node(surface_pos_prop(k)).get_double_value() for k in s["surfaces"]},
                      "raw": {p: n.get_double_value() for p, n in raw.items()},
                      "coeff": {c: n.get_double_value() for c, n in coeff.items()}})
     return rows
@@ -203,7 +205,7 @@ def compare(rows: list[dict], vehicle: Vehicle, params: ParameterSet, mode: str,
         if err > 1e-12:
             failures.append(f"pre-function {k}: relative error {err:.2e} > 1e-12")
     # coefficients against numpy at JSBSim's own inputs
-    state = AeroState(**inp)
+    state = AeroState(**inp, inputs={k: np.array([r["surfaces"].get(k, 0.0) for r in rows]) for k in vehicle.inputs})
     model = StructuredAeroModel(params)
     ref = model.coefficients(state)
     rel = 0.0
@@ -212,14 +214,15 @@ def compare(rows: list[dict], vehicle: Vehicle, params: ParameterSet, mode: str,
         if gen is None:
             raise JSBSimError("tabulated validation needs the GeneratedAircraft (its table errors)")
         basis = model.basis(state)
-        e_g = np.array([gen.tabulation[t.name].max_abs_error if t.name in gen.tabulation else 0.0 for t in CATALOG])
+        e_g = np.array([gen.tabulation[t.name].max_abs_error if t.name in gen.tabulation else 0.0
+                        for t in params.catalog])
         over = 0.0
     for c in COEFFICIENTS:
         diff = np.abs(got[c] - ref[c])
         scale = max(float(np.max(np.abs(ref[c]))), 1e-12)
         rel = max(rel, float(np.max(diff)) / scale)
         if mode == "tabulated":
-            idx = [i for i, t in enumerate(CATALOG) if t.coefficient == c]
+            idx = [i for i, t in enumerate(params.catalog) if t.coefficient == c]
             bound = np.abs(basis[:, idx]) @ e_g[idx] + 1e-12 * scale
             ratio = float(np.max(diff / bound))
             over = max(over, ratio)

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import __version__
-from ..catalog import CATALOG, COEFFICIENTS
+from ..catalog import COEFFICIENTS, INPUT_BASIS_PREFIX, catalog_with
 from ..errors import AerosimError
 from ..mach import (I_EPS, I_F0, I_FSUP, I_G1, I_G2, I_H, I_H1, I_H2, I_M, I_XI, I_Y1, I_Y2,
                     VALID_MACH_RANGE, GainSet)
@@ -463,6 +463,8 @@ _BOUNDED_BASES = {"uu": (None, 0, 0), "uw": (None, 0, 0), "ww": (None, 0, 0), "v
 def term_table_bound(vehicle: Vehicle, basis: str) -> float:
     """The largest |basis| any state gives: the column breakpoints +-bound of a term table, between
     which bilinear interpolation is exactly linear in the basis (with a 1 % margin)."""
+    if basis.startswith(INPUT_BASIS_PREFIX):  # an additional input: its surface's angle, within +-pi
+        return 1.01 * np.pi
     ctrl, power, alpha = _BOUNDED_BASES[basis]
     if ctrl is None:
         return 1.01
@@ -473,7 +475,8 @@ def term_table_bound(vehicle: Vehicle, basis: str) -> float:
 def _is_term_table(parts: list, basis: str) -> bool:
     """A gain written as one term table: a single Mach-dependent table with no dispersion factor,
     bounded basis."""
-    return len(parts) == 1 and not parts[0][1] and parts[0][0].mach.size > 1 and basis in _BOUNDED_BASES
+    return (len(parts) == 1 and not parts[0][1] and parts[0][0].mach.size > 1
+            and (basis in _BOUNDED_BASES or basis.startswith(INPUT_BASIS_PREFIX)))
 
 
 def _term_table(tab: Tabulation, basis: str, bound: float) -> ET.Element:
@@ -500,7 +503,10 @@ _CONTROL_BASIS = {"de": CONTROL_PROPS["de"], "da": CONTROL_PROPS["da"], "dr": CO
 
 
 def basis_source(key: str) -> str:
-    """The property a term multiplies its gain by: the basis function, or the control itself."""
+    """The property a term multiplies its gain by: the basis function, the control itself, or an
+    additional input's surface position."""
+    if key.startswith(INPUT_BASIS_PREFIX):
+        return surface_pos_prop(key[len(INPUT_BASIS_PREFIX):])
     return _CONTROL_BASIS.get(key, basis_prop(key))
 
 
@@ -575,7 +581,14 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     dispersion = tuple(dispersion)
     if dispersion and mode != "tabulated":
         raise AerosimError(f"dispersion gains need the tabulated mode, not {mode!r}")
-    unknown = [g for g in dispersion if g not in {t.name for t in CATALOG}]
+    if params is not None and params.inputs != vehicle.inputs:
+        have = ", ".join(params.inputs) or "none"
+        want = ", ".join(f"{k} ({'/'.join(v)})" for k, v in vehicle.inputs.items()) or "none"
+        raise AerosimError(f"{params.source or 'parameter set'}: its additional inputs ({have}) are not those of "
+                           f"{vehicle.source or vehicle.name} [inputs] ({want}); identify a parameter set for this "
+                           f"vehicle (aerosim identify adds a new input's gains at zero)")
+    catalog = catalog_with(vehicle.inputs)
+    unknown = [g for g in dispersion if g not in {t.name for t in catalog}]
     if unknown:
         raise AerosimError(f"dispersion: unknown gain(s) {', '.join(unknown)}")
     name = model_name(vehicle, mode)
@@ -670,6 +683,7 @@ def _flight_control(root: ET.Element, v: Vehicle) -> None:
 
 def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mode: str,
                   tol: float, dispersion: tuple[str, ...] = ()) -> tuple[list[str], dict[str, Tabulation]]:
+    catalog = catalog_with(v.inputs)
     L_ft = v.length_m / FT
     S_ft2 = v.area_m2 / FT**2
     if mode == "callback":
@@ -697,7 +711,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             aero.append(_function(f"aerosim/basis/{trig}", OP(src[0], P(src[1]))))
         gains: dict[str, object] = {}  # analytic: its Eq. 16 parts; tabulated: its table pieces
         pieces = MachPieces()
-        for gi, t in enumerate(CATALOG):
+        for gi, t in enumerate(catalog):
             theta = params.values[gi]
             if theta[I_F0] == 0.0 and theta[I_FSUP] == 0.0 and t.name not in dispersion:
                 continue  # identically zero gain (Eq. 16 with F0 = Fsup = 0)
@@ -717,13 +731,13 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                 gains[t.name] = parts
             active.append(t.name)
         basis = _basis_expressions()
-        used = [k for k in basis if any(t.basis == k for t in CATALOG if t.name in gains)]
+        used = [k for k in basis if any(t.basis == k for t in catalog if t.name in gains)]
         trig = [k for k in _TRIG_PRODUCTS if any(k in basis[u][1] for u in used)]
         for key in trig:
             a, b = _TRIG_PRODUCTS[key]
             aero.append(_function(basis_prop(key), OP("product", P(basis_prop(a)), P(basis_prop(b)))))
-        uses = {k: sum(1 for t in CATALOG if t.basis == k and t.name in gains) for k in used}
-        in_term_tables = {t.basis for t in CATALOG if t.name in gains and mode == "tabulated"
+        uses = {k: sum(1 for t in catalog if t.basis == k and t.name in gains) for k in used}
+        in_term_tables = {t.basis for t in catalog if t.name in gains and mode == "tabulated"
                           and _is_term_table(gains[t.name], t.basis)}
         for key in used:
             if uses[key] > 1 or key in in_term_tables:  # else written into its one term
@@ -745,7 +759,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         for c in COEFFICIENTS:
             # Eq. 31 with each gain inline (analytic: over the shared Mach pieces; tabulated: its
             # table): one function per coefficient, not one per gain, is what keeps the file fast
-            mine = [t for t in CATALOG if t.coefficient == c and t.name in gains]
+            mine = [t for t in catalog if t.coefficient == c and t.name in gains]
             if mode == "analytic":
                 body = _analytic_coefficient([(gains[t.name], factors(t.basis)) for t in mine], pieces)
             else:
