@@ -1,7 +1,10 @@
 """The term catalog of the structured model: which gain multiplies which basis function (Eq. 14-31).
 
 This table is the one place that says what the model *is*. The model evaluation, its Jacobian, the
-JSBSim XML writer, the callback coupling and the identification all read it.
+JSBSim XML writer, the callback coupling and the identification all read it. A vehicle with further
+control inputs (vehicle.toml ``[inputs]``: a trim stabiliser, flaps, spoilers) extends it with one
+linear term per input and coefficient, after the paper's (:func:`catalog_with`); a parameter set
+carries the inputs it holds gains for (:attr:`aerosim.params.ParameterSet.inputs`).
 
 Each coefficient is a sum of terms ``gain(M) * basis(state)`` (Eq. 31): the static and rotational
 terms of Eq. 20-21, the unsteady terms of Eq. 24/27/28 and the control terms of Eq. 29-30. The

@@ -114,9 +114,14 @@ def _refuse_smeared_wraps(flight: FlightData) -> None:
 
 
 def lateral_surfaces(vehicle) -> tuple[str, ...]:
-    """The surface channels that drive only the lateral pseudo-controls (ailerons, rudder)."""
+    """The surface channels that drive only the lateral pseudo-controls (ailerons, rudder), and
+    the additional inputs that act only on the lateral coefficients."""
+    from .catalog import LATERAL
+
     lon = set(vehicle.mixing.get("de", {}))
-    return tuple(f"{s.name}_rad" for s in vehicle.surfaces if s.name not in lon)
+    lateral = set(vehicle.mixing.get("da", {})) | set(vehicle.mixing.get("dr", {}))
+    lateral |= {name for name, coefs in vehicle.inputs.items() if set(coefs) <= set(LATERAL)}
+    return tuple(f"{s.name}_rad" for s in vehicle.surfaces if s.name in lateral and s.name not in lon)
 
 
 def prepare(flight: FlightData, job: str, vehicle=None) -> tuple[FlightData, list[str]]:

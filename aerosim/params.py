@@ -95,9 +95,19 @@ def _gain_index(key: tuple) -> dict[str, int]:
     return {t.name: i for i, t in enumerate(_catalog(key))}
 
 
+@lru_cache(maxsize=64)
+def _gain_names(key: tuple) -> tuple[str, ...]:
+    return tuple(t.name for t in _catalog(key))
+
+
+@lru_cache(maxsize=64)
+def _parameter_names(key: tuple) -> tuple[str, ...]:
+    return tuple(f"{g}.{p}" for g in _gain_names(key) for p in PARAM_NAMES)
+
+
 def all_parameter_names(inputs: Mapping[str, tuple[str, ...]] | None = None) -> list[str]:
     """Full names of all parameters, gain-major in catalog order."""
-    return [f"{t.name}.{p}" for t in _catalog(_inputs_key(inputs)) for p in PARAM_NAMES]
+    return list(_parameter_names(_inputs_key(inputs)))
 
 
 def _check_inputs(inputs: Any, where: str) -> dict[str, tuple[str, ...]]:
@@ -162,7 +172,7 @@ class ParameterSet:
 
     @property
     def gain_names(self) -> tuple[str, ...]:
-        return tuple(t.name for t in self.catalog)
+        return _gain_names(_inputs_key(self.inputs))
 
     def index(self, name: str) -> tuple[int, int]:
         """(gain row, parameter column) of a full parameter name in this set."""

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import signal
 import sys
 import time
@@ -162,6 +163,22 @@ def main(argv: list[str] | None = None) -> int:
     if summary is not None and getattr(args, "out", None) is not None:
         print(f"{name}: wrote {args.out}/ ({summary['wall_time_s']:.2f} s)")
     return OK
+
+
+def console() -> None:
+    """The ``aerosim`` command: :func:`main`, then exit with its code.
+
+    After a Ctrl-C that :func:`main` handled, the process exits at once with 130: CPython can
+    otherwise still re-raise the SIGINT on itself at interpreter exit (it remembers a
+    KeyboardInterrupt that crossed an embedded evaluation, e.g. inside JSBSim's bindings), and the
+    shell would see -2 instead of the documented 130.
+    """
+    code = main()
+    if code == INTERRUPTED:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    sys.exit(code)
 
 
 def _left_as_it_was(args) -> str:

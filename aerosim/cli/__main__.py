@@ -1,7 +1,5 @@
 """``python -m aerosim.cli``: the same as the ``aerosim`` command."""
 
-import sys
+from . import console
 
-from . import main
-
-sys.exit(main())
+console()

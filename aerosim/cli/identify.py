@@ -24,7 +24,7 @@ def cmd_identify_preflight(args) -> dict:
     adb_dir = args.adb or aircraft / "adb"
     db = AeroDatabase.load(adb_dir)
     prior_path = args.prior or aircraft / "params" / "prior.json"
-    prior = ParameterSet.load(prior_path)
+    prior = _for_vehicle(ParameterSet.load(prior_path), vehicle)
     params, report = fit_preflight(db, prior, progress=lambda stage, r: print(
         f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.seconds:5.1f} s",
         file=sys.stderr, flush=True))
@@ -89,7 +89,7 @@ def cmd_identify_flight(args) -> dict:
 
     aircraft, params_path = resolve(args)
     vehicle = Vehicle.load(aircraft)
-    prior = ParameterSet.load(params_path)
+    prior = _for_vehicle(ParameterSet.load(params_path), vehicle)
     job = "output-error" if args.method == "output-error" else "identify"
     flights = [(Path(p), read_flight(Path(p), job, vehicle)) for p in args.flight]
     if args.method == "output-error":
@@ -125,6 +125,16 @@ def cmd_identify_flight(args) -> dict:
                       for r in table.to_dict("records")],
             "outputs": ["params.json", "table.csv", "table.md", "rejected.csv", "reconstruction.csv",
                         "coefficients.png", "summary.json"]}
+
+
+def _for_vehicle(prior, vehicle):
+    """The prior with the gains of the vehicle's additional inputs, saying which were added."""
+    out = vehicle.parameters_for(prior)
+    new = [n for n in out.gain_names if n not in prior.gain_names]
+    if new:
+        print(f"  {prior.source}: no gains for {', '.join(new)} ([inputs] of {vehicle.source}); "
+              f"they start at 0, F0 free", file=sys.stderr)
+    return out
 
 
 #: Short names of the output channels (``--outputs alpha,q,qdot``) and of the bias channels.

@@ -87,6 +87,7 @@ class Commands:
     beta_rad: float = 0.0
     engaged: bool = True       # False: surfaces to neutral, loops open (safety mode)
     direct: tuple[float, float, float] | None = None   # open loop: these (de, da, dr) [rad]
+    inputs: tuple[tuple[str, float], ...] = ()          # additional inputs' commands (surface, [rad])
 
 
 class FlightControl:

@@ -226,6 +226,8 @@ class _Loop:
             ctx.get("velocities/q-rad_sec"), ctx.get("velocities/r-rad_sec"), ctx.get("attitude/phi-rad"), nz,
             ctx.get("attitude/theta-rad"))
         self.commands = self.unmix @ np.array([de, da, dr])
+        for name, x in cmd.inputs:  # additional inputs: commanded directly, outside the mixing
+            self.commands[self.names.index(name)] = x
 
     def _environment_start(self, ctx: StepContext) -> None:
         if self.fx.get("wind") is not None:

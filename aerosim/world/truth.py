@@ -9,7 +9,7 @@ preflight set automatically when that is refitted to the database.
 from __future__ import annotations
 
 from ..catalog import table1_gain
-from ..params import ParameterSet, split_name
+from ..params import ParameterSet
 
 #: Table 1: symbol -> (preflight, postflight, postflight 1 sigma), ../shared/notes/ftb1.md.
 TABLE1: dict[str, tuple[float, float, float]] = {
@@ -63,6 +63,6 @@ def _drawn_truth(preflight: ParameterSet, vehicle: str) -> ParameterSet:
     truth.name = f"truth of {vehicle} (preflight + one draw of its 1 sigma)"
     truth.description = "Synthetic-world truth: each free parameter of the preflight set moved by N(0, std)."
     for name in preflight.free_names:
-        truth.set(name, preflight.value(name) + preflight.std[split_name(name)] * float(rng.standard_normal()))
+        truth.set(name, preflight.value(name) + preflight.std[preflight.index(name)] * float(rng.standard_normal()))
     truth.validate("truth parameter set")
     return truth

@@ -1,0 +1,246 @@
+"""Additional control inputs (issue 24, item 3): a trim stabiliser with its own gains.
+
+A c172 copy gets an all-moving trim stabiliser (``[inputs.stabiliser]`` acting on C_L and C_m),
+not mixed into delta_e. The model's input term is checked against a plain numpy formula of Eq. 16,
+its Jacobian against finite differences, its JSBSim forms (analytic, tabulated, callback) against
+the numpy model by the probe, and the whole chain — a synthetic flight in which the stabiliser moves,
+import from a recorder's degrees column, output error, replay — against the world's truth.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from aerosim.aero import AeroState, StructuredAeroModel
+from aerosim.cli import main
+from aerosim.errors import AerosimError, ParameterError, VehicleError
+from aerosim.flightdata import FlightData
+from aerosim.params import ParameterSet
+from aerosim.vehicle import Vehicle
+
+ROOT = Path(__file__).resolve().parents[1]
+C172 = ROOT / "aircraft" / "c172"
+STABILISER = '''[[surfaces]]
+name = "stabiliser"
+min_deg = -10.0
+max_deg = 5.0
+tau_s = 0.1
+rate_limit_deg_s = 10.0
+
+[inputs.stabiliser]
+coefficients = ["CL", "Cm"]
+prior_std = 0.5
+
+'''
+#: The prior of the stabiliser's gains (per rad): an all-moving tail's lift and pitching moment.
+PRIOR = {"CL.F_stabiliser.F0": (0.35, 0.1), "Cm.F_stabiliser.F0": (-1.1, 0.3)}
+
+
+def stabiliser_aircraft(dest: Path, extra: str = STABILISER) -> Path:
+    """A copy of the shipped c172 with a trim stabiliser of its own (``extra`` in vehicle.toml)."""
+    shutil.copytree(C172, dest, dirs_exist_ok=True)
+    text = (C172 / "vehicle.toml").read_text()
+    (dest / "vehicle.toml").write_text(text.replace("[controls.de]", extra + "[controls.de]", 1))
+    for name in ("preflight.json", "prior.json"):
+        p = ParameterSet.load(C172 / "params" / name).with_inputs({"stabiliser": ("CL", "Cm")}, std=0.0,
+                                                                   supersonic=False)
+        for n, (v, sd) in PRIOR.items():
+            p.set(n, v, std=sd)
+        p.save(dest / "params" / name)
+    return dest
+
+
+@pytest.fixture(scope="module")
+def aircraft(tmp_path_factory):
+    return stabiliser_aircraft(tmp_path_factory.mktemp("stab") / "c172s")
+
+
+# --------------------------------------------------------------------------- description
+def test_the_vehicle_lists_its_inputs_and_the_catalog_grows_after_the_paper(aircraft):
+    v = Vehicle.load(aircraft)
+    assert v.inputs == {"stabiliser": ("CL", "Cm")} and v.input_prior_std == {"stabiliser": 0.5}
+    assert "stabiliser" not in {s for w in v.mixing.values() for s in w}     # not folded into de
+    p = ParameterSet.load(aircraft / "params" / "preflight.json")
+    paper = ParameterSet.load(C172 / "params" / "preflight.json")
+    assert p.gain_names[:len(paper.gain_names)] == paper.gain_names
+    assert p.gain_names[len(paper.gain_names):] == ("CL.F_stabiliser", "Cm.F_stabiliser")
+    assert np.array_equal(p.values[:len(paper.gain_names)], paper.values)
+    t = p.catalog[-1]
+    assert (t.coefficient, t.kind, t.number) == ("Cm", "input", 18)
+
+
+def test_a_prior_without_the_inputs_gets_them_at_zero_f0_only_for_a_subsonic_vehicle(aircraft):
+    v = Vehicle.load(aircraft)
+    paper = ParameterSet.load(C172 / "params" / "prior.json")
+    p = v.parameters_for(paper)
+    assert p.inputs == v.inputs
+    assert p.value("Cm.F_stabiliser.F0") == 0.0 and p.free[p.index("Cm.F_stabiliser.F0")]
+    assert not p.free[p.index("Cm.F_stabiliser.Fsup")]              # max_mach 0.4: F0 only
+    assert p.std[p.index("CL.F_stabiliser.F0")] == 0.5               # the vehicle's prior_std
+    assert v.parameters_for(p) is p
+
+
+@pytest.mark.parametrize("extra, message", [
+    ('[inputs.flap]\ncoefficients = ["CL"]\n', "inputs.flap: no such surface"),
+    ('[inputs.elevator]\ncoefficients = ["CL"]\n', "also mixed into de"),
+    (STABILISER.replace('["CL", "Cm"]', '["CL", "CM"]'), "unknown coefficient 'CM'"),
+    (STABILISER.replace('["CL", "Cm"]', '[]'), "non-empty list"),
+    (STABILISER.replace("prior_std = 0.5", "prior_std = -1"), "prior_std must be a finite number > 0"),
+    (STABILISER.replace("prior_std = 0.5", "gain = 2"), "unknown"),
+    (STABILISER.replace('name = "stabiliser"', 'name = "uu"').replace("inputs.stabiliser", "inputs.uu"),
+     "would be a gain of the paper's model"),
+])
+def test_a_bad_inputs_table_is_refused_naming_the_field(tmp_path, extra, message):
+    src = (C172 / "vehicle.toml").read_text().replace("[controls.de]", extra + "\n[controls.de]", 1)
+    (tmp_path / "vehicle.toml").write_text(src)
+    with pytest.raises(VehicleError, match=message):
+        Vehicle.load(tmp_path)
+
+
+def test_a_parameter_set_for_another_catalog_is_refused_with_both_named(aircraft, tmp_path):
+    from aerosim.jsbsim.xmlwriter import generate
+
+    v = Vehicle.load(aircraft)
+    with pytest.raises(AerosimError, match=r"additional inputs \(none\).*stabiliser \(CL/Cm\)"):
+        generate(v, ParameterSet.load(C172 / "params" / "preflight.json"), "analytic")
+    data = ParameterSet.load(aircraft / "params" / "preflight.json").to_dict()
+    data["gains"]["CL.F_stabilizer"] = data["gains"].pop("CL.F_stabiliser")
+    with pytest.raises(ParameterError, match="unknown gain.*CL.F_stabilizer.*did you mean"):
+        ParameterSet.from_dict(data, "typo.json")
+    data = ParameterSet.load(aircraft / "params" / "preflight.json").to_dict()
+    data["inputs"] = {"stabiliser": ["CL", "Cx"]}
+    with pytest.raises(ParameterError, match="inputs.stabiliser must list distinct coefficients"):
+        ParameterSet.from_dict(data, "bad.json")
+
+
+# --------------------------------------------------------------------------- the model
+def _states(n=200, seed=3):
+    rng = np.random.default_rng(seed)
+    f = {k: rng.uniform(-0.2, 0.2, n) for k in ("alpha", "beta", "p_hat", "q_hat", "r_hat", "alphadot_hat",
+                                                "betadot_hat", "de", "da", "dr")}
+    return AeroState(mach=rng.uniform(0.05, 0.4, n), **f, inputs={"stabiliser": rng.uniform(-0.17, 0.09, n)})
+
+
+def test_the_input_term_is_its_gain_times_the_deflection_against_numpy(aircraft):
+    p = ParameterSet.load(aircraft / "params" / "preflight.json")
+    p.set("CL.F_stabiliser.Fsup", 0.2)    # both halves of Eq. 16 in play
+    model = StructuredAeroModel(p)
+    s = _states()
+    with_input = model.coefficients(s)
+    without = model.coefficients(AeroState(**{k: getattr(s, k) for k in ("mach", "alpha", "beta", "p_hat", "q_hat",
+                                                                            "r_hat", "alphadot_hat", "betadot_hat",
+                                                                            "de", "da", "dr")}))
+    # Eq. 16 with the neutral shape written out: F = F0 H_sub + Fsup (1 - H_sub), H_sub = 1 / (1 + e^{2(M-1)h})
+    h_sub = 1.0 / (1.0 + np.exp(2.0 * (s.mach - 1.0) * 10.0))
+    d = s.inputs["stabiliser"]
+    np.testing.assert_allclose(with_input.CL - without.CL, (0.35 * h_sub + 0.2 * (1 - h_sub)) * d, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(with_input.Cm - without.Cm, -1.1 * h_sub * d, rtol=1e-12, atol=1e-15)
+    for c in ("CD", "CS", "Cl", "Cn"):
+        np.testing.assert_array_equal(with_input[c], without[c])
+    for i in range(0, 200, 37):   # the callback's single-state path
+        r = s.row(i)
+        one = model.coefficients_one(**{k: v for k, v in r.items() if k != "inputs"},
+                                     inputs=(r["inputs"]["stabiliser"],))
+        np.testing.assert_allclose(one, with_input.as_array()[i], rtol=1e-12, atol=1e-14)
+
+
+def test_the_input_gains_jacobian_against_finite_differences(aircraft):
+    p = ParameterSet.load(aircraft / "params" / "preflight.json")
+    s = _states(50)
+    names = ["CL.F_stabiliser.F0", "Cm.F_stabiliser.F0", "CL.F_uw.F0"]
+    jac = StructuredAeroModel(p).jacobian(s, names).dense()
+    for k, n in enumerate(names):
+        h = 1e-6
+        up, dn = p.copy().set(n, p.value(n) + h), p.copy().set(n, p.value(n) - h)
+        fd = (StructuredAeroModel(up).coefficients(s).as_array() - StructuredAeroModel(dn).coefficients(s).as_array()) / (2 * h)
+        np.testing.assert_allclose(jac[:, :, k], fd, rtol=1e-7, atol=1e-10)
+
+
+@pytest.mark.parametrize("mode", ["analytic", "tabulated", "callback"])
+def test_jsbsim_forms_of_the_input_terms_match_numpy(aircraft, tmp_path, mode):
+    from aerosim.jsbsim.build import write_aircraft
+    from aerosim.jsbsim.validate import validate_aircraft
+
+    v = Vehicle.load(aircraft)
+    p = ParameterSet.load(aircraft / "params" / "preflight.json")
+    built = write_aircraft(v, None if mode == "callback" else p, mode, tmp_path, validate=False)
+    if mode != "callback":
+        assert "aerosim/surfaces/stabiliser-pos-rad" in built.generated.xml.split("<aerodynamics>")[1]
+    saved = p.save(tmp_path / "p.json")
+    report = validate_aircraft(built.path, v, p, built.generated, n_states=24, params_path=saved)
+    assert report.passed, report.failures
+    # the probe really moved the stabiliser: the same check with its gains zeroed in numpy fails
+    q = p.copy().set("Cm.F_stabiliser.F0", 0.0)
+    from aerosim.jsbsim.validate import compare, probe, sample_states
+
+    states = sample_states(24, surfaces=tuple(s.name for s in v.surfaces))
+    rows = probe(built.path, states, "callback" if mode == "callback" else "xml", saved)
+    assert not compare(rows, v, q, mode, built.generated, states).passed
+
+
+# --------------------------------------------------------------------------- end to end
+@pytest.fixture(scope="module")
+def flown(aircraft, tmp_path_factory):
+    """A longitudinal multistep of the stabiliser c172 (the stabiliser's own doublet at 9.5 s),
+    written as a recorder would: the stabiliser in degrees under its own column name."""
+    from aerosim.world import fly
+
+    flight = fly("longitudinal", seed=11, aircraft_dir=aircraft, duration_s=22.0)
+    out = tmp_path_factory.mktemp("stab-flight")
+    m = flight.measured.frame.copy()
+    m["STAB_DEG"] = np.degrees(m.pop("stabiliser_rad"))
+    m.to_csv(out / "rec.csv", index=False)
+    from aerosim.dataimport import canonical_unit
+
+    channels = "\n".join(f'{c} = {{ column = "{c}", unit = "{canonical_unit(c)}" }}'
+                         for c in m.columns if c not in ("time_s", "STAB_DEG"))
+    (out / "map.toml").write_text(f'[time]\ncolumn = "time_s"\nunit = "s"\n\n[channels]\n{channels}\n'
+                                  'stabiliser_rad = { column = "STAB_DEG", unit = "deg" }\n')
+    return flight, out
+
+
+def test_the_stabiliser_is_imported_identified_and_replayed_as_its_own_input(aircraft, flown):
+    flight, out = flown
+    ac = ["--aircraft", str(aircraft)]
+    assert main(["import", str(out / "rec.csv"), "--map", str(out / "map.toml"), "--for", "output-error", *ac,
+                 "--out", str(out / "flight")]) == 0
+    imported = FlightData.read(out / "flight" / "flight.csv")
+    clean = flight.clean
+    np.testing.assert_allclose(np.interp(clean["time_s"], imported.time_s, imported["stabiliser_rad"]),
+                               clean["stabiliser_rad"], atol=np.radians(0.25))
+    assert np.ptp(imported["stabiliser_rad"]) > np.radians(5.0)    # the doublet is there
+    assert main(["identify", "flight", str(out / "flight"), *ac, "--params", str(aircraft / "params" / "prior.json"),
+                 "--method", "output-error", "--out", str(out / "oe")]) == 0
+    est = ParameterSet.load(out / "oe" / "params.json")
+    truth = ParameterSet.from_dict(flight.truth["parameters"])
+    table = (out / "oe" / "table.md").read_text()
+    for n in PRIOR:
+        assert n in table                                           # estimated and reported
+        assert est.free[est.index(n)]                               # identified
+        assert abs(est.value(n) - truth.value(n)) < 0.15 * abs(truth.value(n)), (n, est.value(n), truth.value(n))
+    # the replay drives the stabiliser from its channel: with its gains the flight is followed, without
+    # them (the effect the model would miss, were it folded nowhere) it is not
+    ignored = est.copy().set("CL.F_stabiliser.F0", 0.0).set("Cm.F_stabiliser.F0", 0.0)
+    ignored.name = "stabiliser ignored"
+    ignored.save(out / "ignored.json")
+    assert main(["replay", str(out / "flight"), *ac, "--params", str(out / "oe" / "params.json"),
+                 "--params", str(out / "ignored.json"), "--out", str(out / "replay")]) == 0
+    metrics = json.loads((out / "replay" / "summary.json").read_text())["metrics"]
+    got, without = metrics["oe"]["q_rad_s"]["tic"], metrics["ignored"]["q_rad_s"]["tic"]
+    assert got < 0.05 and without > 5 * got, (got, without)
+
+
+def test_a_record_without_the_stabiliser_channel_is_refused_by_name(aircraft, flown, tmp_path):
+    _, out = flown
+    frame = FlightData.read(out / "flight" / "flight.csv").frame.drop(columns=["stabiliser_rad"])
+    FlightData(frame, {}).to_csv(tmp_path / "flight.csv")
+    with pytest.raises(AerosimError, match="stabiliser_rad"):
+        from aerosim.replay import replay
+
+        replay(FlightData.read(tmp_path / "flight.csv"), Vehicle.load(aircraft),
+               ParameterSet.load(aircraft / "params" / "preflight.json"), 0.0, 10.0)
