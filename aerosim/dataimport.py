@@ -2,7 +2,7 @@
 
 A flight-test data system writes its own column names and units (``AOA`` in degrees, ``NZ`` in g,
 ``ALT`` in feet, ``PS`` in hPa ...). A **channel map** (TOML) says, for each canonical channel of
-:data:`aerosim.flightdata.CHANNELS` (or a surface position ``<surface>_rad``), which source column
+:data:`aerosim.flightdata.CHANNELS` (or a surface position ``<surface>_rad``, or ``<surface>_frac`` for a fraction of travel), which source column
 holds it and in what unit::
 
     [time]
@@ -75,7 +75,7 @@ from .flightdata import CHANNELS, FlightData
 
 #: Channel-name suffix -> canonical (SI) unit, longest suffix first.
 _SUFFIX_UNITS = (("_rad_s2", "rad/s**2"), ("_rad_s", "rad/s"), ("_m_s2", "m/s**2"), ("_m_s", "m/s"),
-                 ("_rad", "rad"), ("_pa", "Pa"), ("_n", "N"), ("_m", "m"), ("_s", "s"))
+                 ("_rad", "rad"), ("_pa", "Pa"), ("_n", "N"), ("_m", "m"), ("_s", "s"), ("_frac", "dimensionless"))
 
 #: Flight-test unit spellings pint does not read the way a flight-test engineer means them.
 _UNIT_ALIASES = {"g": "standard_gravity", "G": "standard_gravity", "g0": "standard_gravity",
@@ -97,6 +97,7 @@ PLAUSIBLE: dict[str, tuple[float, float]] = {
     "de_rad": (-np.pi / 2, np.pi / 2), "da_rad": (-np.pi / 2, np.pi / 2), "dr_rad": (-np.pi / 2, np.pi / 2),
 }
 _SURFACE_RANGE = (-np.pi / 2, np.pi / 2)
+_FRACTION_RANGE = (-0.05, 1.05)    # a position as a fraction of its travel (a gear, a speed brake)
 
 FILE_FORMATS = ("auto", "csv", "whitespace", "fixed", "parquet")
 ANGLE_CHANNELS = ("psi_rad", "phi_rad")
@@ -134,7 +135,7 @@ def unit_factor(unit: str, target: str, where: str) -> float:
 
 
 def _is_target(channel: str) -> bool:
-    return channel in CHANNELS or channel.endswith("_rad") or channel == "thrust_n"
+    return channel in CHANNELS or channel.endswith(("_rad", "_frac")) or channel == "thrust_n"
 
 
 @dataclass(frozen=True)
@@ -269,7 +270,7 @@ def _channel_spec(name: str, spec, where: str) -> ChannelSpec:
         raise AerosimError(f"{where}: time is given in the [time] table")
     if not _is_target(name):
         raise AerosimError(f"{where}: not a canonical channel (see aerosim.flightdata.CHANNELS, or "
-                           f"<surface>_rad for a surface position, thrust_n for a measured thrust)"
+                           f"<surface>_rad or <surface>_frac for a surface position, thrust_n for a measured thrust)"
                            f"{did_you_mean(name, CHANNELS)}")
     if isinstance(spec, str):
         spec = {"column": spec}
@@ -675,7 +676,8 @@ def _bridge(t: np.ndarray, x: np.ndarray, max_gap_s: float, path, column: str, f
 
 
 def _check_range(spec: ChannelSpec, x: np.ndarray, path, first: int = 2) -> None:
-    lo, hi = PLAUSIBLE.get(spec.channel, _SURFACE_RANGE if spec.channel.endswith("_rad") else (-np.inf, np.inf))
+    lo, hi = PLAUSIBLE.get(spec.channel, _SURFACE_RANGE if spec.channel.endswith("_rad")
+                           else _FRACTION_RANGE if spec.channel.endswith("_frac") else (-np.inf, np.inf))
     out = (x < lo) | (x > hi)
     if not out.any():
         return

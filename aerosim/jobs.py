@@ -121,7 +121,7 @@ def lateral_surfaces(vehicle) -> tuple[str, ...]:
     lon = set(vehicle.mixing.get("de", {}))
     lateral = set(vehicle.mixing.get("da", {})) | set(vehicle.mixing.get("dr", {}))
     lateral |= {name for name, coefs in vehicle.inputs.items() if set(coefs) <= set(LATERAL)}
-    return tuple(f"{s.name}_rad" for s in vehicle.surfaces if s.name in lateral and s.name not in lon)
+    return tuple(s.channel for s in vehicle.surfaces if s.name in lateral and s.name not in lon)
 
 
 def prepare(flight: FlightData, job: str, vehicle=None) -> tuple[FlightData, list[str]]:

@@ -111,7 +111,7 @@ class ReplayRun:
 
 def input_channels(vehicle: Vehicle) -> list[str]:
     """The measured inputs a replay is driven by: the surface positions, and the thrust if powered."""
-    return [f"{s.name}_rad" for s in vehicle.surfaces] + (["thrust_n"] if vehicle.thrust is not None else [])
+    return [s.channel for s in vehicle.surfaces] + (["thrust_n"] if vehicle.thrust is not None else [])
 
 
 def thrust_loads(part: pd.DataFrame, vehicle: Vehicle, t0: float = 0.0) -> pd.DataFrame | None:
@@ -218,7 +218,7 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
                 times: np.ndarray | None = None, initial_correction=None) -> tuple[pd.DataFrame, list[dict], int]:
     """Run ``sim`` over each window from the flight's state, driven by the measured inputs; the
     simulated ``channels`` at the flight's times (``part``, from :func:`check_flight`, or ``times``)."""
-    surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+    surf_cols = [s.channel for s in vehicle.surfaces]
     t_meas = part["time_s"].to_numpy() if times is None else np.asarray(times, float)
     view = SensorView.of(vehicle)
     thrust = thrust_loads(part, vehicle)

@@ -21,7 +21,10 @@ not mixed into a pseudo-control but act through their own gains (:func:`aerosim.
     coefficients = ["CD", "CL", "Cm"]   # the coefficients it acts on
     prior_std = 1.0                     # prior 1-sigma of its gains per rad (default 1)
 
-The surface is replayed from its recorded channel ``stabiliser_rad`` like every other surface.
+The surface is replayed from its recorded channel ``stabiliser_rad`` like every other surface. A
+landing gear or a speed brake measured as a fraction of its travel is a surface with
+``position = "fraction"`` (limits ``min``, ``max``, default 0 and 1; ``rate_limit_per_s``), recorded
+as ``gear_frac``.
 """
 
 from __future__ import annotations
@@ -44,7 +47,8 @@ KNOWN_KEYS: dict[str, tuple[str, ...]] = {
     "vehicle": ("name", "description"),
     "reference": ("area_m2", "length_m", "span_m", "mrp_m"),
     "mass": ("mass_kg", "cg_m", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "ixz_kg_m2"),
-    "surfaces": ("name", "min_deg", "max_deg", "tau_s", "rate_limit_deg_s"),
+    "surfaces": ("name", "position", "min_deg", "max_deg", "min", "max", "tau_s", "rate_limit_deg_s",
+                 "rate_limit_per_s"),
     "sensors": ("name", "position_m", "rate_hz", "noise"),
     "propulsion": ("position_m", "direction_body"),
     "model": ("max_mach",),
@@ -55,6 +59,11 @@ KNOWN_KEYS: dict[str, tuple[str, ...]] = {
 PSEUDO_CONTROLS = ("de", "da", "dr")
 
 
+#: How a surface's position is measured: an angle (channel ``<name>_rad``), or a fraction of its
+#: travel (``<name>_frac``: a landing gear or speed brake extension, 0 retracted .. 1 extended).
+POSITION_UNITS = {"angle": "_rad", "fraction": "_frac"}
+
+
 @dataclass(frozen=True)
 class Surface:
     """A control surface with position limits and a first-order, rate-limited actuator.
@@ -62,9 +71,10 @@ class Surface:
     Attributes
     ----------
     name : str
-    min_rad, max_rad : float — position limits [rad]
+    min_rad, max_rad : float — position limits [rad] (a fraction's limits, for ``position = "fraction"``)
     tau_s : float — actuator time constant [s] (0: ideal)
-    rate_limit_rad_s : float — actuator rate limit [rad/s] (inf: none)
+    rate_limit_rad_s : float — actuator rate limit [rad/s] (a fraction's per second; inf: none)
+    position : str — ``angle`` or ``fraction`` (:data:`POSITION_UNITS`)
     """
 
     name: str
@@ -72,6 +82,12 @@ class Surface:
     max_rad: float
     tau_s: float
     rate_limit_rad_s: float
+    position: str = "angle"
+
+    @property
+    def channel(self) -> str:
+        """The flight-data channel of its position: ``<name>_rad``, or ``<name>_frac`` for a fraction."""
+        return self.name + POSITION_UNITS[self.position]
 
 
 @dataclass(frozen=True)
@@ -171,8 +187,8 @@ class Vehicle:
         return params.with_inputs(self.inputs, std=self.input_prior_std, supersonic=not self.subsonic_only)
 
     def input_channels(self) -> list[str]:
-        """The recorded channels of the additional inputs (``<surface>_rad``)."""
-        return [f"{name}_rad" for name in self.inputs]
+        """The recorded channels of the additional inputs (``<surface>_rad`` or ``_frac``)."""
+        return [self.surface(name).channel for name in self.inputs]
 
     def thrust_loads(self, thrust_n) -> dict[str, np.ndarray]:
         """Body-axis force [N] and moment about the CG [N m] of a thrust history along the thrust line."""
@@ -244,12 +260,27 @@ class Vehicle:
             if sname in seen:
                 raise VehicleError(f"{source}: surfaces[{i}].name {sname!r} appears twice")
             seen.add(sname)
-            lo, hi = sr.number("min_deg"), sr.number("max_deg")
-            if not lo < hi:
-                raise VehicleError(f"{source}: surfaces[{i}] ({sname}): min_deg must be < max_deg")
+            position = s.get("position", "angle")
+            if position not in POSITION_UNITS:
+                raise VehicleError(f"{source}: surfaces[{i}] ({sname}).position must be one of "
+                                   f"{', '.join(POSITION_UNITS)}, got {position!r}")
             tau = sr.number("tau_s", minimum=0.0)
-            rate = sr.number("rate_limit_deg_s", minimum=0.0, strict=True, default=float("inf"))
-            surfaces.append(Surface(sname, np.radians(lo), np.radians(hi), tau, np.radians(rate)))
+            keys = ("min_deg", "max_deg", "rate_limit_deg_s") if position == "angle" else ("min", "max", "rate_limit_per_s")
+            other = [k for k in ("min_deg", "max_deg", "rate_limit_deg_s", "min", "max", "rate_limit_per_s")
+                     if k in s and k not in keys]
+            if other:
+                raise VehicleError(f"{source}: surfaces[{i}] ({sname}).{other[0]}: a surface whose position is "
+                                   f"{'an angle' if position == 'angle' else 'a fraction'} has {', '.join(keys)}")
+            if position == "angle":
+                lo, hi = sr.number("min_deg"), sr.number("max_deg")
+                rate = sr.number("rate_limit_deg_s", minimum=0.0, strict=True, default=float("inf"))
+                lo, hi, rate = np.radians(lo), np.radians(hi), np.radians(rate)
+            else:
+                lo, hi = sr.number("min", default=0.0), sr.number("max", default=1.0)
+                rate = sr.number("rate_limit_per_s", minimum=0.0, strict=True, default=float("inf"))
+            if not lo < hi:
+                raise VehicleError(f"{source}: surfaces[{i}] ({sname}): {keys[0]} must be < {keys[1]}")
+            surfaces.append(Surface(sname, lo, hi, tau, rate, position))
         controls = data.get("controls", {})
         if not isinstance(controls, Mapping):
             raise VehicleError(f"{source}: field controls must be a table")
@@ -265,6 +296,9 @@ class Vehicle:
                 if surf not in seen:
                     raise VehicleError(f"{source}: controls.{ctrl}.{surf}: no such surface "
                                        f"(surfaces: {', '.join(sorted(seen))})")
+                if next(x for x in surfaces if x.name == surf).position != "angle":
+                    raise VehicleError(f"{source}: controls.{ctrl}.{surf}: a surface whose position is a "
+                                       f"fraction cannot be mixed into a deflection; make it an [inputs.{surf}]")
                 if isinstance(w, bool) or not isinstance(w, (int, float)) or not np.isfinite(w):
                     raise VehicleError(f"{source}: controls.{ctrl}.{surf} must be a finite number")
                 mixing[ctrl][surf] = float(w)
@@ -278,7 +312,7 @@ class Vehicle:
             nr = _Reader(noise, source, prefix=f"sensors[{i}].noise.")
             from .flightdata import CHANNELS
 
-            check_keys(noise, [c for c in CHANNELS if c != "time_s"] + [f"{n}_rad" for n in sorted(seen)],
+            check_keys(noise, [c for c in CHANNELS if c != "time_s"] + [x.channel for x in surfaces],
                        f"{source}: sensors[{i}].noise (channel names)", VehicleError)
             sensors.append(Sensor(sr.string("name"), sr.vector("position_m"),
                                   sr.number("rate_hz", minimum=0.0, strict=True),

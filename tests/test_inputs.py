@@ -41,15 +41,16 @@ prior_std = 0.5
 PRIOR = {"CL.F_stabiliser.F0": (0.35, 0.1), "Cm.F_stabiliser.F0": (-1.1, 0.3)}
 
 
-def stabiliser_aircraft(dest: Path, extra: str = STABILISER) -> Path:
-    """A copy of the shipped c172 with a trim stabiliser of its own (``extra`` in vehicle.toml)."""
+def stabiliser_aircraft(dest: Path, extra: str = STABILISER, inputs=None, prior=None) -> Path:
+    """A copy of the shipped c172 with a trim stabiliser of its own (``extra`` in vehicle.toml;
+    ``inputs`` and ``prior`` the gains its parameter sets hold)."""
+    inputs = inputs or {"stabiliser": ("CL", "Cm")}
     shutil.copytree(C172, dest, dirs_exist_ok=True)
     text = (C172 / "vehicle.toml").read_text()
     (dest / "vehicle.toml").write_text(text.replace("[controls.de]", extra + "[controls.de]", 1))
     for name in ("preflight.json", "prior.json"):
-        p = ParameterSet.load(C172 / "params" / name).with_inputs({"stabiliser": ("CL", "Cm")}, std=0.0,
-                                                                   supersonic=False)
-        for n, (v, sd) in PRIOR.items():
+        p = ParameterSet.load(C172 / "params" / name).with_inputs(inputs, std=0.0, supersonic=False)
+        for n, (v, sd) in (prior or PRIOR).items():
             p.set(n, v, std=sd)
         p.save(dest / "params" / name)
     return dest
@@ -244,3 +245,66 @@ def test_a_record_without_the_stabiliser_channel_is_refused_by_name(aircraft, fl
 
         replay(FlightData.read(tmp_path / "flight.csv"), Vehicle.load(aircraft),
                ParameterSet.load(aircraft / "params" / "preflight.json"), 0.0, 10.0)
+
+
+# --------------------------------------------------------------------------- a fraction of travel
+GEAR = '''[[surfaces]]
+name = "gear"
+position = "fraction"     # 0 retracted .. 1 down, recorded as gear_frac
+tau_s = 0.3
+rate_limit_per_s = 1.0
+
+[inputs.gear]
+coefficients = ["CD", "Cm"]
+
+'''
+
+
+@pytest.mark.parametrize("extra, message", [
+    (GEAR.replace("tau_s = 0.3", "tau_s = 0.3\nmin_deg = 0.0"), "position is a fraction has min, max"),
+    (GEAR.replace('"fraction"', '"percent"'), "position must be one of angle, fraction"),
+    (GEAR.replace("[inputs.gear]", "[controls.dr]\ngear = 1.0\n\n[inputs.gear]"), "cannot be mixed"),
+])
+def test_a_bad_fraction_surface_is_refused(tmp_path, extra, message):
+    src = (C172 / "vehicle.toml").read_text().replace("[controls.de]", extra + "\n[controls.de]", 1)
+    (tmp_path / "vehicle.toml").write_text(src)
+    with pytest.raises(VehicleError, match=message):
+        Vehicle.load(tmp_path)
+
+
+def test_a_gear_measured_as_a_fraction_is_imported_and_replayed_as_an_input(tmp_path):
+    """A landing gear cycled out and back in (0 -> 1 -> 0) between the elevator inputs: recorded in
+    percent, imported as ``gear_frac``, replayed through its own drag and pitching-moment gains."""
+    from aerosim.dataimport import canonical_unit
+    from aerosim.replay import compare, replay
+    from aerosim.world import fly
+
+    ac = stabiliser_aircraft(tmp_path / "c172g", GEAR, {"gear": ("CD", "Cm")},
+                             {"CD.F_gear.F0": (0.03, 0.01), "Cm.F_gear.F0": (-0.02, 0.01)})
+    v = Vehicle.load(ac)
+    assert v.surface("gear").channel == "gear_frac" and v.input_channels() == ["gear_frac"]
+    flight = fly("longitudinal", seed=2, aircraft_dir=ac, duration_s=16.0)
+    m = flight.measured.frame.copy()
+    assert m["gear_frac"].max() > 0.98 and abs(m["gear_frac"].iloc[0]) < 0.01
+    m["GEAR_PCT"] = 100.0 * m.pop("gear_frac")
+    m.to_csv(tmp_path / "rec.csv", index=False)
+    lines = [f'{c} = {{ column = "{c}", unit = "{canonical_unit(c)}" }}' for c in m.columns
+             if c not in ("time_s", "GEAR_PCT")]
+    head = '[time]\ncolumn = "time_s"\nunit = "s"\n\n[channels]\n' + "\n".join(lines) + "\n"
+    (tmp_path / "map.toml").write_text(head + 'gear_frac = { column = "GEAR_PCT", unit = "percent" }\n')
+    assert main(["import", str(tmp_path / "rec.csv"), "--map", str(tmp_path / "map.toml"), "--for", "replay",
+                 "--aircraft", str(ac), "--out", str(tmp_path / "flight")]) == 0
+    imported = FlightData.read(tmp_path / "flight" / "flight.csv")
+    np.testing.assert_allclose(imported["gear_frac"], flight.measured["gear_frac"], atol=1e-9)
+    # the percentages declared as a fraction are refused by range, naming the channel
+    (tmp_path / "bad.toml").write_text(head + 'gear_frac = { column = "GEAR_PCT", unit = "1" }\n')
+    assert main(["import", str(tmp_path / "rec.csv"), "--map", str(tmp_path / "bad.toml"), "--aircraft", str(ac),
+                 "--out", str(tmp_path / "bad")]) == 2
+    assert not (tmp_path / "bad").exists()
+    truth = ParameterSet.from_dict(flight.truth["parameters"])
+    without = truth.copy().set("CD.F_gear.F0", 0.0).set("Cm.F_gear.F0", 0.0)
+    table = compare(imported, [replay(imported, v, truth, 0.0, 16.0, label="with"),
+                               replay(imported, v, without, 0.0, 16.0, label="without")]).set_index(["params", "channel"])
+    got, ignored = table.loc["with"], table.loc["without"]
+    assert got.loc["q_rad_s", "tic"] < 0.1 and ignored.loc["q_rad_s", "tic"] > 2 * got.loc["q_rad_s", "tic"], table
+    assert ignored.loc["mach", "rms"] > 2 * got.loc["mach", "rms"]      # the gear's drag slows the aircraft

@@ -28,7 +28,7 @@ def cmd_import(args) -> dict:
 
         vehicle = Vehicle.load(args.aircraft)
         skip = lateral_surfaces(vehicle) if is_longitudinal(cmap.provides) else ()
-        need += tuple(f"{s.name}_rad" for s in vehicle.surfaces if f"{s.name}_rad" not in skip)
+        need += tuple(s.channel for s in vehicle.surfaces if s.channel not in skip)
         if vehicle.thrust is not None:
             need += ("thrust_n",)
     flight = import_flight(args.log, cmap, require=need, jobs=tuple(args.for_job or ()))

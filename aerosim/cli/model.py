@@ -88,7 +88,7 @@ def cmd_simulate(args) -> dict:
     params = ParameterSet.load(params_path)
     inputs = FlightData.read_csv(args.inputs)
     frame = inputs.frame
-    surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+    surf_cols = [s.channel for s in vehicle.surfaces]
     known = set(CHANNELS) | set(surf_cols) | set(EXTERNAL_INPUTS)
     unknown = [c for c in frame.columns if c not in known]
     if unknown:

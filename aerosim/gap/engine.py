@@ -253,7 +253,7 @@ class GapReplay:
         self.part = check_flight(flight, vehicle, start, end)
         self.reconstruction = reconstruction
         self.channels = [c for c in channels if c in self.part.columns]
-        self.surf_cols = [f"{s.name}_rad" for s in vehicle.surfaces]
+        self.surf_cols = [s.channel for s in vehicle.surfaces]
         self.thrust = thrust_loads(self.part, vehicle)
         edges = np.arange(start, end - 0.5 * window_s + 1e-9, window_s)
         self.windows = [(float(a), float(min(a + window_s, end)) if i < len(edges) - 1 else float(end))

@@ -189,7 +189,7 @@ class _Segment:
         self.times = t[::step]
         self.channels = [c for c in channels if c in self.part.columns]
         self.measured = np.column_stack([np.interp(self.times, t, self.part[c]) for c in self.channels])
-        surf = ["time_s"] + [f"{s.name}_rad" for s in vehicle.surfaces]
+        surf = ["time_s"] + [s.channel for s in vehicle.surfaces]
         self.windows = []
         edges = replay_windows(m.start, m.end, window_s)
         for k, (a, b) in enumerate(edges):

@@ -145,8 +145,8 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
     # the positions are low-passed without phase lag below the actuators' bandwidth first
     tm = m["time_s"].to_numpy()
     lowpass = surface_lowpass(tm, surface_cutoff_hz) if surface_cutoff_hz else (lambda x: x)
-    surf = {s.name: np.interp(t, tm, lowpass(m[f"{s.name}_rad"].to_numpy()))
-            for s in vehicle.surfaces if f"{s.name}_rad" in m.columns}
+    surf = {s.name: np.interp(t, tm, lowpass(m[s.channel].to_numpy()))
+            for s in vehicle.surfaces if s.channel in m.columns}
     missing = [s.name for s in vehicle.surfaces if s.name not in surf]
     if missing:
         raise AerosimError(f"flight data lacks surface channel(s) {', '.join(s + '_rad' for s in missing)}")

@@ -214,7 +214,8 @@ class Simulator:
             raise JSBSimError(f"cannot record {', '.join(unknown)}; channels are {', '.join(_RECORD)}")
         self._rec_nodes = [(ch, node(prop), k) for ch, (prop, k) in _RECORD.items() if keep is None or ch in keep]
         self._surf_names = [s.name for s in vehicle.surfaces]
-        self._rec_nodes += [(f"{s}_rad", node(surface_pos_prop(s)), 1.0) for s in self._surf_names]
+        self._surf_channels = {s.channel: s.name for s in vehicle.surfaces}
+        self._rec_nodes += [(ch, node(surface_pos_prop(s)), 1.0) for ch, s in self._surf_channels.items()]
         self._rec_nodes += [(ch, node(prop), k) for ch, (prop, k) in (extra_channels or {}).items()]
         names = [ch for ch, _, _ in self._rec_nodes]
         self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
@@ -311,7 +312,7 @@ class Simulator:
             raise JSBSimError(f"t_end must be > 0, got {t_end!r}")
         n_steps = int(round(t_end / self.dt))
         t_grid = np.arange(n_steps + 1) * self.dt
-        surf_hist = self._interpolate(surfaces, t_grid, {f"{s}_rad": s for s in self._surf_names}, "surfaces")
+        surf_hist = self._interpolate(surfaces, t_grid, self._surf_channels, "surfaces")
         ext_hist = self._interpolate(external, t_grid, {c: c for c in _EXTERNAL_COLUMNS}, "external")
         by_position = surface_input == "position"
         self._fcs_execute.set_double_value(0.0 if by_position else 1.0)

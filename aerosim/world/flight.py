@@ -130,9 +130,9 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         clean["thrust_n"] = [mission.thrust_n(t) for t in clean["time_s"]]
     if loop.linkage is not None:  # the sensors measure the rams; the flow saw the lagged deflections
         rams = np.array([loop.ram[k] for k in range(len(clean))])
-        for i, name in enumerate(loop.names):
-            clean[f"{name}_effective_rad"] = clean[f"{name}_rad"]
-            clean[f"{name}_rad"] = rams[:, i]
+        for i, s in enumerate(true_vehicle.surfaces):
+            clean[f"{s.name}_effective{s.channel[len(s.name):]}"] = clean[s.channel]
+            clean[s.channel] = rams[:, i]
     if result.stop_reason != "end_time":
         raise AerosimError(f"{scenario}: the synthetic flight hit the ground at t = {clean['time_s'].iloc[-1]:.2f} s")
     suite = SensorSuite(vehicle, fx, seed, rate_hz, noise=noise)

@@ -123,15 +123,18 @@ def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0
     u = 0.45                                                       # 3-2-1-1 time unit [s]
     t_thrust, t_pulse, duration = (36.0, 48.0, 60.0) if lateral else (16.0, 28.0, 40.0)
 
-    extra = tuple(vehicle.inputs)  # each additional input: a doublet of its own, 9.5-12.5 s
-    s_in = D(3.0)
+    # each additional input moves on its own at 9.5-12.5 s: a deflection a 3-deg doublet, a gear or
+    # speed brake (a fraction of travel) out and back in
+    extra = tuple(vehicle.inputs)
+    moves = {name: ((1.5, D(3.0)), (1.5, -D(3.0))) if vehicle.surface(name).position == "angle" else ((3.0, 1.0),)
+             for name in extra}
 
     def commands(t: float) -> Commands:
         de = de0 + _pulse(t, 4.0, ((3 * u, e), (2 * u, -e), (u, e), (u, -e)))
         de += _pulse(t, t_pulse, ((1.0, -e), (1.0, e)))
         da = _pulse(t, 14.0, ((1.5, a), (1.5, -a))) if lateral else 0.0
         dr = _pulse(t, 26.0, ((1.5, r), (1.5, -r))) if lateral else 0.0
-        inputs = tuple((name, _pulse(t, 9.5, ((1.5, s_in), (1.5, -s_in)))) for name in extra)
+        inputs = tuple((name, _pulse(t, 9.5, moves[name])) for name in extra)
         return Commands(alpha, direct=(de, da, dr), inputs=inputs)
 
     def thrust_n(t: float) -> float:
@@ -140,7 +143,7 @@ def multistep_mission(vehicle, model, tas_m_s: float = 55.0, h_m: float = 1500.0
     initial = {"h_m": h_m, "tas_m_s": tas_m_s, "alpha_rad": alpha, "beta_rad": 0.0, "phi_rad": 0.0,
                "theta_rad": alpha, "psi_rad": 0.0, "p_rad_s": 0.0, "q_rad_s": 0.0, "r_rad_s": 0.0}
     events = {"elevator_3211_s": 4.0, "thrust_step_s": t_thrust, "elevator_doublet_s": t_pulse}
-    events |= {f"{name}_doublet_s": 9.5 for name in extra}
+    events |= {f"{name}_input_s": 9.5 for name in extra}
     if lateral:
         events |= {"aileron_doublet_s": 14.0, "rudder_doublet_s": 26.0}
         what = "elevator 3-2-1-1, aileron and rudder doublets, thrust step +25 %, elevator doublet"

@@ -32,7 +32,7 @@ from .effects import EffectSet
 GAMMA = 1.4
 
 #: 1-sigma noise where vehicle.toml gives none: (sensor, channel) -> sigma in the channel's unit.
-_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("engine", "thrust_n"): 20.0, ("gps", "vn_m_s"): 0.1,
+_NOISE_DEFAULTS = {("surfaces", "surface_rad"): math.radians(0.05), ("surfaces", "surface_frac"): 0.002, ("engine", "thrust_n"): 20.0, ("gps", "vn_m_s"): 0.1,
                    ("gps", "ve_m_s"): 0.1, ("gps", "vd_m_s"): 0.15}
 #: Quantisation steps (resolution of the recorder) and 1-sigma of the constant turn-on biases.
 _QUANTUM = {"rate": math.radians(0.005), "accel": 0.002, "vane": math.radians(0.02),
@@ -171,9 +171,9 @@ class SensorSuite:
         for c, off in zip(("vn_m_s", "ve_m_s", "vd_m_s"), (*ground_velocity_offset, 0.0)):
             out[c] = noisy(sample(c, gps.rate_hz) + off, "gps", c, "gps")
         for s in v.surfaces:
-            ch = f"{s.name}_rad" if "surfaces" in self.sensors and f"{s.name}_rad" in self.sensors["surfaces"].noise \
-                else "surface_rad"
-            out[f"{s.name}_rad"] = noisy(sample(f"{s.name}_rad", self.rate_hz), "surfaces", ch,
+            ch = s.channel if "surfaces" in self.sensors and s.channel in self.sensors["surfaces"].noise \
+                else ("surface_rad" if s.position == "angle" else "surface_frac")
+            out[s.channel] = noisy(sample(s.channel, self.rate_hz), "surfaces", ch,
                                          "surface", _QUANTUM["surface"])
         if "thrust_n" in clean.columns:   # a powered vehicle's thrust measurement (load cell, engine model)
             eng = self.sensors.get("engine")
