@@ -22,7 +22,7 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from .catalog import COEFFICIENTS, BASIS_FORMULAS, INPUT_BASIS_PREFIX, Term
+from .catalog import COEFFICIENTS, BASIS_FORMULAS, INPUT_BASIS_PREFIX, SPEED_BASIS, Term, monomial_powers
 from .errors import StateError
 from .mach import N_PARAMS, GainSet, mach_function_jacobian
 from .params import ParameterSet
@@ -44,6 +44,7 @@ class AeroState:
     de, da, dr : elevator (symmetric elevon), aileron (differential elevon) and rudder [rad]
     inputs : dict — additional inputs (vehicle.toml ``[inputs]``): surface name → position [rad];
         an input the model has and the state lacks is taken as 0
+    tas_m_s : true airspeed [m/s], needed only by a model with a ``speed`` term
     """
 
     mach: np.ndarray
@@ -58,10 +59,13 @@ class AeroState:
     da: np.ndarray
     dr: np.ndarray
     inputs: dict[str, np.ndarray] = field(default_factory=dict)
+    tas_m_s: np.ndarray | None = None
 
     def __post_init__(self):
         arrays = {f: np.atleast_1d(np.asarray(getattr(self, f), dtype=float)) for f in STATE_FIELDS}
         arrays.update({f"inputs.{k}": np.atleast_1d(np.asarray(v, dtype=float)) for k, v in self.inputs.items()})
+        if self.tas_m_s is not None:
+            arrays["tas_m_s"] = np.atleast_1d(np.asarray(self.tas_m_s, dtype=float))
         self.inputs = dict(self.inputs)
         n = arrays["mach"].size  # every other field has this length or is a scalar
         for f, a in arrays.items():
@@ -78,6 +82,8 @@ class AeroState:
                 self.inputs[f[len("inputs."):]] = a
             else:
                 setattr(self, f, a)
+        if self.tas_m_s is not None and np.any(self.tas_m_s <= 0):
+            raise StateError(f"state field 'tas_m_s' not positive at row {int(np.flatnonzero(self.tas_m_s <= 0)[0])}")
         neg = np.flatnonzero(self.mach < 0)
         if neg.size:
             raise StateError(f"state field 'mach' negative at row {neg[0]} ({self.mach[neg[0]]:g})")
@@ -116,12 +122,14 @@ class AeroState:
         length ``length`` [m] (Eq. 10, 25)."""
         k = np.asarray(length, float) / np.asarray(tas, float)
         return cls(mach, alpha, beta, np.multiply(p, k), np.multiply(q, k), np.multiply(r, k),
-                   np.multiply(alphadot, k), np.multiply(betadot, k), de, da, dr, dict(inputs or {}))
+                   np.multiply(alphadot, k), np.multiply(betadot, k), de, da, dr, dict(inputs or {}),
+                   np.broadcast_to(np.asarray(tas, float), np.shape(mach)).copy())
 
     def take(self, rows) -> "AeroState":
         """The states at ``rows`` (an index array, a mask or a slice)."""
         return AeroState(**{f: getattr(self, f)[rows] for f in STATE_FIELDS},
-                         inputs={k: v[rows] for k, v in self.inputs.items()})
+                         inputs={k: v[rows] for k, v in self.inputs.items()},
+                         tas_m_s=None if self.tas_m_s is None else self.tas_m_s[rows])
 
     def row(self, i: int) -> dict[str, float]:
         out = {f: float(getattr(self, f)[i]) for f in STATE_FIELDS}
@@ -130,9 +138,11 @@ class AeroState:
         return out
 
 
-def _basis_values(s: AeroState, inputs: Sequence[str] = ()) -> dict[str, np.ndarray]:
-    """Every basis function of :data:`aerosim.catalog.BASIS_FORMULAS` at the states ``s``, and the
-    position of each additional input in ``inputs`` (0 where the state has none)."""
+def _basis_values(s: AeroState, inputs: Sequence[str] = (), extra: Sequence[str] = (),
+                  v_ref: float | None = None) -> dict[str, np.ndarray]:
+    """Every basis function of :data:`aerosim.catalog.BASIS_FORMULAS` at the states ``s``, the
+    further terms ``extra`` (monomials u^a v^b w^c, ``speed`` = V / ``v_ref`` - 1) and the position of
+    each additional input in ``inputs`` (0 where the state has none)."""
     ca, sa = np.cos(s.alpha), np.sin(s.alpha)
     cb, sb = np.cos(s.beta), np.sin(s.beta)
     cacb, sacb = ca * cb, sa * cb
@@ -148,7 +158,18 @@ def _basis_values(s: AeroState, inputs: Sequence[str] = ()) -> dict[str, np.ndar
         "da": s.da, "da_alpha": s.da * s.alpha, "da2": s.da * s.da, "da_absda": s.da * np.abs(s.da),
         "dr": s.dr, "dr_alpha": s.dr * s.alpha, "dr2": s.dr * s.dr, "dr_absdr": s.dr * np.abs(s.dr),
         **{INPUT_BASIS_PREFIX + k: s.inputs[k] if k in s.inputs else np.zeros_like(s.mach) for k in inputs},
+        **{k: _further(k, cacb, sb, sacb, s, v_ref) for k in extra},
     }
+
+
+def _further(key: str, u, v, w, s, v_ref: float | None) -> np.ndarray:
+    """A further term's basis: u^a v^b w^c (Eq. 20 continued), or V / V_ref - 1."""
+    if key == SPEED_BASIS:
+        if getattr(s, "tas_m_s", None) is None:
+            raise StateError("the model has a speed term (V / V_ref - 1): the states need tas_m_s")
+        return s.tas_m_s / v_ref - 1.0
+    a, b, c = monomial_powers(key)
+    return u ** a * v ** b * w ** c
 
 
 @dataclass(frozen=True)
@@ -156,7 +177,8 @@ class _Layout:
     """How a catalog's terms map onto the basis functions and the coefficients (Eq. 31)."""
 
     inputs: tuple[str, ...]        # additional inputs, in basis order
-    basis_keys: tuple[str, ...]    # every basis function: the paper's, then the inputs'
+    extra: tuple[str, ...]         # further terms' basis functions (monomials, speed)
+    basis_keys: tuple[str, ...]    # every basis function: the paper's, the further ones, the inputs'
     basis_of_term: np.ndarray      # (G,) index into basis_keys
     coef_of_term: np.ndarray       # (G,) index into COEFFICIENTS
     sum: np.ndarray                # (G, 6) 0/1 matrix summing term contributions into coefficients
@@ -166,22 +188,25 @@ class _Layout:
 def _layout(catalog: tuple[Term, ...]) -> _Layout:
     inputs = tuple(dict.fromkeys(t.basis[len(INPUT_BASIS_PREFIX):] for t in catalog
                                  if t.basis.startswith(INPUT_BASIS_PREFIX)))
-    keys = tuple(BASIS_FORMULAS) + tuple(INPUT_BASIS_PREFIX + k for k in inputs)
+    extra = tuple(dict.fromkeys(t.basis for t in catalog if t.basis not in BASIS_FORMULAS
+                                and not t.basis.startswith(INPUT_BASIS_PREFIX)))
+    keys = tuple(BASIS_FORMULAS) + extra + tuple(INPUT_BASIS_PREFIX + k for k in inputs)
     coef = np.array([COEFFICIENTS.index(t.coefficient) for t in catalog])
     total = np.zeros((len(catalog), len(COEFFICIENTS)))
     total[np.arange(len(catalog)), coef] = 1.0
-    return _Layout(inputs, keys, np.array([keys.index(t.basis) for t in catalog]), coef, total)
+    return _Layout(inputs, extra, keys, np.array([keys.index(t.basis) for t in catalog]), coef, total)
 
 
 class _Slice:
     """Rows ``sl`` of an :class:`AeroState`, without re-validation."""
 
-    __slots__ = STATE_FIELDS + ("inputs",)
+    __slots__ = STATE_FIELDS + ("inputs", "tas_m_s")
 
     def __init__(self, state: AeroState, sl: slice):
         for f in STATE_FIELDS:
             setattr(self, f, getattr(state, f)[sl])
         self.inputs = {k: v[sl] for k, v in state.inputs.items()}
+        self.tas_m_s = None if state.tas_m_s is None else state.tas_m_s[sl]
 
 
 def wind_to_body(CD, CS, CL, alpha, beta):
@@ -317,10 +342,15 @@ class StructuredAeroModel:
         """The additional inputs the model reads (vehicle.toml ``[inputs]``), in order."""
         return self._layout.inputs
 
+    @property
+    def needs_airspeed(self) -> bool:
+        """Whether the model has a ``speed`` term (its states need the true airspeed)."""
+        return SPEED_BASIS in self._layout.extra
+
     def basis(self, state: AeroState) -> np.ndarray:
         """Every term's basis function at the states, shape (N, G), catalog order."""
         lay = self._layout
-        b = _basis_values(state, lay.inputs)
+        b = _basis_values(state, lay.inputs, lay.extra, self.params.v_ref_m_s)
         stacked = np.column_stack([b[k] for k in lay.basis_keys])
         return stacked[:, lay.basis_of_term]
 
@@ -343,7 +373,7 @@ class StructuredAeroModel:
             g = gains[: view.mach.size]
             g.fill(0.0)
             self._gainset._values_into(view.mach[:, None], g)
-            b = _basis_values(view, lay.inputs)
+            b = _basis_values(view, lay.inputs, lay.extra, self.params.v_ref_m_s)
             basis = np.column_stack([b[k] for k in lay.basis_keys])[:, lay.basis_of_term]
             np.matmul(g * basis, lay.sum, out=c[sl])
         return AeroCoefficients(*(c[:, i] for i in range(len(COEFFICIENTS))),
@@ -378,13 +408,14 @@ class StructuredAeroModel:
     def coefficients_one(self, mach: float, alpha: float, beta: float = 0.0, p_hat: float = 0.0,
                          q_hat: float = 0.0, r_hat: float = 0.0, alphadot_hat: float = 0.0,
                          betadot_hat: float = 0.0, de: float = 0.0, da: float = 0.0,
-                         dr: float = 0.0, inputs: Sequence[float] = ()
+                         dr: float = 0.0, inputs: Sequence[float] = (), tas_m_s: float = math.nan
                          ) -> tuple[float, float, float, float, float, float]:
         """(C_D, C_S, C_L, C_l, C_m, C_n) at one state; the per-step path of the JSBSim callback.
 
         Same mathematics as :meth:`coefficients`, arranged for one state: scalar trigonometry and
         one vectorised Eq. 16 over the gains. ``inputs`` holds the additional inputs' positions
-        [rad] in the order of :attr:`inputs` (missing ones are 0).
+        [rad] in the order of :attr:`inputs` (missing ones are 0); ``tas_m_s`` the true airspeed a
+        ``speed`` term needs.
         """
         F0, m, eps, h1, h2, xi, Fsup, g1, y1, g2, y2, h = self._cols
         lnM = math.log(mach) if mach > 0 else math.log(1e-300)
@@ -407,10 +438,21 @@ class StructuredAeroModel:
              da, da * alpha, da * da, da * abs(da),
              dr, dr * alpha, dr * dr, dr * abs(dr))
         lay = self._layout
+        if lay.extra:
+            b = b + tuple(_further_one(k, cacb, sb, sacb, tas_m_s, self.params.v_ref_m_s) for k in lay.extra)
         if lay.inputs:
             b = b + tuple(inputs) + (0.0,) * (len(lay.inputs) - len(inputs))
         c = (gain * np.array(b)[lay.basis_of_term]) @ lay.sum
         return float(c[0]), float(c[1]), float(c[2]), float(c[3]), float(c[4]), float(c[5])
+
+
+def _further_one(key: str, u: float, v: float, w: float, tas_m_s: float, v_ref: float | None) -> float:
+    if key == SPEED_BASIS:
+        if not tas_m_s > 0:
+            raise StateError("the model has a speed term (V / V_ref - 1): give tas_m_s")
+        return tas_m_s / v_ref - 1.0
+    a, b, c = monomial_powers(key)
+    return u ** a * v ** b * w ** c
 
 
 __all__ = ["AeroState", "AeroCoefficients", "ModelJacobian", "StructuredAeroModel", "wind_to_body",

@@ -223,16 +223,16 @@ def input_gain(coefficient: str, surface: str) -> str:
     return f"{coefficient}.F_{surface}"
 
 
-def input_terms(inputs: dict[str, tuple[str, ...]]) -> tuple[Term, ...]:
+def input_terms(inputs: dict[str, tuple[str, ...]], after: tuple[Term, ...] = ()) -> tuple[Term, ...]:
     """The terms of the additional inputs (vehicle.toml ``[inputs.<surface>]``), one per input and
-    coefficient it acts on, numbered after the coefficient's paper terms.
+    coefficient it acts on, numbered after the coefficient's paper terms and those in ``after``.
 
     Each is the linear term ``F_<surface>(M) * delta_<surface>`` of the control family of Eq. 29-30:
     a trim stabiliser, flap, spoiler or speed brake enters the model as its own input with its own
     gain, never folded into delta_e, delta_a, delta_r.
     """
     terms: list[Term] = []
-    count = {c: sum(1 for t in CATALOG if t.coefficient == c) for c in COEFFICIENTS}
+    count = {c: sum(1 for t in CATALOG + after if t.coefficient == c) for c in COEFFICIENTS}
     for surface, coefficients in inputs.items():
         for c in COEFFICIENTS:
             if c not in coefficients:
@@ -244,11 +244,91 @@ def input_terms(inputs: dict[str, tuple[str, ...]]) -> tuple[Term, ...]:
     return tuple(terms)
 
 
-def catalog_with(inputs: dict[str, tuple[str, ...]] | None = None) -> tuple[Term, ...]:
-    """The paper's catalog followed by the terms of the additional inputs (none: the paper's)."""
-    return CATALOG + input_terms(inputs) if inputs else CATALOG
+def catalog_with(inputs: dict[str, tuple[str, ...]] | None = None,
+                 terms: dict[str, tuple[str, ...]] | None = None) -> tuple[Term, ...]:
+    """The paper's catalog, then a vehicle's further terms (:func:`extended_terms`), then the terms
+    of its additional inputs (:func:`input_terms`); with neither, exactly the paper's."""
+    more = extended_terms(terms) if terms else ()
+    return CATALOG + more + (input_terms(inputs, more) if inputs else ())
 
 
 def input_of(t: Term) -> str | None:
     """The surface of an additional input's term, None for a term of the paper."""
     return t.basis[len(INPUT_BASIS_PREFIX):] if t.basis.startswith(INPUT_BASIS_PREFIX) else None
+
+
+# --------------------------------------------------------------------------- further terms
+#: Basis key of the speed dependence at constant Mach: V / V_ref - 1 (V_ref of the parameter set).
+SPEED_BASIS = "speed"
+
+
+def monomial_powers(key: str) -> tuple[int, int, int] | None:
+    """(a, b, c) of a basis key u^a v^b w^c written as letters (``vww`` = v w^2), with the direction
+    cosines u = cos(alpha) cos(beta), v = sin(beta), w = sin(alpha) cos(beta) of Eq. 20; None for
+    a key that is not such a monomial."""
+    if not key or set(key) - set("uvw"):
+        return None
+    return key.count("u"), key.count("v"), key.count("w")
+
+
+def canonical_monomial(key: str) -> str:
+    """The spelling of a monomial with its letters in order (``wwv`` -> ``vww``)."""
+    a, b, c = monomial_powers(key)
+    return "u" * a + "v" * b + "w" * c
+
+
+#: Highest degree of a further monomial term.
+MAX_DEGREE = 5
+
+
+def check_term(coefficient: str, key: str) -> str:
+    """A further term of ``coefficient`` (vehicle.toml ``[model.terms]``): a monomial in u, v, w of
+    degree <= :data:`MAX_DEGREE` that keeps the coefficient's symmetry in beta (even powers of v in
+    C_D, C_L, C_m; odd in C_S, C_l, C_n, Sec. III.A) and is not already the paper's, or ``speed``
+    (V / V_ref - 1, for C_D, C_L, C_m). Returns its canonical key; raises ValueError saying why not."""
+    if coefficient not in COEFFICIENTS:
+        raise ValueError(f"unknown coefficient {coefficient!r}; expected one of {', '.join(COEFFICIENTS)}")
+    if key == SPEED_BASIS:
+        if coefficient not in LONGITUDINAL:
+            raise ValueError(f"{coefficient}: a speed term would break the coefficient's oddness in beta; "
+                             f"speed terms are for {', '.join(LONGITUDINAL)}")
+        return key
+    powers = monomial_powers(key) if isinstance(key, str) else None
+    if powers is None:
+        raise ValueError(f"{key!r} is neither a monomial in u, v, w (e.g. 'vww' = v w^2) nor 'speed'")
+    if not 1 <= sum(powers) <= MAX_DEGREE:
+        raise ValueError(f"{key!r}: degree {sum(powers)}, at most {MAX_DEGREE}")
+    odd = powers[1] % 2 == 1
+    if odd != (coefficient in LATERAL):
+        raise ValueError(f"{coefficient}.{key}: {'odd' if odd else 'even'} in v = sin(beta), but {coefficient} is "
+                         f"{'odd' if coefficient in LATERAL else 'even'} in beta (Sec. III.A)")
+    key = canonical_monomial(key)
+    if any(t.basis == key for t in CATALOG if t.coefficient == coefficient):
+        raise ValueError(f"{coefficient}.{key}: already a term of the paper's model")
+    return key
+
+
+def extended_terms(terms: dict[str, tuple[str, ...]]) -> tuple[Term, ...]:
+    """A vehicle's further static terms, numbered after each coefficient's paper terms: the series
+    of Eq. 20 in the direction cosines carried to higher order (``F_vww`` v w^2, ``F_uwww`` u w^3 ...)
+    and the speed dependence at constant Mach (``F_speed`` (V / V_ref - 1))."""
+    out: list[Term] = []
+    for c in COEFFICIENTS:
+        n = sum(1 for t in CATALOG if t.coefficient == c)
+        for key in terms.get(c, ()):
+            n += 1
+            if key == SPEED_BASIS:
+                out.append(Term(c, "F_speed", n, key, "speed at constant Mach (beyond the paper)", "speed",
+                                "V / V_ref - 1 (vehicle.toml [model] v_ref_m_s)"))
+            else:
+                out.append(Term(c, f"F_{key}", n, key, "Eq. 20 continued (higher order)", "static",
+                                f"u^{key.count('u')} v^{key.count('v')} w^{key.count('w')} (vehicle.toml [model.terms])"))
+    return tuple(out)
+
+
+_PAPER_TERMS = {c: sum(1 for t in CATALOG if t.coefficient == c) for c in COEFFICIENTS}
+
+
+def is_extension(t: Term) -> bool:
+    """Whether a term is a vehicle's own (further term or additional input), not the paper's."""
+    return t.number > _PAPER_TERMS[t.coefficient]

@@ -26,6 +26,13 @@ paper's, and the file says which inputs act on which coefficients::
 
       "inputs": {"stabiliser": ["CD", "CL", "Cm"]},
 
+and a vehicle whose model goes beyond the paper's terms (vehicle.toml ``[model.terms]``) has
+their gains between the paper's and the inputs', the file saying which (and the reference speed of
+a ``speed`` term)::
+
+      "terms": {"CS": ["vww", "vwww"], "Cm": ["uwww", "speed"]},
+      "v_ref_m_s": 55.0,
+
 Every gain of the catalog must be present, with all 12 parameters, each with ``value`` (finite),
 ``std`` (finite, >= 0) and ``free`` (boolean). Anything else is refused with a message naming the
 file and the field.
@@ -44,7 +51,7 @@ import numpy as np
 
 from functools import lru_cache
 
-from .catalog import COEFFICIENTS, Term, catalog_with, input_of, term
+from .catalog import COEFFICIENTS, Term, catalog_with, check_term, input_of, term
 from .errors import ParameterError, check_keys, did_you_mean
 from .fileio import atomic_write_json
 from .mach import N_PARAMS, NEUTRAL_SHAPE, PARAM_NAMES, VALID_MACH_RANGE, check_mach_parameters, mach_function
@@ -54,21 +61,23 @@ VERSION = 1
 #: Largest magnitude of any value or std: beyond it a number is a typo or a unit slip, and the
 #: model's sums would overflow (a gain of 1e300 replays as inf, then NaN).
 ABSURD = 1e6
-_TOP_KEYS = ("format", "version", "name", "description", "inputs", "gains")
+_TOP_KEYS = ("format", "version", "name", "description", "inputs", "terms", "v_ref_m_s", "gains")
 _PARAM_INDEX = {p: i for i, p in enumerate(PARAM_NAMES)}
 _VALIDITY_GRID = np.linspace(*VALID_MACH_RANGE, 121)
 
 
-def split_name(name: str, inputs: Mapping[str, tuple[str, ...]] | None = None) -> tuple[int, int]:
+def split_name(name: str, inputs: Mapping[str, tuple[str, ...]] | None = None,
+               terms: Mapping[str, tuple[str, ...]] | None = None) -> tuple[int, int]:
     """(gain index, parameter index) of a full parameter name such as ``CL.F_uw.Fsup``, in the
-    catalog of the paper extended by the additional ``inputs`` (:func:`aerosim.catalog.catalog_with`)."""
+    catalog of the paper extended by further ``terms`` and additional ``inputs``
+    (:func:`aerosim.catalog.catalog_with`)."""
     gain, _, param = name.rpartition(".")
     if not gain or param not in _PARAM_INDEX:
         raise ParameterError(f"{name!r} is not a parameter name '<coefficient>.<gain>.<parameter>' "
                              f"with parameter one of {', '.join(PARAM_NAMES)}")
-    index = _gain_index(_inputs_key(inputs))
+    index = _gain_index(_key(inputs, terms))
     if gain not in index:
-        if inputs:
+        if inputs or terms:
             import difflib
 
             close = difflib.get_close_matches(gain, list(index), n=3)
@@ -81,13 +90,14 @@ def split_name(name: str, inputs: Mapping[str, tuple[str, ...]] | None = None) -
     return index[gain], _PARAM_INDEX[param]
 
 
-def _inputs_key(inputs: Mapping[str, tuple[str, ...]] | None) -> tuple:
-    return tuple((k, tuple(v)) for k, v in (inputs or {}).items())
+def _key(inputs: Mapping[str, tuple[str, ...]] | None, terms: Mapping[str, tuple[str, ...]] | None = None) -> tuple:
+    return (tuple((k, tuple(v)) for k, v in (inputs or {}).items()),
+            tuple((k, tuple(v)) for k, v in (terms or {}).items()))
 
 
 @lru_cache(maxsize=64)
 def _catalog(key: tuple) -> tuple[Term, ...]:
-    return catalog_with(dict(key))
+    return catalog_with(dict(key[0]), dict(key[1]))
 
 
 @lru_cache(maxsize=64)
@@ -105,9 +115,35 @@ def _parameter_names(key: tuple) -> tuple[str, ...]:
     return tuple(f"{g}.{p}" for g in _gain_names(key) for p in PARAM_NAMES)
 
 
-def all_parameter_names(inputs: Mapping[str, tuple[str, ...]] | None = None) -> list[str]:
+def all_parameter_names(inputs: Mapping[str, tuple[str, ...]] | None = None,
+                        terms: Mapping[str, tuple[str, ...]] | None = None) -> list[str]:
     """Full names of all parameters, gain-major in catalog order."""
-    return list(_parameter_names(_inputs_key(inputs)))
+    return list(_parameter_names(_key(inputs, terms)))
+
+
+def _check_terms(terms: Any, v_ref: Any, where: str) -> tuple[dict[str, tuple[str, ...]], float | None]:
+    """The ``terms`` field (coefficient -> further terms, :func:`aerosim.catalog.check_term`) and the
+    reference speed ``v_ref_m_s`` a ``speed`` term needs."""
+    if not isinstance(terms, Mapping):
+        raise ParameterError(f"{where}: field 'terms' must be an object of coefficient: [terms]")
+    out = {}
+    for c, keys in terms.items():
+        if not isinstance(keys, (list, tuple)) or not all(isinstance(k, str) for k in keys):
+            raise ParameterError(f"{where}: terms.{c} must be a list of term names such as 'vww' or 'speed'")
+        try:
+            checked = tuple(check_term(c, k) for k in keys)
+        except ValueError as exc:
+            raise ParameterError(f"{where}: terms.{c}: {exc}") from None
+        if len(set(checked)) < len(checked):
+            raise ParameterError(f"{where}: terms.{c} lists a term twice ({', '.join(checked)})")
+        if checked:
+            out[c] = checked
+    out = {c: out[c] for c in COEFFICIENTS if c in out}
+    speed = any("speed" in v for v in out.values())
+    if speed and (isinstance(v_ref, bool) or not isinstance(v_ref, (int, float)) or not math.isfinite(v_ref)
+                  or v_ref <= 0):
+        raise ParameterError(f"{where}: a speed term needs v_ref_m_s, a reference speed > 0 [m/s], got {v_ref!r}")
+    return out, (float(v_ref) if speed else None)
 
 
 def _check_inputs(inputs: Any, where: str) -> dict[str, tuple[str, ...]]:
@@ -144,6 +180,10 @@ class ParameterSet:
     inputs : dict
         Additional inputs (surface -> coefficients it acts on), whose gains follow the paper's
         (:func:`aerosim.catalog.catalog_with`); empty for the paper's catalog.
+    terms : dict
+        Further terms per coefficient beyond the paper's (:func:`aerosim.catalog.extended_terms`).
+    v_ref_m_s : float or None
+        The reference speed of the ``speed`` terms [m/s].
     """
 
     values: np.ndarray
@@ -153,9 +193,12 @@ class ParameterSet:
     description: str = ""
     source: str = field(default="", compare=False)
     inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    terms: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    v_ref_m_s: float | None = None
 
     def __post_init__(self):
         self.inputs = _check_inputs(self.inputs, self.source or "parameter set")
+        self.terms, self.v_ref_m_s = _check_terms(self.terms, self.v_ref_m_s, self.source or "parameter set")
         shape = (len(self.catalog), N_PARAMS)
         self.values = np.array(self.values, dtype=float)
         self.std = np.array(self.std, dtype=float)
@@ -168,25 +211,26 @@ class ParameterSet:
     @property
     def catalog(self) -> tuple[Term, ...]:
         """The terms whose gains this set holds, in row order: the paper's, then the inputs'."""
-        return _catalog(_inputs_key(self.inputs))
+        return _catalog(_key(self.inputs, self.terms))
 
     @property
     def gain_names(self) -> tuple[str, ...]:
-        return _gain_names(_inputs_key(self.inputs))
+        return _gain_names(_key(self.inputs, self.terms))
 
     def index(self, name: str) -> tuple[int, int]:
         """(gain row, parameter column) of a full parameter name in this set."""
-        return split_name(name, self.inputs)
+        return split_name(name, self.inputs, self.terms)
 
     @classmethod
     def zeros(cls, name: str = "", description: str = "",
-              inputs: Mapping[str, tuple[str, ...]] | None = None) -> "ParameterSet":
+              inputs: Mapping[str, tuple[str, ...]] | None = None,
+              terms: Mapping[str, tuple[str, ...]] | None = None, v_ref_m_s: float | None = None) -> "ParameterSet":
         """A parameter set whose gains are all identically zero (F0 = Fsup = 0, neutral shape)."""
-        values = np.zeros((len(_catalog(_inputs_key(inputs))), N_PARAMS))
+        values = np.zeros((len(_catalog(_key(inputs, terms))), N_PARAMS))
         for key, v in NEUTRAL_SHAPE.items():
             values[:, _PARAM_INDEX[key]] = v
         return cls(values, np.zeros_like(values), np.zeros(values.shape, bool), name, description,
-                   inputs=dict(inputs or {}))
+                   inputs=dict(inputs or {}), terms=dict(terms or {}), v_ref_m_s=v_ref_m_s)
 
     def with_inputs(self, inputs: Mapping[str, tuple[str, ...]], std: float | Mapping[str, float] = 1.0,
                     supersonic: bool = True) -> "ParameterSet":
@@ -194,7 +238,19 @@ class ParameterSet:
         values; a new input's gains start at zero with ``F0`` free (and ``Fsup`` free for a
         ``supersonic`` vehicle) and prior 1-sigma ``std`` per unit of the input (a number, or one
         per input)."""
-        out = ParameterSet.zeros(self.name, self.description, inputs)
+        return self.extended(inputs=inputs, std=std, supersonic=supersonic)
+
+    def extended(self, inputs: Mapping[str, tuple[str, ...]] | None = None,
+                 terms: Mapping[str, tuple[str, ...]] | None = None, v_ref_m_s: float | None = None,
+                 std: float | Mapping[str, float] = 1.0, supersonic: bool = True) -> "ParameterSet":
+        """A copy whose catalog has exactly these additional ``inputs`` and further ``terms``
+        (None: keep this set's), as :meth:`with_inputs` describes; a further term's gains start at
+        zero like a new input's, with prior 1-sigma ``std`` (a number, or per input / per gain name)."""
+        inputs = self.inputs if inputs is None else inputs
+        terms = self.terms if terms is None else terms
+        v_ref = v_ref_m_s if v_ref_m_s is not None else self.v_ref_m_s
+        out = ParameterSet.zeros(self.name, self.description, inputs, terms,
+                                 v_ref if any("speed" in v for v in terms.values()) else None)
         out.source = self.source
         mine = {n: i for i, n in enumerate(self.gain_names)}
         for gi, t in enumerate(out.catalog):
@@ -202,7 +258,7 @@ class ParameterSet:
                 k = mine[t.name]
                 out.values[gi], out.std[gi], out.free[gi] = self.values[k], self.std[k], self.free[k]
             else:
-                sd = std.get(input_of(t), 1.0) if isinstance(std, Mapping) else std
+                sd = (std.get(input_of(t), std.get(t.name, 1.0)) if isinstance(std, Mapping) else std)
                 for p in ("F0",) + (("Fsup",) if supersonic else ()):
                     out.free[gi, _PARAM_INDEX[p]] = True
                     out.std[gi, _PARAM_INDEX[p]] = sd
@@ -223,9 +279,10 @@ class ParameterSet:
         if not isinstance(gains, Mapping):
             raise ParameterError(f"{where}: field 'gains' missing or not an object")
         inputs = _check_inputs(data.get("inputs", {}), where)
-        index = _gain_index(_inputs_key(inputs))
+        terms, v_ref = _check_terms(data.get("terms", {}), data.get("v_ref_m_s"), where)
+        index = _gain_index(_key(inputs, terms))
         unknown = [g for g in gains if g not in index]
-        if unknown and inputs:
+        if unknown and (inputs or terms):
             raise ParameterError(f"{where}: gains: unknown gain(s) {', '.join(unknown[:5])}"
                                  f"{did_you_mean(unknown[0], list(index))}")
         if unknown:
@@ -274,7 +331,7 @@ class ParameterSet:
                     raise ParameterError(f"{fld}.free: must be true or false, got {p['free']!r}")
                 values[gi, pi], std[gi, pi], free[gi, pi] = p["value"], p["std"], p["free"]
         pset = cls(values, std, free, str(data.get("name", "")), str(data.get("description", "")), source,
-                   inputs=inputs)
+                   inputs=inputs, terms=terms, v_ref_m_s=v_ref)
         pset.validate(where)
         return pset
 
@@ -304,6 +361,10 @@ class ParameterSet:
         out = {"format": FORMAT, "version": VERSION, "name": self.name, "description": self.description}
         if self.inputs:
             out["inputs"] = {k: list(v) for k, v in self.inputs.items()}
+        if self.terms:
+            out["terms"] = {k: list(v) for k, v in self.terms.items()}
+        if self.v_ref_m_s is not None:
+            out["v_ref_m_s"] = self.v_ref_m_s
         return {**out, "gains": gains}
 
     def save(self, path: str | os.PathLike) -> Path:
@@ -345,7 +406,8 @@ class ParameterSet:
 
     def copy(self) -> "ParameterSet":
         return ParameterSet(self.values.copy(), self.std.copy(), self.free.copy(),
-                            self.name, self.description, self.source, dict(self.inputs))
+                            self.name, self.description, self.source, dict(self.inputs), dict(self.terms),
+                            self.v_ref_m_s)
 
     def value(self, name: str) -> float:
         gi, pi = self.index(name)
@@ -371,7 +433,7 @@ class ParameterSet:
 
     def names(self, which: Iterable[tuple[int, int]] | None = None) -> list[str]:
         if which is None:
-            return all_parameter_names(self.inputs)
+            return all_parameter_names(self.inputs, self.terms)
         names = self.gain_names
         return [f"{names[g]}.{PARAM_NAMES[p]}" for g, p in which]
 

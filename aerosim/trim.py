@@ -16,9 +16,10 @@ from .vehicle import Vehicle
 
 
 def pitch_moment_cg(model: StructuredAeroModel, vehicle: Vehicle, mach: float, alpha: float,
-                    de: float) -> float:
-    """C_m about the CG: C_m(MRP) + (r_MRP x C_F)_y / L, body axes (Eq. 21 moved to the CG)."""
-    CD, CS, CL, Cl, Cm, Cn = model.coefficients_one(mach, alpha, de=de)
+                    de: float, tas_m_s: float = float("nan")) -> float:
+    """C_m about the CG: C_m(MRP) + (r_MRP x C_F)_y / L, body axes (Eq. 21 moved to the CG);
+    ``tas_m_s`` for a model with a speed term."""
+    CD, CS, CL, Cl, Cm, Cn = model.coefficients_one(mach, alpha, de=de, tas_m_s=tas_m_s)
     CX, CY, CZ = wind_to_body(CD, CS, CL, alpha, 0.0)
     r = vehicle.to_body(vehicle.mrp_m)
     return Cm + (r[2] * CX - r[0] * CZ) / vehicle.length_m
@@ -58,11 +59,11 @@ def trim_level_flight(model: StructuredAeroModel, vehicle: Vehicle, tas_m_s: flo
 
     def balance(x):
         alpha, de, T = x
-        CD, CS, CL, Cl, Cm, Cn = model.coefficients_one(mach, alpha, de=de)
+        CD, CS, CL, Cl, Cm, Cn = model.coefficients_one(mach, alpha, de=de, tas_m_s=tas_m_s)
         CX, _, CZ = wind_to_body(CD, CS, CL, alpha, 0.0)
         return [(qs * CX + T * d[0] - W * np.sin(alpha)) / W,
                 (qs * CZ + T * d[2] + W * np.cos(alpha)) / W,
-                (qs * vehicle.length_m * pitch_moment_cg(model, vehicle, mach, alpha, de)
+                (qs * vehicle.length_m * pitch_moment_cg(model, vehicle, mach, alpha, de, tas_m_s)
                  + T * m_thrust) / (W * vehicle.length_m)]
 
     x, info, ok, msg = fsolve(balance, [0.05, 0.0, 0.1 * W], full_output=True)

@@ -51,7 +51,7 @@ KNOWN_KEYS: dict[str, tuple[str, ...]] = {
                  "rate_limit_per_s"),
     "sensors": ("name", "position_m", "rate_hz", "noise"),
     "propulsion": ("position_m", "direction_body"),
-    "model": ("max_mach",),
+    "model": ("max_mach", "terms", "v_ref_m_s"),
     "known": ("mass", "inertia", "cg"),
     "inputs": ("coefficients", "prior_std"),
 }
@@ -147,6 +147,9 @@ class Vehicle:
     inputs : dict — additional input (a surface not in the mixing) → the coefficients it acts on
         through its own gains ([inputs.<surface>]), in file order
     input_prior_std : dict — additional input → prior 1-sigma of its gains per rad
+    terms : dict — coefficient → further terms beyond the paper's ([model.terms]:
+        :func:`aerosim.catalog.check_term`), e.g. ``{"CS": ("vww",), "Cm": ("uwww", "speed")}``
+    v_ref_m_s : float or None — reference speed of the ``speed`` terms ([model] v_ref_m_s) [m/s]
     known : the mass properties known exactly (``[known] mass = true``, ``inertia``, ``cg``, e.g.
         from weighing): the gap diagnosis offers no candidate that contradicts them
     source : str — the file it was read from
@@ -173,6 +176,8 @@ class Vehicle:
     source: str = ""
     inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
     input_prior_std: dict[str, float] = field(default_factory=dict)
+    terms: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    v_ref_m_s: float | None = None
 
     @property
     def subsonic_only(self) -> bool:
@@ -182,9 +187,10 @@ class Vehicle:
         """``params`` with the gains of exactly this vehicle's additional inputs: the gains it holds
         are kept, a missing input's start at zero, free, with the input's ``prior_std``; F0 only
         for a subsonic vehicle (:meth:`aerosim.params.ParameterSet.with_inputs`)."""
-        if params.inputs == self.inputs:
+        if params.inputs == self.inputs and params.terms == self.terms and params.v_ref_m_s == self.v_ref_m_s:
             return params
-        return params.with_inputs(self.inputs, std=self.input_prior_std, supersonic=not self.subsonic_only)
+        return params.extended(inputs=self.inputs, terms=self.terms, v_ref_m_s=self.v_ref_m_s,
+                               std=self.input_prior_std, supersonic=not self.subsonic_only)
 
     def input_channels(self) -> list[str]:
         """The recorded channels of the additional inputs (``<surface>_rad`` or ``_frac``)."""
@@ -325,6 +331,7 @@ class Vehicle:
                 raise VehicleError(f"{source}: field propulsion.direction_body must not be zero")
             thrust = Thrust(pr.vector("propulsion.position_m"), d / np.linalg.norm(d))
         max_mach = r.number("model.max_mach", minimum=0.0, strict=True, default=3.0)
+        terms, v_ref = _read_terms(data.get("model", {}), source)
         known = data.get("known", {})
         if not isinstance(known, Mapping) or not all(isinstance(v, bool) for v in known.values()):
             raise VehicleError(f"{source}: [known] must be a table of mass, inertia, cg = true or false")
@@ -342,7 +349,38 @@ class Vehicle:
             izz_kg_m2=r.number("mass.izz_kg_m2", minimum=0.0, strict=True),
             ixz_kg_m2=r.number("mass.ixz_kg_m2", default=0.0),
             surfaces=tuple(surfaces), mixing=mixing, sensors=tuple(sensors), source=source,
-            inputs=inputs, input_prior_std=input_std)
+            inputs=inputs, input_prior_std=input_std, terms=terms, v_ref_m_s=v_ref)
+
+
+def _read_terms(model: Any, source: str) -> tuple[dict[str, tuple[str, ...]], float | None]:
+    """``[model.terms]`` (coefficient = [terms]) and ``[model] v_ref_m_s``, checked as a parameter
+    set checks them, the errors naming the vehicle file's fields."""
+    from .catalog import COEFFICIENTS, check_term
+
+    if not isinstance(model, Mapping):
+        return {}, None
+    terms = model.get("terms", {})
+    if not isinstance(terms, Mapping):
+        raise VehicleError(f"{source}: [model.terms] must be a table of coefficient = [terms]")
+    out: dict[str, tuple[str, ...]] = {}
+    for c, keys in terms.items():
+        if not isinstance(keys, list) or not all(isinstance(k, str) for k in keys):
+            raise VehicleError(f"{source}: model.terms.{c} must be a list of term names such as \"vww\" or \"speed\"")
+        try:
+            checked = tuple(check_term(c, k) for k in keys)
+        except ValueError as exc:
+            raise VehicleError(f"{source}: model.terms.{c}: {exc}") from None
+        if len(set(checked)) < len(checked):
+            raise VehicleError(f"{source}: model.terms.{c} lists a term twice")
+        out[c] = checked
+    out = {c: out[c] for c in COEFFICIENTS if c in out and out[c]}
+    v_ref = model.get("v_ref_m_s")
+    if any("speed" in v for v in out.values()):
+        if isinstance(v_ref, bool) or not isinstance(v_ref, (int, float)) or not np.isfinite(v_ref) or v_ref <= 0:
+            raise VehicleError(f"{source}: a speed term needs model.v_ref_m_s, the reference speed > 0 [m/s], "
+                               f"got {v_ref!r}")
+        return out, float(v_ref)
+    return out, None
 
 
 def _read_inputs(table: Any, mixing: dict[str, dict[str, float]], surfaces: set[str],

@@ -10,6 +10,7 @@ import from a recorder's degrees column, output error, replay — against the wo
 from __future__ import annotations
 
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -263,10 +264,12 @@ coefficients = ["CD", "Cm"]
 @pytest.mark.parametrize("extra, message", [
     (GEAR.replace("tau_s = 0.3", "tau_s = 0.3\nmin_deg = 0.0"), "position is a fraction has min, max"),
     (GEAR.replace('"fraction"', '"percent"'), "position must be one of angle, fraction"),
-    (GEAR.replace("[inputs.gear]", "[controls.dr]\ngear = 1.0\n\n[inputs.gear]"), "cannot be mixed"),
+    (GEAR + "# mixed into de\n", "cannot be mixed"),
 ])
 def test_a_bad_fraction_surface_is_refused(tmp_path, extra, message):
     src = (C172 / "vehicle.toml").read_text().replace("[controls.de]", extra + "\n[controls.de]", 1)
+    if "# mixed into de" in extra:
+        src = src.replace("[controls.de]\nelevator = 1.0", "[controls.de]\nelevator = 1.0\ngear = 1.0", 1)
     (tmp_path / "vehicle.toml").write_text(src)
     with pytest.raises(VehicleError, match=message):
         Vehicle.load(tmp_path)
@@ -307,4 +310,128 @@ def test_a_gear_measured_as_a_fraction_is_imported_and_replayed_as_an_input(tmp_
                                replay(imported, v, without, 0.0, 16.0, label="without")]).set_index(["params", "channel"])
     got, ignored = table.loc["with"], table.loc["without"]
     assert got.loc["q_rad_s", "tic"] < 0.1 and ignored.loc["q_rad_s", "tic"] > 2 * got.loc["q_rad_s", "tic"], table
-    assert ignored.loc["mach", "rms"] > 2 * got.loc["mach", "rms"]      # the gear's drag slows the aircraft
+    assert ignored.loc["ax_m_s2", "rms"] > 2 * got.loc["ax_m_s2", "rms"], table   # the gear's drag
+
+
+# --------------------------------------------------------------------------- further terms (issue 20)
+TERMS = '''[model.terms]
+CS = ["vww", "vwww"]
+Cn = ["vww"]
+Cm = ["uwww", "speed"]
+CL = ["speed"]
+
+'''
+
+
+def terms_aircraft(dest: Path) -> Path:
+    """The c172 with further terms: the sideslip gains to third order in w, C_m to u w^3, and C_L,
+    C_m with a speed dependence at constant Mach about V_ref = 55 m/s."""
+    shutil.copytree(C172, dest, dirs_exist_ok=True)
+    text = (C172 / "vehicle.toml").read_text().replace("[model]\nmax_mach = 0.4", "[model]\nmax_mach = 0.4\nv_ref_m_s = 55.0")
+    assert "v_ref_m_s" in text
+    (dest / "vehicle.toml").write_text(text.replace("[propulsion]", TERMS + "[propulsion]", 1))
+    v = Vehicle.load(dest)
+    for name in ("preflight.json", "prior.json"):
+        p = v.parameters_for(ParameterSet.load(C172 / "params" / name))
+        p.set("CS.F_vww.F0", -0.8).set("CS.F_vwww.F0", 1.5).set("Cn.F_vww.F0", 0.3)
+        p.set("Cm.F_uwww.F0", -2.0).set("Cm.F_speed.F0", 0.01).set("CL.F_speed.F0", 0.05)
+        p.save(dest / "params" / name)
+    return dest
+
+
+def test_the_default_catalog_is_exactly_the_papers():
+    from aerosim.catalog import CATALOG, catalog_with
+
+    assert catalog_with() is CATALOG and catalog_with({}, {}) is CATALOG
+    p = ParameterSet.load(C172 / "params" / "preflight.json")
+    assert p.catalog is CATALOG and not p.terms and "terms" not in p.to_dict()
+
+
+def test_further_terms_are_numbered_after_the_papers_and_before_the_inputs(tmp_path):
+    ac = terms_aircraft(tmp_path / "t")
+    v = Vehicle.load(ac)
+    assert v.terms == {"CS": ("vww", "vwww"), "CL": ("speed",), "Cm": ("uwww", "speed"), "Cn": ("vww",)}
+    p = ParameterSet.load(ac / "params" / "preflight.json").with_inputs({"stabiliser": ("Cm",)})
+    names = p.gain_names[93:]
+    assert names == ("CS.F_vww", "CS.F_vwww", "CL.F_speed", "Cm.F_uwww", "Cm.F_speed", "Cn.F_vww", "Cm.F_stabiliser")
+    assert [t.number for t in p.catalog[93:]] == [15, 16, 18, 18, 19, 15, 20]
+    again = ParameterSet.from_dict(p.to_dict(), "roundtrip")
+    assert again.terms == p.terms and again.v_ref_m_s == 55.0 and np.array_equal(again.values, p.values)
+
+
+@pytest.mark.parametrize("terms, message", [
+    ('CS = ["vw"]', "already a term of the paper's model"),
+    ('CS = ["ww"]', "even in v = sin(beta), but CS is odd"),
+    ('Cm = ["uvw"]', "odd in v = sin(beta), but Cm is even"),
+    ('Cl = ["speed"]', "speed terms are for CD, CL, Cm"),
+    ('CL = ["uwwwww"]', "degree 6, at most 5"),
+    ('CL = ["alpha"]', "neither a monomial"),
+    ('CL = ["uww", "wwu"]', "lists a term twice"),
+    ('CL = ["speed"]', "needs model.v_ref_m_s"),
+])
+def test_a_bad_further_term_is_refused_naming_the_field(tmp_path, terms, message):
+    src = (C172 / "vehicle.toml").read_text().replace("[propulsion]", f"[model.terms]\n{terms}\n\n[propulsion]", 1)
+    (tmp_path / "vehicle.toml").write_text(src)
+    with pytest.raises(VehicleError, match=re.escape(message)):
+        Vehicle.load(tmp_path)
+
+
+def test_further_terms_against_numpy_and_their_jacobian(tmp_path):
+    ac = terms_aircraft(tmp_path / "t")
+    p = ParameterSet.load(ac / "params" / "preflight.json")
+    model = StructuredAeroModel(p)
+    paper = StructuredAeroModel(ParameterSet.load(C172 / "params" / "preflight.json"))
+    rng = np.random.default_rng(5)
+    n = 300
+    s = AeroState(mach=rng.uniform(0.1, 0.35, n), alpha=rng.uniform(-0.1, 0.3, n), beta=rng.uniform(-0.2, 0.2, n),
+                  p_hat=0.0, q_hat=0.0, r_hat=0.0, alphadot_hat=0.0, betadot_hat=0.0,
+                  de=rng.uniform(-0.1, 0.1, n), da=0.0, dr=0.0, tas_m_s=rng.uniform(40.0, 70.0, n))
+    got, base = model.coefficients(s), paper.coefficients(s)
+    a, b = s.alpha, s.beta
+    u, v, w = np.cos(a) * np.cos(b), np.sin(b), np.sin(a) * np.cos(b)
+    h = 1.0 / (1.0 + np.exp(2.0 * (s.mach - 1.0) * 10.0))   # Eq. 16, neutral shape, F0 only
+    dv = s.tas_m_s / 55.0 - 1.0
+    np.testing.assert_allclose(got.CS - base.CS, h * (-0.8 * v * w ** 2 + 1.5 * v * w ** 3), rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(got.Cn - base.Cn, h * 0.3 * v * w ** 2, rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(got.Cm - base.Cm, h * (-2.0 * u * w ** 3 + 0.01 * dv), rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(got.CL - base.CL, h * 0.05 * dv, rtol=1e-10, atol=1e-15)
+    for c in ("CD", "Cl"):
+        np.testing.assert_allclose(got[c], base[c], rtol=0, atol=1e-15)
+    for i in range(0, n, 61):
+        r = s.row(i)
+        one = model.coefficients_one(**r, tas_m_s=float(s.tas_m_s[i]))
+        np.testing.assert_allclose(one, got.as_array()[i], rtol=1e-12, atol=1e-14)
+    names = ["CS.F_vwww.F0", "Cm.F_uwww.F0", "Cm.F_speed.F0", "CL.F_speed.F0"]
+    jac = model.jacobian(s, names).dense()
+    for k, name in enumerate(names):
+        up, dn = p.copy().set(name, p.value(name) + 1e-6), p.copy().set(name, p.value(name) - 1e-6)
+        fd = (StructuredAeroModel(up).coefficients(s).as_array() - StructuredAeroModel(dn).coefficients(s).as_array()) / 2e-6
+        np.testing.assert_allclose(jac[:, :, k], fd, rtol=1e-6, atol=1e-10)
+    with pytest.raises(Exception, match="tas_m_s"):
+        model.coefficients(AeroState.from_mapping({"mach": [0.2], "alpha": [0.1]}))
+
+
+@pytest.mark.parametrize("mode", ["analytic", "tabulated", "callback"])
+def test_jsbsim_forms_of_the_further_terms_match_numpy(tmp_path, mode):
+    from aerosim.jsbsim.build import write_aircraft
+    from aerosim.jsbsim.validate import compare, probe, sample_states, validate_aircraft
+
+    ac = terms_aircraft(tmp_path / "t")
+    v = Vehicle.load(ac)
+    p = ParameterSet.load(ac / "params" / "preflight.json")
+    built = write_aircraft(v, None if mode == "callback" else p, mode, tmp_path, validate=False)
+    saved = p.save(tmp_path / "p.json")
+    report = validate_aircraft(built.path, v, p, built.generated, n_states=24, params_path=saved)
+    assert report.passed, report.failures
+    states = sample_states(24, surfaces=tuple(s.name for s in v.surfaces))
+    rows = probe(built.path, states, "callback" if mode == "callback" else "xml", saved)
+    for gain in ("CS.F_vwww.F0", "Cm.F_speed.F0"):     # the check sees each further term
+        assert not compare(rows, v, p.copy().set(gain, 0.0), mode, built.generated, states).passed, gain
+
+
+def test_a_parameter_set_without_the_vehicles_terms_is_refused(tmp_path):
+    from aerosim.jsbsim.xmlwriter import generate
+
+    ac = terms_aircraft(tmp_path / "t")
+    with pytest.raises(AerosimError, match=r"further terms \(none\).*CS: vww, vwww"):
+        generate(Vehicle.load(ac), ParameterSet.load(C172 / "params" / "preflight.json"), "analytic")

@@ -294,7 +294,7 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: 
     """F0 / Fsup of the free gains that the flights' Mach range weights (H_sub, H_sup > 5 %): with
     ``axes="auto"`` the lateral terms only when the manoeuvres excite the lateral motion
     (:func:`lateral_excited`); ``"longitudinal"`` or ``"lateral"``: that axis's terms only."""
-    from ..catalog import LATERAL, LONGITUDINAL, input_of
+    from ..catalog import LATERAL, LONGITUDINAL, is_extension, monomial_powers
 
     if axes not in AXES:
         raise AerosimError(f"axes must be one of {', '.join(AXES)}, got {axes!r}")
@@ -306,10 +306,12 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: 
         gain, which = n.rsplit(".", 1)
         gi, pi = params.index(n)
         t = params.catalog[gi]
-        new_input = input_of(t) is not None  # an additional input's gain may start at zero
+        new_input = is_extension(t)  # an additional input's or a further term's gain may start at zero
         if which not in ("F0", "Fsup") or params.std[gi, pi] <= 0 or (params.value(n) == 0.0 and not new_input):
             continue
-        if not lateral and (t.basis not in LONGITUDINAL_BASES if not new_input else t.coefficient not in LONGITUDINAL):
+        longitudinal = (t.coefficient in LONGITUDINAL and (monomial_powers(t.basis) or (0, 0, 0))[1] == 0) \
+            if new_input else t.basis in LONGITUDINAL_BASES
+        if not lateral and not longitudinal:
             continue
         if axes == "lateral" and gain.split(".")[0] not in LATERAL:
             continue

@@ -66,7 +66,7 @@ from scipy.linalg import lstsq
 
 from ..aero import STATE_FIELDS, AeroState, StructuredAeroModel, body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
-from ..catalog import COEFFICIENTS, input_of
+from ..catalog import COEFFICIENTS, is_extension
 from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..params import ParameterSet
@@ -156,7 +156,7 @@ def aero_states(rec: Reconstruction, flight: FlightData, vehicle: Vehicle,
                       p_hat=f["p_rad_s"].to_numpy() * L / V, q_hat=f["q_rad_s"].to_numpy() * L / V,
                       r_hat=f["r_rad_s"].to_numpy() * L / V,
                       alphadot_hat=np.gradient(alpha, t) * L / V, betadot_hat=np.gradient(beta, t) * L / V,
-                      de=ctrl["de"], da=ctrl["da"], dr=ctrl["dr"])
+                      de=ctrl["de"], da=ctrl["da"], dr=ctrl["dr"], tas_m_s=V)
     y = (moments_at_samples(full) if moments_at_sample_times else full[list(COEFFICIENTS)].to_numpy())[sel]
     sig = f[[f"sigma_{c}" for c in COEFFICIENTS]].to_numpy()
     return state, y, sig, t
@@ -554,10 +554,10 @@ def default_windows(flight: FlightData, vehicle: Vehicle) -> dict[str, tuple[flo
 
 def candidates_for(params: ParameterSet, which: str) -> list[str]:
     """F0 or Fsup of every gain whose value in ``params`` is not identically zero, and of every
-    additional input's gain left free (a new input's gains start at zero)."""
+    additional input's or further term's gain left free (a new one's gains start at zero)."""
     k = 0 if which == "F0" else 6
     return [f"{t.name}.{which}" for gi, t in enumerate(params.catalog)
-            if params.values[gi, k] != 0.0 or (input_of(t) is not None and params.free[gi, k])]
+            if params.values[gi, k] != 0.0 or (is_extension(t) and params.free[gi, k])]
 
 
 def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
@@ -590,7 +590,8 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     else:
         data = [aero_states(rec, flight, vehicle, a, b, moments_at_sample_times=False) for (a, b, _) in windows.values()]
         state = AeroState(**{k: np.concatenate([getattr(d[0], k) for d in data]) for k in STATE_FIELDS},
-                          inputs={k: np.concatenate([d[0].inputs[k] for d in data]) for k in vehicle.inputs})
+                          inputs={k: np.concatenate([d[0].inputs[k] for d in data]) for k in vehicle.inputs},
+                          tas_m_s=np.concatenate([d[0].tas_m_s for d in data]))
         y = np.concatenate([d[1] for d in data])
         sig = np.concatenate([d[2] for d in data])
     modes = np.concatenate([bias_modes(rec, vehicle, a, b) for (a, b, _) in windows.values()])

@@ -35,7 +35,7 @@ from threadpoolctl import threadpool_limits
 
 from ..adb import AeroDatabase
 from ..aero import StructuredAeroModel
-from ..catalog import CATALOG, COEFFICIENTS
+from ..catalog import BASIS_FORMULAS, CATALOG, COEFFICIENTS, input_of, monomial_powers
 from ..errors import AerosimError, ParameterError
 from ..mach import PARAM_NAMES, check_mach_parameters
 from ..params import ParameterSet
@@ -101,9 +101,23 @@ def _base_index(db: AeroDatabase) -> tuple[dict[str, np.ndarray], pd.DataFrame]:
     return base, static
 
 
+def _stage_bases(stage: str, bases: tuple[str, ...], catalog) -> tuple[str, ...]:
+    """A stage's basis functions with the vehicle's further monomials (vehicle.toml [model.terms]):
+    those even in v (nonzero at beta = 0) join the static sweep, the odd and the v^2 ones the beta
+    sweep. A speed term has no database sweep (the database varies Mach and alpha, not V at one
+    Mach): it stays at its prior for the flight to identify."""
+    more = [t.basis for t in catalog if monomial_powers(t.basis) is not None and t.basis not in BASIS_FORMULAS]
+    if stage == "static":
+        return bases + tuple(k for k in more if monomial_powers(k)[1] == 0)
+    if stage == "beta":
+        return bases + tuple(k for k in more if monomial_powers(k)[1] > 0)
+    return bases
+
+
 def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], shapes: bool) -> list[str]:
     names = []
-    for t in CATALOG:
+    bases = _stage_bases(stage, bases, params.catalog)
+    for t in params.catalog:
         if t.basis not in bases:
             continue
         names += [f"{t.name}.F0", f"{t.name}.Fsup"]
@@ -151,7 +165,9 @@ def _fit_preflight(db, prior, shapes, starts, seed, progress):
         if progress is not None:
             progress(stage, stage_results[-1])
     prune_negligible_gains(params, db, prior)
-    for gi, t in enumerate(CATALOG):
+    for gi, t in enumerate(params.catalog):
+        if input_of(t) is not None or t.kind == "speed":
+            continue   # no database sweep informs them: as the prior has them, for the flight
         params.free[gi, :] = False
         if params.values[gi, 0] != 0.0 or params.values[gi, 6] != 0.0:
             params.free[gi, 0] = params.free[gi, 6] = True

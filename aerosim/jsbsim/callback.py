@@ -24,6 +24,7 @@ from __future__ import annotations
 from ..aero import StructuredAeroModel
 from ..catalog import COEFFICIENTS
 from ..errors import JSBSimError
+from .units import FT
 from .xmlwriter import COEFF_PROPS, CONTROL_PROPS, FCS_EXECUTE_PROP, STATE_PROPS, surface_pos_prop
 
 
@@ -42,6 +43,8 @@ class CallbackCoupling:
                         node(CONTROL_PROPS["de"]), node(CONTROL_PROPS["da"]), node(CONTROL_PROPS["dr"])]
         #: the additional inputs' surface positions (vehicle.toml [inputs]), in the model's order
         self._extra = [node(surface_pos_prop(k)) for k in getattr(model, "inputs", ())]
+        #: the true airspeed, for a model with a speed term (V / V_ref - 1)
+        self._vt = node("velocities/vt-fps") if getattr(model, "needs_airspeed", False) else None
         self._fcs = node(FCS_EXECUTE_PROP)
         self._rates = (node("aero/alphadot-rad_sec"), node("aero/betadot-rad_sec"))
         #: alpha-dot and beta-dot [rad/s] the coefficients of the last step used. The re-run
@@ -50,9 +53,11 @@ class CallbackCoupling:
 
     def _feed(self) -> None:
         self.alphadot_betadot = (self._rates[0].get_double_value(), self._rates[1].get_double_value())
-        if self._extra:
-            values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs),
-                                                 inputs=tuple(n.get_double_value() for n in self._extra))
+        if self._extra or self._vt is not None:
+            kw = {"inputs": tuple(n.get_double_value() for n in self._extra)}
+            if self._vt is not None:
+                kw["tas_m_s"] = self._vt.get_double_value() * FT
+            values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs), **kw)
         else:
             values = self.model.coefficients_one(*(n.get_double_value() for n in self._inputs))
         for n, v in zip(self._coeff, values):

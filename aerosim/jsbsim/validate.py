@@ -105,7 +105,8 @@ def _probe_child(xml_path: str, states: list[dict], coupling: str, params_path: 
             fdm.run_ic()
             if model is not None:
                 extra = tuple(node(surface_pos_prop(k)).get_double_value() for k in model.inputs)
-                c = model.coefficients_one(*(inputs[k].get_double_value() for k in PROBE_INPUTS), inputs=extra)
+                c = model.coefficients_one(*(inputs[k].get_double_value() for k in PROBE_INPUTS), inputs=extra,
+                                           tas_m_s=raw["velocities/vt-fps"].get_double_value() * FT)
                 for name, v in zip(COEFFICIENTS, c):
                     coeff[name].set_double_value(v)
         if model is not None:
@@ -205,7 +206,8 @@ def compare(rows: list[dict], vehicle: Vehicle, params: ParameterSet, mode: str,
         if err > 1e-12:
             failures.append(f"pre-function {k}: relative error {err:.2e} > 1e-12")
     # coefficients against numpy at JSBSim's own inputs
-    state = AeroState(**inp, inputs={k: np.array([r["surfaces"].get(k, 0.0) for r in rows]) for k in vehicle.inputs})
+    state = AeroState(**inp, inputs={k: np.array([r["surfaces"].get(k, 0.0) for r in rows]) for k in vehicle.inputs},
+                      tas_m_s=raw["velocities/vt-fps"] * FT)
     model = StructuredAeroModel(params)
     ref = model.coefficients(state)
     rel = 0.0

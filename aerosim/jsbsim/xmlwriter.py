@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import __version__
-from ..catalog import COEFFICIENTS, INPUT_BASIS_PREFIX, catalog_with
+from ..catalog import COEFFICIENTS, INPUT_BASIS_PREFIX, SPEED_BASIS, catalog_with, monomial_powers
 from ..errors import AerosimError
 from ..mach import (I_EPS, I_F0, I_FSUP, I_G1, I_G2, I_H, I_H1, I_H2, I_M, I_XI, I_Y1, I_Y2,
                     VALID_MACH_RANGE, GainSet)
@@ -465,6 +465,8 @@ def term_table_bound(vehicle: Vehicle, basis: str) -> float:
     which bilinear interpolation is exactly linear in the basis (with a 1 % margin)."""
     if basis.startswith(INPUT_BASIS_PREFIX):  # an additional input: its surface's angle, within +-pi
         return 1.01 * np.pi
+    if monomial_powers(basis) is not None:    # a product of direction cosines: within +-1
+        return 1.01
     ctrl, power, alpha = _BOUNDED_BASES[basis]
     if ctrl is None:
         return 1.01
@@ -476,7 +478,8 @@ def _is_term_table(parts: list, basis: str) -> bool:
     """A gain written as one term table: a single Mach-dependent table with no dispersion factor,
     bounded basis."""
     return (len(parts) == 1 and not parts[0][1] and parts[0][0].mach.size > 1
-            and (basis in _BOUNDED_BASES or basis.startswith(INPUT_BASIS_PREFIX)))
+            and (basis in _BOUNDED_BASES or basis.startswith(INPUT_BASIS_PREFIX)
+                 or monomial_powers(basis) is not None))
 
 
 def _term_table(tab: Tabulation, basis: str, bound: float) -> ET.Element:
@@ -508,6 +511,23 @@ def basis_source(key: str) -> str:
     if key.startswith(INPUT_BASIS_PREFIX):
         return surface_pos_prop(key[len(INPUT_BASIS_PREFIX):])
     return _CONTROL_BASIS.get(key, basis_prop(key))
+
+
+def _further_expressions(keys, v_ref_m_s: float | None) -> dict[str, tuple[ET.Element, tuple[str, ...]]]:
+    """The further terms' basis functions (vehicle.toml ``[model.terms]``): a monomial u^a v^b w^c
+    as a product of u = cos(alpha) cos(beta), v = sin(beta), w = sin(alpha) cos(beta), and the speed
+    term V / V_ref - 1 from JSBSim's true airspeed."""
+    out = {}
+    for key in keys:
+        if key == SPEED_BASIS:
+            out[key] = (OP("difference", OP("product", P("velocities/vt-fps"), V(FT / v_ref_m_s)), V(1.0)), ())
+            continue
+        a, b, c = monomial_powers(key)
+        factors = [P(basis_prop(name)) for name, n in (("cacb", a), ("sin-beta", b), ("sacb", c)) for _ in range(n)]
+        if len(factors) == 1:
+            factors.append(V(1.0))  # a product of two, so that a single-use term can take its factors
+        out[key] = (OP("product", *factors), tuple(k for k, n in (("cacb", a), ("sacb", c)) if n))
+    return out
 
 
 def _basis_expressions() -> dict[str, tuple[ET.Element, tuple[str, ...]]]:
@@ -587,7 +607,12 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
         raise AerosimError(f"{params.source or 'parameter set'}: its additional inputs ({have}) are not those of "
                            f"{vehicle.source or vehicle.name} [inputs] ({want}); identify a parameter set for this "
                            f"vehicle (aerosim identify adds a new input's gains at zero)")
-    catalog = catalog_with(vehicle.inputs)
+    if params is not None and (params.terms != vehicle.terms or params.v_ref_m_s != vehicle.v_ref_m_s):
+        show = lambda t, v: "; ".join(f"{c}: {', '.join(k)}" for c, k in t.items()) + (f"; V_ref {v:g} m/s" if v else "")  # noqa: E731
+        raise AerosimError(f"{params.source or 'parameter set'}: its further terms ({show(params.terms, params.v_ref_m_s) or 'none'}) "
+                           f"are not those of {vehicle.source or vehicle.name} [model.terms] "
+                           f"({show(vehicle.terms, vehicle.v_ref_m_s) or 'none'}); identify a parameter set for this vehicle")
+    catalog = catalog_with(vehicle.inputs, vehicle.terms)
     unknown = [g for g in dispersion if g not in {t.name for t in catalog}]
     if unknown:
         raise AerosimError(f"dispersion: unknown gain(s) {', '.join(unknown)}")
@@ -683,7 +708,7 @@ def _flight_control(root: ET.Element, v: Vehicle) -> None:
 
 def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mode: str,
                   tol: float, dispersion: tuple[str, ...] = ()) -> tuple[list[str], dict[str, Tabulation]]:
-    catalog = catalog_with(v.inputs)
+    catalog = catalog_with(v.inputs, v.terms)
     L_ft = v.length_m / FT
     S_ft2 = v.area_m2 / FT**2
     if mode == "callback":
@@ -731,6 +756,10 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                 gains[t.name] = parts
             active.append(t.name)
         basis = _basis_expressions()
+        basis.update(_further_expressions(dict.fromkeys(t.basis for t in catalog if t.basis not in basis
+                                                        and not t.basis.startswith(INPUT_BASIS_PREFIX)
+                                                        and t.basis not in _CONTROL_BASIS),
+                                          params.v_ref_m_s))
         used = [k for k in basis if any(t.basis == k for t in catalog if t.name in gains)]
         trig = [k for k in _TRIG_PRODUCTS if any(k in basis[u][1] for u in used)]
         for key in trig:

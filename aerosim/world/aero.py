@@ -50,16 +50,20 @@ class TruthAero:
         """The additional inputs the truth reads (the callback feeds their surface positions)."""
         return self.model.inputs
 
+    @property
+    def needs_airspeed(self) -> bool:
+        return self.model.needs_airspeed
+
     def coefficients_one(self, mach, alpha, beta=0.0, p_hat=0.0, q_hat=0.0, r_hat=0.0,
-                         alphadot_hat=0.0, betadot_hat=0.0, de=0.0, da=0.0, dr=0.0, inputs=()):
+                         alphadot_hat=0.0, betadot_hat=0.0, de=0.0, da=0.0, dr=0.0, inputs=(), tas_m_s=math.nan):
         if self.sat_rad is not None:
             s = self.sat_rad
             de, da, dr = s * math.tanh(de / s), s * math.tanh(da / s), s * math.tanh(dr / s)
         args = (p_hat, q_hat, r_hat, alphadot_hat, betadot_hat, de, da, dr)
-        c = list(self.model.coefficients_one(mach, alpha, beta, *args, inputs=inputs))
+        c = list(self.model.coefficients_one(mach, alpha, beta, *args, inputs=inputs, tas_m_s=tas_m_s))
         if self.wake is not None:
             a_lag = self._lagged_alpha(alpha)
-            lagged = self.model.coefficients_one(mach, a_lag, beta, *args, inputs=inputs)
+            lagged = self.model.coefficients_one(mach, a_lag, beta, *args, inputs=inputs, tas_m_s=tas_m_s)
             f = self.wake["fraction"]
             c[_CL] += f * (lagged[_CL] - c[_CL])
             c[_Cm] += f * (lagged[_Cm] - c[_Cm])
@@ -71,7 +75,7 @@ class TruthAero:
             c[_CS] += u["cs_betadot"] * betadot_hat
         if self.sep is not None:
             x = self._separation(alpha, alphadot_hat)
-            attached_alpha_part = c[_CL] - self.model.coefficients_one(mach, 0.0, beta, *args, inputs=inputs)[_CL]
+            attached_alpha_part = c[_CL] - self.model.coefficients_one(mach, 0.0, beta, *args, inputs=inputs, tas_m_s=tas_m_s)[_CL]
             kirchhoff = ((1.0 + math.sqrt(x)) / 2.0) ** 2
             c[_CL] += (kirchhoff - 1.0) * attached_alpha_part
             c[_Cm] += self.sep["dcm"] * (1.0 - x)
