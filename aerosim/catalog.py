@@ -308,6 +308,31 @@ def check_term(coefficient: str, key: str) -> str:
     return key
 
 
+def check_terms(terms, v_ref, field: str = "terms", v_ref_field: str = "v_ref_m_s"
+                ) -> tuple[dict[str, tuple[str, ...]], float | None]:
+    """A table of further terms (coefficient -> [terms], :func:`check_term` each) and the reference
+    speed a ``speed`` term needs, in coefficient order; raises ValueError naming the field."""
+    if not isinstance(terms, dict):
+        raise ValueError(f"{field} must be a table of coefficient = [terms]")
+    out = {}
+    for c, keys in terms.items():
+        if not isinstance(keys, (list, tuple)) or not all(isinstance(k, str) for k in keys):
+            raise ValueError(f"{field}.{c} must be a list of term names such as 'vww' or 'speed'")
+        try:
+            checked = tuple(check_term(c, k) for k in keys)
+        except ValueError as exc:
+            raise ValueError(f"{field}.{c}: {exc}") from None
+        if len(set(checked)) < len(checked):
+            raise ValueError(f"{field}.{c} lists a term twice ({', '.join(checked)})")
+        out[c] = checked
+    out = {c: out[c] for c in COEFFICIENTS if out.get(c)}
+    if not any(SPEED_BASIS in v for v in out.values()):
+        return out, None
+    if isinstance(v_ref, bool) or not isinstance(v_ref, (int, float)) or not v_ref > 0 or v_ref == float("inf"):
+        raise ValueError(f"a speed term needs {v_ref_field}, the reference speed > 0 [m/s], got {v_ref!r}")
+    return out, float(v_ref)
+
+
 def extended_terms(terms: dict[str, tuple[str, ...]]) -> tuple[Term, ...]:
     """A vehicle's further static terms, numbered after each coefficient's paper terms: the series
     of Eq. 20 in the direction cosines carried to higher order (``F_vww`` v w^2, ``F_uwww`` u w^3 ...)

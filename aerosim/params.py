@@ -51,7 +51,7 @@ import numpy as np
 
 from functools import lru_cache
 
-from .catalog import COEFFICIENTS, Term, catalog_with, check_term, input_of, term
+from .catalog import COEFFICIENTS, Term, catalog_with, check_terms, input_of, term
 from .errors import ParameterError, check_keys, did_you_mean
 from .fileio import atomic_write_json
 from .mach import N_PARAMS, NEUTRAL_SHAPE, PARAM_NAMES, VALID_MACH_RANGE, check_mach_parameters, mach_function
@@ -122,28 +122,11 @@ def all_parameter_names(inputs: Mapping[str, tuple[str, ...]] | None = None,
 
 
 def _check_terms(terms: Any, v_ref: Any, where: str) -> tuple[dict[str, tuple[str, ...]], float | None]:
-    """The ``terms`` field (coefficient -> further terms, :func:`aerosim.catalog.check_term`) and the
-    reference speed ``v_ref_m_s`` a ``speed`` term needs."""
-    if not isinstance(terms, Mapping):
-        raise ParameterError(f"{where}: field 'terms' must be an object of coefficient: [terms]")
-    out = {}
-    for c, keys in terms.items():
-        if not isinstance(keys, (list, tuple)) or not all(isinstance(k, str) for k in keys):
-            raise ParameterError(f"{where}: terms.{c} must be a list of term names such as 'vww' or 'speed'")
-        try:
-            checked = tuple(check_term(c, k) for k in keys)
-        except ValueError as exc:
-            raise ParameterError(f"{where}: terms.{c}: {exc}") from None
-        if len(set(checked)) < len(checked):
-            raise ParameterError(f"{where}: terms.{c} lists a term twice ({', '.join(checked)})")
-        if checked:
-            out[c] = checked
-    out = {c: out[c] for c in COEFFICIENTS if c in out}
-    speed = any("speed" in v for v in out.values())
-    if speed and (isinstance(v_ref, bool) or not isinstance(v_ref, (int, float)) or not math.isfinite(v_ref)
-                  or v_ref <= 0):
-        raise ParameterError(f"{where}: a speed term needs v_ref_m_s, a reference speed > 0 [m/s], got {v_ref!r}")
-    return out, (float(v_ref) if speed else None)
+    """The ``terms`` field and the ``v_ref_m_s`` a ``speed`` term needs (:func:`aerosim.catalog.check_terms`)."""
+    try:
+        return check_terms(dict(terms) if isinstance(terms, Mapping) else terms, v_ref)
+    except ValueError as exc:
+        raise ParameterError(f"{where}: {exc}") from None
 
 
 def _check_inputs(inputs: Any, where: str) -> dict[str, tuple[str, ...]]:

@@ -354,33 +354,17 @@ class Vehicle:
 
 def _read_terms(model: Any, source: str) -> tuple[dict[str, tuple[str, ...]], float | None]:
     """``[model.terms]`` (coefficient = [terms]) and ``[model] v_ref_m_s``, checked as a parameter
-    set checks them, the errors naming the vehicle file's fields."""
-    from .catalog import COEFFICIENTS, check_term
+    set checks them (:func:`aerosim.catalog.check_terms`), the errors naming the file's fields."""
+    from .catalog import check_terms
 
     if not isinstance(model, Mapping):
         return {}, None
     terms = model.get("terms", {})
-    if not isinstance(terms, Mapping):
-        raise VehicleError(f"{source}: [model.terms] must be a table of coefficient = [terms]")
-    out: dict[str, tuple[str, ...]] = {}
-    for c, keys in terms.items():
-        if not isinstance(keys, list) or not all(isinstance(k, str) for k in keys):
-            raise VehicleError(f"{source}: model.terms.{c} must be a list of term names such as \"vww\" or \"speed\"")
-        try:
-            checked = tuple(check_term(c, k) for k in keys)
-        except ValueError as exc:
-            raise VehicleError(f"{source}: model.terms.{c}: {exc}") from None
-        if len(set(checked)) < len(checked):
-            raise VehicleError(f"{source}: model.terms.{c} lists a term twice")
-        out[c] = checked
-    out = {c: out[c] for c in COEFFICIENTS if c in out and out[c]}
-    v_ref = model.get("v_ref_m_s")
-    if any("speed" in v for v in out.values()):
-        if isinstance(v_ref, bool) or not isinstance(v_ref, (int, float)) or not np.isfinite(v_ref) or v_ref <= 0:
-            raise VehicleError(f"{source}: a speed term needs model.v_ref_m_s, the reference speed > 0 [m/s], "
-                               f"got {v_ref!r}")
-        return out, float(v_ref)
-    return out, None
+    try:
+        return check_terms(dict(terms) if isinstance(terms, Mapping) else terms, model.get("v_ref_m_s"),
+                           "model.terms", "model.v_ref_m_s")
+    except ValueError as exc:
+        raise VehicleError(f"{source}: {exc}") from None
 
 
 def _read_inputs(table: Any, mixing: dict[str, dict[str, float]], surfaces: set[str],
