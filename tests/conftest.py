@@ -78,3 +78,24 @@ def seeded_dtft1():
     from aerosim.world import fly
 
     return fly("dtft1", seed=11)
+
+
+def database_from_model(params: ParameterSet, meta_like):
+    """A database made by the model of ``params`` itself, on the grid of ``meta_like``'s sweeps
+    (the preflight fit's self-check: a fit from another start must recover ``params``)."""
+    import pandas as pd
+
+    from aerosim.adb import STATE_COLUMNS, AeroDatabase, grid_rows
+    from aerosim.catalog import COEFFICIENTS
+
+    frames = []
+    for name, grid in meta_like.meta["sweeps"].items():
+        rows = pd.DataFrame(grid_rows(grid), columns=list(STATE_COLUMNS))
+        rows.insert(0, "sweep", name)
+        frames.append(rows)
+    f = pd.concat(frames, ignore_index=True)
+    c = StructuredAeroModel(params).coefficients(AeroDatabase(f, meta_like.meta, "model-made").states()).as_array()
+    for i, name in enumerate(COEFFICIENTS):
+        f[name] = c[:, i]
+        f[f"sigma_{name}"] = 0.01
+    return AeroDatabase(f, meta_like.meta, "model-made")

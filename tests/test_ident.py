@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from aerosim.adb import AeroDatabase, grid_rows
+from aerosim.adb import AeroDatabase
 from aerosim.aero import StructuredAeroModel
 from aerosim.catalog import COEFFICIENTS
 from aerosim.ident.postflight import coloured_covariance, identify_flight
@@ -18,7 +18,7 @@ from aerosim.ident.reconstruction import FlightPathReconstruction
 from aerosim.ukf import CovarianceRepairWarning, repair_covariance
 from aerosim.world import fly, truth_parameters
 
-from conftest import FTB1
+from conftest import FTB1, database_from_model
 
 
 @pytest.fixture(scope="module")
@@ -31,30 +31,13 @@ def identified(flight, vehicle, preflight):
     return identify_flight(flight.measured, vehicle, preflight)
 
 
-def _database_from_model(params, meta_like: AeroDatabase) -> AeroDatabase:
-    """A database made by the model itself, on the stand-in's grid (the self-check)."""
-    frames = []
-    for name, grid in meta_like.meta["sweeps"].items():
-        rows = pd.DataFrame(grid_rows(grid), columns=["mach", "alpha_rad", "beta_rad", "p_hat", "q_hat", "r_hat",
-                                                      "de_rad", "da_rad", "dr_rad"])
-        rows.insert(0, "sweep", name)
-        frames.append(rows)
-    f = pd.concat(frames, ignore_index=True)
-    db = AeroDatabase(f, meta_like.meta, "model-made")
-    c = StructuredAeroModel(params).coefficients(db.states()).as_array()
-    for i, name in enumerate(COEFFICIENTS):
-        f[name] = c[:, i]
-        f[f"sigma_{name}"] = 0.01
-    return AeroDatabase(f, meta_like.meta, "model-made")
-
-
 def test_preflight_fit_recovers_known_parameters_from_a_model_made_database(preflight):
     stand_in = AeroDatabase.load(FTB1 / "adb")
     known = preflight.copy()
     rng = np.random.default_rng(5)
     k = known.free
     known.values[k] = known.values[k] * rng.uniform(0.8, 1.25, int(k.sum()))
-    db = _database_from_model(known, stand_in)
+    db = database_from_model(known, stand_in)
     fitted, report = fit_preflight(db, preflight, shapes=False)
     from aerosim.catalog import CATALOG
     from aerosim.ident.preflight import STAGES

@@ -441,28 +441,16 @@ def test_the_preflight_fit_fits_further_monomials_to_a_database_that_has_them():
     """A database made by FTB1's preflight model plus v w^2 in C_S and u w^3 in C_m (F0 and Fsup),
     on the stand-in's grid: fitted from a prior in which both gains are zero, they are recovered
     (the monomials join the sideslip and the static sweeps)."""
-    import pandas as pd
+    from conftest import database_from_model
 
-    from aerosim.adb import AeroDatabase, grid_rows
-    from aerosim.catalog import COEFFICIENTS
+    from aerosim.adb import AeroDatabase
     from aerosim.ident.preflight import fit_preflight
 
     ftb1 = ROOT / "aircraft" / "ftb1"
     stand_in = AeroDatabase.load(ftb1 / "adb")
     prior = ParameterSet.load(ftb1 / "params" / "preflight.json").extended(terms={"CS": ("vww",), "Cm": ("uwww",)})
     known = prior.copy().set_gain("CS.F_vww", F0=-0.3, Fsup=-0.2).set_gain("Cm.F_uwww", F0=-0.5, Fsup=-0.3)
-    frames = []
-    for name, grid in stand_in.meta["sweeps"].items():
-        rows = pd.DataFrame(grid_rows(grid), columns=["mach", "alpha_rad", "beta_rad", "p_hat", "q_hat", "r_hat",
-                                                      "de_rad", "da_rad", "dr_rad"])
-        rows.insert(0, "sweep", name)
-        frames.append(rows)
-    f = pd.concat(frames, ignore_index=True)
-    c = StructuredAeroModel(known).coefficients(AeroDatabase(f, stand_in.meta, "made").states()).as_array()
-    for i, name in enumerate(COEFFICIENTS):
-        f[name] = c[:, i]
-        f[f"sigma_{name}"] = 0.01
-    fitted, report = fit_preflight(AeroDatabase(f, stand_in.meta, "made"), prior, shapes=False, starts=1)
+    fitted, report = fit_preflight(database_from_model(known, stand_in), prior, shapes=False, starts=1)
     for n in ("CS.F_vww.F0", "CS.F_vww.Fsup", "Cm.F_uwww.F0", "Cm.F_uwww.Fsup"):
         assert fitted.value(n) == pytest.approx(known.value(n), rel=1e-5), n
         assert fitted.free[fitted.index(n)]
