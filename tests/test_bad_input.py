@@ -575,10 +575,16 @@ def test_debug_shows_the_traceback(tmp_path):
 
 # --------------------------------------------------------------------------- interrupted commands
 def _interrupt(argv: list[str], out: Path, after_s: float, sig=signal.SIGINT, wait_for: str | None = None):
-    """Start the command, wait until its staging folder exists (and holds ``wait_for``), then signal it."""
+    """Start the command, wait until its staging folder exists (and holds ``wait_for``), then signal it.
+
+    The child gets SIGINT at its default disposition, as a terminal's foreground command does: a
+    test runner started in the background of a non-interactive shell (a CI job) ignores SIGINT, the
+    child would inherit that, and Python then installs no KeyboardInterrupt handler at all.
+    """
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     proc = subprocess.Popen([sys.executable, "-m", "aerosim.cli", *argv], cwd=ROOT, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     staged = None
     while time.monotonic() < deadline and proc.poll() is None:
