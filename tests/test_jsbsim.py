@@ -156,11 +156,33 @@ def test_callback_file_scales_coefficients_like_eq9(tmp_path, vehicle, random_pa
     assert "aerosim/gain/" not in built.path.read_text()
 
 
-def test_shipped_aircraft_files_regenerate_byte_for_byte(vehicle, preflight):
+_NUMBER = r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?"
+
+
+def _text_and_numbers(xml: str) -> tuple[list[str], np.ndarray]:
+    import re
+
+    return re.split(_NUMBER, xml), np.array([float(x) for x in re.findall(_NUMBER, xml)])
+
+
+def test_shipped_aircraft_files_regenerate(vehicle, preflight):
+    """The shipped files are what the writer makes of the shipped preflight set: the same text and
+    the same numbers to 1e-12 (relative). Not byte for byte: numpy's transcendental functions may
+    change their last bit between releases (numpy 2.4.6 moved 6 tabulated values by 1-2 ulp)."""
     for mode, name in (("analytic", "ftb1"), ("tabulated", "ftb1_tabulated"), ("callback", "ftb1_callback")):
-        shipped = (FTB1 / "jsbsim" / f"{name}.xml").read_bytes()
-        assert generate(vehicle, preflight, mode).xml.encode("utf-8") == shipped, (
-            f"{name}.xml is stale: run python scripts/build_ftb1_jsbsim.py")
+        shipped = _text_and_numbers((FTB1 / "jsbsim" / f"{name}.xml").read_text(encoding="utf-8"))
+        made = _text_and_numbers(generate(vehicle, preflight, mode).xml)
+        stale = f"{name}.xml is stale: run python scripts/build_ftb1_jsbsim.py"
+        assert made[0] == shipped[0] and made[1].shape == shipped[1].shape, stale
+        np.testing.assert_allclose(made[1], shipped[1], rtol=1e-12, atol=1e-300, err_msg=stale)
+
+
+def test_the_regeneration_check_sees_a_changed_number(vehicle, preflight):
+    text = (FTB1 / "jsbsim" / "ftb1_tabulated.xml").read_text(encoding="utf-8")
+    i = text.index("0.9712000000000001 ") + len("0.9712000000000001 ")
+    changed = text[:i] + text[i:].replace("-0.1051624102", "-0.1051624112", 1)
+    a, b = _text_and_numbers(text), _text_and_numbers(changed)
+    assert a[0] == b[0] and not np.allclose(a[1], b[1], rtol=1e-12, atol=1e-300)
 
 
 def test_generated_xml_uses_only_whitelisted_operations(vehicle, random_params):

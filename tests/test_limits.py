@@ -1,0 +1,104 @@
+"""Where the model cannot follow a database (aerosim.ident.limits): basis limit, Mach-law limit,
+achieved error, on databases whose departures from the model are written here in closed form."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from aerosim.adb import AeroDatabase
+from aerosim.catalog import COEFFICIENTS
+from aerosim.ident.limits import basis_limit_prediction, model_limits, plot_residual_map
+
+from conftest import FTB1, database_from_model
+
+
+@pytest.fixture(scope="module")
+def shipped_db():
+    return AeroDatabase.load(FTB1 / "adb")
+
+
+@pytest.fixture(scope="module")
+def model_db(preflight, shipped_db):
+    return database_from_model(preflight, shipped_db)
+
+
+def _with(db: AeroDatabase, coefficient: str, extra: np.ndarray) -> AeroDatabase:
+    f = db.frame.copy()
+    f[coefficient] = f[coefficient] + extra
+    return AeroDatabase(f, db.meta, "modified")
+
+
+def test_a_database_the_model_made_is_within_every_limit(preflight, model_db):
+    rep = model_limits(model_db, preflight, max_nfev=5)
+    for c in COEFFICIENTS:
+        assert rep.basis_max_pct[c] < 1e-6 and rep.mach_law_max_pct[c] < 1e-6 and rep.achieved_max_pct[c] < 1e-6, c
+    assert set(rep.verdicts().values()) == {f"within the {b:g} % bound" for b in (3, 4)}
+
+
+def test_a_term_outside_the_basis_shows_as_the_basis_limit(preflight, model_db):
+    """C_l plus a beta * alpha^3 term (no term of Eq. 26's basis has it): the per-Mach free fit
+    cannot absorb it, the report says to add terms."""
+    f = model_db.frame
+    a, b = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy()
+    span = np.ptp(f["Cl"])
+    extra = 0.3 * span * (b / np.radians(6.0)) * (a / np.max(np.abs(a))) ** 3
+    db = _with(model_db, "Cl", extra)
+    rep = model_limits(db, preflight, max_nfev=5)
+    assert rep.basis_max_pct["Cl"] > 3.0
+    assert "add terms" in rep.verdicts()["Cl"]
+    for c in ("CD", "CL", "Cm", "CS", "Cn"):       # the others untouched
+        assert rep.basis_max_pct[c] < 1e-6, c
+    worst = rep.worst["Cl"][0]
+    assert worst["sweep"] == "beta" and abs(worst["beta_deg"]) > 5.0
+
+
+def test_the_basis_limit_is_a_per_mach_least_squares_fit(preflight, model_db):
+    """Against numpy's lstsq written here on one Mach number's rows, one coefficient (C_m) whose
+    database has a wiggle in alpha no basis function of the model has."""
+    f = model_db.frame
+    a = f["alpha_rad"].to_numpy()
+    db = _with(model_db, "Cm", 0.02 * np.sin(40 * a))
+    pred = basis_limit_prediction(db, preflight)
+    from aerosim import StructuredAeroModel
+
+    B = StructuredAeroModel(preflight).basis(db.states())
+    cols = [i for i, t in enumerate(preflight.catalog) if t.coefficient == "Cm"]
+    m0 = np.unique(f["mach"])[3]
+    rows = np.flatnonzero(np.isclose(f["mach"], m0))
+    A = B[np.ix_(rows, cols)]
+    A = A[:, np.any(A != 0, axis=0)]
+    coef, *_ = np.linalg.lstsq(A, db.frame["Cm"].to_numpy()[rows], rcond=None)
+    np.testing.assert_allclose(pred[rows, COEFFICIENTS.index("Cm")], A @ coef, atol=1e-10)
+    assert np.max(np.abs(pred[rows, 4] - db.frame["Cm"].to_numpy()[rows])) > 1e-3   # the wiggle stays out
+
+
+def test_a_mach_dependence_eq16_cannot_follow_shows_as_the_mach_law_limit(preflight, model_db):
+    """C_L's alpha derivative with a sharp oscillation in Mach: each Mach number alone is still
+    in the basis (basis limit ~0), Eq. 16 cannot follow it, and the report says so."""
+    f = model_db.frame
+    a, m = f["alpha_rad"].to_numpy(), f["mach"].to_numpy()
+    span = np.ptp(f["CL"])
+    extra = 0.25 * span * np.sin(2 * np.pi * m / 0.2) * np.sin(a) * np.cos(a) / np.max(np.abs(np.sin(a) * np.cos(a)))
+    rep = model_limits(_with(model_db, "CL", extra), preflight, max_nfev=20)
+    assert rep.basis_max_pct["CL"] < 0.5
+    assert rep.mach_law_max_pct["CL"] > 4.0
+    assert "Eq. 16 cannot follow" in rep.verdicts()["CL"]
+
+
+def test_on_the_shipped_database_the_errors_are_ordered(preflight, shipped_db):
+    rep = model_limits(shipped_db, preflight, max_nfev=10)
+    for c in COEFFICIENTS:
+        assert rep.basis_rms_pct[c] <= rep.mach_law_rms_pct[c] + 1e-9 <= rep.achieved_rms_pct[c] + 2e-9, c
+    text = rep.markdown()
+    assert text.count("\n| C") >= 6 and "where the error lies" in text
+    assert set(rep.as_dict()) == set(COEFFICIENTS)
+
+
+def test_the_residual_map_has_a_panel_per_coefficient(preflight, shipped_db):
+    fig = plot_residual_map(shipped_db, preflight)
+    titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+    assert len(titles) == 6 and all("bound" in t for t in titles)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
