@@ -102,3 +102,45 @@ def test_the_residual_map_has_a_panel_per_coefficient(preflight, shipped_db):
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def _small_database(db: AeroDatabase, folder, machs=4) -> AeroDatabase:
+    """The shipped database at ``machs`` of its Mach numbers (every sweep), saved to ``folder``."""
+    import copy
+
+    meta = copy.deepcopy(db.meta)
+    f = db.frame
+    keep = np.unique(f["mach"])[:: max(len(np.unique(f["mach"])) // machs, 1)][:machs]
+    for grid in meta["sweeps"].values():
+        grid["mach"] = [m for m in grid["mach"] if np.any(np.isclose(m, keep))]
+    small = AeroDatabase(f[np.isin(np.round(f["mach"], 9), np.round(keep, 9))].reset_index(drop=True), meta, "small")
+    small.save(folder)
+    return AeroDatabase.load(folder)
+
+
+def test_identify_preflight_writes_the_limits(shipped_db, tmp_path):
+    import json
+
+    from aerosim.cli import main
+
+    _small_database(shipped_db, tmp_path / "adb", machs=2)
+    out = tmp_path / "fit"
+    assert main(["identify", "preflight", "--adb", str(tmp_path / "adb"), "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert {"limits.md", "residual_map.png"} <= set(summary["outputs"])
+    assert (out / "residual_map.png").stat().st_size > 10_000
+    for c in COEFFICIENTS:
+        lim = summary["limits"][c]
+        assert lim["basis_limit_pct"]["rms"] <= lim["mach_law_limit_pct"]["rms"] <= lim["achieved_pct"]["rms"] + 1e-9
+        assert lim["achieved_pct"]["max"] == pytest.approx(summary["fit_error_pct"][c]["max"], abs=1e-3)
+    assert "where the error lies" in (out / "limits.md").read_text()
+
+
+@pytest.mark.slow
+def test_identify_preflight_without_the_limits(shipped_db, tmp_path):
+    from aerosim.cli import main
+
+    _small_database(shipped_db, tmp_path / "adb", machs=3)
+    out = tmp_path / "fit"
+    assert main(["identify", "preflight", "--adb", str(tmp_path / "adb"), "--no-limits", "--out", str(out)]) == 0
+    assert (out / "params.json").exists() and not (out / "limits.md").exists()

@@ -34,13 +34,27 @@ def cmd_identify_preflight(args) -> dict:
     atomic_write_text(out / "fit_report.csv", report.table().to_csv(float_format="%.4f"))
     atomic_write_text(out / "fit_report.md", report.markdown() + "\n")
     save_figure(plot_database_fit(db, params), out / "database_fit.png")
-    return {"command": "identify preflight", "vehicle": vehicle.name, "database": str(adb_dir),
-            "prior": str(prior_path), "rows": len(db),
-            "fit_error_pct": {c: {"max": round(report.max_error_pct[c], 4), "rms": round(report.rms_error_pct[c], 4)}
-                              for c in report.max_error_pct},
-            "stages": [{"stage": r.name, "parameters": len(r.parameters), "rows": r.rows,
-                        "seconds": round(r.seconds, 2)} for r in report.stages],
-            "outputs": ["params.json", "fit_report.csv", "fit_report.md", "database_fit.png", "summary.json"]}
+    outputs = ["params.json", "fit_report.csv", "fit_report.md", "database_fit.png"]
+    summary = {"command": "identify preflight", "vehicle": vehicle.name, "database": str(adb_dir),
+               "prior": str(prior_path), "rows": len(db),
+               "fit_error_pct": {c: {"max": round(report.max_error_pct[c], 4), "rms": round(report.rms_error_pct[c], 4)}
+                                 for c in report.max_error_pct},
+               "stages": [{"stage": r.name, "parameters": len(r.parameters), "rows": r.rows,
+                           "seconds": round(r.seconds, 2)} for r in report.stages]}
+    if not args.no_limits:
+        from ..ident.limits import model_limits, plot_residual_map
+
+        print("  limits: the basis (free per-Mach fit) and Eq. 16 (every parameter at once) ...",
+              file=sys.stderr, flush=True)
+        limits = model_limits(db, params)
+        atomic_write_text(out / "limits.md", "# Where the model cannot follow the database\n\n"
+                          + limits.markdown() + "\n")
+        save_figure(plot_residual_map(db, params), out / "residual_map.png")
+        summary["limits"] = limits.as_dict()
+        summary["limits_seconds"] = round(limits.seconds, 2)
+        outputs += ["limits.md", "residual_map.png"]
+    summary["outputs"] = outputs + ["summary.json"]
+    return summary
 
 
 def _corrected_by_check(path: Path) -> bool:
@@ -240,6 +254,9 @@ def register(sub) -> None:
     add_aircraft(p, params=False)
     p.add_argument("--adb", type=Path, default=None, help="database folder (default: <aircraft>/adb)")
     p.add_argument("--prior", type=Path, default=None, help="starting parameter set (default: <aircraft>/params/prior.json)")
+    p.add_argument("--no-limits", action="store_true",
+                   help="skip the report of where the model cannot follow the database (limits.md, "
+                        "residual_map.png: the basis limit and Eq. 16's limit per coefficient; about as long as the fit)")
     add_out(p)
     p.set_defaults(func=cmd_identify_preflight, command="identify preflight")
 
