@@ -37,12 +37,14 @@ def test_a_database_the_model_made_is_within_every_limit(preflight, model_db):
 
 
 def test_a_term_outside_the_basis_shows_as_the_basis_limit(preflight, model_db):
-    """C_l plus a beta * alpha^3 term (no term of Eq. 26's basis has it): the per-Mach free fit
-    cannot absorb it, the report says to add terms."""
+    """C_l plus a v w^3 term (sideslip derivative cubic in alpha; no term of Eq. 26's basis has it):
+    the per-Mach free fit cannot absorb it and the report says to add terms; with the term added
+    to the catalog ([model.terms] Cl = ["vwww"]) the basis limit is gone."""
     f = model_db.frame
     a, b = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy()
+    v, w = np.sin(b), np.sin(a) * np.cos(b)                 # direction cosines of the wind (Eq. 20)
     span = np.ptp(f["Cl"])
-    extra = 0.3 * span * (b / np.radians(6.0)) * (a / np.max(np.abs(a))) ** 3
+    extra = 0.3 * span * v * w ** 3 / np.max(np.abs(v * w ** 3))
     db = _with(model_db, "Cl", extra)
     rep = model_limits(db, preflight, max_nfev=5)
     assert rep.basis_max_pct["Cl"] > 3.0
@@ -51,6 +53,9 @@ def test_a_term_outside_the_basis_shows_as_the_basis_limit(preflight, model_db):
         assert rep.basis_max_pct[c] < 1e-6, c
     worst = rep.worst["Cl"][0]
     assert worst["sweep"] == "beta" and abs(worst["beta_deg"]) > 5.0
+    extended = preflight.extended(terms={"Cl": ("vwww",)})
+    pred = basis_limit_prediction(db, extended)
+    assert np.max(np.abs(pred[:, COEFFICIENTS.index("Cl")] - db.frame["Cl"])) < 1e-8 * span
 
 
 def test_the_basis_limit_is_a_per_mach_least_squares_fit(preflight, model_db):
