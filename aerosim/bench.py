@@ -262,12 +262,57 @@ def output_error(workers=(1, 2)) -> dict:
     return out
 
 
+def coverage(seeds: int) -> dict:
+    """How often the Cramér-Rao bounds cover the truth at 2 sigma, corrected and conventional, over
+    ``seeds`` synthetic flights each: output error on the c172 elevator 3-2-1-1 (1-13 s,
+    longitudinal; seeds 100-) and the FTB1 two-step method on DTFT1 (seeds 100-). The truth is
+    read from the world only here, to score what the estimators were given without it."""
+    from .ident.output_error import Manoeuvre, identify_output_error
+    from .ident.postflight import identify_flight
+    from .params import ParameterSet
+    from .vehicle import Vehicle
+    from .world import fly, truth_parameters
+
+    def share(z):
+        z = np.abs(np.asarray(z, float))
+        return float(np.mean(z < 2.0)) if z.size else float("nan")
+
+    out: dict = {"seeds": seeds, "target_2sigma": [0.80, 0.99]}
+    t = time.perf_counter()
+    c172 = FTB1.parent / "c172"
+    vehicle, prior = Vehicle.load(c172), ParameterSet.load(c172 / "params" / "preflight.json")
+    corr, conv = [], []
+    for seed in range(100, 100 + seeds):
+        f = fly("multistep", seed=seed, aircraft_dir=c172)
+        truth = ParameterSet.from_dict(f.truth["parameters"])
+        r = identify_output_error([Manoeuvre(f.measured, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
+        for n, e, sk, sc in zip(r.names, r.estimate, r.std_corrected, r.std_conventional):
+            if n in r.identified:
+                corr.append((e - truth.value(n)) / sk)
+                conv.append((e - truth.value(n)) / sc)
+    out["c172_3211_output_error"] = {"estimates": len(corr), "corrected": share(corr), "conventional": share(conv),
+                                     "seconds": time.perf_counter() - t}
+    t = time.perf_counter()
+    vehicle, preflight = Vehicle.load(FTB1), ParameterSet.load(FTB1 / "params" / "preflight.json")
+    truth = truth_parameters(preflight)
+    corr, conv = [], []
+    for seed in range(100, 100 + seeds):
+        tab = identify_flight(fly("dtft1", seed=seed).measured, vehicle, preflight).table(truth)
+        corr += list((tab["estimate"] - tab["truth"]) / tab["std_corrected"])
+        conv += list((tab["estimate"] - tab["truth"]) / tab["std_conventional"])
+    out["ftb1_dtft1_two_step"] = {"estimates": len(corr), "corrected": share(corr), "conventional": share(conv),
+                                  "seconds": time.perf_counter() - t}
+    return out
+
+
 def _children_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
 
 
-def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | None = None) -> dict:
-    """Every measurement; ``quick`` shrinks the slow ones (coarse preflight fit, 100 Monte Carlo draws)."""
+def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | None = None,
+              coverage_seeds: int | None = None) -> dict:
+    """Every measurement; ``quick`` shrinks the slow ones (coarse preflight fit, 100 Monte Carlo
+    draws, 3 coverage seeds against 20); ``coverage_seeds`` = 0 leaves the coverage out."""
     from .ident.postflight import identify_flight
     from .params import ParameterSet
     from .vehicle import Vehicle
@@ -302,6 +347,10 @@ def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | 
         results["montecarlo"] = montecarlo(flight, vehicle, ident.params, ident.reconstruction.frame, n, Path(tmp))
     say("output error on the c172 manoeuvre" + ("" if quick else ", on 1 and on 2 processes"))
     results["output_error"] = output_error(workers=(2,) if quick else (1, 2))
+    seeds = (3 if quick else 20) if coverage_seeds is None else coverage_seeds
+    if seeds > 0:
+        say(f"Cramér-Rao coverage: {seeds} seeds of the c172 3-2-1-1 (output error) and of DTFT1 (two-step)")
+        results["coverage"] = coverage(seeds)
     results["wall_seconds"] = time.perf_counter() - t0
     return results
 
@@ -343,6 +392,14 @@ def table(r: dict) -> str:
                   f"({two['replays']} replays) | " + (f"1 process {one['seconds']:.1f} s (×{oe['speedup_2_over_1']:.2f})"
                                                       if one else "") + " | < 30 s |",
                   f"| compatibility check, same flight | {oe['compatibility_check_s']:.1f} s | | |"]
+    if (cv := r.get("coverage")) is not None:
+        lines += ["", f"Cramér-Rao bounds covering the truth at 2σ, {cv['seeds']} seeds each (target 80-99 %, corrected):",
+                  "", "| estimator, manoeuvre | estimates | corrected | conventional | seconds |", "|---|---:|---:|---:|---:|"]
+        for key, label in (("c172_3211_output_error", "output error, c172 elevator 3-2-1-1 (longitudinal)"),
+                           ("ftb1_dtft1_two_step", "two-step, FTB1 DTFT1")):
+            c = cv[key]
+            lines.append(f"| {label} | {c['estimates']} | {100 * c['corrected']:.1f} % | "
+                         f"{100 * c['conventional']:.1f} % | {c['seconds']:.0f} |")
     if d.get("profile"):
         lines += ["", "Where one diagnosis spends its time (2 workers):", "",
                   "| stage | seconds | replay windows | JSBSim steps |", "|---|---:|---:|---:|"]

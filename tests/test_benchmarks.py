@@ -78,9 +78,13 @@ def test_bench_table_renders_every_measurement():
                        "profile": [{"stage": "which, round 1: 15 candidates", "seconds": 30.0, "replays": 3000,
                                     "steps": 1500000}]},
          "montecarlo": {"n": 10, "workers_1": {"seconds": 2.0}, "workers_2": {"seconds": 1.1, "peak_worker_rss_mb": 200},
-                        "speedup_2_over_1": 1.8, "seconds_per_1000_on_2": 110.0, "parent_peak_rss_mb": 300}}
+                        "speedup_2_over_1": 1.8, "seconds_per_1000_on_2": 110.0, "parent_peak_rss_mb": 300},
+         "coverage": {"seeds": 3, "c172_3211_output_error": {"estimates": 27, "corrected": 0.8519,
+                                                             "conventional": 0.7037, "seconds": 120.0},
+                      "ftb1_dtft1_two_step": {"estimates": 36, "corrected": 0.9167, "conventional": 0.5, "seconds": 60.0}}}
     md = bench.table(r)
-    for text in ("FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s",
+    for text in ("3 seeds each", "| output error, c172 elevator 3-2-1-1 (longitudinal) | 27 | 85.2 % | 70.4 % | 120 |",
+                 "| two-step, FTB1 DTFT1 | 36 | 91.7 % | 50.0 % | 60 |", "FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s",
                  "1.60x over 1 worker", "which, round 1: 15 candidates | 30.0 | 3000 | 1,500,000"):
         assert text in md, text
 
@@ -89,7 +93,8 @@ def test_bench_table_renders_every_measurement():
 def test_bench_quick_end_to_end(tmp_path):
     from aerosim.cli import main
 
-    assert main(["bench", "--quick", "--out", str(tmp_path)]) == 0
+    assert main(["bench", "--quick", "--coverage-seeds", "1", "--out", str(tmp_path)]) == 0
     s = json.loads((tmp_path / "summary.json").read_text())
-    assert {"jsbsim", "model", "replay", "ukf", "preflight_fit", "diagnosis", "montecarlo"} <= set(s)
+    assert {"jsbsim", "model", "replay", "ukf", "preflight_fit", "diagnosis", "montecarlo", "coverage"} <= set(s)
+    assert 0.0 <= s["coverage"]["ftb1_dtft1_two_step"]["corrected"] <= 1.0
     assert (tmp_path / "bench.md").stat().st_size > 0

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .common import add_aircraft, add_out, resolve
+from .common import add_aircraft, add_out, count, resolve
 
 
 def cmd_study(args) -> dict:
@@ -42,13 +42,15 @@ def cmd_bench(args) -> dict:
     """The speed benchmark: JSBSim steps/s of the FTB1 files against x24b and ball, model
     evaluation, replay against a bare JSBSim loop, the step-1 UKF against a plain filterpy loop,
     the preflight fit, one diagnosis, and a Monte Carlo on one and two workers — side by side in
-    one run, as ratios."""
+    one run, as ratios; and how often the Cramér-Rao bounds cover the truth (c172 output error,
+    FTB1 two-step) over synthetic flights."""
     import json
 
     from ..bench import run_bench, table
     from ..fileio import atomic_write_text
 
-    res = run_bench(args.out, quick=args.quick, progress=lambda m: print(f"  {m}", flush=True))
+    res = run_bench(args.out, quick=args.quick, progress=lambda m: print(f"  {m}", flush=True),
+                    coverage_seeds=args.coverage_seeds)
     md = table(res)
     atomic_write_text(args.out / "bench.md", "# aerosim bench\n\n" + md)
     print(md)
@@ -73,6 +75,9 @@ def register(sub) -> None:
     p.set_defaults(func=cmd_study, command="study")
 
     p = sub.add_parser("bench", help="the speed benchmark, side by side as ratios", description=cmd_bench.__doc__)
-    p.add_argument("--quick", action="store_true", help="coarse preflight fit and 100 Monte Carlo draws")
+    p.add_argument("--quick", action="store_true", help="coarse preflight fit, 100 Monte Carlo draws, 3 coverage seeds")
+    p.add_argument("--coverage-seeds", type=count(0), default=None, metavar="N",
+                   help="synthetic flights per estimator for the Cramér-Rao coverage (default 20, 3 with "
+                        "--quick; 0 leaves it out)")
     add_out(p)
     p.set_defaults(func=cmd_bench, command="bench")
