@@ -64,9 +64,13 @@ def test_reduced_study_end_to_end_and_cached_second_run(tmp_path):
     assert {"gap_before", "gap_after", "ranking", "regions"} <= set(s["diagnosis"])
     html = (out / "report.html").read_text()
     figures = sorted(p.name for p in out.glob("*.png") if p.name != "report_first_screen.png")
-    assert len(figures) == 10
+    assert len(figures) == 11 and "preflight_residual_map.png" in figures
+    limits = s["preflight_fit"]["limits"]
+    for c, lim in limits.items():
+        assert lim["basis_limit_pct"]["rms"] <= lim["mach_law_limit_pct"]["rms"] <= lim["achieved_pct"]["rms"] + 1e-9, c
+        assert lim["achieved_pct"]["max"] == pytest.approx(s["preflight_fit"]["fit_error_pct"][c]["max"], abs=1e-3)
     assert html.count('src="data:image/png;base64,') == len(figures)   # self-contained
-    for section in ("Table 1", "Figs. 5–8", "Fig. 13", "Fig. 14", "Fig. 15", "DTFT2", "Gap diagnosis"):
+    for section in ("Table 1", "Figs. 5–8", "Fig. 13", "Fig. 14", "Fig. 15", "DTFT2", "Gap diagnosis", "basis limit"):
         assert section in html, section
     if find_browser() is not None:
         check = s["browser_check"]

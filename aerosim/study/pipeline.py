@@ -90,6 +90,7 @@ class StudyResult:
     predict_dtft2: list
     effect_flight: FlightData
     diagnosis: object           # aerosim.gap.Diagnosis
+    limits: object = None       # aerosim.ident.limits.LimitReport of the preflight fit
     stages: list[StageRecord] = field(default_factory=list)
     seconds: float = 0.0
 
@@ -155,6 +156,11 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
                                                        "starts": config.preflight_starts}, preflight,
                                          f"fitting {int(prior.free.sum())} parameters to {len(db)} rows")
 
+    from ..ident.limits import model_limits
+
+    limits, _ = cache.run("preflight_limits", {"preflight": k_pre}, lambda: model_limits(db, pre),
+                          "where the model cannot follow the database")
+
     world_key = {"aircraft": vehicle_key, "world_params": digest(aircraft / "params")}
 
     def flight(stage, scenario, seed, effects, duration):
@@ -198,7 +204,7 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
                                          candidates=list(config.candidates) if config.candidates else None),
                         "gap diagnosis of DTFT1 with a withheld effect")
     return StudyResult(config, vehicle, prior, db, pre, pre_report, dtft1, dtft2, fl1.truth, ident, rep1, rep2, eff, diag,
-                       cache.records, time.perf_counter() - t_all)
+                       limits, cache.records, time.perf_counter() - t_all)
 
 
 def _clip_segment(segment: tuple[float, float], flight) -> tuple[float, float]:

@@ -23,6 +23,7 @@ import pandas as pd
 from ..aero import StructuredAeroModel
 from ..catalog import GAIN_INDEX
 from ..fileio import atomic_write_json, atomic_write_text
+from ..ident.limits import plot_residual_map as plot_preflight_residual_map
 from ..replay import compare, plot_replays
 from ..report import (MAIN_GAINS, plot_characteristic_functions, plot_database_fit, plot_gain_uncertainty,
                       plot_reconstruction, save_figure)
@@ -81,6 +82,7 @@ def write_report(result: StudyResult, out: Path, browser_check: bool = True) -> 
     m_pre, m_id, m_truth = (StructuredAeroModel(p) for p in (r.preflight, r.identification.params, r.truth))
     figs = {
         "database_fit.png": plot_database_fit(r.database, r.preflight),
+        "preflight_residual_map.png": plot_preflight_residual_map(r.database, r.preflight),
         "characteristic_functions.png": plot_characteristic_functions(
             MACH, [("preflight (fit to the database)", m_pre.gains(MACH), m_pre.gain_uncertainty(MACH)),
                    ("identified from DTFT1", m_id.gains(MACH), m_id.gain_uncertainty(MACH)),
@@ -142,7 +144,8 @@ def _summary(r: StudyResult, t1, rep1, rep2) -> dict:
         "seconds": round(r.seconds, 2), "stages": [s.as_dict() for s in r.stages],
         "database": {"rows": len(r.database), "sweeps": r.database.sweep_names},
         "preflight_fit": {"fit_error_pct": {c: {"max": round(fit.max_error_pct[c], 4),
-                                                "rms": round(fit.rms_error_pct[c], 4)} for c in fit.max_error_pct}},
+                                                "rms": round(fit.rms_error_pct[c], 4)} for c in fit.max_error_pct},
+                          "limits": r.limits.as_dict()},
         "identification": {
             "selected": int(len(t1)),
             "rejected": {w.name: w.rejected for w in ident.windows.values()},
@@ -186,6 +189,11 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
         "Error of the structured model against the database, per coefficient, in % of the coefficient's range:", "",
         _md_table(fit.rename_axis("coefficient"), {}, index=True), "",
         "![database fit](database_fit.png)", "",
+        "Where the model cannot follow the database: per coefficient the basis limit (the model's terms with a "
+        "free gain at every Mach number), Eq. 16's limit (every parameter of the coefficient fitted at once) and "
+        "the achieved error, in % of range (`aerosim.ident.limits`):", "",
+        r.limits.markdown(), "",
+        "![preflight residual map](preflight_residual_map.png)", "",
         "## 2. Characteristic functions against Mach (Figs. 5–8)", "",
         "Preflight (fit to the database) and identified from DTFT1, each with its 1σ band; the world's truth dashed "
         "for reference. DTFT1 flew Mach "
