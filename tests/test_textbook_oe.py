@@ -97,7 +97,7 @@ def test_output_error_against_the_textbook_on_a_c172_multistep(c172, tmp_path):
         assert rms < 2.0 * tb.noise[i], (c, rms, tb.noise[i])
     ref = tb.fit()
     res = identify_output_error([Manoeuvre(data, 0.0, 60.0, "multistep")], vehicle, prior, names=names)
-    sd = res.std_corrected
+    sd = res.std_coloured          # the bound the textbook has too (no share of the inputs' noise)
     gap = (res.estimate - ref.estimate) / sd
     assert np.all(np.abs(gap) < 2.0), dict(zip(names, np.round(gap, 2)))
     t = np.array([truth.value(n) for n in names])
@@ -113,7 +113,8 @@ def test_output_error_agrees_with_the_textbook_when_the_inputs_are_exact(c172):
     noisy inputs (the test above). The remaining disagreement on the real record is the measured
     inputs' noise (0.05 deg on the surfaces, 25 N on the thrust), which each simulation propagates
     through its own quadrature (errors in the variables: surfaces alone 1.59 sigma, thrust alone
-    1.16 sigma); it is not a difference of the two estimators."""
+    1.16 sigma); it is not a difference of the two estimators. (Sigma here is the coloured-residual
+    bound, which both estimators have; aerosim's corrected bound adds the inputs' noise share.)"""
     from aerosim.flightdata import FlightData
     from aerosim.ident.output_error import Manoeuvre, identify_output_error
     from aerosim.world import fly
@@ -131,7 +132,7 @@ def test_output_error_agrees_with_the_textbook_when_the_inputs_are_exact(c172):
     names = prior.free_names
     ref = TextbookOutputError(data.frame, vehicle, prior, names, 0.0, 60.0).fit()
     res = identify_output_error([Manoeuvre(data, 0.0, 60.0, "multistep")], vehicle, prior, names=names)
-    gap = np.abs(res.estimate - ref.estimate) / res.std_corrected
+    gap = np.abs(res.estimate - ref.estimate) / res.std_coloured
     assert np.median(gap) < 0.2 and np.max(gap) < 0.6, dict(zip(names, np.round(gap, 2)))
 
 

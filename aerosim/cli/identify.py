@@ -202,13 +202,18 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
 
     from_output_error(res, manoeuvres).save(out / FILENAME)
     table = res.table()
+    table["std_coloured"], table["std_input_noise"] = res.std_coloured, res.std_input_noise
     table["identified"] = [n in res.identified for n in res.names]
     table["note"] = [res.rejected.get(n, "") for n in res.names]
     atomic_write_text(out / "table.csv", table.to_csv(index=False, float_format="%.6g"))
-    md = ["| parameter | start | estimate | σ conventional | σ corrected | identified |",
-          "|---|---:|---:|---:|---:|---|"]
-    md += [f"| {r.parameter} | {r.start:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | {r.std_corrected:.2g} | "
-           f"{'yes' if r.identified else 'no: ' + r.note} |" for r in table.itertuples()]
+    md = ["| parameter | start | estimate | σ conventional | σ coloured residuals | σ inputs' noise | σ corrected | "
+          "identified |", "|---|---:|---:|---:|---:|---:|---:|---|"]
+    md += [f"| {r.parameter} | {r.start:.4g} | {r.estimate:.4g} | {r.std_conventional:.2g} | {r.std_coloured:.2g} | "
+           f"{r.std_input_noise:.2g} | {r.std_corrected:.2g} | {'yes' if r.identified else 'no: ' + r.note} |"
+           for r in table.itertuples()]
+    md += ["", f"σ corrected combines the bound for coloured residuals (Morelli & Klein) and the share of the "
+               f"measured inputs' noise (the sensors' σ of vehicle.toml, {res.input_noise_draws} draws replayed "
+               f"at the estimate; errors in the variables)."]
     biases = {}
     for (label, channel), value in res.biases.items():
         if value != 0.0:

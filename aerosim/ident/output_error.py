@@ -25,7 +25,11 @@ needs no new aircraft file.
 Uncertainty: the conventional Cramér-Rao bounds, sqrt(diag M^-1) with M = S^T R^-1 S, and the
 bounds corrected for coloured residuals (Morelli & Klein's residual-autocorrelation method),
 M^-1 (sum_c S_c^T Rvv_c S_c) M^-1 with Rvv_c the tapered autocorrelation of channel c's residuals
-(:func:`aerosim.ident.postflight.coloured_bounds`, as the two-step method's).
+(:func:`aerosim.ident.postflight.coloured_bounds`, as the two-step method's), plus the share of
+the measured inputs' noise (errors in the variables, :func:`input_noise_covariance`): the replay
+is driven by the measured surfaces and thrust, whose noise the residual-based correction does not
+see. On the c172 multistep that share is larger than the coloured-residual bound itself (refits
+with one more draw of the inputs' noise moved the estimates by a median 1.65 of that bound).
 """
 
 from __future__ import annotations
@@ -75,6 +79,8 @@ class OutputErrorResult:
 
     params : the input set with the estimates, their corrected bounds as std, only they free
     names, estimate, std_conventional, std_corrected, correlation : per estimated parameter
+    std_corrected : the coloured-residual bound and the inputs' noise share together
+      (``std_coloured``, ``std_input_noise``: each alone; ``input_noise_draws`` of the inputs' noise)
     start : the values the fit started from
     residual_rms : channel -> RMS of the final output residual (bias removed)
     tic : channel -> Theil's inequality coefficient of the final fit
@@ -109,6 +115,9 @@ class OutputErrorResult:
     derived: dict[str, str] = field(default_factory=dict)
     initial_channels: tuple[str, ...] = ()
     bias_channels: tuple[str, ...] = ()
+    std_coloured: np.ndarray | None = None      # the coloured-residual bound alone
+    std_input_noise: np.ndarray | None = None   # the measured inputs' noise alone
+    input_noise_draws: int = 0
 
     def table(self, truth: ParameterSet | None = None) -> pd.DataFrame:
         rows = {"parameter": self.names, "start": self.start, "estimate": self.estimate,
@@ -174,6 +183,7 @@ class _Segment:
                  lowpass: float | None):
         self.label = m.label or f"{m.flight.meta.get('source', 'flight')} {m.start:g}-{m.end:g} s"
         self.part = check_flight(m.flight, vehicle, m.start, m.end)
+        self.lowpass = lowpass
         t = self.part["time_s"].to_numpy()
         if lowpass:
             filt = surface_lowpass(t, lowpass)
@@ -209,6 +219,55 @@ def differentiate(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     dt = float(np.median(np.diff(t)))
     n = max(int(round(DERIVATIVE_WINDOW_S / dt)) | 1, 5)
     return savgol_filter(np.asarray(y, float), n, 2, deriv=1, delta=dt)
+
+
+#: Draws of the measured inputs' noise for its share of the parameter covariance (0: none).
+INPUT_NOISE_DRAWS = 8
+
+
+def input_noise_sigma(vehicle: Vehicle, part: pd.DataFrame) -> dict[str, tuple[float, int]]:
+    """Per input channel the sensor's 1-sigma noise (vehicle.toml) and how many record samples one
+    sensor sample is held for (a 20-Hz thrust in a 100-Hz record: 5)."""
+    dt = float(np.median(np.diff(part["time_s"].to_numpy())))
+    out = {}
+    for c in input_channels(vehicle):
+        for s in vehicle.sensors:
+            if s.noise.get(c, 0.0) > 0.0:
+                hold = max(int(round(1.0 / (s.rate_hz * dt))), 1) if s.rate_hz > 0 else 1
+                out[c] = (float(s.noise[c]), hold)
+                break
+    return out
+
+
+def _with_input_noise(seg: "_Segment", vehicle: Vehicle, sigma: dict, rng) -> list["_Window"]:
+    """The segment's windows driven by its measured inputs plus one draw of their noise."""
+    from dataclasses import replace
+
+    part = seg.part.copy()
+    t = part["time_s"].to_numpy()
+    filt = surface_lowpass(t, seg.lowpass) if seg.lowpass else None
+    for c, (sd, hold) in sigma.items():
+        e = np.repeat(rng.normal(0.0, sd, part.shape[0] // hold + 1), hold)[:part.shape[0]]
+        part[c] = part[c].to_numpy() + (filt(e) if filt is not None else e)
+    surf = ["time_s"] + [s.channel for s in vehicle.surfaces]
+    out = []
+    for w in seg.windows:
+        s = part[surf].copy()
+        s["time_s"] -= w.a
+        out.append(replace(w, surfaces=s[s["time_s"] >= -1e-9], loads=thrust_loads(part, vehicle, w.a)))
+    return out
+
+
+def input_noise_covariance(J: np.ndarray, M_inv: np.ndarray, base: np.ndarray, perturbed: list[np.ndarray]) -> np.ndarray:
+    """The share of the inputs' noise in the covariance of the estimate (errors in the variables).
+
+    ``J`` is the Jacobian of the weighted residuals at the estimate, ``M_inv`` = (J^T J)^-1, ``base``
+    the weighted residuals there and ``perturbed`` those of the same replay driven by the measured
+    inputs plus a fresh draw of their noise (the sensors' sigma of vehicle.toml). To first order
+    each draw moves the estimate by dx = -M_inv J^T (r_k - r); the mean of dx dx^T over the draws
+    (uncentred: a systematic shift counts too) is the share."""
+    shifts = np.array([-M_inv @ (J.T @ (r - base)) for r in perturbed])
+    return shifts.T @ shifts / max(len(perturbed), 1)
 
 
 class _Model:
@@ -387,7 +446,8 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
                           initial: tuple[str, ...] | None = None, channels=None, axes: str = "auto",
                           lowpass: float | None = INPUT_CUTOFF_HZ,
                           passes: int = 3, max_nfev: int = 15, max_relative_bound: float = 0.2, max_correlation: float = 0.95,
-                          workers: int | None = None, progress=None) -> OutputErrorResult:
+                          workers: int | None = None, progress=None,
+                          input_noise_draws: int = INPUT_NOISE_DRAWS) -> OutputErrorResult:
     """Estimate ``names`` (default: :func:`select_parameters`) by output error over ``manoeuvres``.
 
     ``initial`` lists the initial-state channels corrected per window (default: the longitudinal
@@ -400,7 +460,8 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     ``lowpass`` [Hz] smooths the measured inputs (surfaces, thrust) with the zero-phase low-pass of the
     two-step method before they drive the replay, for inputs whose noise, integrated by the
     dynamics, would dominate the output residuals (errors in the variables); off by default
-    (:data:`INPUT_CUTOFF_HZ`).
+    (:data:`INPUT_CUTOFF_HZ`). ``input_noise_draws`` replays at the estimate with fresh draws of
+    the inputs' noise give its share of the bounds (:func:`input_noise_covariance`; 0: left out).
 
     All ``names`` are estimated together, so that none held at a wrong prior value biases the
     others; then the Cramér-Rao selection (the paper's Eq. 33-34 criterion) keeps as identified
@@ -551,6 +612,14 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         cache.clear()
         v = residual(x)
         J = jacobian(x)
+        theta_f, d_ic_f = split(x)
+        perturbed = []
+        sigmas = [input_noise_sigma(vehicle, s.part) for s in segs]
+        if input_noise_draws > 0 and any(sigmas):    # no sensor noise on any input: no share
+            rng = np.random.default_rng(0)
+            for _ in range(input_noise_draws):
+                noisy = [w for s, sg in zip(segs, sigmas) for w in _with_input_noise(s, vehicle, sg, rng)]
+                perturbed.append(weighted_of(model.outputs(segs, noisy, chans, theta_f, d_ic_f)))
         failed = False
     finally:
         model.close()
@@ -568,10 +637,16 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
             S_blocks.append(Jseg[:, c, :])
             v_blocks.append(vseg[:, c])
         row += n * m
-    corr = coloured_bounds(S_blocks, v_blocks, M_inv_full)[:P, :P]
+    coloured = coloured_bounds(S_blocks, v_blocks, M_inv_full)[:P, :P]
+    from_inputs = (input_noise_covariance(J, M_inv_full, v, perturbed)[:P, :P] if perturbed
+                   else np.zeros((P, P)))
+    corr = coloured + from_inputs
     conv = M_inv_full[:P, :P]
-    sd_conv = np.where(blind[:P], np.inf, np.sqrt(np.maximum(np.diag(conv), 0.0)))
-    sd_corr = np.where(blind[:P], np.inf, np.sqrt(np.maximum(np.diag(corr), 0.0)))
+
+    def bound(cov):
+        return np.where(blind[:P], np.inf, np.sqrt(np.maximum(np.diag(cov), 0.0)))
+
+    sd_conv, sd_corr = bound(conv), bound(corr)
     d = np.where((sd_corr > 0) & np.isfinite(sd_corr), sd_corr, 1.0)
     theta, d_ic = split(x)
     correlation = corr / np.outer(d, d)
@@ -603,4 +678,5 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
                              rms, tics, bias, initial_out, identified, rejected, iterations, model.replays,
                              time.perf_counter() - t_start, history, list(chans),
                              {c: d for seg in segs for c, d in seg.derived.items()}, tuple(initial),
-                             tuple(c for c in chans if c in biases))
+                             tuple(c for c in chans if c in biases), bound(coloured), bound(from_inputs),
+                             len(perturbed))
