@@ -140,8 +140,10 @@ def test_output_error_agrees_with_the_textbook_when_the_inputs_are_exact(c172):
 def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s(c172):
     """The elevator 3-2-1-1 of the c172 multistep (1-13 s, longitudinal fit) on 20 seeds: the
     corrected Cramér-Rao bounds cover the truth at 2 sigma for 80-99 % of the identified parameters,
-    the conventional ones for fewer. Measured: 86.7 % corrected, 78.3 % conventional (180
-    identified estimates). The whole multistep (all axes) is not there yet: 74.6 % and 57.9 %."""
+    the conventional ones for fewer. Measured: 94.4 % corrected (the coloured-residual bound and the
+    inputs' noise share), 86.7 % with the coloured-residual bound alone, 78.3 % conventional (180
+    identified estimates). The whole multistep (all axes, seeds 100-109): 96.7 %, 77.5 % and 58.2 %
+    of 213."""
     from aerosim.ident.output_error import Manoeuvre, identify_output_error
     from aerosim.world import fly
 
