@@ -262,27 +262,26 @@ def output_error(workers=(1, 2)) -> dict:
     return out
 
 
-def coverage(seeds: int) -> dict:
-    """How often the Cramér-Rao bounds cover the truth at 2 sigma, corrected and conventional, over
-    ``seeds`` synthetic flights each: output error on the c172 elevator 3-2-1-1 (1-13 s,
-    longitudinal; seeds 100-) and the FTB1 two-step method on DTFT1 (seeds 100-). The truth is
-    read from the world only here, to score what the estimators were given without it."""
+def _share(z) -> float:
+    z = np.abs(np.asarray(z, float))
+    return float(np.mean(z < 2.0)) if z.size else float("nan")
+
+
+def output_error_coverage(seeds: int, first: int = 100) -> dict:
+    """Output error on the c172 elevator 3-2-1-1 (1-13 s, longitudinal) of ``seeds`` synthetic
+    multisteps: how often the corrected and the conventional Cramér-Rao bounds cover the truth at
+    2 sigma over the identified parameters. The truth is read from the world only here, to score
+    what the estimator was given without it."""
     from .ident.output_error import Manoeuvre, identify_output_error
-    from .ident.postflight import identify_flight
     from .params import ParameterSet
     from .vehicle import Vehicle
-    from .world import fly, truth_parameters
+    from .world import fly
 
-    def share(z):
-        z = np.abs(np.asarray(z, float))
-        return float(np.mean(z < 2.0)) if z.size else float("nan")
-
-    out: dict = {"seeds": seeds, "target_2sigma": [0.80, 0.99]}
     t = time.perf_counter()
     c172 = FTB1.parent / "c172"
     vehicle, prior = Vehicle.load(c172), ParameterSet.load(c172 / "params" / "preflight.json")
     corr, conv = [], []
-    for seed in range(100, 100 + seeds):
+    for seed in range(first, first + seeds):
         f = fly("multistep", seed=seed, aircraft_dir=c172)
         truth = ParameterSet.from_dict(f.truth["parameters"])
         r = identify_output_error([Manoeuvre(f.measured, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
@@ -290,19 +289,34 @@ def coverage(seeds: int) -> dict:
             if n in r.identified:
                 corr.append((e - truth.value(n)) / sk)
                 conv.append((e - truth.value(n)) / sc)
-    out["c172_3211_output_error"] = {"estimates": len(corr), "corrected": share(corr), "conventional": share(conv),
-                                     "seconds": time.perf_counter() - t}
+    return {"estimates": len(corr), "corrected": _share(corr), "conventional": _share(conv),
+            "seconds": time.perf_counter() - t}
+
+
+def two_step_coverage(seeds: int, first: int = 100) -> dict:
+    """The FTB1 two-step method on ``seeds`` synthetic DTFT1 flights: the share of the selected
+    parameters whose corrected (and conventional) bound covers the truth at 2 sigma."""
+    from .ident.postflight import identify_flight
+    from .params import ParameterSet
+    from .vehicle import Vehicle
+    from .world import fly, truth_parameters
+
     t = time.perf_counter()
     vehicle, preflight = Vehicle.load(FTB1), ParameterSet.load(FTB1 / "params" / "preflight.json")
     truth = truth_parameters(preflight)
     corr, conv = [], []
-    for seed in range(100, 100 + seeds):
+    for seed in range(first, first + seeds):
         tab = identify_flight(fly("dtft1", seed=seed).measured, vehicle, preflight).table(truth)
         corr += list((tab["estimate"] - tab["truth"]) / tab["std_corrected"])
         conv += list((tab["estimate"] - tab["truth"]) / tab["std_conventional"])
-    out["ftb1_dtft1_two_step"] = {"estimates": len(corr), "corrected": share(corr), "conventional": share(conv),
-                                  "seconds": time.perf_counter() - t}
-    return out
+    return {"estimates": len(corr), "corrected": _share(corr), "conventional": _share(conv),
+            "seconds": time.perf_counter() - t}
+
+
+def coverage(seeds: int) -> dict:
+    """Both coverages over ``seeds`` flights each (:func:`output_error_coverage`, :func:`two_step_coverage`)."""
+    return {"seeds": seeds, "target_2sigma": [0.80, 0.99],
+            "c172_3211_output_error": output_error_coverage(seeds), "ftb1_dtft1_two_step": two_step_coverage(seeds)}
 
 
 def _children_rss_mb() -> float:

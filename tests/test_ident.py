@@ -16,7 +16,7 @@ from aerosim.ident.postflight import coloured_covariance, identify_flight
 from aerosim.ident.preflight import fit_errors, fit_preflight
 from aerosim.ident.reconstruction import FlightPathReconstruction
 from aerosim.ukf import CovarianceRepairWarning, repair_covariance
-from aerosim.world import fly, truth_parameters
+from aerosim.world import truth_parameters
 
 from conftest import FTB1, database_from_model
 
@@ -184,14 +184,13 @@ def test_smoother_transfer_reproduces_the_smoother_on_its_own_model(flight, vehi
 
 
 @pytest.mark.slow
-def test_two_sigma_coverage_over_twenty_seeds(vehicle, preflight):
-    truth = truth_parameters(preflight)
-    z = []
-    for seed in range(20):
-        tab = identify_flight(fly("dtft1", seed=100 + seed).measured, vehicle, preflight).table(truth)
-        z += list((tab["estimate"] - tab["truth"]) / tab["std_corrected"])
-    cover = np.mean(np.abs(np.array(z)) < 2.0)
-    assert 0.80 <= cover <= 0.99
+def test_two_sigma_coverage_over_twenty_seeds():
+    """Measured: 97.0 % of 236 selected estimates within 2 corrected sigma (conventional 78.4 %)."""
+    from aerosim.bench import two_step_coverage
+
+    c = two_step_coverage(20)
+    assert 0.80 <= c["corrected"] <= 0.99, c
+    assert c["conventional"] < c["corrected"]
 
 
 def test_coloured_residuals_inflate_the_bound():

@@ -137,26 +137,16 @@ def test_output_error_agrees_with_the_textbook_when_the_inputs_are_exact(c172):
 
 
 @pytest.mark.slow
-def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s(c172):
+def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s():
     """The elevator 3-2-1-1 of the c172 multistep (1-13 s, longitudinal fit) on 20 seeds: the
     corrected Cramér-Rao bounds cover the truth at 2 sigma for 80-99 % of the identified parameters,
     the conventional ones for fewer. Measured: 94.4 % corrected (the coloured-residual bound and the
     inputs' noise share), 86.7 % with the coloured-residual bound alone, 78.3 % conventional (180
     identified estimates). The whole multistep (all axes, seeds 100-109): 96.7 %, 77.5 % and 58.2 %
     of 213."""
-    from aerosim.ident.output_error import Manoeuvre, identify_output_error
-    from aerosim.world import fly
+    from aerosim.bench import output_error_coverage
 
-    vehicle, prior = c172
-    z_corr, z_conv = [], []
-    for seed in range(100, 120):
-        f = fly("multistep", seed=seed, aircraft_dir=C172)
-        truth = ParameterSet.from_dict(f.truth["parameters"])
-        res = identify_output_error([Manoeuvre(f.measured, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
-        for n, e, sk, sc in zip(res.names, res.estimate, res.std_corrected, res.std_conventional):
-            if n in res.identified:
-                z_corr.append((e - truth.value(n)) / sk)
-                z_conv.append((e - truth.value(n)) / sc)
-    cover = np.mean(np.abs(z_corr) < 2.0)
-    assert 0.80 <= cover <= 0.99, cover
-    assert np.mean(np.abs(z_conv) < 2.0) < cover
+    c = output_error_coverage(20)
+    assert c["estimates"] >= 150
+    assert 0.80 <= c["corrected"] <= 0.99, c
+    assert c["conventional"] < c["corrected"]
