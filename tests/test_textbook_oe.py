@@ -142,8 +142,8 @@ def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s():
     corrected Cramér-Rao bounds cover the truth at 2 sigma for 80-99 % of the identified parameters,
     the conventional ones for fewer. Measured: 94.4 % corrected (the coloured-residual bound and the
     inputs' noise share), 86.7 % with the coloured-residual bound alone, 78.3 % conventional (180
-    identified estimates). The whole multistep (all axes, seeds 100-109): 96.7 %, 77.5 % and 58.2 %
-    of 213."""
+    identified estimates). The whole multistep (all axes, seeds 100-119): 95.6 %, 76.2 % and 60.1 %
+    of 429."""
     from aerosim.bench import output_error_coverage
 
     c = output_error_coverage(20)
