@@ -199,17 +199,21 @@ class _Segment:
         self.times = t[::step]
         self.channels = [c for c in channels if c in self.part.columns]
         self.measured = np.column_stack([np.interp(self.times, t, self.part[c]) for c in self.channels])
-        surf = ["time_s"] + [s.channel for s in vehicle.surfaces]
         self.windows = []
         edges = replay_windows(m.start, m.end, window_s)
         for k, (a, b) in enumerate(edges):
             last = k == len(edges) - 1
             sel = np.flatnonzero((self.times >= a - 1e-9) & ((self.times <= b + 1e-9) if last else (self.times < b - 1e-9)))
-            s = self.part[surf].copy()
-            s["time_s"] -= a
             self.windows.append(_Window(i, a, b, slice(int(sel[0]), int(sel[-1]) + 1), self.times[sel],
-                                        s[s["time_s"] >= -1e-9], thrust_loads(self.part, vehicle, a),
-                                        initial_state(self.part, a, vehicle, None)))
+                                        *window_inputs(self.part, vehicle, a), initial_state(self.part, a, vehicle, None)))
+
+
+def window_inputs(part: pd.DataFrame, vehicle: Vehicle, a: float) -> tuple[pd.DataFrame, pd.DataFrame | None]:
+    """The surface positions and the thrust loads that drive a replay window starting at ``a``
+    (times counted from ``a``)."""
+    s = part[["time_s"] + [c.channel for c in vehicle.surfaces]].copy()
+    s["time_s"] -= a
+    return s[s["time_s"] >= -1e-9], thrust_loads(part, vehicle, a)
 
 
 def differentiate(t: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -249,13 +253,7 @@ def _with_input_noise(seg: "_Segment", vehicle: Vehicle, sigma: dict, rng) -> li
     for c, (sd, hold) in sigma.items():
         e = np.repeat(rng.normal(0.0, sd, part.shape[0] // hold + 1), hold)[:part.shape[0]]
         part[c] = part[c].to_numpy() + (filt(e) if filt is not None else e)
-    surf = ["time_s"] + [s.channel for s in vehicle.surfaces]
-    out = []
-    for w in seg.windows:
-        s = part[surf].copy()
-        s["time_s"] -= w.a
-        out.append(replace(w, surfaces=s[s["time_s"] >= -1e-9], loads=thrust_loads(part, vehicle, w.a)))
-    return out
+    return [replace(w, **dict(zip(("surfaces", "loads"), window_inputs(part, vehicle, w.a)))) for w in seg.windows]
 
 
 def input_noise_covariance(J: np.ndarray, M_inv: np.ndarray, base: np.ndarray, perturbed: list[np.ndarray]) -> np.ndarray:
