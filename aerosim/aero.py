@@ -306,6 +306,9 @@ class StructuredAeroModel:
     ----------
     params : ParameterSet
         Values (and free flags, used by :meth:`jacobian`) of every gain's Eq. 16 parameters.
+    validate : bool
+        Check the set first (:meth:`ParameterSet.validate`); a fitting loop that checks the gains it
+        changes passes False.
 
     Examples
     --------
@@ -314,8 +317,9 @@ class StructuredAeroModel:
     >>> float(c.CL[0])  # doctest: +SKIP
     """
 
-    def __init__(self, params: ParameterSet):
-        params.validate(params.source or "parameter set")
+    def __init__(self, params: ParameterSet, validate: bool = True):
+        if validate:  # False only in fitting loops that check the rows they change themselves
+            params.validate(params.source or "parameter set")
         self.params = params
         self._layout = _layout(params.catalog)
         self._theta = np.ascontiguousarray(params.values)

@@ -281,13 +281,32 @@ def canonical_monomial(key: str) -> str:
 MAX_DEGREE = 5
 
 
+#: Suffix of a term key that gives a basis a second Eq. 16 gain: ``"uw#2"``.
+SECOND_FEATURE = "#2"
+
+
+def second_feature_of(key: str) -> str | None:
+    """The basis a ``<basis>#2`` key doubles, None for any other key."""
+    return key[:-len(SECOND_FEATURE)] if isinstance(key, str) and key.endswith(SECOND_FEATURE) else None
+
+
 def check_term(coefficient: str, key: str) -> str:
     """A further term of ``coefficient`` (vehicle.toml ``[model.terms]``): a monomial in u, v, w of
     degree <= :data:`MAX_DEGREE` that keeps the coefficient's symmetry in beta (even powers of v in
     C_D, C_L, C_m; odd in C_S, C_l, C_n, Sec. III.A) and is not already the paper's, or ``speed``
-    (V / V_ref - 1, for C_D, C_L, C_m). Returns its canonical key; raises ValueError saying why not."""
+    (V / V_ref - 1, for C_D, C_L, C_m), or ``<basis>#2``: a second gain with its own Eq. 16 on a
+    basis the coefficient has (one of the paper's, or a monomial listed with it), which is Eq. 16
+    with a second transonic feature. Returns its canonical key; raises ValueError saying why not."""
     if coefficient not in COEFFICIENTS:
         raise ValueError(f"unknown coefficient {coefficient!r}; expected one of {', '.join(COEFFICIENTS)}")
+    doubled = second_feature_of(key)
+    if doubled is not None:
+        if any(t.basis == doubled for t in CATALOG if t.coefficient == coefficient):
+            return key
+        try:
+            return check_term(coefficient, doubled) + SECOND_FEATURE
+        except ValueError as exc:
+            raise ValueError(f"{key!r}: a second feature needs a basis of {coefficient}: {exc}") from None
     if key == SPEED_BASIS:
         if coefficient not in LONGITUDINAL:
             raise ValueError(f"{coefficient}: a speed term would break the coefficient's oddness in beta; "
@@ -324,6 +343,10 @@ def check_terms(terms, v_ref, field: str = "terms", v_ref_field: str = "v_ref_m_
             raise ValueError(f"{field}.{c}: {exc}") from None
         if len(set(checked)) < len(checked):
             raise ValueError(f"{field}.{c} lists a term twice ({', '.join(checked)})")
+        for k in checked:
+            doubled = second_feature_of(k)
+            if doubled and doubled not in checked and not any(t.basis == doubled for t in CATALOG if t.coefficient == c):
+                raise ValueError(f"{field}.{c}: {k!r} doubles {doubled!r}, which is neither the paper's nor listed")
         out[c] = checked
     out = {c: out[c] for c in COEFFICIENTS if out.get(c)}
     if not any(SPEED_BASIS in v for v in out.values()):
@@ -342,6 +365,14 @@ def extended_terms(terms: dict[str, tuple[str, ...]]) -> tuple[Term, ...]:
         n = sum(1 for t in CATALOG if t.coefficient == c)
         for key in terms.get(c, ()):
             n += 1
+            doubled = second_feature_of(key)
+            if doubled is not None:
+                paper = next((t for t in CATALOG if t.coefficient == c and t.basis == doubled), None)
+                gain = f"{paper.gain}_2" if paper else f"F_{doubled}_2"
+                out.append(Term(c, gain, n, doubled, "Eq. 16 twice (a second transonic feature)",
+                                paper.kind if paper else "static",
+                                f"a second Eq. 16 gain on the basis {doubled} (vehicle.toml [model.terms] '{key}')"))
+                continue
             if key == SPEED_BASIS:
                 out.append(Term(c, "F_speed", n, key, "speed at constant Mach (beyond the paper)", "speed",
                                 "V / V_ref - 1 (vehicle.toml [model] v_ref_m_s)"))

@@ -25,8 +25,20 @@ def cmd_identify_preflight(args) -> dict:
     db = AeroDatabase.load(adb_dir)
     prior_path = args.prior or aircraft / "params" / "prior.json"
     prior = _for_vehicle(ParameterSet.load(prior_path), vehicle)
-    params, report = fit_preflight(db, prior, progress=lambda stage, r: print(
-        f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.seconds:5.1f} s",
+    selection = None
+    if args.select:
+        from ..ident.selection import select_terms
+
+        print("  selecting further terms per coefficient (held-out database error, Cramér-Rao bound) ...",
+              file=sys.stderr, flush=True)
+        selection = select_terms(db, prior)
+        prior = selection.apply(prior)
+        for c, keys in selection.terms.items():
+            print(f"  {c}: + {', '.join(keys)}", file=sys.stderr, flush=True)
+    regularise = bool(args.map or args.select)
+    params, report = fit_preflight(db, prior, regularise=regularise, progress=lambda stage, r: print(
+        f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.nfev:5d} evaluations, "
+        f"{r.seconds:5.1f} s{'' if r.converged else '  NOT CONVERGED (stopped at the evaluation cap)'}",
         file=sys.stderr, flush=True))
     params.name = f"{vehicle.name} preflight (fit to {Path(adb_dir).name})"
     out = args.out
@@ -35,12 +47,26 @@ def cmd_identify_preflight(args) -> dict:
     atomic_write_text(out / "fit_report.md", report.markdown() + "\n")
     save_figure(plot_database_fit(db, params), out / "database_fit.png")
     outputs = ["params.json", "fit_report.csv", "fit_report.md", "database_fit.png"]
+    if selection is not None:
+        text = ("# Structure selection\n\n" + selection.markdown() + "\n\nFit error with the chosen terms:\n\n"
+                + report.markdown() + "\n")
+        if selection.terms:
+            text += ("\nThe parameter set holds the chosen terms; the vehicle must list them for replay and "
+                     "identification. Add to vehicle.toml (model_terms.toml):\n\n```toml\n" + selection.toml() + "```\n")
+            atomic_write_text(out / "model_terms.toml", selection.toml())
+            outputs.append("model_terms.toml")
+        atomic_write_text(out / "selection.md", text)
+        outputs.append("selection.md")
     summary = {"command": "identify preflight", "vehicle": vehicle.name, "database": str(adb_dir),
+               "fit": "map" if regularise else "plain",
                "prior": str(prior_path), "rows": len(db),
                "fit_error_pct": {c: {"max": round(report.max_error_pct[c], 4), "rms": round(report.rms_error_pct[c], 4)}
                                  for c in report.max_error_pct},
-               "stages": [{"stage": r.name, "parameters": len(r.parameters), "rows": r.rows,
-                           "seconds": round(r.seconds, 2)} for r in report.stages]}
+               "stages": [{"stage": r.name, "parameters": len(r.parameters), "rows": r.rows, "evaluations": r.nfev,
+                           "converged": r.converged, "seconds": round(r.seconds, 2)} for r in report.stages],
+               "converged": all(r.converged for r in report.stages)}
+    if selection is not None:
+        summary["selection"] = selection.as_dict()
     if not args.no_limits:
         from ..ident.limits import model_limits, plot_residual_map
 
@@ -259,6 +285,15 @@ def register(sub) -> None:
     add_aircraft(p, params=False)
     p.add_argument("--adb", type=Path, default=None, help="database folder (default: <aircraft>/adb)")
     p.add_argument("--prior", type=Path, default=None, help="starting parameter set (default: <aircraft>/params/prior.json)")
+    p.add_argument("--map", action="store_true",
+                   help="the converged maximum a posteriori fit (shape parameters with a prior at the starting set's "
+                        "values, each stage to convergence, reproducible across machines) instead of the plain "
+                        "least-squares fit the shipped preflight set came from")
+    p.add_argument("--select", action="store_true",
+                   help="choose further terms per coefficient before the fit (monomials in u, v, w beyond Eq. 20, by "
+                        "held-out database error and the Cramér-Rao bound of the new gain; selection.md, "
+                        "model_terms.toml for vehicle.toml; a second Eq. 16 gain where one cannot follow the Mach "
+                        "dependence); implies --map")
     p.add_argument("--no-limits", action="store_true",
                    help="skip the report of where the model cannot follow the database (limits.md, "
                         "residual_map.png: the basis limit and Eq. 16's limit per coefficient; about as long as the fit)")

@@ -17,6 +17,16 @@ scipy's ``least_squares`` (trust-region reflective, bounded) minimises it with t
 Jacobian (Eq. 16's derivatives times the basis functions); stages whose cost can have several
 minima in the Mach-shape parameters start from several seeded points and keep the best.
 
+The fit is posed as a maximum a posteriori estimate, so that it has one answer and the optimiser
+reaches it. The database residual counts in units of :data:`DATABASE_SIGMA` (its stated accuracy, a
+share of each coefficient's range), and every fitted Mach-shape parameter has a Gaussian prior at the
+engineering prior's value with the stated 1-sigma of :data:`SHAPE_PRIOR_STD`. Shape parameters the
+database determines move as far as it says; those it does not (a supersonic ratio of a gain that is
+nearly zero above Mach 1) stay near the prior instead of wandering along a flat valley to wherever
+the optimiser's budget ran out, which is what made an unregularised fit depend on the CPU type. Each
+stage runs to convergence (``ftol``/``xtol`` of :data:`TOLERANCE`); a stage that stops at the safety
+cap :data:`MAX_NFEV` says so in its :class:`StageResult` (``converged``).
+
 Gains no sweep excites (the alpha-dot and beta-dot terms, beta x rate products) keep their prior
 values. The result is a parameter set whose F0 and Fsup are flagged free for the flight update,
 and a :class:`FitReport` with, per coefficient, the max and RMS error as a percentage of that
@@ -35,7 +45,7 @@ from threadpoolctl import threadpool_limits
 
 from ..adb import AeroDatabase
 from ..aero import StructuredAeroModel
-from ..catalog import BASIS_FORMULAS, CATALOG, COEFFICIENTS, input_of, monomial_powers
+from ..catalog import BASIS_FORMULAS, CATALOG, COEFFICIENTS, input_of, is_extension, monomial_powers
 from ..errors import AerosimError, ParameterError
 from ..mach import PARAM_NAMES, check_mach_parameters
 from ..params import ParameterSet
@@ -57,6 +67,22 @@ SHAPE_BOUNDS = {"m": (0.0, 5.0), "eps": (0.005, 10.0), "h1": (0.0, 3.0), "h2": (
                 "g1": (-3.0, 5.0), "y1": (0.0, 6.0), "g2": (0.0, 5.0), "y2": (0.0, 6.0), "h": (2.0, 60.0)}
 SHAPES = tuple(SHAPE_BOUNDS)
 #: Shape parameters fitted for the gains of each stage (the others stay as in the prior).
+#: Stated accuracy of a database value, as a share of its coefficient's change over a stage: the
+#: unit of the data residual in the maximum a posteriori cost.
+DATABASE_SIGMA = 0.02
+#: 1-sigma of the engineering prior of each Mach-shape parameter (the prior's value is the mean).
+SHAPE_PRIOR_STD = {"m": 1.0, "eps": 1.0, "h1": 0.5, "h2": 0.5, "xi": 2.0,
+                   "g1": 1.0, "y1": 1.0, "g2": 1.0, "y2": 1.0, "h": 10.0}
+#: Convergence tolerance of every stage (relative change of the cost and of the parameters).
+TOLERANCE = 1e-10
+#: Safety cap on a stage's cost evaluations; a stage that reaches it is reported not converged.
+MAX_NFEV = 4000
+#: The stated reproducibility of the converged fit (tests/test_ident.py): refitted on another BLAS
+#: thread count from a prior moved in its last bits, no prediction moves by more than this share of
+#: its coefficient's range over the database [%] ...
+REPRODUCIBLE_PREDICTION_PCT = 0.01
+#: ... and no F0 or Fsup carried into the flight update by more than this share of its 1-sigma.
+REPRODUCIBLE_PARAMETER_SIGMA = 0.05
 STAGE_SHAPES = {"static": SHAPES, "elevator": ("m", "eps", "xi", "g2", "y2"),
                 "beta": ("m", "eps", "xi", "g2", "y2"), "aileron": ("m", "eps", "xi", "g2", "y2"),
                 "rudder": ("m", "eps", "xi", "g2", "y2")}
@@ -71,6 +97,7 @@ class StageResult:
     nfev: int
     starts: int
     seconds: float
+    converged: bool = True
 
 
 @dataclass
@@ -114,32 +141,43 @@ def _stage_bases(stage: str, bases: tuple[str, ...], catalog) -> tuple[str, ...]
     return bases
 
 
-def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], shapes: bool) -> list[str]:
+def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], shapes: bool,
+                      well_posed: bool = False) -> list[str]:
+    """The parameters a stage fits. ``well_posed`` leaves out ``eps``: Eq. 16's subsonic root
+    depends on m and eps only through m / eps (divide numerator and denominator by eps), so the
+    pair is one parameter and fitting both leaves the cost flat along a line."""
     names = []
     bases = _stage_bases(stage, bases, params.catalog)
     for t in params.catalog:
         if t.basis not in bases:
             continue
         names += [f"{t.name}.F0", f"{t.name}.Fsup"]
-        if shapes:
-            names += [f"{t.name}.{p}" for p in STAGE_SHAPES.get(stage, ())]
+        if shapes:  # a vehicle's own terms get every shape parameter: nothing in the prior fixes them
+            fitted = SHAPES if is_extension(t) else STAGE_SHAPES.get(stage, ())
+            names += [f"{t.name}.{p}" for p in fitted if not (well_posed and p == "eps")]
     return names
 
 
 def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, starts: int = 3,
-                  seed: int = 0, progress=None) -> tuple[ParameterSet, FitReport]:
+                  seed: int = 0, progress=None, blas_threads: int | None = 1,
+                  regularise: bool = False) -> tuple[ParameterSet, FitReport]:
     """Fit ``prior``'s gains to ``db`` stage by stage; returns the fitted set and its report.
 
-    The linear algebra runs on one BLAS thread: the stages end at their evaluation budget, where
-    the last bits of a threaded BLAS (which depend on the machine's core count) would move the
-    result, and on these small matrices one thread is also faster (51 s against 77 s on 2 cores,
-    measured). Across CPU types the last bits still differ, and with them the poorly determined
-    shape parameters; what the fit predicts does not (tests/test_ident.py)."""
-    with threadpool_limits(limits=1, user_api="blas"):
-        return _fit_preflight(db, prior, shapes, starts, seed, progress)
+    ``regularise`` is the maximum a posteriori fit of the module docstring, each stage run to
+    convergence, the same for any BLAS thread count and start moved in its last bits within
+    :data:`REPRODUCIBLE_PREDICTION_PCT` / :data:`REPRODUCIBLE_PARAMETER_SIGMA` (tests/test_ident.py).
+    The default is still the plain least-squares fit that wrote the shipped FTB1 preflight set and
+    from which the synthetic world makes its truth; its stages stop at their evaluation budget on
+    Mach-shape parameters that run along flat valleys, so its last digits depend on the CPU.
+    ``blas_threads`` caps the BLAS threads (None: as the machine has); on these small matrices one
+    thread is the faster (51 s against 77 s on 2 cores, measured)."""
+    if blas_threads is None:
+        return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise)
+    with threadpool_limits(limits=blas_threads, user_api="blas"):
+        return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise)
 
 
-def _fit_preflight(db, prior, shapes, starts, seed, progress):
+def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=True):
     t_all = time.perf_counter()
     params = prior.copy()
     params.name = f"preflight fit to {db.meta.get('description', db.source or 'database')}"
@@ -155,13 +193,27 @@ def _fit_preflight(db, prior, shapes, starts, seed, progress):
         rows = np.flatnonzero(f["sweep"].to_numpy() == stage)
         if stage != "static" and np.any(base[rows] < 0):
             raise AerosimError(f"{db.source}: sweep {stage!r} has rows with no static row at the same Mach and alpha")
-        names = _stage_parameters(params, stage, bases, shapes)
+        names = _stage_parameters(params, stage, bases, shapes, well_posed=regularise)
         t0 = time.perf_counter()
-        res = _fit_stage(params, states_all, C_db, rows, None if stage == "static" else base[rows],
-                         coefs, names, starts if stage == "static" else 1, rng,
-                         max_nfev=600 if stage == "static" else 200)
-        params = res[0]
-        stage_results.append(StageResult(stage, names, len(rows), res[1], res[2], res[3], time.perf_counter() - t0))
+        if regularise:
+            budget = dict(max_nfev=MAX_NFEV, prior_std=SHAPE_PRIOR_STD, prior=prior)
+        else:
+            budget = dict(max_nfev=600 if stage == "static" else 200)
+        cost = nfev = 0
+        converged = True
+        # the cost is a sum over coefficients whose gains are disjoint: the MAP fit fits each alone
+        # (faster to converge); the plain fit keeps its joint form, which the shipped set came from
+        groups = [(c,) for c in coefs] if regularise else [coefs]
+        for group in groups:
+            mine = [n for n in names if n.split(".", 1)[0] in group]
+            if not mine:
+                continue
+            res = _fit_stage(params, states_all, C_db, rows, None if stage == "static" else base[rows],
+                             group, mine, starts if stage == "static" else 1, rng, **budget)
+            params = res[0]
+            cost, nfev, converged = cost + res[1], nfev + res[2], converged and res[4]
+        stage_results.append(StageResult(stage, names, len(rows), cost, nfev, starts if stage == "static" else 1,
+                                         time.perf_counter() - t0, converged=converged))
         if progress is not None:
             progress(stage, stage_results[-1])
     prune_negligible_gains(params, db, prior)
@@ -179,7 +231,12 @@ def _fit_preflight(db, prior, shapes, starts, seed, progress):
     return params, report
 
 
-def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, rng, max_nfev=200):
+def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, rng, max_nfev=200,
+               prior_std=None, prior=None):
+    """Fit ``names`` to one stage's rows. With ``prior_std`` (shape parameter -> 1-sigma) the cost
+    is the maximum a posteriori one: data residuals in units of :data:`DATABASE_SIGMA`, plus each
+    fitted shape parameter's distance from its value in ``prior`` in its sigma; tolerances are
+    then :data:`TOLERANCE`. Returns (fitted set, cost, evaluations, starts, converged)."""
     ci = [COEFFICIENTS.index(c) for c in coefs]
     def sub(idx):
         return states_all.take(idx)
@@ -193,6 +250,13 @@ def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, 
     lower = np.array([SHAPE_BOUNDS.get(PARAM_NAMES[p], (-np.inf, np.inf))[0] for _, p in idx])
     upper = np.array([SHAPE_BOUNDS.get(PARAM_NAMES[p], (-np.inf, np.inf))[1] for _, p in idx])
 
+    data_unit = DATABASE_SIGMA if prior_std is not None else 1.0
+    reg = [k for k, (_, p) in enumerate(idx) if prior_std is not None and PARAM_NAMES[p] in prior_std]
+    reg = np.array(reg, dtype=int)
+    reg_sigma = np.array([prior_std[PARAM_NAMES[idx[k][1]]] for k in reg]) if len(reg) else np.zeros(0)
+    reg_centre = (np.array([(prior if prior is not None else params).values[idx[k][0], idx[k][1]] for k in reg])
+                  if len(reg) else np.zeros(0))
+
     def with_x(x):
         trial = params.copy()
         trial.values[idx[:, 0], idx[:, 1]] = x
@@ -204,26 +268,29 @@ def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, 
             check_mach_parameters(trial.values[np.unique(idx[:, 0])])
         except ParameterError:
             return None
-        return StructuredAeroModel(trial)
+        return StructuredAeroModel(trial, validate=False)  # the rows x changes are checked above
 
     def resid(x):
         m = model_of(x)
         if m is None:
-            return np.full(target.size, 1e3)
+            return np.full(target.size + len(reg), 1e3 / data_unit)
         pred = m.coefficients(s_row).as_array()[:, ci]
         if s_base is not None:
             pred = pred - m.coefficients(s_base).as_array()[:, ci]
-        return ((pred - target) / scale).ravel()
+        return np.concatenate([((pred - target) / (scale * data_unit)).ravel(), (x[reg] - reg_centre) / reg_sigma])
 
     def jac(x):
+        J_reg = np.zeros((len(reg), len(names)))
+        J_reg[np.arange(len(reg)), reg] = 1.0 / reg_sigma
         m = model_of(x)
         if m is None:
-            return np.zeros((target.size, len(names)))
+            return np.vstack([np.zeros((target.size, len(names))), J_reg])
         J = m.jacobian(s_row, names).dense()[:, ci, :]
         if s_base is not None:
             J = J - m.jacobian(s_base, names).dense()[:, ci, :]
-        return (J / scale[None, :, None]).reshape(target.size, len(names))
+        return np.vstack([(J / (scale * data_unit)[None, :, None]).reshape(target.size, len(names)), J_reg])
 
+    params.validate("preflight stage start")
     x0 = np.clip(params.values[idx[:, 0], idx[:, 1]], lower, upper)
     best = None
     nfev = 0
@@ -234,12 +301,13 @@ def _fit_stage(params, states_all, C_db, rows, base_rows, coefs, names, starts, 
             span = upper[shape_cols] - lower[shape_cols]
             start[shape_cols] = np.clip(start[shape_cols] + rng.normal(0, 0.15, shape_cols.sum()) * span,
                                         lower[shape_cols], upper[shape_cols])
+        tol = TOLERANCE if prior_std is not None else 1e-10
         r = least_squares(resid, start, jac=jac, bounds=(lower, upper), method="trf", x_scale="jac",
-                          max_nfev=max_nfev, ftol=1e-10, xtol=1e-10, gtol=1e-10)
+                          max_nfev=max_nfev, ftol=tol, xtol=tol, gtol=tol)
         nfev += r.nfev
         if best is None or r.cost < best.cost:
             best = r
-    return with_x(best.x), float(best.cost), nfev, starts
+    return with_x(best.x), float(best.cost), nfev, starts, bool(best.status > 0)
 
 
 NEGLIGIBLE = 1e-4
