@@ -77,6 +77,32 @@ def test_shipped_preflight_is_the_fit_of_the_shipped_database(preflight):
     assert report.seconds < 300
 
 
+def test_the_map_preflight_fit_reproduces_itself_on_another_thread_count_and_start():
+    """The issue's reproducibility test, on the FTB1 database at every second breakpoint: the MAP
+    fit on one BLAS thread, and on two from a prior whose every value is moved in its 9th digit (a
+    stand-in for another CPU's last bits), land on the same set within the stated tolerance
+    (aerosim.ident.preflight.REPRODUCIBLE_*), every stage converged. The plain fit, so perturbed,
+    moved predictions by 0.68 % of C_S's range and its free parameters by up to 22 sigma (measured)."""
+    from aerosim.ident.preflight import REPRODUCIBLE_PARAMETER_SIGMA, REPRODUCIBLE_PREDICTION_PCT
+    from aerosim.params import ParameterSet
+    from aerosim.study.pipeline import coarsen
+
+    db = coarsen(AeroDatabase.load(FTB1 / "adb"), 2)
+    prior = ParameterSet.load(FTB1 / "params" / "prior.json")
+    moved = prior.copy()
+    moved.values = prior.values * (1.0 + 1e-9 * np.random.default_rng(5).standard_normal(prior.values.shape))
+    a, ra = fit_preflight(db, prior, regularise=True, blas_threads=1)
+    b, rb = fit_preflight(db, moved, regularise=True, blas_threads=2)
+    assert all(s.converged for s in ra.stages + rb.stages), [(s.name, s.nfev) for s in ra.stages + rb.stages]
+    span = np.ptp(db.coefficients(), axis=0)
+    pa, pb = (StructuredAeroModel(p).coefficients(db.states()).as_array() for p in (a, b))
+    assert np.all(100 * np.max(np.abs(pa - pb), axis=0) / span <= REPRODUCIBLE_PREDICTION_PCT)
+    free = a.free
+    assert a.free_names == b.free_names
+    assert np.max(np.abs(a.values[free] - b.values[free]) / a.std[free]) <= REPRODUCIBLE_PARAMETER_SIGMA
+    assert max(ra.max_error_pct.values()) <= 3.0    # and it still fits: within the paper's bounds
+
+
 def test_reconstruction_tracks_the_truth(flight, vehicle):
     rec = FlightPathReconstruction(vehicle).run(flight.measured, 17.0, 44.0)
     f, c = rec.frame, flight.clean

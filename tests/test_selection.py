@@ -169,3 +169,31 @@ def test_a_lifting_body_database_is_fitted_within_the_bounds_with_selection_and_
         assert paper.max_error_pct[c] > PAPER_BOUNDS_PCT[c], (c, paper.max_error_pct[c])
     for c in COEFFICIENTS:
         assert selected.max_error_pct[c] <= PAPER_BOUNDS_PCT[c], (c, selected.max_error_pct[c])
+
+
+def test_identify_preflight_select_writes_the_chosen_structure(tmp_path):
+    """``--select`` on the lifting body at two Mach numbers (the Mach-law step needs six): the cubic
+    terms chosen, said why in selection.md, the [model.terms] table written, the fit with them MAP."""
+    import json
+
+    from aerosim.cli import main
+
+    db = lifting_body_database()
+    f = db.frame
+    keep = [0.5, 1.2]
+    meta = {**db.meta, "sweeps": {n: {**g, "mach": [m for m in g["mach"] if np.any(np.isclose(m, keep))]}
+                                  for n, g in db.meta["sweeps"].items()}}
+    AeroDatabase(f[np.isin(np.round(f["mach"], 9), keep)].reset_index(drop=True), meta, "cut").save(tmp_path / "adb")
+    out = tmp_path / "fit"
+    assert main(["identify", "preflight", "--adb", str(tmp_path / "adb"), "--select", "--no-limits",
+                 "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["fit"] == "map" and {"selection.md", "model_terms.toml"} <= set(summary["outputs"])
+    assert "vwww" in summary["selection"]["CS"]["terms"]
+    toml = (out / "model_terms.toml").read_text()
+    assert toml.startswith("[model.terms]") and '"vwww"' in toml
+    assert "held-out" in (out / "selection.md").read_text()
+    fitted = ParameterSet.load(out / "params.json")
+    assert "vwww" in fitted.terms["CS"]
+    for c in ("CS", "Cl", "Cn"):
+        assert summary["fit_error_pct"][c]["max"] < 3.0, summary["fit_error_pct"]
