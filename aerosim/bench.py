@@ -193,8 +193,13 @@ def preflight_fit(prior, starts: int = 3, every: int = 1) -> dict:
     db = coarsen(AeroDatabase.load(FTB1 / "adb"), every)
     t = time.perf_counter()
     _, report = fit_preflight(db, prior, starts=starts)
-    return {"seconds": time.perf_counter() - t, "rows": len(db), "starts": starts,
-            "stages": {s.name: round(s.seconds, 2) for s in report.stages}}
+    plain = time.perf_counter() - t
+    t = time.perf_counter()
+    _, converged = fit_preflight(db, prior, starts=starts, regularise=True)   # --map, side by side
+    return {"seconds": plain, "rows": len(db), "starts": starts,
+            "stages": {s.name: round(s.seconds, 2) for s in report.stages},
+            "map_seconds": time.perf_counter() - t, "map_converged": all(s.converged for s in converged.stages),
+            "map_max_error_pct": max(converged.max_error_pct.values()), "target_s": 120}
 
 
 def diagnosis(vehicle, params, effect_flight) -> dict:
@@ -390,6 +395,8 @@ def table(r: dict) -> str:
               f"| step 1 over 27 s at 100 Hz (filter + smoother; linearised for step 2) | "
               f"{u['step1_seconds']:.2f} s; {u['step1_linearised_seconds']:.2f} s | | < 10 s |",
               f"| preflight fit ({pf['rows']} rows, {pf['starts']} starts) | {pf['seconds']:.1f} s | | |",
+              f"| preflight MAP fit (`--map`, converged: {pf['map_converged']}) | {pf['map_seconds']:.1f} s | "
+              f"≤ {pf['target_s']} s | {pf['map_seconds'] / pf['seconds']:.2f}× the plain fit |",
               f"| one diagnosis, whole library, 2 workers | {d['seconds']:.1f} s (answer {d['answer']}) | "
               f"{d['speedup_2_over_1']:.2f}x over 1 worker (same answers: {d['same_answers']}) | < 40 s |",
               f"| Monte Carlo, {mc['n']} replays, 1 worker | {mc['workers_1']['seconds']:.1f} s | | |",

@@ -99,3 +99,22 @@ def database_from_model(params: ParameterSet, meta_like):
         f[name] = c[:, i]
         f[f"sigma_{name}"] = 0.01
     return AeroDatabase(f, meta_like.meta, "model-made")
+
+
+def jsbsim_forms_match(aircraft_dir, mode: str, tmp_path, gains) -> None:
+    """The JSBSim file of ``mode`` for the aircraft's preflight set agrees with numpy through the probe,
+    and the probe sees each of ``gains`` (set to zero, the comparison fails)."""
+    from aerosim.jsbsim.build import write_aircraft
+    from aerosim.jsbsim.validate import compare, probe, sample_states, validate_aircraft
+    from aerosim.vehicle import Vehicle
+
+    v = Vehicle.load(aircraft_dir)
+    p = ParameterSet.load(aircraft_dir / "params" / "preflight.json")
+    built = write_aircraft(v, None if mode == "callback" else p, mode, tmp_path, validate=False)
+    saved = p.save(tmp_path / "p.json")
+    report = validate_aircraft(built.path, v, p, built.generated, n_states=24, params_path=saved)
+    assert report.passed, report.failures
+    states = sample_states(24, surfaces=tuple(s.name for s in v.surfaces))
+    rows = probe(built.path, states, "callback" if mode == "callback" else "xml", saved)
+    for gain in gains:
+        assert not compare(rows, v, p.copy().set(gain, 0.0), mode, built.generated, states).passed, gain

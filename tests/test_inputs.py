@@ -413,20 +413,9 @@ def test_further_terms_against_numpy_and_their_jacobian(tmp_path):
 
 @pytest.mark.parametrize("mode", ["analytic", "tabulated", "callback"])
 def test_jsbsim_forms_of_the_further_terms_match_numpy(tmp_path, mode):
-    from aerosim.jsbsim.build import write_aircraft
-    from aerosim.jsbsim.validate import compare, probe, sample_states, validate_aircraft
+    from conftest import jsbsim_forms_match
 
-    ac = terms_aircraft(tmp_path / "t")
-    v = Vehicle.load(ac)
-    p = ParameterSet.load(ac / "params" / "preflight.json")
-    built = write_aircraft(v, None if mode == "callback" else p, mode, tmp_path, validate=False)
-    saved = p.save(tmp_path / "p.json")
-    report = validate_aircraft(built.path, v, p, built.generated, n_states=24, params_path=saved)
-    assert report.passed, report.failures
-    states = sample_states(24, surfaces=tuple(s.name for s in v.surfaces))
-    rows = probe(built.path, states, "callback" if mode == "callback" else "xml", saved)
-    for gain in ("CS.F_vwww.F0", "Cm.F_speed.F0"):     # the check sees each further term
-        assert not compare(rows, v, p.copy().set(gain, 0.0), mode, built.generated, states).passed, gain
+    jsbsim_forms_match(terms_aircraft(tmp_path / "t"), mode, tmp_path, ("CS.F_vwww.F0", "Cm.F_speed.F0"))
 
 
 def test_a_parameter_set_without_the_vehicles_terms_is_refused(tmp_path):

@@ -77,20 +77,9 @@ def test_a_second_feature_is_a_second_eq16_gain_on_the_same_basis(tmp_path):
 
 @pytest.mark.parametrize("mode", ["analytic", "tabulated", "callback"])
 def test_jsbsim_forms_of_a_second_feature_match_numpy(tmp_path, mode):
-    from aerosim.jsbsim.build import write_aircraft
-    from aerosim.jsbsim.validate import compare, probe, sample_states, validate_aircraft
+    from conftest import jsbsim_forms_match
 
-    ac = doubled_aircraft(tmp_path / "d")
-    v = Vehicle.load(ac)
-    p = ParameterSet.load(ac / "params" / "preflight.json")
-    built = write_aircraft(v, None if mode == "callback" else p, mode, tmp_path, validate=False)
-    saved = p.save(tmp_path / "p.json")
-    report = validate_aircraft(built.path, v, p, built.generated, n_states=24, params_path=saved)
-    assert report.passed, report.failures
-    states = sample_states(24, surfaces=tuple(s.name for s in v.surfaces))
-    rows = probe(built.path, states, "callback" if mode == "callback" else "xml", saved)
-    for gain in ("CS.F_vwww_2.F0", "Cm.F_uw_2.F0"):     # the check sees the second gain
-        assert not compare(rows, v, p.copy().set(gain, 0.0), mode, built.generated, states).passed, gain
+    jsbsim_forms_match(doubled_aircraft(tmp_path / "t"), mode, tmp_path, ("CS.F_vwww_2.F0", "Cm.F_uw_2.F0"))
 
 
 @pytest.mark.parametrize("terms, message", [

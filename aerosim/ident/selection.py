@@ -212,6 +212,17 @@ class _Scorer:
         pct = 100 * err / self.span
         return float(np.max(np.abs(pct))), float(np.sqrt(np.mean(pct ** 2)))
 
+    def per_mach(self, cols: list[int], mach: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The Mach breakpoints and each column's least-squares gain at each (NaN where unused)."""
+        M = np.array([float(np.mean(mach[rows])) for rows in self.groups])
+        out = np.full((len(self.groups), len(cols)), np.nan)
+        for i, rows in enumerate(self.groups):
+            A = self.B[np.ix_(rows, cols)]
+            used = np.any(A != 0.0, axis=0)
+            a, *_ = np.linalg.lstsq(A[:, used], self.y[rows], rcond=None)
+            out[i, used] = a
+        return M, out
+
     def relative_crb(self, cols: list[int], j: int) -> float:
         """Median over Mach of sigma/|gain| of column ``j`` (least squares on every row at that Mach)."""
         ratios = []
@@ -337,13 +348,7 @@ def _starts(scorer: "_Scorer", catalog, cols: list[int], mach: np.ndarray, c: st
     the gain's per-Mach values: gain name -> 12 parameters."""
     from ..catalog import monomial_powers
 
-    M = np.array([float(np.mean(mach[rows])) for rows in scorer.groups])
-    per_mach = np.full((len(scorer.groups), len(cols)), np.nan)
-    for i, rows in enumerate(scorer.groups):
-        A = scorer.B[np.ix_(rows, cols)]
-        used = np.any(A != 0.0, axis=0)
-        a, *_ = np.linalg.lstsq(A[:, used], scorer.y[rows], rcond=None)
-        per_mach[i, used] = a
+    M, per_mach = scorer.per_mach(cols, mach)
     out = {}
     for j, col in enumerate(cols):
         t = catalog[col]
@@ -436,16 +441,9 @@ def _second_features(scorer: "_Scorer", catalog, cols: list[int], mach: np.ndarr
     from ..catalog import monomial_powers
     from ..mach import mach_function
 
-    levels = [float(np.mean(mach[rows])) for rows in scorer.groups]
-    if len(levels) < 2 * MACH_FOLDS:
+    if len(scorer.groups) < 2 * MACH_FOLDS:
         return []
-    per_mach = np.full((len(scorer.groups), len(cols)), np.nan)
-    for i, rows in enumerate(scorer.groups):
-        A = scorer.B[np.ix_(rows, cols)]
-        used = np.any(A != 0.0, axis=0)
-        a, *_ = np.linalg.lstsq(A[:, used], scorer.y[rows], rcond=None)
-        per_mach[i, used] = a
-    M = np.array(levels)
+    M, per_mach = scorer.per_mach(cols, mach)
     # the gate: the coefficient rebuilt from one Eq. 16 per gain (fitted to its per-Mach values)
     smooth = np.zeros_like(scorer.y)
     for j, col in enumerate(cols):
