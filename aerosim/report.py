@@ -157,11 +157,15 @@ def plot_time_histories(series: Sequence[tuple[str, "object"]], title: str = "",
 
 
 def plot_database_fit(db, params, mach_values=(0.6, 0.95, 1.05, 1.3)):
-    """Database against the fitted model: C_L, C_D, C_m vs alpha at a few Mach numbers (static)."""
+    """Database against the fitted model: C_L, C_D, C_m vs alpha at a few Mach numbers (static):
+    the database's own Mach numbers nearest to ``mach_values``."""
     from .aero import StructuredAeroModel
 
     plt = _pyplot()
     static = db.sweep("static").frame
+    present = np.unique(static["mach"].to_numpy())
+    if present.size:
+        mach_values = list(dict.fromkeys(float(present[np.argmin(np.abs(present - M))]) for M in mach_values))
     model = StructuredAeroModel(params)
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for M in mach_values:

@@ -186,3 +186,20 @@ def test_identify_preflight_select_writes_the_chosen_structure(tmp_path):
     assert "vwww" in fitted.terms["CS"]
     for c in ("CS", "Cl", "Cn"):
         assert summary["fit_error_pct"][c]["max"] < 3.0, summary["fit_error_pct"]
+
+
+def test_the_database_fit_figure_uses_the_databases_own_mach_numbers():
+    """A database without the figure's default Mach numbers (the Shuttle's grid has no 1.3) still
+    gets a curve per panel: the nearest ones it has."""
+    from aerosim.report import plot_database_fit
+
+    db = lifting_body_database()
+    keep = [0.5, 1.2]
+    meta = {**db.meta, "sweeps": {n: {**g, "mach": [m for m in g["mach"] if np.any(np.isclose(m, keep))]}
+                                  for n, g in db.meta["sweeps"].items()}}
+    cut = AeroDatabase(db.frame[np.isin(np.round(db.frame["mach"], 9), keep)].reset_index(drop=True), meta, "cut")
+    fig = plot_database_fit(cut, ParameterSet.load(FTB1 / "params" / "preflight.json"))
+    assert [len(ax.lines) for ax in fig.axes] == [4, 4, 4]      # model line and database dots, per Mach
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
