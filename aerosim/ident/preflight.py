@@ -17,8 +17,8 @@ scipy's ``least_squares`` (trust-region reflective, bounded) minimises it with t
 Jacobian (Eq. 16's derivatives times the basis functions); stages whose cost can have several
 minima in the Mach-shape parameters start from several seeded points and keep the best.
 
-The fit is posed as a maximum a posteriori estimate, so that it has one answer and the optimiser
-reaches it. The database residual counts in units of :data:`DATABASE_SIGMA` (its stated accuracy, a
+With ``regularise`` (``--map``) the fit is posed as a maximum a posteriori estimate, so that it has
+one answer and the optimiser reaches it. The database residual counts in units of :data:`DATABASE_SIGMA` (its stated accuracy, a
 share of each coefficient's range), and every fitted Mach-shape parameter has a Gaussian prior at the
 engineering prior's value with the stated 1-sigma of :data:`SHAPE_PRIOR_STD`. Shape parameters the
 database determines move as far as it says; those it does not (a supersonic ratio of a gain that is
@@ -66,7 +66,6 @@ STAGES: tuple[tuple[str, tuple[str, ...], tuple[str, ...]], ...] = (
 SHAPE_BOUNDS = {"m": (0.0, 5.0), "eps": (0.005, 10.0), "h1": (0.0, 3.0), "h2": (0.0, 3.0), "xi": (0.5, 12.0),
                 "g1": (-3.0, 5.0), "y1": (0.0, 6.0), "g2": (0.0, 5.0), "y2": (0.0, 6.0), "h": (2.0, 60.0)}
 SHAPES = tuple(SHAPE_BOUNDS)
-#: Shape parameters fitted for the gains of each stage (the others stay as in the prior).
 #: Stated accuracy of a database value, as a share of its coefficient's change over a stage: the
 #: unit of the data residual in the maximum a posteriori cost.
 DATABASE_SIGMA = 0.02
@@ -83,6 +82,7 @@ MAX_NFEV = 4000
 REPRODUCIBLE_PREDICTION_PCT = 0.01
 #: ... and no F0 or Fsup carried into the flight update by more than this share of its 1-sigma.
 REPRODUCIBLE_PARAMETER_SIGMA = 0.05
+#: Shape parameters fitted for the gains of each stage (the others stay as in the prior).
 STAGE_SHAPES = {"static": SHAPES, "elevator": ("m", "eps", "xi", "g2", "y2"),
                 "beta": ("m", "eps", "xi", "g2", "y2"), "aileron": ("m", "eps", "xi", "g2", "y2"),
                 "rudder": ("m", "eps", "xi", "g2", "y2")}
@@ -177,7 +177,7 @@ def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, st
         return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise)
 
 
-def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=True):
+def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=False):
     t_all = time.perf_counter()
     params = prior.copy()
     params.name = f"preflight fit to {db.meta.get('description', db.source or 'database')}"

@@ -20,8 +20,13 @@ coefficient's basis) that lowers the held-out RMS error most is added, if it low
 :data:`MIN_GAIN` of its value and passes the bound. Selection stops when the held-out max error is
 within :data:`TARGET_SHARE` of the paper's bound (room for the Mach law's own error), when nothing
 helps, or after :data:`MAX_ADDED` terms; then every added term is tried out again and dropped if the
-others do as well without it. The paper's own terms are never dropped. The selected terms go into
-the fit of :func:`aerosim.ident.preflight.fit_preflight` through ``[model.terms]``.
+others do as well without it. The paper's own terms are never dropped.
+
+The Mach law: where one Eq. 16 per gain, fitted to each gain's per-Mach least-squares values, leaves
+the coefficient beyond :data:`MACH_GATE` of its bound, the gains that two Eq. 16 features follow
+better get a second one (``<basis>#2``, :data:`MAX_SECOND` per coefficient). The selected terms go
+into the fit of :func:`aerosim.ident.preflight.fit_preflight` through ``[model.terms]``, which starts
+from those per-Mach fits (:meth:`SelectionReport.apply`).
 """
 
 from __future__ import annotations
@@ -49,13 +54,11 @@ MAX_RELATIVE_CRB = 0.10
 TARGET_SHARE = 0.5
 #: At most this many terms added to one coefficient.
 MAX_ADDED = 4
-#: The Mach law: interleaved folds of the Mach breakpoints for the held-out error of Eq. 16 ...
-MACH_FOLDS = 3
-#: ... used in the decision: 1, the fit to every breakpoint. Held out over Mach breakpoints, a
-#: transonic feature one or two breakpoints wide (the database's spacing near Mach 1) is never
-#: predicted by either law, and the held-out error cannot tell one feature from two; the coefficient
-#: gate below and the achieved fit decide instead.
-MACH_FOLDS_USED = 1
+#: The Mach law is judged on a database with at least this many Mach breakpoints, by the fit of Eq. 16
+#: to every breakpoint: held out over Mach breakpoints, a transonic feature one or two breakpoints
+#: wide (the database's spacing near Mach 1) is predicted by neither one nor two features, so the
+#: held-out error cannot tell them apart; the coefficient gate below and the achieved fit decide ...
+MIN_MACH_BREAKPOINTS = 6
 #: ... it is tried on a coefficient only when one Eq. 16 per gain, fitted to the gains' per-Mach
 #: values, leaves the coefficient further from the database than this share of the bound ...
 MACH_GATE = 0.75
@@ -331,7 +334,7 @@ def select_terms(db: AeroDatabase, params: ParameterSet, bounds: dict[str, float
             doubled = _second_features(scorer, catalog, cols, states.mach, B, bounds[c])
             for key, e1, e2 in doubled:
                 steps.append(Step("add", key + SECOND_FEATURE, *scorer.heldout(cols), float("nan"),
-                                  f"Eq. 16 follows this gain's per-Mach values to {e1:.2f} % held out, "
+                                  f"one Eq. 16 follows this gain's per-Mach values to {e1:.2f} %, "
                                   f"two features to {e2:.2f} %"))
             if doubled:
                 report.terms[c] = report.terms.get(c, ()) + tuple(k + SECOND_FEATURE for k, _, _ in doubled)
@@ -412,36 +415,25 @@ def _fit_law(mach: np.ndarray, g: np.ndarray, features: int, start: np.ndarray |
     return best.x
 
 
-def _law_error(mach: np.ndarray, g: np.ndarray, features: int, folds: int = MACH_FOLDS) -> float:
-    """Largest held-out error of the Eq. 16 fit to ``g`` over interleaved folds of the Mach breakpoints
-    (``folds = 1``: the error of the fit to every breakpoint)."""
+def _law_error(mach: np.ndarray, g: np.ndarray, features: int) -> float:
+    """Largest error of Eq. 16 (``features`` copies) fitted to the per-Mach values ``g``."""
     from ..mach import mach_function
 
-    err = 0.0
-    for k in range(folds):
-        test = np.arange(len(mach)) % folds == k
-        if folds == 1:
-            test = np.ones(len(mach), bool)
-            first = _fit_law(mach, g, 1)
-            x = first if features == 1 else _fit_law(mach, g, features, start=first)
-            F = mach_function(mach, x.reshape(features, 12)).sum(axis=1)
-            return float(np.max(np.abs(F - g)))
-        first = _fit_law(mach[~test], g[~test], 1)
-        x = first if features == 1 else _fit_law(mach[~test], g[~test], features, start=first)
-        F = mach_function(mach[test], x.reshape(features, 12)).sum(axis=1)
-        err = max(err, float(np.max(np.abs(F - g[test]))))
-    return err
+    x = _fit_law(mach, g, 1)
+    if features > 1:
+        x = _fit_law(mach, g, features, start=x)
+    return float(np.max(np.abs(mach_function(mach, x.reshape(features, 12)).sum(axis=1) - g)))
 
 
 def _second_features(scorer: "_Scorer", catalog, cols: list[int], mach: np.ndarray, B: np.ndarray,
                      bound: float) -> list[tuple[str, float, float]]:
-    """The bases whose gain Eq. 16 cannot follow in Mach and two features can (cross-validated over the
-    Mach breakpoints), worst first, at most :data:`MAX_SECOND`: (basis, held-out error with one
-    feature, with two) in % of the coefficient's range."""
+    """The bases whose gain one Eq. 16 cannot follow in Mach and two features can, the largest gain
+    first, at most :data:`MAX_SECOND`: (basis, error with one feature, with two) in % of the
+    coefficient's range (:data:`MIN_MACH_BREAKPOINTS` says why not held out)."""
     from ..catalog import monomial_powers
     from ..mach import mach_function
 
-    if len(scorer.groups) < 2 * MACH_FOLDS:
+    if len(scorer.groups) < MIN_MACH_BREAKPOINTS:
         return []
     M, per_mach = scorer.per_mach(cols, mach)
     # the gate: the coefficient rebuilt from one Eq. 16 per gain (fitted to its per-Mach values)
@@ -460,10 +452,10 @@ def _second_features(scorer: "_Scorer", catalog, cols: list[int], mach: np.ndarr
             continue
         weight = float(np.max(np.abs(B[:, col]))) * 100.0 / scorer.span
         g = per_mach[:, j]
-        e1 = _law_error(M, g, 1, folds=MACH_FOLDS_USED) * weight
+        e1 = _law_error(M, g, 1) * weight
         if e1 <= MACH_SHARE * bound:
             continue
-        e2 = _law_error(M, g, 2, folds=MACH_FOLDS_USED) * weight
+        e2 = _law_error(M, g, 2) * weight
         if e2 <= (1.0 - MIN_GAIN) * e1:
             out.append((t.basis, e1, e2))
     out.sort(key=lambda x: x[2] - x[1])
