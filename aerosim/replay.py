@@ -232,21 +232,22 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
             for c, d in initial_correction(a).items():
                 if c in ic:
                     ic[c] = ic[c] + d
+        tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
         try:
-            res = sim.run(ic, b - a, surfaces, surface_input="position", external=shifted(thrust, a))
+            res = sim.run(ic, b - a, surfaces, surface_input="position", external=shifted(thrust, a),
+                          record_times=tw - a)
             sim_frame, stop = res.data.frame, res.stop_reason
             steps += res.steps
         except SimulationError as exc:
             sim_frame = exc.partial.frame if exc.partial is not None else pd.DataFrame({"time_s": [0.0]})
-            diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
-                             "message": str(exc)})
+            left = exc.time_s - sim.dt if exc.time_s is not None else float(sim_frame["time_s"].iloc[-1])
+            diverged.append({"window_start_s": a, "left_envelope_s": a + left, "message": str(exc)})
             stop = "diverged"
         except JSBSimError as exc:
             raise AerosimError(f"replay from t = {a:g} s: {exc}") from None
         if stop == "ground":
             diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
                              "message": "ground contact"})
-        tw = t_meas[(t_meas >= a - 1e-9) & (t_meas <= b + 1e-9)]
         cols = view.sample(sim_frame, a, tw, channels)
         frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
         out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])

@@ -348,6 +348,83 @@ def test_divergence_raises_with_time_and_last_finite_state(tmp_path, vehicle):
     assert exc.value.partial is not None and len(exc.value.partial.frame) > 10
 
 
+def test_a_record_at_the_sample_times_interpolates_like_a_record_of_every_step(tmp_path, vehicle, preflight):
+    """``record_times``: the run records only the steps the sampler brackets, and interpolation
+    at those times gives the full record's values (to JSBSim's own run-to-run repeatability,
+    measured here by flying the same run twice)."""
+    surf = pd.read_csv(SCENARIO / "doublets.csv")
+    ic = read_initial_conditions(SCENARIO / "doublets_ic.toml")
+    built = write_aircraft(vehicle, preflight, "tabulated", tmp_path)
+    sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
+    for times in (np.arange(0.0, 6.0, 0.05),                 # on the step grid: one row each
+                  np.arange(0.003, 6.0, 0.1) + 1e-4):       # between steps: the two around each
+        full, full_again = (sim.run(ic, 6.0, surf, surface_input="command").data.frame for _ in range(2))
+        part = sim.run(ic, 6.0, surf, surface_input="command", record_times=times)
+        sparse = part.data.frame
+        assert part.steps == 720 and len(sparse) < 0.3 * len(full)
+        assert len(sparse) <= 2 * times.size + 2
+        for c in ("alpha_rad", "q_rad_s", "theta_rad", "az_m_s2", "mach"):
+            at = np.interp(times, full["time_s"], full[c])
+            repeat = np.max(np.abs(np.interp(times, full_again["time_s"], full_again[c]) - at))
+            gap = np.max(np.abs(np.interp(times, sparse["time_s"], sparse[c]) - at))
+            assert gap <= max(10 * repeat, 1e-12 * np.max(np.abs(at))), c
+        # against a wrong scheme (every 6th step, whatever the times): far off between the steps
+        coarse = full.iloc[::6]
+        wrong = np.max(np.abs(np.interp(times, coarse["time_s"], coarse["q_rad_s"])
+                              - np.interp(times, full["time_s"], full["q_rad_s"])))
+        assert wrong > 1e-9 or times[0] == 0.0
+
+
+def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path, vehicle, preflight):
+    """``increments=True``: with random gains on every (coefficient, state), the coefficients JSBSim
+    records equal the numpy model's at the recorded states plus sum_s k_(C,s) x_s (Eq. 10 rates);
+    with the gains at 0 the file is the model's."""
+    from aerosim.catalog import COEFFICIENTS
+    from aerosim.jsbsim.xmlwriter import INCREMENT_STATES, increment_prop
+
+    surf = pd.read_csv(SCENARIO / "doublets.csv")
+    surf = surf.assign(rudder_rad=0.02 * np.sin(surf["time_s"]))
+    ic = read_initial_conditions(SCENARIO / "doublets_ic.toml")
+    built = write_aircraft(vehicle, preflight, "analytic", tmp_path, increments=True)
+    sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
+    rng = np.random.default_rng(3)
+    gains = {(c, st): float(rng.normal(0.0, 0.01)) for c in COEFFICIENTS for st in INCREMENT_STATES}
+    for (c, st), k in gains.items():
+        sim.fdm[increment_prop(c, st)] = k
+    f = sim.run(ic, 2.0, surf).data.frame.iloc[1::20]
+    model = StructuredAeroModel(preflight)
+    L, v = vehicle.length_m, f["tas_m_s"].to_numpy()
+    x = {"one": np.ones(len(f)), "alpha": f["alpha_rad"].to_numpy(), "beta": f["beta_rad"].to_numpy(),
+         "phat": f["p_rad_s"].to_numpy() * L / v, "qhat": f["q_rad_s"].to_numpy() * L / v,
+         "rhat": f["r_rad_s"].to_numpy() * L / v, "adothat": f["alphadot_rad_s"].to_numpy() * L / v,
+         "bdothat": f["betadot_rad_s"].to_numpy() * L / v, "de": f["de_rad"].to_numpy(),
+         "da": f["da_rad"].to_numpy(), "dr": f["dr_rad"].to_numpy()}
+    assert np.ptp(x["dr"]) > 0.01 and np.ptp(x["qhat"]) > 1e-4
+    for i, (_, row) in enumerate(f.iterrows()):
+        own = model.coefficients_one(row["mach"], row["alpha_rad"], row["beta_rad"], x["phat"][i], x["qhat"][i],
+                                     x["rhat"][i], x["adothat"][i], x["bdothat"][i], row["de_rad"], row["da_rad"],
+                                     row["dr_rad"])
+        for j, c in enumerate(COEFFICIENTS):
+            added = sum(gains[c, st] * x[st][i] for st in INCREMENT_STATES)
+            assert row[c] == pytest.approx(own[j] + added, rel=1e-7, abs=1e-9), (c, i)
+    plain = generate(vehicle, preflight, "analytic").xml
+    assert "aerosim/increment" not in plain and "aerosim/increment" in built.generated.xml
+
+
+def test_a_sparse_record_still_catches_a_divergence_where_it_happens(tmp_path, vehicle):
+    params = _one_gain("Cm.F_uw", 40.0)
+    built = write_aircraft(vehicle, params, "analytic", tmp_path)
+    sim = Simulator(built.path, vehicle, check_load=False)
+    ic = {"h_m": 10000.0, "mach": 0.8, "alpha_rad": 0.05, "theta_rad": 0.0}
+    with pytest.raises(SimulationError) as dense:
+        sim.run(ic, 20.0)
+    with pytest.raises(SimulationError) as sparse:
+        sim.run(ic, 20.0, record_times=np.arange(0.0, 20.0, 1.0))
+    assert sparse.value.time_s == pytest.approx(dense.value.time_s)
+    assert dense.value.time_s == pytest.approx(dense.value.partial.frame["time_s"].iloc[-1] + sim.dt)
+    assert len(sparse.value.partial.frame) < len(dense.value.partial.frame)
+
+
 def test_bad_surface_history_is_named(tmp_path, vehicle):
     sim = _zero_aero_sim(tmp_path, vehicle)
     ic = {"h_m": 10000.0, "mach": 0.5, "alpha_rad": 0.0, "theta_rad": 0.0}

@@ -138,21 +138,11 @@ class Candidate:
 
 def _unsteady(rate: str):
     """Added dC/d(alphadot L/V) on C_L, C_m (``rate="alpha"``), or dC/d(betadot L/V) on C_S, C_l, C_n."""
-    key = "adot" if rate == "alpha" else "bdot"
+
+    state, coefficients = ("adothat", ("CL", "Cm")) if rate == "alpha" else ("bdothat", ("CS", "Cl", "Cn"))
 
     def build(theta, vehicle):
-        k = [float(x) for x in theta]
-        L = vehicle.length_m
-
-        def make():
-            def delta(s, dt):
-                x = s[key] * L / s["vt_m_s"]
-                if rate == "alpha":
-                    return 0.0, 0.0, k[0] * x, 0.0, k[1] * x, 0.0
-                return 0.0, k[0] * x, 0.0, k[1] * x, 0.0, k[2] * x
-            return delta
-
-        return Augmentation(hook=coefficient_hook(vehicle, make, (key,)))
+        return Augmentation(increments={(c, state): float(k) for c, k in zip(coefficients, theta)})
 
     return build
 
@@ -471,6 +461,14 @@ _LONGITUDINAL = (("dCL0", 0.05, 0.01), ("dCL_dalpha", 0.5, 0.05), ("dCm0", 0.01,
                  ("dCm_dq_hat", 2.0, 0.2), ("dCm_dde", 0.1, 0.01))
 
 
+#: Each correction as the (coefficient, state) of its run-time increment (rates as p L/V etc., Eq. 10).
+_CORRECTION_KEYS = {"dCS_dbeta": ("CS", "beta"), "dCl_dbeta": ("Cl", "beta"), "dCn_dbeta": ("Cn", "beta"),
+                    "dCl_dp_hat": ("Cl", "phat"), "dCn_dr_hat": ("Cn", "rhat"), "dCl_dda": ("Cl", "da"),
+                    "dCn_ddr": ("Cn", "dr"), "dCL0": ("CL", "one"), "dCL_dalpha": ("CL", "alpha"),
+                    "dCm0": ("Cm", "one"), "dCm_dalpha": ("Cm", "alpha"), "dCm_dq_hat": ("Cm", "qhat"),
+                    "dCm_dde": ("Cm", "de")}
+
+
 def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | None = None) -> Candidate | None:
     """Linear corrections of the classical derivatives, as constant increments.
 
@@ -494,24 +492,10 @@ def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | Non
         return None
     spec = [item for g in groups for item in g]
     names = [n for n, _, _ in spec]
-    L = vehicle.length_m
+    keys = [_CORRECTION_KEYS[n] for n in names]
 
     def build(theta, v):
-        k = dict(zip(names, theta))
-        g = k.get
-
-        def make():
-            def delta(s, dt):
-                h = L / s["vt_m_s"]
-                b, a = s["beta"], s["alpha"]
-                return (0.0, g("dCS_dbeta", 0.0) * b, g("dCL0", 0.0) + g("dCL_dalpha", 0.0) * a,
-                        g("dCl_dbeta", 0.0) * b + g("dCl_dp_hat", 0.0) * s["p"] * h + g("dCl_dda", 0.0) * s["da"],
-                        g("dCm0", 0.0) + g("dCm_dalpha", 0.0) * a + g("dCm_dq_hat", 0.0) * s["q"] * h
-                        + g("dCm_dde", 0.0) * s["de"],
-                        g("dCn_dbeta", 0.0) * b + g("dCn_dr_hat", 0.0) * s["r"] * h + g("dCn_ddr", 0.0) * s["dr"])
-            return delta
-
-        return Augmentation(hook=coefficient_hook(v, make, ("p", "q", "r", "de", "da", "dr")))
+        return Augmentation(increments={k: float(x) for k, x in zip(keys, theta)})
 
     params_ = tuple(_p(n, 0.0, -bound, bound, step, "1/rad" if "dbeta" in n or "dalpha" in n or "dd" in n else "1")
                     for n, bound, step in spec)

@@ -27,7 +27,7 @@ from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
-from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS
+from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS, INCREMENT_STATES, increment_prop
 from ..params import ParameterSet
 from ..replay import _EXTRA, REPLAY_RECORD, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
@@ -63,6 +63,9 @@ class Augmentation:
     external : f(t0, t1) -> DataFrame | None — external body loads for the window, time from t0
     outputs : f(frame) -> frame — simulated channels (absolute ``time_s``) to what the sensors see
     windows : f(t0, t1) -> bool — whether the window is changed at all (default: every window)
+    increments : {(coefficient, state): gain} — coefficient increments linear in the states of
+        :data:`aerosim.jsbsim.xmlwriter.INCREMENT_STATES`, evaluated by JSBSim within the step as the
+        model's own terms are (no per-step Python: the cheap way for a linear hypothesis)
     """
 
     surfaces: Callable[[pd.DataFrame], pd.DataFrame] | None = None
@@ -70,10 +73,18 @@ class Augmentation:
     external: Callable[[float, float], pd.DataFrame | None] | None = None
     outputs: Callable[[pd.DataFrame], pd.DataFrame] | None = None
     windows: Callable[[float, float], bool] | None = None
+    increments: dict[tuple[str, str], float] | None = None
+
+    def __post_init__(self):
+        unknown = [k for k in (self.increments or {}) if k[0] not in COEFF_PROPS or k[1] not in INCREMENT_STATES]
+        if unknown:
+            raise AerosimError(f"augmentation: unknown increment(s) {unknown}; coefficients are "
+                               f"{', '.join(COEFF_PROPS)}, states {', '.join(INCREMENT_STATES)}")
 
     @property
     def simulates(self) -> bool:
-        return self.surfaces is not None or self.hook is not None or self.external is not None
+        return (self.surfaces is not None or self.hook is not None or self.external is not None
+                or bool(self.increments))
 
 
 class _Loads:
@@ -133,6 +144,10 @@ def compose(augs: list[Augmentation]) -> Augmentation:
         return Augmentation()
     if len(augs) == 1:
         return augs[0]
+    increments: dict[tuple[str, str], float] = {}
+    for a in augs:
+        for k, g in (a.increments or {}).items():
+            increments[k] = increments.get(k, 0.0) + g
     surf = [a.surfaces for a in augs if a.surfaces]
     hooks = [a.hook for a in augs if a.hook]
     ext = [a.external for a in augs if a.external]
@@ -176,7 +191,7 @@ def compose(augs: list[Augmentation]) -> Augmentation:
         return any(a.windows is None or a.windows(t0, t1) for a in wins)
 
     return Augmentation(surfaces if surf else None, hook if hooks else None, external if ext else None,
-                        outputs if outs else None, windows if wins else None)
+                        outputs if outs else None, windows if wins else None, increments or None)
 
 
 _ALWAYS = ("alpha", "beta", "qbar_psf", "vt_fps")
@@ -265,9 +280,11 @@ class GapReplay:
         self.ics = [initial_state(self.part, a, vehicle, reconstruction) for a, _ in self.windows]
         self.view = SensorView.of(vehicle)
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
-        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name)
+        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, increments=True)
         self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
                              max_rate_rad_s=5.0, record=REPLAY_RECORD)
+        self._increment_nodes = {(c, st): self.sim._node(increment_prop(c, st))
+                                 for c in COEFF_PROPS for st in INCREMENT_STATES}
         self.dt = dt
         self.runs = 0
         self.steps = 0          # JSBSim steps of all its runs (the unit of the diagnosis' cost)
@@ -331,9 +348,7 @@ class GapReplay:
         for k in range(len(COEFFICIENTS)):
             if not np.any(per_window[:, k] > 0):
                 continue
-            inc = [0.0] * 6
-            inc[k] = unit
-            aug = Augmentation(hook=coefficient_hook(self.vehicle, lambda inc=inc: (lambda s, dt: inc)))  # noqa: B023
+            aug = Augmentation(increments={(COEFFICIENTS[k], "one"): unit})
             dy = (self.vector(self._simulate(aug), scale=False) - self.vector(self.base_raw, scale=False)) / unit
             var += np.nan_to_num(dy * per_window[self.row_window, k]) ** 2
         return np.sqrt(var)
@@ -345,6 +360,9 @@ class GapReplay:
     def _simulate(self, aug: Augmentation, changed=None) -> ReplayOutputs:
         """Raw simulated channels; windows ``changed`` says are untouched reuse the base run."""
         surfaces = self.part[["time_s"] + self.surf_cols]
+        gains = aug.increments or {}
+        for key, node in self._increment_nodes.items():
+            node.set_double_value(gains.get(key, 0.0))
         if aug.surfaces is not None:
             surfaces = aug.surfaces(surfaces.copy())
         frames, diverged = [], []
@@ -371,21 +389,24 @@ class GapReplay:
                 ext = None
             try:
                 try:
-                    res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook)
+                    res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook,
+                                       record_times=self.times[w] - a)
                 except JSBSimError as exc:
                     if "after run_ic" not in str(exc):
                         raise
                     # run_ic converges alpha-dot from the previous run's state: once more from this one
                     hook = make_hook()
-                    res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook)
-                sim = res.data.frame
+                    res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook,
+                                       record_times=self.times[w] - a)
+                sim, steps = res.data.frame, res.steps
             except SimulationError as exc:
                 sim = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
+                steps = int(round(exc.time_s / self.dt)) if exc.time_s is not None else 0
                 diverged.append(a)
             except JSBSimError as exc:
                 raise AerosimError(f"diagnosis replay from t = {a:g} s: {exc}") from None
             self.runs += 1
-            self.steps += len(sim) - 1 if sim is not None else 0
+            self.steps += steps
             frames.append(self._sample(sim, a, self.times[w]))
         return ReplayOutputs(frames, diverged)
 

@@ -129,11 +129,13 @@ class StepContext:
 
 
 class SimulationError(JSBSimError):
-    """A run went non-finite or diverged; ``partial`` holds what was recorded until then."""
+    """A run went non-finite or diverged at ``time_s`` (from the run's start); ``partial`` holds what
+    was recorded until then."""
 
-    def __init__(self, message: str, partial: FlightData | None = None):
+    def __init__(self, message: str, partial: FlightData | None = None, time_s: float | None = None):
         super().__init__(message)
         self.partial = partial
+        self.time_s = time_s
 
 
 @dataclass
@@ -219,6 +221,7 @@ class Simulator:
         self._rec_nodes += [(ch, node(prop), k) for ch, (prop, k) in (extra_channels or {}).items()]
         names = [ch for ch, _, _ in self._rec_nodes]
         self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
+        self._columns = None     # the record's columns, made on the first run
         self._adot_cols = [names.index(c) for c in ("alphadot_rad_s", "betadot_rad_s") if c in names]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
         self._ext_nodes = {c: (node(prop), k) for c, (prop, k) in _EXTERNAL_COLUMNS.items()}
@@ -288,7 +291,8 @@ class Simulator:
     # ------------------------------------------------------------------ run
     def run(self, initial: Mapping[str, float], t_end: float, surfaces: pd.DataFrame | None = None,
             surface_input: str = "position", external: pd.DataFrame | None = None,
-            hook: Callable[["StepContext"], None] | None = None) -> SimulationResult:
+            hook: Callable[["StepContext"], None] | None = None,
+            record_times: np.ndarray | None = None) -> SimulationResult:
         """Fly open loop from ``initial`` for ``t_end`` seconds of simulation time.
 
         Parameters
@@ -305,6 +309,10 @@ class Simulator:
             condition) with a :class:`StepContext`, through which a closed loop (a flight-control
             system, a gust, an event) reads the state and sets surfaces, external loads and
             properties; what it sets overrides the prescribed histories for that step
+        record_times : array, optional — the times (from the start of the run) at which the caller
+            will interpolate the record: only the steps bracketing them are recorded (and the first
+            and the last), so that linear interpolation at those times gives what a record of every
+            step would; the divergence and ground checks still run every step
         """
         if surface_input not in ("position", "command"):
             raise JSBSimError(f"surface_input must be 'position' or 'command', got {surface_input!r}")
@@ -346,8 +354,12 @@ class Simulator:
         callback = self._callback if self.coupling == "callback" else None
         rows = [[g() for g in getters]]
         adots = [callback.alphadot_betadot] if callback is not None else None
+        rate_getters = [getters[c] for c in self._rate_cols]
+        gp, gq, gr = rate_getters
         agl = self._agl.get_double_value
-        max_rate = self.max_rate
+        li, lj, lm = (self.max_rate / abs(f) for f in (fi, fj, fm))   # the rate limit in JSBSim's units
+        need = None if record_times is None else self._recorded_steps(np.asarray(record_times, float) / self.dt,
+                                                                      n_steps).tolist()
         stop = "end_time"
         k = 0
         step = callback.step if callback is not None else self.fdm.run
@@ -360,22 +372,43 @@ class Simulator:
                 ctx.k, ctx.t = k, k * self.dt
                 hook(ctx)
             step()
-            vals = [g() for g in getters]
-            rows.append(vals)
-            if adots is not None:
-                adots.append(callback.alphadot_betadot)
-            # one reduction: NaN or inf anywhere shows in the sum
-            if not math.isfinite(sum(vals)) or max(abs(vals[i] * fi), abs(vals[j] * fj), abs(vals[m] * fm)) > max_rate:
-                self._diverged(self._array(rows, factors, adots), k)
-            if agl() < 0.0:
+            # comparisons with NaN are false: a non-finite rate fails the check too
+            if not (-li <= gp() <= li and -lj <= gq() <= lj and -lm <= gr() <= lm):
+                rows.append([g() for g in getters])
+                self._diverged(self._array(rows, factors, adots, callback), k)
+            ground = agl() < 0.0
+            if need is None or need[k] or ground:
+                vals = [g() for g in getters]
+                rows.append(vals)
+                if adots is not None:
+                    adots.append(callback.alphadot_betadot)
+                if not math.isfinite(sum(vals)):  # NaN or inf anywhere shows in the sum
+                    self._diverged(self._array(rows, factors, adots, callback), k)
+            if ground:
                 stop = "ground"
                 break
-        data = self._to_flightdata(self._array(rows, factors, adots))
+        data = self._to_flightdata(self._array(rows, factors, adots, callback))
         return SimulationResult(data, stop, self.coupling, self.dt, k, {"initial": applied})
 
-    def _array(self, rows: list[list[float]], factors: np.ndarray, adots: list | None) -> np.ndarray:
+    @staticmethod
+    def _recorded_steps(x: np.ndarray, n_steps: int) -> np.ndarray:
+        """Which steps a run must record to interpolate at ``x`` (times in steps)."""
+        x = x[np.isfinite(x)]
+        need = np.zeros(n_steps + 1, bool)
+        need[[0, n_steps]] = True
+        k = np.rint(x)
+        on_grid = np.abs(x - k) < 1e-9 * np.maximum(1.0, np.abs(x))
+        need[np.clip(k[on_grid], 0, n_steps).astype(int)] = True
+        lo = np.floor(x[~on_grid]).astype(int)
+        need[np.clip(lo, 0, n_steps)] = True
+        need[np.clip(lo + 1, 0, n_steps)] = True
+        return need
+
+    def _array(self, rows: list[list[float]], factors: np.ndarray, adots: list | None, callback=None) -> np.ndarray:
         rec = np.array(rows, float) * factors
         if adots is not None:
+            if len(adots) < len(rows):  # the row a divergence was caught on
+                adots = adots + [callback.alphadot_betadot]
             rec[:, self._adot_cols] = np.array(adots, float)
         return rec
 
@@ -402,23 +435,31 @@ class Simulator:
         return out
 
     def _to_flightdata(self, rec: np.ndarray) -> FlightData:
-        names = [ch for ch, _, _ in self._rec_nodes]
-        frame = pd.DataFrame(rec, columns=names)
-        mass_kg = self._mass.get_double_value() * SLUG
-        for axis in "xyz":
-            frame[f"a{axis}_m_s2"] = frame.pop(f"f{axis}_total_lbf") * LBF / mass_kg
-        frame["time_s"] = np.round(frame["time_s"].to_numpy(), 9)
-        return FlightData(frame, {"vehicle": self.vehicle.name, "aircraft": str(self.path),
-                                  "coupling": self.coupling, "dt_s": self.dt})
+        if self._columns is None:
+            names = [ch for ch, _, _ in self._rec_nodes]
+            keep = [i for i, n in enumerate(names) if not n.endswith("_total_lbf")]
+            forces = [names.index(f"f{axis}_total_lbf") for axis in "xyz"]
+            self._columns = (keep, forces, pd.Index([names[i] for i in keep] + ["ax_m_s2", "ay_m_s2", "az_m_s2"]),
+                             names.index("time_s"))
+        keep, forces, columns, t = self._columns
+        out = np.empty((rec.shape[0], len(columns)))
+        out[:, :len(keep)] = rec[:, keep]
+        out[:, len(keep):] = rec[:, forces] * (LBF / (self._mass.get_double_value() * SLUG))
+        out[:, keep.index(t)] = np.round(rec[:, t], 9)
+        return FlightData(pd.DataFrame(out, columns=columns, copy=False),
+                          {"vehicle": self.vehicle.name, "aircraft": str(self.path), "coupling": self.coupling,
+                           "dt_s": self.dt})
 
     def _diverged(self, rec: np.ndarray, k: int) -> None:
+        """Raise for the state of step ``k``, the last row of ``rec`` (the rows before it: the
+        partial record, whose last row is the last finite state recorded)."""
         names = [ch for ch, _, _ in self._rec_nodes]
-        row = rec[k]
+        row = rec[-1]
         bad = [n for n, v in zip(names, row) if not np.isfinite(v)]
         what = f"{bad[0]} = nan" if bad else "a body rate beyond " f"{self.max_rate:g} rad/s"
-        last = rec[k - 1]
+        last = rec[-2]
         keys = ("time_s", "h_m", "mach", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s")
         state = ", ".join(f"{n}={last[names.index(n)]:.6g}" for n in keys)
-        partial = self._to_flightdata(rec[:k])
+        partial = self._to_flightdata(rec[:-1])
         raise SimulationError(f"simulation diverged at t = {k * self.dt:.4f} s ({what}); last finite "
-                              f"state: {state}", partial)
+                              f"state: {state}", partial, k * self.dt)

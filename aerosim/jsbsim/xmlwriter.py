@@ -79,6 +79,19 @@ def dispersion_prop(gain: str, which: str) -> str:
     return f"aerosim/dispersion/{gain.replace('.', '_')}/{which}"
 
 
+#: The states a run-time coefficient increment may be linear in (``generate(..., increments=True)``):
+#: name -> the JSBSim property ("one": the constant).
+INCREMENT_STATES = {"one": None, "alpha": "aero/alpha-rad", "beta": "aero/beta-rad",
+                    "phat": STATE_PROPS["phat"], "qhat": STATE_PROPS["qhat"], "rhat": STATE_PROPS["rhat"],
+                    "adothat": STATE_PROPS["adothat"], "bdothat": STATE_PROPS["bdothat"],
+                    "de": CONTROL_PROPS["de"], "da": CONTROL_PROPS["da"], "dr": CONTROL_PROPS["dr"]}
+
+
+def increment_prop(coefficient: str, state: str) -> str:
+    """The run-time gain of ``state`` in an increment of ``coefficient`` (0 as loaded)."""
+    return f"aerosim/increment/{coefficient}/{state}"
+
+
 def basis_prop(key: str) -> str:
     return f"aerosim/basis/{key}"
 
@@ -581,8 +594,13 @@ class GeneratedAircraft:
 
 
 def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analytic",
-             tol: float = 1e-4, dispersion: tuple[str, ...] = ()) -> GeneratedAircraft:
+             tol: float = 1e-4, dispersion: tuple[str, ...] = (), increments: bool = False) -> GeneratedAircraft:
     """Build the aircraft XML text for a vehicle and a parameter set (None in callback mode).
+
+    ``increments``: each coefficient gets a run-time increment linear in the states of
+    :data:`INCREMENT_STATES`, ``sum_s k_(C,s) x_s`` with the gains ``k`` the properties
+    :func:`increment_prop` (0 as loaded): the diagnosis's linear hypotheses (derivative
+    corrections, alpha-dot terms) evaluated by JSBSim in the step, as the model's own terms are.
 
     ``dispersion`` (tabulated mode): gains whose F0 and Fsup may be changed at run time without
     reloading. Eq. 16 is linear in both, F = F0 S(M) + Fsup P(M), so such a gain is written as its
@@ -630,7 +648,7 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     _external_reactions(root, vehicle)
     _flight_control(root, vehicle)
     aero = ET.SubElement(root, "aerodynamics")
-    active, tabs = _aerodynamics(aero, vehicle, params, mode, tol, dispersion)
+    active, tabs = _aerodynamics(aero, vehicle, params, mode, tol, dispersion, increments)
     ET.indent(root, space="  ")
     text = '<?xml version="1.0"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
     return GeneratedAircraft(name, mode, text, active, tabs, tol if mode == "tabulated" else None)
@@ -707,7 +725,8 @@ def _flight_control(root: ET.Element, v: Vehicle) -> None:
 
 
 def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mode: str,
-                  tol: float, dispersion: tuple[str, ...] = ()) -> tuple[list[str], dict[str, Tabulation]]:
+                  tol: float, dispersion: tuple[str, ...] = (),
+                  increments: bool = False) -> tuple[list[str], dict[str, Tabulation]]:
     catalog = catalog_with(v.inputs, v.terms)
     L_ft = v.length_m / FT
     S_ft2 = v.area_m2 / FT**2
@@ -717,6 +736,11 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
     for g in dispersion:
         for which in ("F0", "Fsup"):
             ET.SubElement(aero, "property", value="0.0").text = dispersion_prop(g, which)
+    if increments and mode == "callback":
+        raise AerosimError("run-time increments need the analytic or tabulated mode")
+    for c in COEFFICIENTS if increments else ():
+        for state in INCREMENT_STATES:
+            ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
     # Eq. 10, 25: rates made non-dimensional with L / V (air-relative rates, true airspeed)
     aero.append(_function(L_OVER_V_PROP, OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))))
     for key, src in (("phat", "velocities/p-aero-rad_sec"), ("qhat", "velocities/q-aero-rad_sec"),
@@ -794,6 +818,8 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             else:
                 terms = [tabulated_term(t) for t in mine]
                 body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
+            if increments:
+                body = OP("sum", body, P(f"aerosim/increment/{c}"))
             coefficient_functions.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
         if mode == "analytic":
             pieces.inline_single_use(*coefficient_functions)
@@ -801,6 +827,12 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             body = [c for c in f if c.tag != "description"][0]
             f[list(f).index(body)] = _flatten(body)
         aero.extend(pieces.functions)
+        if increments:
+            for c in COEFFICIENTS:
+                terms = [P(increment_prop(c, st)) if src is None else OP("product", P(increment_prop(c, st)), P(src))
+                         for st, src in INCREMENT_STATES.items()]
+                aero.append(_function(f"aerosim/increment/{c}", OP("sum", *terms),
+                                      f"run-time increment of {c}, linear in the states"))
         aero.extend(coefficient_functions)
         if mode == "analytic":
             _plain_copies(aero)
