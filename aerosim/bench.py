@@ -135,13 +135,14 @@ def replay_speed(flight, vehicle, params) -> dict:
     (``params``: a set that replays the whole window, e.g. the one identified on the flight)."""
     from .jsbsim.build import write_aircraft
     from .jsbsim.simulator import Simulator
-    from .replay import replay
+    from .replay import _EXTRA, REPLAY_RECORD, replay
 
     runs = [replay(flight, vehicle, params, 17.0, 44.0, mode="tabulated") for _ in range(3)]
     rep = min(r.seconds for r in runs)
     with tempfile.TemporaryDirectory(prefix="aerosim-bench-") as tmp:
         built = write_aircraft(vehicle, params, "tabulated", tmp)
-        sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
+        sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False, extra_channels=_EXTRA,
+                        record=REPLAY_RECORD)
         sim.set_initial_conditions({"h_m": 18000, "mach": 0.6, "alpha_rad": 0.12, "theta_rad": -1.3})
 
         def bare():
@@ -149,7 +150,17 @@ def replay_speed(flight, vehicle, params) -> dict:
                 sim.fdm.run()
 
         t_bare = _best(bare, 3)
+        # the diagnosis's unit: the same run recording only what its 20-Hz residuals interpolate
+        from .replay import check_flight, initial_state
+
+        part = check_flight(flight, vehicle, 17.0, 44.0)
+        surfaces = part[["time_s"] + [s.channel for s in vehicle.surfaces]].assign(time_s=part["time_s"] - 17.0)
+        ic = initial_state(part, 17.0, vehicle, None)
+        t20 = np.arange(0.0, 27.0 + 1e-9, 0.05)
+        t_diag = _best(lambda: sim.run(ic, 27.0, surfaces, record_times=t20), 3)
+        t_bare_ic = _best(lambda: (sim.set_initial_conditions(ic), bare()), 3)
     return {"replay_s": rep, "steps": runs[0].steps, "bare_jsbsim_s": t_bare, "replay_over_bare": rep / t_bare,
+            "diagnosis_run_s": t_diag, "bare_with_ic_s": t_bare_ic, "diagnosis_run_over_bare": t_diag / t_bare_ic,
             "build_s": min(r.build_seconds for r in runs), "target_replay_s": 0.1}
 
 
@@ -390,6 +401,9 @@ def table(r: dict) -> str:
               f"| model, single state | {m['single_state_us']:.1f} µs | | ≤ 50 µs |",
               f"| 27-s DTFT1 replay at 120 Hz (tabulated) | {rp['replay_s']:.3f} s | bare JSBSim loop "
               f"{rp['bare_jsbsim_s']:.3f} s (×{rp['replay_over_bare']:.2f}) | ≤ 0.1 s |",
+              f"| the same run as the diagnosis runs it (20-Hz residuals) | {rp['diagnosis_run_s']:.3f} s | bare "
+              f"JSBSim loop with its initial condition {rp['bare_with_ic_s']:.3f} s "
+              f"(×{rp['diagnosis_run_over_bare']:.2f}) | ≤ 1.5× |",
               f"| step-1 UKF per step | {u['us_per_step']:.0f} µs | plain filterpy loop "
               f"{u['plain_filterpy_us_per_step']:.0f} µs (×{u['speedup_over_plain_filterpy']:.1f} faster) | |",
               f"| step 1 over 27 s at 100 Hz (filter + smoother; linearised for step 2) | "

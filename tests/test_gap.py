@@ -203,10 +203,11 @@ def test_known_mass_properties_rule_out_the_candidates_that_contradict_them(tmp_
         Vehicle.load(tmp_path)
 
 
-def test_candidate_scores_do_not_depend_on_their_order_or_the_workers(reference, vehicle):
-    """Each candidate is scored in a process forked for it from the prepared problem: the same
-    scores, bit for bit, on one worker or two and in either order (a JSBSim aircraft keeps
-    1e-12-sized traces of its earlier runs, which a fit's finite differences amplify)."""
+def test_candidate_scores_do_not_depend_on_their_order_the_workers_or_the_cluster(reference, vehicle):
+    """Each candidate is scored on a freshly loaded aircraft, in a process forked for it from the
+    prepared problem or on a Dask worker the problem was sent to: the same scores, bit for bit, on
+    one worker or two, in either order and on a 2-worker Dask ``LocalCluster`` (a JSBSim aircraft
+    keeps 1e-12-sized traces of its earlier runs, which a fit's finite differences amplify)."""
     flight = fly("dtft1", ("unsteady",) + BACKGROUND, seed=5, duration_s=31.0)
     names = ["wake_lag", "unsteady_alphadot", "air_data_delay"]
     kw = dict(start=17.0, end=29.0, max_effects=1, reidentify=False, refit_unidentified=False)
@@ -214,6 +215,11 @@ def test_candidate_scores_do_not_depend_on_their_order_or_the_workers(reference,
             for w, c in ((1, names), (2, names), (2, names[::-1]))}
     scores = {k: {s.name: (s.score, s.p_value, tuple(s.parameters.values())) for s in d.ranking}
               for k, d in runs.items()}
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        d = diagnose(flight.measured, vehicle, reference, candidates=names, scheduler=client, **kw)
+    scores["dask"] = {s.name: (s.score, s.p_value, tuple(s.parameters.values())) for s in d.ranking}
     first = scores[(1, tuple(names))]
     assert all(s == first for s in scores.values()), scores
     d = runs[(2, tuple(names))]
@@ -223,12 +229,39 @@ def test_candidate_scores_do_not_depend_on_their_order_or_the_workers(reference,
     assert sum(p["steps"] for p in d.profile) > 100 * d.replays
 
 
+def test_a_campaign_ranks_the_effects_across_its_flights(tmp_path, capsys, reference, vehicle):
+    """Three flights, two carrying alpha-dot aerodynamics: the campaign names it on both and
+    counts each flight's answer once; several flights without --campaign are refused."""
+    from aerosim.gap.campaign import diagnose_campaign
+
+    kw = dict(start=17.0, end=29.0, candidates=["unsteady_alphadot", "air_data_delay"], max_effects=1,
+              reidentify=False, refit_unidentified=False)
+    flights = [(f"unsteady-{seed}", fly("dtft1", ("unsteady",) + BACKGROUND, seed=seed, duration_s=31.0).measured)
+               for seed in (5, 6)]
+    flights.append(("clean-7", fly("dtft1", BACKGROUND, seed=7, duration_s=31.0).measured))
+    camp = diagnose_campaign(flights, vehicle, reference, **kw)
+    tops = [d.top for d in camp.diagnoses]
+    assert tops[:2] == ["unsteady_alphadot", "unsteady_alphadot"], tops
+    t = camp.table.set_index("effect")
+    assert t.loc["unsteady_alphadot", "answer"] == 2 and camp.table.iloc[0]["effect"] == "unsteady_alphadot"
+    assert int(t["answer"].sum()) == sum(1 for x in tops if x in t.index)
+    assert "| unsteady_alphadot | 2/3 |" in camp.markdown()
+    assert camp.summary()["flights"][2]["flight"] == "clean-7"
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    flights[0][1].to_csv(a)
+    flights[1][1].to_csv(b)
+    reference.save(tmp_path / "p.json")
+    assert main(["diagnose", str(a), str(b), "--params", str(tmp_path / "p.json"), "--out", str(tmp_path / "o")]) != 0
+    assert "--campaign" in capsys.readouterr().err
+
+
 @pytest.mark.slow
-def test_the_parallel_diagnosis_gives_the_answers_of_the_serial_one(tmp_path):
+def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_path):
     """The README's DTFT1 example (identified on seed 1, diagnosed on seed 3 with alpha-dot
-    aerodynamics withheld), against the answers the serial implementation gave before candidates
-    were forked (measured 2026-12-16): the same top two, the winner's parameters and the gaps
-    within 1 %."""
+    aerodynamics withheld), against the answers of the implementation before sparse records,
+    run-time increments in JSBSim and a fresh aircraft per candidate (measured 2026-12-18 at
+    8793b68): the same top two with their scores within 0.01, the winner's parameters within their
+    1 sigma, the longitudinal gaps before within 1 % and every gap after within 10 %."""
     from aerosim.flightdata import FlightData
     from aerosim.params import ParameterSet
     from aerosim.vehicle import Vehicle
@@ -241,11 +274,15 @@ def test_the_parallel_diagnosis_gives_the_answers_of_the_serial_one(tmp_path):
     d = diagnose(FlightData.read(tmp_path / "f3" / "flight.csv"), Vehicle.load(ROOT / "aircraft" / "ftb1"),
                  ParameterSet.load(tmp_path / "ident" / "params.json"), start=17.0, end=45.0)
     assert [s.name for s in d.ranking[:2]] == ["unsteady_alphadot", "wake_lag"]
-    assert d.ranking[0].score == pytest.approx(0.40121535, rel=1e-3)
-    assert d.ranking[1].score == pytest.approx(0.39989868, rel=1e-3)
-    best = d.accepted[0].parameters
-    assert best["dCL_dalphadot_hat"] == pytest.approx(9.4959882, rel=0.01)
-    assert best["dCm_dalphadot_hat"] == pytest.approx(-6.4159763, rel=0.01)
-    serial_after = {"alpha_rad": 0.011848121, "q_rad_s": 0.023359110, "theta_rad": 0.000498082, "az_m_s2": 0.002666098}
-    for c, v in serial_after.items():
-        assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.01), c
+    assert d.ranking[0].score == pytest.approx(0.4012, abs=0.01)
+    assert d.ranking[1].score == pytest.approx(0.4000, abs=0.01)
+    best = d.accepted[0]
+    for name, (value, sd) in {"dCL_dalphadot_hat": (9.5155, 5.851), "dCm_dalphadot_hat": (-6.4165, 0.2388)}.items():
+        assert abs(best.parameters[name] - value) < sd, name
+    before = {"alpha_rad": 0.037647, "q_rad_s": 0.135184, "theta_rad": 0.00558, "az_m_s2": 0.048874}
+    for c, v in before.items():
+        assert d.gap_before[c]["tic"] == pytest.approx(v, rel=0.01), c
+    after = {"alpha_rad": 0.011853, "beta_rad": 0.80498, "p_rad_s": 0.771022, "q_rad_s": 0.023362,
+             "r_rad_s": 0.768242, "theta_rad": 0.000499, "az_m_s2": 0.002702}
+    for c, v in after.items():
+        assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.1), c

@@ -75,6 +75,33 @@ def _corrections(args, params_path):
     return Corrections.beside(params_path) if params_path is not None else None
 
 
+def _diagnose_campaign(args, flights: list[Path], read, vehicle, params, params_path) -> dict:
+    """``diagnose FLIGHT... --campaign``: each flight diagnosed, one ranking across them."""
+    from ..fileio import atomic_write_text
+    from ..gap.campaign import diagnose_campaign
+    from ..gap.report import markdown
+
+    corr = _corrections(args, params_path)
+    named = []
+    for path in flights:
+        f = read(Path(path))
+        if corr is not None:
+            f = corr.unbiased(f, args.start if args.start is not None else float(f.time_s[0]))
+        named.append((Path(path).stem if Path(path).is_file() else Path(path).name, f))
+    if len({n for n, _ in named}) < len(named):
+        named = [(f"{i + 1}-{n}", f) for i, (n, f) in enumerate(named)]
+    camp = diagnose_campaign(named, vehicle, params, start=args.start, end=args.end, candidates=args.candidate,
+                             max_effects=args.max_effects, workers=args.workers, scheduler=args.scheduler,
+                             progress=lambda m: print(f"  {m}", flush=True))
+    out = args.out
+    for (name, _), d in zip(named, camp.diagnoses):
+        atomic_write_text(out / name / "report.md", markdown(d, name))
+    atomic_write_text(out / "campaign.md", camp.markdown())
+    atomic_write_text(out / "campaign.csv", camp.table.to_csv(index=False))
+    return {"command": "diagnose --campaign", "params": str(params_path), **camp.summary(),
+            "outputs": ["campaign.md", "campaign.csv", "summary.json"] + [f"{n}/report.md" for n, _ in named]}
+
+
 def cmd_diagnose(args) -> dict:
     """Diagnose the sim-to-real gap: where it lies, which unmodelled effect causes it, how far it
     shrinks once added (held-out data). With --bench: the withheld-effect benchmark suite."""
@@ -94,8 +121,15 @@ def cmd_diagnose(args) -> dict:
         atomic_write_text(out / "benchmark.md", "# Gap-diagnosis benchmark\n\n" + table(summary))
         summary = json.loads(json.dumps(summary, default=float))
         return {"command": "diagnose --bench", **summary, "outputs": ["benchmark.md", "summary.json"]}
-    if args.flight is None:
+    flights = list(args.flight or [])
+    if not flights:
         raise AerosimError("diagnose: give a FLIGHT (folder or CSV), or --bench")
+    if len(flights) > 1 and not args.campaign:
+        raise AerosimError(f"diagnose: {len(flights)} flights given; several flights are a --campaign "
+                           "(or use --holdout FLIGHT to score one flight's candidates on another)")
+    if args.campaign and (args.holdout is not None or args.split is not None):
+        raise AerosimError("diagnose --campaign: each flight is scored on its own folds; --holdout and --split "
+                           "do not apply")
     from ..flightdata import FlightData
     from ..gap import diagnose
     from ..gap.report import markdown, plot_before_after, plot_hysteresis, plot_ranking, plot_residual_map
@@ -108,6 +142,10 @@ def cmd_diagnose(args) -> dict:
     def read(path: Path) -> FlightData:
         return read_flight(path, "output-error", vehicle)
 
+    if args.campaign:
+        return _diagnose_campaign(args, flights, read, vehicle, ParameterSet.load(params_path), params_path)
+    args.flight = flights[0]
+
     flight = read(Path(args.flight))
     holdout = read(Path(args.holdout)) if args.holdout is not None else None
     params = ParameterSet.load(params_path)
@@ -118,7 +156,7 @@ def cmd_diagnose(args) -> dict:
             holdout = corr.unbiased(holdout, float(holdout.time_s[0]))
     diag = diagnose(flight, vehicle, params, holdout=holdout, split_s=args.split, start=args.start, end=args.end,
                     candidates=args.candidate, max_effects=args.max_effects, workers=args.workers,
-                    progress=lambda m: print(f"  {m}", flush=True))
+                    scheduler=args.scheduler, progress=lambda m: print(f"  {m}", flush=True))
     save_figure(plot_residual_map(diag), out / "residual_map.png")
     save_figure(plot_ranking(diag), out / "ranking.png")
     save_figure(plot_before_after(diag), out / "before_after.png")
@@ -191,11 +229,14 @@ def register(sub) -> None:
 
     p = sub.add_parser("diagnose", help="sim-to-real gap: where, which unmodelled effect, how far it shrinks",
                        description=cmd_diagnose.__doc__)
-    p.add_argument("flight", type=Path, nargs="?", default=None, help="flight folder (flight.csv) or CSV file")
+    p.add_argument("flight", type=Path, nargs="*", default=None,
+                   help="flight folder (flight.csv) or CSV file (several with --campaign)")
     p.add_argument("--aircraft", type=aircraft_dir, default=None,
                    help="vehicle folder holding vehicle.toml and params/ (default: the shipped FTB1)")
     p.add_argument("--params", type=Path, default=None,
                    help="parameter set of the model (default <aircraft>/params/preflight.json)")
+    p.add_argument("--campaign", action="store_true",
+                   help="diagnose every FLIGHT with the same model and rank the effects across them")
     held = p.add_mutually_exclusive_group()
     held.add_argument("--holdout", type=Path, default=None, help="a second flight to score the candidates on")
     held.add_argument("--split", type=finite, default=None, metavar="T",
@@ -210,6 +251,8 @@ def register(sub) -> None:
     p.add_argument("--workers", type=count(1), default=None,
                    help="processes the candidates are fitted on (default: up to 2; the answers do not depend "
                         "on it)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="fit the candidates on this Dask cluster instead (tcp://host:8786; the same answers)")
     p.add_argument("--bench", action="store_true", help="run the withheld-effect benchmark instead")
     p.add_argument("--scenario", action="append", default=None, help="--bench: only these scenarios (repeatable)")
     p.add_argument("--seed", type=count(0), default=0, help="--bench: seed of the run (default 0)")

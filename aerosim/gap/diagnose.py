@@ -143,7 +143,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
              candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
              block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.07,
              reconstruction: pd.DataFrame | None = None, refit_unidentified: bool = True,
-             reidentify: bool = True, progress=None, workers: int | None = None) -> Diagnosis:
+             reidentify: bool = True, progress=None, workers: int | None = None, scheduler=None) -> Diagnosis:
     """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
 
     holdout : a second flight: candidates are fitted on ``flight`` and scored on it
@@ -154,6 +154,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         effect joins the base with the base held)
     progress : callable(message) for a line per stage and per candidate (with the time left)
     workers : processes the candidates are fitted on (default: up to 2); the answers do not depend on it
+    scheduler : a Dask scheduler address or ``distributed.Client``: the candidates are fitted on that
+        cluster instead (the same answers)
     """
     t_start = time.perf_counter()
     say = progress or (lambda msg: None)
@@ -218,7 +220,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         for round_ in range(max(max_effects, 1)):
             ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec)
             scores = _score_candidates(problem, pool, (r_base, folds, ctx, seg, len(names), alpha, min_score),
-                                       workers, say, f"which (round {round_ + 1})")
+                                       workers, say, f"which (round {round_ + 1})", scheduler)
             for s in scores:
                 s.heldout_simulated = problem.simulated(s.heldout_residual)
             stage(f"which, round {round_ + 1}: {len(pool)} candidates")
@@ -279,13 +281,44 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                      excluded, profile)
 
 
-def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: int | None, say,
-                      label: str) -> list[Score]:
-    """Every candidate of ``pool`` scored, in ``pool``'s order, on up to ``workers`` processes.
+def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[tuple[int, int]]]:
+    """One candidate scored on freshly loaded aircraft, with the replay windows and JSBSim steps it took."""
+    for e in problem.engines:
+        e.reload()
+    before = [(e.runs, e.steps) for e in problem.engines]
+    s = score_candidate(problem, CANDIDATES[name], *args)
+    return s, [(e.runs - r, e.steps - k) for e, (r, k) in zip(problem.engines, before)]
 
-    Each candidate is scored in a process forked for it from this one once the problem is ready,
-    so each starts from the same base model, folds and JSBSim aircraft: the scores do not depend
-    on the order the candidates run in or on ``workers``. One line per finished candidate, with
+
+def _dask_map(scheduler, problem: Problem, pool: list[str], args: tuple):
+    """``(index, _score_fresh(...))`` per candidate as it finishes on a Dask cluster (the problem
+    sent once to every worker)."""
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise AerosimError("--scheduler needs Dask: pip install 'aerosim-sysid[dask]'") from None
+    own = not isinstance(scheduler, Client)
+    client = Client(scheduler) if own else scheduler
+    try:
+        shared = client.scatter((problem, args), broadcast=True)
+        futures = {client.submit(lambda pa, n: _score_fresh(pa[0], n, pa[1]), shared, n, pure=False): i
+                   for i, n in enumerate(pool)}
+        for fut in as_completed(futures):
+            yield futures[fut], fut.result()
+    finally:
+        if own:
+            client.close()
+
+
+def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: int | None, say,
+                      label: str, scheduler=None) -> list[Score]:
+    """Every candidate of ``pool`` scored, in ``pool``'s order, on up to ``workers`` processes
+    (or on the Dask cluster of ``scheduler``: an address or a ``distributed.Client``).
+
+    Each candidate is scored in a process forked for it from this one once the problem is ready
+    (or on a Dask worker the problem was sent to), on a freshly loaded aircraft, so each starts
+    from the same base model, folds and JSBSim state: the scores do not depend on the order the
+    candidates run in, on ``workers`` or on where they run. One line per finished candidate, with
     the time spent and an estimate of the time left.
     """
     import os
@@ -294,14 +327,12 @@ def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: i
 
     workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
     t0 = time.perf_counter()
-
-    def score(name: str):
-        before = [(e.runs, e.steps) for e in problem.engines]
-        s = score_candidate(problem, CANDIDATES[name], *args)
-        return s, [(e.runs - r, e.steps - k) for e, (r, k) in zip(problem.engines, before)]
-
+    if scheduler is not None:
+        results = _dask_map(scheduler, problem, pool, args)
+    else:
+        results = fork_map(lambda name: _score_fresh(problem, name, args), pool, workers)
     got: dict[int, Score] = {}
-    for i, (s, runs) in fork_map(score, pool, workers):
+    for i, (s, runs) in results:
         for e, (r, k) in zip(problem.engines, runs):
             e.runs += r
             e.steps += k

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import tempfile
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable
 
 import numpy as np
@@ -280,12 +281,9 @@ class GapReplay:
         self.ics = [initial_state(self.part, a, vehicle, reconstruction) for a, _ in self.windows]
         self.view = SensorView.of(vehicle)
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
-        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, increments=True)
-        self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
-                             max_rate_rad_s=5.0, record=REPLAY_RECORD)
-        self._increment_nodes = {(c, st): self.sim._node(increment_prop(c, st))
-                                 for c in COEFF_PROPS for st in INCREMENT_STATES}
         self.dt = dt
+        self._path = write_aircraft(vehicle, params, "tabulated", self._tmp.name, increments=True).path
+        self.reload()
         self.runs = 0
         self.steps = 0          # JSBSim steps of all its runs (the unit of the diagnosis' cost)
         self.base_aug = Augmentation()
@@ -355,6 +353,30 @@ class GapReplay:
 
     def close(self):
         self._tmp.cleanup()
+
+    def reload(self) -> None:
+        """Load the aircraft afresh. A loaded JSBSim aircraft keeps 1e-12-sized traces of its earlier
+        runs, which a fit's finite differences amplify: a candidate fitted on a fresh one gets the
+        same answer in whichever process, forked or on a Dask worker, it runs."""
+        self.sim = Simulator(self._path, self.vehicle, dt=self.dt, check_load=False, extra_channels=_EXTRA,
+                             max_rate_rad_s=5.0, record=REPLAY_RECORD)
+        self._increment_nodes = {(c, st): self.sim._node(increment_prop(c, st))
+                                 for c in COEFF_PROPS for st in INCREMENT_STATES}
+
+    def __getstate__(self) -> dict:
+        """Pickled (for a Dask worker) with the aircraft file's text instead of the loaded aircraft;
+        the base run, scales and folds travel as computed, not recomputed."""
+        state = {k: v for k, v in self.__dict__.items() if k not in ("sim", "_tmp", "_increment_nodes")}
+        state["_path"] = (self._path.name, self._path.read_text(encoding="utf-8"))
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        name, text = state.pop("_path")
+        self.__dict__.update(state)
+        self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
+        self._path = Path(self._tmp.name) / name
+        self._path.write_text(text, encoding="utf-8")
+        self.reload()
 
     # ------------------------------------------------------------------ simulation
     def _simulate(self, aug: Augmentation, changed=None) -> ReplayOutputs:
