@@ -136,10 +136,13 @@ class Candidate:
         return self.build(np.asarray(theta, float), vehicle)
 
 
+_UNSTEADY = {"alpha": ("adothat", ("CL", "Cm")), "beta": ("bdothat", ("CS", "Cl", "Cn"))}
+
+
 def _unsteady(rate: str):
     """Added dC/d(alphadot L/V) on C_L, C_m (``rate="alpha"``), or dC/d(betadot L/V) on C_S, C_l, C_n."""
 
-    state, coefficients = ("adothat", ("CL", "Cm")) if rate == "alpha" else ("bdothat", ("CS", "Cl", "Cn"))
+    state, coefficients = _UNSTEADY[rate]
 
     def build(theta, vehicle):
         return Augmentation(increments={(c, state): float(k) for c, k in zip(coefficients, theta)})
@@ -467,6 +470,11 @@ _CORRECTION_KEYS = {"dCS_dbeta": ("CS", "beta"), "dCl_dbeta": ("Cl", "beta"), "d
                     "dCn_ddr": ("Cn", "dr"), "dCL0": ("CL", "one"), "dCL_dalpha": ("CL", "alpha"),
                     "dCm0": ("Cm", "one"), "dCm_dalpha": ("Cm", "alpha"), "dCm_dq_hat": ("Cm", "qhat"),
                     "dCm_dde": ("Cm", "de")}
+
+
+#: Every (coefficient, state) increment the library's linear hypotheses set: what the diagnosis's
+#: aircraft is built with (:class:`~.engine.GapReplay`).
+LINEAR_INCREMENTS = tuple(_CORRECTION_KEYS.values()) + tuple((c, st) for st, cs in _UNSTEADY.values() for c in cs)
 
 
 def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | None = None) -> Candidate | None:

@@ -32,7 +32,7 @@ from ..ident.reconstruction import FlightPathReconstruction, ReconstructionSetti
 from ..params import ParameterSet
 from ..replay import tic
 from ..vehicle import Vehicle
-from .candidates import CANDIDATES, NONE, Context, derivative_corrections, with_reidentification
+from .candidates import CANDIDATES, LINEAR_INCREMENTS, NONE, Context, derivative_corrections, with_reidentification
 from .engine import GapReplay, compose
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
 from .which import Problem, Score, fit_candidate, make_folds, partial_f, score_candidate
@@ -172,11 +172,11 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         raise AerosimError(f"--split {split_s:g} s must leave a window either side inside [{seg[0]:g}, {seg[1]:g}] s")
     say(f"step-1 reconstruction over {seg[0]:.1f}-{seg[1]:.1f} s")
     rec = reconstruction if reconstruction is not None else _reconstruct(flight, vehicle, *seg)
-    engines = [GapReplay(flight, vehicle, params, seg[0], seg[1], rec, window_s)]
+    engines = [GapReplay(flight, vehicle, params, seg[0], seg[1], rec, window_s, increments=LINEAR_INCREMENTS)]
     if holdout is not None:
         hseg = default_segment(holdout) if start is None else seg
         engines.append(GapReplay(holdout, vehicle, params, hseg[0], hseg[1], _reconstruct(holdout, vehicle, *hseg),
-                                 window_s))
+                                 window_s, increments=LINEAR_INCREMENTS))
     profile: list[dict] = []
     mark = {"t": time.perf_counter(), "runs": 0, "steps": 0}
 

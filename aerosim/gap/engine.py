@@ -66,7 +66,8 @@ class Augmentation:
     windows : f(t0, t1) -> bool — whether the window is changed at all (default: every window)
     increments : {(coefficient, state): gain} — coefficient increments linear in the states of
         :data:`aerosim.jsbsim.xmlwriter.INCREMENT_STATES`, evaluated by JSBSim within the step as the
-        model's own terms are (no per-step Python: the cheap way for a linear hypothesis)
+        model's own terms are (no per-step Python: the cheap way for a linear hypothesis); the
+        :class:`GapReplay` must have been built with those keys
     """
 
     surfaces: Callable[[pd.DataFrame], pd.DataFrame] | None = None
@@ -264,7 +265,7 @@ class GapReplay:
 
     def __init__(self, flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: float, end: float,
                  reconstruction: pd.DataFrame, window_s: float = 4.0, dt: float = 1.0 / 120.0,
-                 rate_hz: float = 20.0, channels=tuple(GAP_CHANNELS)):
+                 rate_hz: float = 20.0, channels=tuple(GAP_CHANNELS), increments=()):
         self.vehicle, self.params = vehicle, params
         self.part = check_flight(flight, vehicle, start, end)
         self.reconstruction = reconstruction
@@ -282,7 +283,8 @@ class GapReplay:
         self.view = SensorView.of(vehicle)
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
         self.dt = dt
-        self._path = write_aircraft(vehicle, params, "tabulated", self._tmp.name, increments=True).path
+        self.increments = tuple(dict.fromkeys(tuple(k) for k in increments))
+        self._path = write_aircraft(vehicle, params, "tabulated", self._tmp.name, increments=self.increments).path
         self.reload()
         self.runs = 0
         self.steps = 0          # JSBSim steps of all its runs (the unit of the diagnosis' cost)
@@ -346,7 +348,9 @@ class GapReplay:
         for k in range(len(COEFFICIENTS)):
             if not np.any(per_window[:, k] > 0):
                 continue
-            aug = Augmentation(increments={(COEFFICIENTS[k], "one"): unit})
+            inc = [0.0] * 6
+            inc[k] = unit
+            aug = Augmentation(hook=coefficient_hook(self.vehicle, lambda inc=inc: (lambda s, dt: inc)))  # noqa: B023
             dy = (self.vector(self._simulate(aug), scale=False) - self.vector(self.base_raw, scale=False)) / unit
             var += np.nan_to_num(dy * per_window[self.row_window, k]) ** 2
         return np.sqrt(var)
@@ -360,8 +364,7 @@ class GapReplay:
         same answer in whichever process, forked or on a Dask worker, it runs."""
         self.sim = Simulator(self._path, self.vehicle, dt=self.dt, check_load=False, extra_channels=_EXTRA,
                              max_rate_rad_s=5.0, record=REPLAY_RECORD)
-        self._increment_nodes = {(c, st): self.sim._node(increment_prop(c, st))
-                                 for c in COEFF_PROPS for st in INCREMENT_STATES}
+        self._increment_nodes = {k: self.sim._node(increment_prop(*k)) for k in self.increments}
 
     def __getstate__(self) -> dict:
         """Pickled (for a Dask worker) with the aircraft file's text instead of the loaded aircraft;
@@ -383,6 +386,10 @@ class GapReplay:
         """Raw simulated channels; windows ``changed`` says are untouched reuse the base run."""
         surfaces = self.part[["time_s"] + self.surf_cols]
         gains = aug.increments or {}
+        missing = [k for k in gains if k not in self._increment_nodes]
+        if missing:
+            raise AerosimError(f"diagnosis replay: increment(s) {missing} not in its aircraft (GapReplay(increments=...) "
+                               f"has {list(self._increment_nodes)})")
         for key, node in self._increment_nodes.items():
             node.set_double_value(gains.get(key, 0.0))
         if aug.surfaces is not None:

@@ -48,13 +48,13 @@ class AircraftFile:
 
 def write_aircraft(vehicle: Vehicle, params: ParameterSet | None, mode: str, out_dir,
                    tol: float = 1e-4, validate: bool = True, n_states: int = 64,
-                   dispersion: tuple[str, ...] = (), increments: bool = False) -> AircraftFile:
+                   dispersion: tuple[str, ...] = (), increments=()) -> AircraftFile:
     """Generate, validate and publish the aircraft file of ``mode`` in ``out_dir``.
 
     ``params`` is validated first (a bad parameter set never reaches JSBSim). A callback-mode file
     has no parameters in it, but its validation feeds it from ``params`` when given. ``dispersion``:
-    gains whose F0, Fsup can be changed at run time; ``increments``: run-time coefficient increments
-    linear in the states (see :func:`~.xmlwriter.generate`).
+    gains whose F0, Fsup can be changed at run time; ``increments``: (coefficient, state) pairs of
+    run-time coefficient increments linear in the states, or True for all (see :func:`~.xmlwriter.generate`).
     """
     gen = generate(vehicle, params, mode, tol, dispersion, increments)
     out_dir = Path(out_dir)

@@ -594,13 +594,15 @@ class GeneratedAircraft:
 
 
 def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analytic",
-             tol: float = 1e-4, dispersion: tuple[str, ...] = (), increments: bool = False) -> GeneratedAircraft:
+             tol: float = 1e-4, dispersion: tuple[str, ...] = (), increments=()) -> GeneratedAircraft:
     """Build the aircraft XML text for a vehicle and a parameter set (None in callback mode).
 
-    ``increments``: each coefficient gets a run-time increment linear in the states of
-    :data:`INCREMENT_STATES`, ``sum_s k_(C,s) x_s`` with the gains ``k`` the properties
-    :func:`increment_prop` (0 as loaded): the diagnosis's linear hypotheses (derivative
-    corrections, alpha-dot terms) evaluated by JSBSim in the step, as the model's own terms are.
+    ``increments``: (coefficient, state) pairs, or True for every coefficient and every state of
+    :data:`INCREMENT_STATES`: each coefficient named gets a run-time increment
+    ``sum_s k_(C,s) x_s`` with the gains ``k`` the properties :func:`increment_prop` (0 as
+    loaded): the diagnosis's linear hypotheses (derivative corrections, alpha-dot terms) evaluated
+    by JSBSim in the step, as the model's own terms are. Each pair costs JSBSim work every step
+    (all 66: +30 % on FTB1's tabulated file): name only those a run will set.
 
     ``dispersion`` (tabulated mode): gains whose F0 and Fsup may be changed at run time without
     reloading. Eq. 16 is linear in both, F = F0 S(M) + Fsup P(M), so such a gain is written as its
@@ -648,6 +650,13 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     _external_reactions(root, vehicle)
     _flight_control(root, vehicle)
     aero = ET.SubElement(root, "aerodynamics")
+    if increments is True:
+        increments = [(c, st) for c in COEFFICIENTS for st in INCREMENT_STATES]
+    increments = tuple(dict.fromkeys(tuple(k) for k in (increments or ())))
+    bad = [k for k in increments if k[0] not in COEFFICIENTS or k[1] not in INCREMENT_STATES]
+    if bad:
+        raise AerosimError(f"increments: unknown (coefficient, state) {bad}; coefficients are "
+                           f"{', '.join(COEFFICIENTS)}, states {', '.join(INCREMENT_STATES)}")
     active, tabs = _aerodynamics(aero, vehicle, params, mode, tol, dispersion, increments)
     ET.indent(root, space="  ")
     text = '<?xml version="1.0"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
@@ -726,7 +735,7 @@ def _flight_control(root: ET.Element, v: Vehicle) -> None:
 
 def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mode: str,
                   tol: float, dispersion: tuple[str, ...] = (),
-                  increments: bool = False) -> tuple[list[str], dict[str, Tabulation]]:
+                  increments: tuple[tuple[str, str], ...] = ()) -> tuple[list[str], dict[str, Tabulation]]:
     catalog = catalog_with(v.inputs, v.terms)
     L_ft = v.length_m / FT
     S_ft2 = v.area_m2 / FT**2
@@ -738,9 +747,9 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             ET.SubElement(aero, "property", value="0.0").text = dispersion_prop(g, which)
     if increments and mode == "callback":
         raise AerosimError("run-time increments need the analytic or tabulated mode")
-    for c in COEFFICIENTS if increments else ():
-        for state in INCREMENT_STATES:
-            ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
+    for c, state in increments:
+        ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
+    incremented = {c: [st for k, st in increments if k == c] for c in COEFFICIENTS}
     # Eq. 10, 25: rates made non-dimensional with L / V (air-relative rates, true airspeed)
     aero.append(_function(L_OVER_V_PROP, OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))))
     for key, src in (("phat", "velocities/p-aero-rad_sec"), ("qhat", "velocities/q-aero-rad_sec"),
@@ -818,7 +827,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             else:
                 terms = [tabulated_term(t) for t in mine]
                 body = V(0.0) if not terms else (terms[0] if len(terms) == 1 else OP("sum", *terms))
-            if increments:
+            if incremented[c]:
                 body = OP("sum", body, P(f"aerosim/increment/{c}"))
             coefficient_functions.append(_function(COEFF_PROPS[c], body, f"{c}, Eq. 31"))
         if mode == "analytic":
@@ -827,12 +836,13 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             body = [c for c in f if c.tag != "description"][0]
             f[list(f).index(body)] = _flatten(body)
         aero.extend(pieces.functions)
-        if increments:
-            for c in COEFFICIENTS:
-                terms = [P(increment_prop(c, st)) if src is None else OP("product", P(increment_prop(c, st)), P(src))
-                         for st, src in INCREMENT_STATES.items()]
-                aero.append(_function(f"aerosim/increment/{c}", OP("sum", *terms),
-                                      f"run-time increment of {c}, linear in the states"))
+        for c in COEFFICIENTS:
+            if not incremented[c]:
+                continue
+            terms = [P(increment_prop(c, st)) if INCREMENT_STATES[st] is None
+                     else OP("product", P(increment_prop(c, st)), P(INCREMENT_STATES[st])) for st in incremented[c]]
+            aero.append(_function(f"aerosim/increment/{c}", terms[0] if len(terms) == 1 else OP("sum", *terms),
+                                  f"run-time increment of {c}, linear in the states"))
         aero.extend(coefficient_functions)
         if mode == "analytic":
             _plain_copies(aero)
