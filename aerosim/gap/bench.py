@@ -32,6 +32,7 @@ from __future__ import annotations
 import os
 import tempfile
 import time
+from concurrent.futures import as_completed
 from pathlib import Path
 
 import numpy as np
@@ -128,12 +129,17 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         # a scenario's flight seed is seed + its place in SCENARIOS, so a subset flies the same flights
         jobs = [(n, list(SCENARIOS).index(n), seed, str(ref_path)) for n in names]
         workers = workers or min(len(jobs), os.cpu_count() or 1)
-        rows = []
+        # the long ones first (another mission: a longer record and its own null flight), so that no
+        # core waits alone for one at the end; the rows come back in the suite's order
+        order = sorted(range(len(jobs)), key=lambda i: jobs[i][0] not in MISSION)
+        got: dict[int, dict] = {}
         with process_pool(workers) as pool:
-            for row in pool.map(_run_scenario, jobs):
-                rows.append(row)
+            futures = {pool.submit(_run_scenario, jobs[i]): i for i in order}
+            for fut in as_completed(futures):
+                row = got[futures[fut]] = fut.result()
                 say(f"{row['scenario']:24s} top {row['top']:22s} score {row['top_score']:.3f} "
                     f"{'right' if row['correct'] else 'WRONG'} ({row['seconds']:.0f} s)")
+        rows = [got[i] for i in range(len(jobs))]
     null = next((r for r in rows if r["scenario"] == "null"), None)
     for r in rows:
         ref = r["own_null"] if r.get("own_null") else null
