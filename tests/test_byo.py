@@ -171,6 +171,7 @@ def test_diagnosis_finds_an_effect_withheld_from_the_c172_model(tmp_path, chain)
     assert s["top"] == "cg_offset", s["ranking"][:3]
 
 
+@pytest.mark.slow  # 75-80 s: kept out of the default run's 10-minute budget
 def test_output_error_over_two_manoeuvres_at_once(chain, world_truth, tmp_path):
     """The log's two halves fitted together (each with its own initial states and start)."""
     _, truth = world_truth

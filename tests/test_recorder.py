@@ -238,6 +238,7 @@ def longitudinal(tmp_path_factory):
     return flight, out
 
 
+@pytest.mark.slow  # 75-80 s: kept out of the default run's 10-minute budget
 def test_a_longitudinal_record_needs_no_heading_lateral_channels_or_gps(longitudinal):
     flight, out = longitudinal
     ac = ["--aircraft", str(C172)]

@@ -1,0 +1,97 @@
+"""Sim-to-real gap diagnosis on seeded withheld-effect scenarios: DTFT1 flights with one effect
+withheld from the model (and a null), and the stall manoeuvre with flow separation (split from
+test_gap.py so that the two halves run on two workers). The stall tests and two of the DTFT1
+scenarios are slow: the default run keeps the null and the alpha-dot scenario, the benchmark
+(``test_the_full_benchmark_meets_its_targets``, slow) flies all fourteen and the stall's own null."""
+
+from __future__ import annotations
+
+import pytest
+
+from aerosim.gap import diagnose
+from aerosim.gap.bench import BACKGROUND, reference_model
+from aerosim.world import fly
+
+SEGMENT = (17.0, 41.0)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The benchmark's reference model: identified on a clean DTFT1 flight, knows no effect."""
+    return reference_model(0, tmp_path_factory.mktemp("reference"))
+
+
+@pytest.mark.parametrize("effects, right", [
+    ((), {"none"}),
+    (("unsteady",), {"unsteady_alphadot"}),
+    # slow: the benchmark (slow too) diagnoses these and eleven more; the default run keeps two
+    pytest.param(("surface_lag",), {"actuator_lag"}, marks=pytest.mark.slow),
+    pytest.param(("air_data:alpha_bias_deg=0.6,alpha_scale=1.0,beta_bias_deg=0,beta_scale=1.0,delay_s=0",),
+                 {"alpha_vane_bias_scale"}, marks=pytest.mark.slow),
+])
+def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
+    flight = fly("dtft1", effects + BACKGROUND, seed=21, duration_s=SEGMENT[1] + 1.0)
+    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1)
+    assert d.top in right, [(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]]
+    summary = d.summary()
+    assert {"regions", "ranking", "gap_before", "gap_after", "gap_after_effect", "reidentified"} <= set(summary)
+    if right != {"none"}:
+        best = d.accepted[0]
+        assert [r.name for r in d.reidentified] == [f"{best.name}+reidentified"]
+        kept = d.reidentified[0].significant
+        assert (d.gap_after == d.gap_after_effect) != kept
+        assert max(best.channel_scores.values()) > 0.5
+        before = sum(v["tic"] for v in d.gap_before.values())
+        after = sum(v["tic"] for v in d.gap_after.values())
+        assert after < before
+    else:
+        assert d.gap_after == d.gap_before
+
+
+STALL_CANDIDATES = ["flow_separation", "unsteady_alphadot", "wake_lag"]
+STALL_SEGMENT = (28.0, 72.0)
+
+
+@pytest.fixture(scope="module")
+def stall_diagnosis(reference, vehicle):
+    """The quasi-steady stall manoeuvre with flow separation withheld from the model, diagnosed."""
+    flight = fly("stall", ("flow_separation",) + BACKGROUND, seed=21)
+    return diagnose(flight.measured, vehicle, reference, start=STALL_SEGMENT[0], end=STALL_SEGMENT[1],
+                    candidates=STALL_CANDIDATES, max_effects=1)
+
+
+@pytest.mark.slow
+def test_flow_separation_is_localised_ranked_first_and_shrinks_the_gap(stall_diagnosis):
+    import re
+
+    d = stall_diagnosis
+    assert d.top == "flow_separation", [(s.name, round(s.score, 3), s.significant) for s in d.ranking]
+    # where: above the break point (11 deg)
+    alpha_lo = [float(m.group(1)) for r in d.regions[:3] if (m := re.search(r"α ([-\d.]+)-([-\d.]+)°", r["description"]))]
+    assert alpha_lo and min(alpha_lo) > 11.0, [r["description"] for r in d.regions[:3]]
+    for c in ("q_rad_s", "az_m_s2", "ax_m_s2"):
+        assert d.gap_after[c]["tic"] < 0.6 * d.gap_before[c]["tic"], c
+    best = d.accepted[0]
+    assert 9.0 < best.parameters["alpha_star_deg"] < 14.0
+    assert best.parameters["dCD_separated"] > 0 and best.parameters["dCL_separated"] < 0
+
+
+@pytest.mark.slow
+def test_flow_separation_is_not_significant_without_the_effect(reference, vehicle):
+    flight = fly("stall", BACKGROUND, seed=21)
+    d = diagnose(flight.measured, vehicle, reference, start=STALL_SEGMENT[0], end=STALL_SEGMENT[1],
+                 candidates=["flow_separation"], max_effects=1)
+    sep = next(s for s in d.ranking if s.name == "flow_separation")
+    assert not sep.significant and d.top == "none"
+
+
+@pytest.mark.slow
+def test_hysteresis_figure_shows_both_branches(stall_diagnosis, vehicle, tmp_path):
+    from aerosim.gap.report import plot_hysteresis
+    from aerosim.report import save_figure
+
+    fig = plot_hysteresis(stall_diagnosis, vehicle)
+    labels = [t.get_text() for ax in fig.axes for t in ax.get_legend().get_texts()]
+    assert any("rising" in x for x in labels) and any("falling" in x for x in labels)
+    assert any("flow_separation" in x for x in labels)
+    assert save_figure(fig, tmp_path / "h.png").stat().st_size > 10_000
