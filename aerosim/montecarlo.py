@@ -267,13 +267,11 @@ def sensor_noise(vehicle: Vehicle) -> dict[str, float]:
 
 
 def _run_dask(scheduler, chunks, spec: Spec, store, bar) -> tuple[str, int]:
-    try:
-        from distributed import Client, as_completed as dask_completed
-    except ImportError:
-        raise AerosimError("--scheduler needs Dask: pip install 'aerosim-sysid[dask]'") from None
-    own = not isinstance(scheduler, Client)
-    client = Client(scheduler) if own else scheduler
-    try:
+    from .workers import dask_client
+
+    with dask_client(scheduler) as client:
+        from distributed import as_completed as dask_completed
+
         spec_future = client.scatter(spec, broadcast=True)
         futures = [client.submit(_dask_chunk, i, d, spec_future, pure=False) for i, d in chunks]
         for fut in dask_completed(futures):
@@ -282,9 +280,6 @@ def _run_dask(scheduler, chunks, spec: Spec, store, bar) -> tuple[str, int]:
             bar.update(arr.shape[0])
             fut.release()
         workers = len(client.scheduler_info().get("workers", {}))
-    finally:
-        if own:
-            client.close()
     return "dask", workers
 
 

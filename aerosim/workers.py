@@ -14,6 +14,8 @@ from concurrent.futures import ProcessPoolExecutor
 from contextlib import contextmanager
 from typing import Callable, Iterator
 
+from .errors import AerosimError
+
 
 def _init(initializer: Callable | None, initargs: tuple) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -117,3 +119,20 @@ def fork_map(fn: Callable, items: list, workers: int) -> Iterator[tuple[int, obj
                 p.terminate()
             p.join(timeout=5)
             conn.close()
+
+
+@contextmanager
+def dask_client(scheduler):
+    """``with dask_client(address_or_client) as client:`` — a ``distributed.Client`` for a
+    scheduler address (closed on leaving), or the given Client (left open)."""
+    try:
+        from distributed import Client
+    except ImportError:
+        raise AerosimError("--scheduler needs Dask: pip install 'aerosim-sysid[dask]'") from None
+    own = not isinstance(scheduler, Client)
+    client = Client(scheduler) if own else scheduler
+    try:
+        yield client
+    finally:
+        if own:
+            client.close()

@@ -293,21 +293,16 @@ def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[
 def _dask_map(scheduler, problem: Problem, pool: list[str], args: tuple):
     """``(index, _score_fresh(...))`` per candidate as it finishes on a Dask cluster (the problem
     sent once to every worker)."""
-    try:
-        from distributed import Client, as_completed
-    except ImportError:
-        raise AerosimError("--scheduler needs Dask: pip install 'aerosim-sysid[dask]'") from None
-    own = not isinstance(scheduler, Client)
-    client = Client(scheduler) if own else scheduler
-    try:
+    from ..workers import dask_client
+
+    with dask_client(scheduler) as client:
+        from distributed import as_completed
+
         shared = client.scatter((problem, args), broadcast=True)
         futures = {client.submit(lambda pa, n: _score_fresh(pa[0], n, pa[1]), shared, n, pure=False): i
                    for i, n in enumerate(pool)}
         for fut in as_completed(futures):
             yield futures[fut], fut.result()
-    finally:
-        if own:
-            client.close()
 
 
 def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: int | None, say,
