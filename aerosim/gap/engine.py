@@ -28,7 +28,7 @@ from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
-from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS, INCREMENT_STATES, increment_prop
+from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS, increment_prop
 from ..params import ParameterSet
 from ..replay import _EXTRA, REPLAY_RECORD, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
@@ -76,12 +76,6 @@ class Augmentation:
     outputs: Callable[[pd.DataFrame], pd.DataFrame] | None = None
     windows: Callable[[float, float], bool] | None = None
     increments: dict[tuple[str, str], float] | None = None
-
-    def __post_init__(self):
-        unknown = [k for k in (self.increments or {}) if k[0] not in COEFF_PROPS or k[1] not in INCREMENT_STATES]
-        if unknown:
-            raise AerosimError(f"augmentation: unknown increment(s) {unknown}; coefficients are "
-                               f"{', '.join(COEFF_PROPS)}, states {', '.join(INCREMENT_STATES)}")
 
     @property
     def simulates(self) -> bool:
