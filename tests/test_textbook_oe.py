@@ -150,3 +150,35 @@ def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s():
     assert c["estimates"] >= 150
     assert 0.80 <= c["corrected"] <= 0.99, c
     assert c["conventional"] < c["corrected"]
+
+
+def test_output_error_agrees_with_the_textbook_within_a_third_of_its_sigma(c172):
+    """The issue's estimator-to-estimator check, in the default run: the elevator 3-2-1-1 of the c172
+    multistep (seed 31, 1-13 s, longitudinal parameters, alpha/q/theta/V/a_x/a_z fitted, the
+    vane/gyro/accelerometer biases and the initial alpha, q, theta, V estimated by both), every
+    output noisy, the surfaces and thrust the world's exact ones. Measured: every common parameter
+    within 0.21 of aerosim's corrected sigma (median 0.03; 0.37 / 0.05 of the coloured-residual
+    bound). With the measured, noisy inputs the same fit gives a median 0.22 and a worst 0.60 (errors
+    in the variables, which each simulation integrates its own way; see the slow tests above)."""
+    from aerosim.flightdata import FlightData
+    from aerosim.ident.output_error import AXIS_CHANNELS, Manoeuvre, identify_output_error
+    from aerosim.world import fly
+
+    vehicle, prior = c172
+    noisy = fly("multistep", seed=31, aircraft_dir=C172)
+    exact = fly("multistep", seed=31, aircraft_dir=C172, noise=False)
+    frame = noisy.measured.frame.copy()
+    for c in [s.channel for s in vehicle.surfaces] + ["thrust_n"]:
+        frame[c] = exact.measured.frame[c].to_numpy()
+    data = FlightData(frame, dict(noisy.measured.meta))
+    res = identify_output_error([Manoeuvre(data, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
+    fitted = tuple(c for c in AXIS_CHANNELS["longitudinal"] if c in res.channels)
+    assert set(fitted) == set(res.channels) and len(res.names) >= 10
+    ref = TextbookOutputError(data.frame, vehicle, prior, res.names, 1.0, 13.0, fitted=fitted,
+                              initial=("alpha_rad", "q_rad_s", "theta_rad", "tas_m_s")).fit()
+    gap = np.abs(res.estimate - ref.estimate) / res.std_corrected
+    assert np.max(gap) < 0.3, dict(zip(res.names, np.round(gap, 2)))
+    truth = ParameterSet.from_dict(noisy.truth["parameters"])
+    t = np.array([truth.value(n) for n in res.names])
+    for est in (res.estimate, ref.estimate):
+        assert np.mean(np.abs(est - t) / res.std_corrected < 2.0) >= 0.8

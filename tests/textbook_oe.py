@@ -75,8 +75,11 @@ class TextbookOutputError:
     estimates are to the input timing (+-2 ms moved them by 5-7 sigma on the c172 multistep)."""
 
     def __init__(self, flight: pd.DataFrame, vehicle: Vehicle, params: ParameterSet, names: list[str],
-                 start: float, end: float, rate_hz: float = 25.0, dt: float = 0.02, input_lead_s: float = 0.0):
+                 start: float, end: float, rate_hz: float = 25.0, dt: float = 0.02, input_lead_s: float = 0.0,
+                 fitted: tuple[str, ...] = OUTPUTS, initial: tuple[str, ...] = IC):
         self.v, self.names, self.dt = vehicle, list(names), dt
+        self.cols = [OUTPUTS.index(c) for c in fitted]          # the outputs fitted, of OUTPUTS
+        self.ic_cols = [IC.index(c) for c in initial]            # the initial-state channels estimated
         f = flight[(flight.time_s >= start - 1e-9) & (flight.time_s <= end + 1e-9)].reset_index(drop=True)
         t = f.time_s.to_numpy()
         self.t0 = float(t[0])
@@ -260,15 +263,19 @@ class TextbookOutputError:
         P = len(self.names)
         f0 = np.tile(self.f0, (x_batch.shape[0], 1))
         f0[:, self.est_index] = x_batch[:, :P]
-        y = self.simulate(f0, x_batch[:, P:])
-        v = self.measured[None] - y
-        return v - v.mean(axis=1, keepdims=True) * self.biased          # biases in closed form
+        d_ic = np.zeros((x_batch.shape[0], len(IC)))
+        d_ic[:, self.ic_cols] = x_batch[:, P:]
+        y = self.simulate(f0, d_ic)
+        v = (self.measured[None] - y)[:, :, self.cols]
+        return v - v.mean(axis=1, keepdims=True) * self.biased[self.cols]   # biases in closed form
 
     def fit(self, passes: int = 4, iterations: int = 12) -> Fit:
         P = len(self.names)
-        x = np.concatenate([self.f0[self.est_index], np.zeros(len(IC))])
-        steps = np.concatenate([1e-4 * np.maximum(np.abs(x[:P]), 0.05), np.full(len(IC), 1e-5)])
-        R = self.noise ** 2
+        K = len(self.ic_cols)
+        x = np.concatenate([self.f0[self.est_index], np.zeros(K)])
+        steps = np.concatenate([1e-4 * np.maximum(np.abs(x[:P]), 0.05), np.full(K, 1e-5)])
+        noise = self.noise[self.cols]
+        R = noise ** 2
         total = 0
         for _ in range(passes):
             v0 = self._residuals(x[None])[0]
@@ -296,7 +303,7 @@ class TextbookOutputError:
                 if done:
                     break
             v0 = self._residuals(x[None])[0]
-            R_new = np.maximum(np.mean(v0 ** 2, axis=0), (0.25 * self.noise) ** 2)
+            R_new = np.maximum(np.mean(v0 ** 2, axis=0), (0.25 * noise) ** 2)
             settled = np.max(np.abs(np.sqrt(R_new / R) - 1)) < 0.01
             R = R_new
             if settled:
@@ -309,7 +316,10 @@ class TextbookOutputError:
         v0 = V[0]
         f0 = self.f0.copy()
         f0[self.est_index] = x[:P]
-        raw = self.measured - self.simulate(f0[None], x[None, P:])[0]
-        return Fit(self.names, x[:P], np.sqrt(np.diag(cov))[:P], dict(zip(IC, x[P:])),
-                   {c: float(raw[:, i].mean()) for i, c in enumerate(OUTPUTS) if self.biased[i]},
-                   {c: float(np.sqrt(np.mean(v0[:, i] ** 2))) for i, c in enumerate(OUTPUTS)}, total)
+        d_ic = np.zeros((1, len(IC)))
+        d_ic[:, self.ic_cols] = x[P:]
+        raw = self.measured - self.simulate(f0[None], d_ic)[0]
+        fitted = [OUTPUTS[i] for i in self.cols]
+        return Fit(self.names, x[:P], np.sqrt(np.diag(cov))[:P], dict(zip([IC[i] for i in self.ic_cols], x[P:])),
+                   {c: float(raw[:, OUTPUTS.index(c)].mean()) for c in fitted if c in BIASED},
+                   {c: float(np.sqrt(np.mean(v0[:, i] ** 2))) for i, c in enumerate(fitted)}, total)
