@@ -192,7 +192,7 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
     import pandas as pd
 
     from ..fileio import atomic_write_text
-    from ..ident.output_error import identify_output_error
+    from ..ident.output_error import FOLLOWED_CHANNELS, identify_output_error
     from ..report import plot_output_error, save_figure
 
     manoeuvres = _segments(args, flights)
@@ -203,7 +203,7 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
         print(f"  pass {k + 1}: cost {cost:.4g} per residual, {replays} replays, {time.perf_counter() - t0:.1f} s",
               file=sys.stderr, flush=True)
 
-    kw = {"axes": args.axes}
+    kw = {"axes": args.axes, "drive_other_axis": not args.fly_other_axis}
     choice = (args.biases or "auto").strip().lower()
     if choice == "none":
         kw["biases"] = ()
@@ -222,6 +222,9 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
     res = identify_output_error(manoeuvres, vehicle, prior, names=names, window_s=args.window, **kw,
                                 max_relative_bound=args.max_relative_bound, max_correlation=args.max_correlation,
                                 workers=args.workers, progress=progress)
+    if res.followed:
+        print(f"  the {res.followed} axis is not fitted: driven by its measured states "
+              f"({', '.join(FOLLOWED_CHANNELS[res.followed])})", file=sys.stderr)
     out = args.out
     res.params.save(out / "params.json")
     from ..corrections import FILENAME, from_output_error
@@ -246,6 +249,9 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
             biases.setdefault(label, {})[channel] = value
     md += ["", "Outputs fitted: " + ", ".join(res.channels)
            + "".join(f"; {c} = {how}" for c, how in res.derived.items()) + "."]
+    if res.followed:
+        md += ["", f"The {res.followed} axis was not fitted: the replay drives it by its measured states "
+                   f"({', '.join(FOLLOWED_CHANNELS[res.followed])}; --fly-other-axis to fly it free)."]
     md += ["", "Output biases estimated with the parameters (measured minus simulated, per manoeuvre):", "",
            "| manoeuvre | channel | bias |", "|---|---|---:|"]
     md += [f"| {label} | {c} | {v:.4g} |" for label, chans in biases.items() for c, v in chans.items()] or ["| - | none | |"]
@@ -270,6 +276,8 @@ def _identify_output_error(args, vehicle, prior, params_path, flights) -> dict:
             "outputs_fitted": res.channels, "outputs_derived": res.derived,
             "output_biases": biases, "biases_estimated": list(res.bias_channels),
             "initial_state": "estimated" if res.initial_channels else "fixed (the measured state)",
+            "driven_by_measured_states": ({"axis": res.followed, "channels": list(FOLLOWED_CHANNELS[res.followed])}
+                                          if res.followed else None),
             "input_lowpass_hz": args.input_lowpass,
             "initial_state_corrections": res.initial if res.initial_channels else [],
             "outputs": ["params.json", "corrections.json", "table.csv", "table.md", "correlation.csv",
@@ -329,7 +337,10 @@ def register(sub) -> None:
                         "the inputs as measured)")
     p.add_argument("--axes", choices=("auto", "both", "longitudinal", "lateral"), default="auto",
                    help="output error: the axis whose parameters are estimated (auto: lateral too when the data "
-                        "excite it)")
+                        "excite it); the axis not fitted is driven by its measured states")
+    p.add_argument("--fly-other-axis", action="store_true",
+                   help="output error, one-axis fit: fly the axis not fitted free on the model instead of driving "
+                        "it by its measured states")
     p.add_argument("--max-relative-bound", type=positive, default=0.2,
                    help="largest corrected Cramér-Rao bound / |prior value| of an identifiable parameter")
     p.add_argument("--max-correlation", type=positive, default=0.9, help="largest |correlation| kept")

@@ -118,6 +118,7 @@ class OutputErrorResult:
     std_coloured: np.ndarray | None = None      # the coloured-residual bound alone
     std_input_noise: np.ndarray | None = None   # the measured inputs' noise alone
     input_noise_draws: int = 0
+    followed: str | None = None                 # the axis driven by its measured states (a one-axis fit)
 
     def table(self, truth: ParameterSet | None = None) -> pd.DataFrame:
         rows = {"parameter": self.names, "start": self.start, "estimate": self.estimate,
@@ -174,13 +175,14 @@ class _Window:
     surfaces: pd.DataFrame
     loads: pd.DataFrame | None
     ic: dict
+    follow: pd.DataFrame | None = None    # the other axis's measured states (a one-axis fit)
 
 
 class _Segment:
     """One manoeuvre prepared for the fit: its data at the fit rate and its replay windows."""
 
     def __init__(self, i: int, m: Manoeuvre, vehicle: Vehicle, window_s: float | None, rate_hz: float, channels,
-                 lowpass: float | None):
+                 lowpass: float | None, follow: str | None = None):
         self.label = m.label or f"{m.flight.meta.get('source', 'flight')} {m.start:g}-{m.end:g} s"
         self.part = check_flight(m.flight, vehicle, m.start, m.end)
         self.lowpass = lowpass
@@ -205,7 +207,8 @@ class _Segment:
             last = k == len(edges) - 1
             sel = np.flatnonzero((self.times >= a - 1e-9) & ((self.times <= b + 1e-9) if last else (self.times < b - 1e-9)))
             self.windows.append(_Window(i, a, b, slice(int(sel[0]), int(sel[-1]) + 1), self.times[sel],
-                                        *window_inputs(self.part, vehicle, a), initial_state(self.part, a, vehicle, None)))
+                                        *window_inputs(self.part, vehicle, a), initial_state(self.part, a, vehicle, None),
+                                        followed_states(self.part, vehicle, a, follow) if follow else None))
 
 
 def window_inputs(part: pd.DataFrame, vehicle: Vehicle, a: float) -> tuple[pd.DataFrame, pd.DataFrame | None]:
@@ -214,6 +217,36 @@ def window_inputs(part: pd.DataFrame, vehicle: Vehicle, a: float) -> tuple[pd.Da
     s = part[["time_s"] + [c.channel for c in vehicle.surfaces]].copy()
     s["time_s"] -= a
     return s[s["time_s"] >= -1e-9], thrust_loads(part, vehicle, a)
+
+
+#: The measured channels that drive the other axis of a one-axis fit (:func:`followed_states`).
+FOLLOWED_CHANNELS = {"lateral": ("phi_rad", "p_rad_s", "r_rad_s", "beta_rad"),
+                     "longitudinal": ("theta_rad", "q_rad_s", "alpha_rad", "tas_m_s")}
+
+
+def followed_states(part: pd.DataFrame, vehicle: Vehicle, a: float, axis: str) -> pd.DataFrame:
+    """The measured states of ``axis`` as the follower's property histories (times from ``a``;
+    :data:`aerosim.jsbsim.xmlwriter.FOLLOWED_STATES`): the flow angles moved from the air-data
+    boom to the CG (the vane reads alpha - q x / V, beta + r x / V), the airspeed in ft/s."""
+    from ..jsbsim.units import FT
+    from ..jsbsim.xmlwriter import FOLLOWED_STATES
+
+    x = SensorView.of(vehicle).x_boom
+    V = np.maximum(part["tas_m_s"].to_numpy(float), 1.0)
+    props = FOLLOWED_STATES[axis]
+    out = {"time_s": part["time_s"].to_numpy(float) - a}
+    if axis == "lateral":
+        out[props["phi"][1]] = part["phi_rad"].to_numpy(float)
+        out[props["p"][1]] = part["p_rad_s"].to_numpy(float)
+        out[props["r"][1]] = part["r_rad_s"].to_numpy(float)
+        out[props["beta"][1]] = part["beta_rad"].to_numpy(float) - part["r_rad_s"].to_numpy(float) * x / V
+    else:
+        out[props["theta"][1]] = part["theta_rad"].to_numpy(float)
+        out[props["q"][1]] = part["q_rad_s"].to_numpy(float)
+        out[props["alpha"][1]] = part["alpha_rad"].to_numpy(float) + part["q_rad_s"].to_numpy(float) * x / V
+        out[props["vt"][1]] = V / FT
+    frame = pd.DataFrame(out)
+    return frame[frame["time_s"] >= -1e-9]
 
 
 def differentiate(t: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -271,14 +304,20 @@ def input_noise_covariance(J: np.ndarray, M_inv: np.ndarray, base: np.ndarray, p
 class _Model:
     """The dispersion aircraft: y_sim(theta, initial-state corrections) window by window."""
 
-    def __init__(self, vehicle: Vehicle, params: ParameterSet, names: list[str], dt: float, n_windows: int):
+    def __init__(self, vehicle: Vehicle, params: ParameterSet, names: list[str], dt: float, n_windows: int,
+                 follow: str | None = None):
+        from ..jsbsim.xmlwriter import follow_switch_prop
+
         self.vehicle, self.names = vehicle, names
         self.theta0 = np.array([params.value(n) for n in names])
         gains = tuple(dict.fromkeys(n.rsplit(".", 1)[0] for n in names))
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-oe-")
-        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, dispersion=gains)
+        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, dispersion=gains,
+                               follow=(follow,) if follow else ())
         self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
                              max_rate_rad_s=5.0)
+        if follow:
+            self.sim.fdm[follow_switch_prop(follow)] = 1.0
         self.props = [dispersion_prop(*n.rsplit(".", 1)) for n in names]
         self.view = SensorView.of(vehicle)
         self.n_windows = n_windows
@@ -309,12 +348,14 @@ class _Model:
         ic = {k: v + d_ic.get(k, 0.0) for k, v in w.ic.items()}
         try:
             try:
-                frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads).data.frame
+                frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads,
+                                     properties=w.follow).data.frame
             except JSBSimError as exc:
                 if isinstance(exc, SimulationError) or "after run_ic" not in str(exc):
                     raise
                 # run_ic converges from the previous run's state: once more from this one
-                frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads).data.frame
+                frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads,
+                                     properties=w.follow).data.frame
         except SimulationError as exc:
             frame = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
         self.window_runs += 1
@@ -345,6 +386,24 @@ def lateral_excited(manoeuvres: list[Manoeuvre]) -> bool:
 
 
 AXES = ("auto", "both", "longitudinal", "lateral")
+
+
+def other_axis(names: list[str], channels, manoeuvres: list[Manoeuvre], assumed=frozenset()) -> str | None:
+    """The axis a one-axis fit drives by its measured states (None: both axes fitted, or the record
+    lacks the other axis's states): the axis none of whose parameters is estimated and none of whose
+    outputs is fitted."""
+    from ..catalog import LATERAL
+
+    lateral = any(n.split(".")[0] in LATERAL for n in names)
+    longitudinal = any(n.split(".")[0] not in LATERAL for n in names)
+    have = [c for c in manoeuvres[0].flight.frame.columns if c not in assumed]
+    if not lateral and not any(c in AXIS_CHANNELS["lateral"] for c in channels) \
+            and all(c in have for c in FOLLOWED_CHANNELS["lateral"]):
+        return "lateral"
+    if not longitudinal and not any(c in AXIS_CHANNELS["longitudinal"] for c in channels) \
+            and all(c in have for c in FOLLOWED_CHANNELS["longitudinal"]):
+        return "longitudinal"
+    return None
 
 
 def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: str = "auto") -> list[str]:
@@ -382,9 +441,10 @@ def default_parameters(params: ParameterSet, manoeuvres: list[Manoeuvre], axes: 
 _POOL: dict = {}   # per worker process: its loaded model and the segments
 
 
-def _pool_init(vehicle, params, names, dt, chans, segs) -> None:
+def _pool_init(vehicle, params, names, dt, chans, segs, follow=None) -> None:
     windows = [w for s in segs for w in s.windows]
-    _POOL.update(model=_Model(vehicle, params, names, dt, len(windows)), segs=segs, windows=windows, chans=chans)
+    _POOL.update(model=_Model(vehicle, params, names, dt, len(windows), follow), segs=segs, windows=windows,
+                 chans=chans)
 
 
 def _pool_outputs(thetas: list[np.ndarray], d_ic: list[dict]) -> list[list[np.ndarray]]:
@@ -445,7 +505,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
                           lowpass: float | None = INPUT_CUTOFF_HZ,
                           passes: int = 3, max_nfev: int = 15, max_relative_bound: float = 0.2, max_correlation: float = 0.95,
                           workers: int | None = None, progress=None,
-                          input_noise_draws: int = INPUT_NOISE_DRAWS) -> OutputErrorResult:
+                          input_noise_draws: int = INPUT_NOISE_DRAWS, drive_other_axis: bool = True) -> OutputErrorResult:
     """Estimate ``names`` (default: :func:`select_parameters`) by output error over ``manoeuvres``.
 
     ``initial`` lists the initial-state channels corrected per window (default: the longitudinal
@@ -480,6 +540,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
             raise AerosimError(f"the record is longitudinal (no {', '.join(sorted(assumed))}): the lateral axis "
                                f"cannot be fitted (axes = {axes!r}); use axes 'longitudinal' or 'auto'")
         axes = "longitudinal"
+    channels_defaulted = channels is None
     if channels is None:
         channels = tuple(c for c in OE_CHANNELS if (axes in ("auto", "both") or c in AXIS_CHANNELS[axes])
                          and c not in assumed)
@@ -511,7 +572,10 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     bad = [c for c in initial if c not in IC_STEPS]
     if bad:
         raise AerosimError(f"initial-state channel(s) {', '.join(bad)} cannot be estimated; choose from {', '.join(IC_STEPS)}")
-    segs = [_Segment(i, m, vehicle, window_s, rate_hz, channels, lowpass) for i, m in enumerate(manoeuvres)]
+    if drive_other_axis and axes == "auto" and channels_defaulted and not any(n.split(".")[0] in LATERAL for n in names):
+        channels = tuple(c for c in channels if c not in AXIS_CHANNELS["lateral"])   # unexcited: not fitted
+    follow = other_axis(names, channels, manoeuvres, assumed) if drive_other_axis else None
+    segs = [_Segment(i, m, vehicle, window_s, rate_hz, channels, lowpass, follow) for i, m in enumerate(manoeuvres)]
     chans = segs[0].channels
     if any(s.channels != chans for s in segs):
         raise AerosimError("the manoeuvres do not all hold the same channels: "
@@ -521,7 +585,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         biases = tuple(chans) if biases else ()
     biased = np.array([c in biases for c in chans], float)
     workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
-    model = _Model(vehicle, params, names, dt, len(windows))
+    model = _Model(vehicle, params, names, dt, len(windows), follow)
     P, K = len(names), len(initial)
     prior_sd = np.array([params.std[params.index(n)] for n in names])
     scale = np.concatenate([np.where(prior_sd > 0, prior_sd, np.maximum(np.abs(model.theta0) * 0.1, 1e-3)),
@@ -581,7 +645,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     if workers > 1 and P > 1:
         from ..workers import open_pool
 
-        pool = open_pool(workers - 1, _pool_init, (vehicle, params, names, dt, chans, segs))
+        pool = open_pool(workers - 1, _pool_init, (vehicle, params, names, dt, chans, segs, follow))
     x = np.concatenate([model.theta0, np.zeros(K * len(windows))])
     bound = np.concatenate([np.full(P, np.inf), np.tile([IC_BOUNDS[c] for c in initial], len(windows))])
     history, iterations = [], 0
@@ -677,4 +741,4 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
                              time.perf_counter() - t_start, history, list(chans),
                              {c: d for seg in segs for c, d in seg.derived.items()}, tuple(initial),
                              tuple(c for c in chans if c in biases), bound(coloured), bound(from_inputs),
-                             len(perturbed))
+                             len(perturbed), follow)

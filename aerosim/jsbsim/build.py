@@ -48,15 +48,16 @@ class AircraftFile:
 
 def write_aircraft(vehicle: Vehicle, params: ParameterSet | None, mode: str, out_dir,
                    tol: float = 1e-4, validate: bool = True, n_states: int = 64,
-                   dispersion: tuple[str, ...] = (), increments=()) -> AircraftFile:
+                   dispersion: tuple[str, ...] = (), increments=(), follow=()) -> AircraftFile:
     """Generate, validate and publish the aircraft file of ``mode`` in ``out_dir``.
 
     ``params`` is validated first (a bad parameter set never reaches JSBSim). A callback-mode file
     has no parameters in it, but its validation feeds it from ``params`` when given. ``dispersion``:
     gains whose F0, Fsup can be changed at run time; ``increments``: (coefficient, state) pairs of
-    run-time coefficient increments linear in the states, or True for all (see :func:`~.xmlwriter.generate`).
+    run-time coefficient increments linear in the states, or True for all; ``follow``: axes a
+    one-axis fit drives by their measured states (both: see :func:`~.xmlwriter.generate`).
     """
-    gen = generate(vehicle, params, mode, tol, dispersion, increments)
+    gen = generate(vehicle, params, mode, tol, dispersion, increments, follow)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     final = out_dir / f"{gen.name}.xml"

@@ -292,7 +292,7 @@ class Simulator:
     def run(self, initial: Mapping[str, float], t_end: float, surfaces: pd.DataFrame | None = None,
             surface_input: str = "position", external: pd.DataFrame | None = None,
             hook: Callable[["StepContext"], None] | None = None,
-            record_times: np.ndarray | None = None) -> SimulationResult:
+            record_times: np.ndarray | None = None, properties: pd.DataFrame | None = None) -> SimulationResult:
         """Fly open loop from ``initial`` for ``t_end`` seconds of simulation time.
 
         Parameters
@@ -313,6 +313,9 @@ class Simulator:
             will interpolate the record: only the steps bracketing them are recorded (and the first
             and the last), so that linear interpolation at those times gives what a record of every
             step would; the divergence and ground checks still run every step
+        properties : DataFrame, optional — ``time_s`` and JSBSim property names the aircraft declares
+            (e.g. the measured states of a follower, ``aerosim/follow/phi-rad``), set every step
+            (linear interpolation between rows) like the surfaces
         """
         if surface_input not in ("position", "command"):
             raise JSBSimError(f"surface_input must be 'position' or 'command', got {surface_input!r}")
@@ -322,6 +325,13 @@ class Simulator:
         t_grid = np.arange(n_steps + 1) * self.dt
         surf_hist = self._interpolate(surfaces, t_grid, self._surf_channels, "surfaces")
         ext_hist = self._interpolate(external, t_grid, {c: c for c in _EXTERNAL_COLUMNS}, "external")
+        prop_hist = {}
+        if properties is not None:
+            names = [c for c in properties.columns if c != "time_s"]
+            missing = [c for c in names if self.fdm.get_property_manager().get_node(c, False) is None]
+            if missing:
+                raise JSBSimError(f"properties: {self.path} has no property {missing[0]!r}")
+            prop_hist = self._interpolate(properties, t_grid, {c: c for c in names}, "properties")
         by_position = surface_input == "position"
         self._fcs_execute.set_double_value(0.0 if by_position else 1.0)
         self._targets = self._pos_nodes if by_position else self._cmd_nodes
@@ -340,6 +350,8 @@ class Simulator:
         surf = [(self._targets[s].set_double_value, hist.tolist()) for s, hist in surf_hist.items()]
         ext = [(self._ext_nodes[c][0].set_double_value, (hist * self._ext_nodes[c][1]).tolist())
                for c, hist in ext_hist.items()]
+        ext += [(self.fdm.get_property_manager().get_node(c, False).set_double_value, hist.tolist())
+                for c, hist in prop_hist.items()]
         for setter, hist in surf + ext:
             setter(hist[0])
         if ctx is not None:

@@ -43,7 +43,7 @@ from ..mach import (I_EPS, I_F0, I_FSUP, I_G1, I_G2, I_H, I_H1, I_H2, I_M, I_XI,
                     VALID_MACH_RANGE, GainSet)
 from ..params import ParameterSet
 from ..vehicle import Vehicle
-from .units import FT, IN, LBM, SLUG_FT2
+from .units import FT, IN, LBM, SLUG, SLUG_FT2
 
 MODES = ("analytic", "tabulated", "callback")
 
@@ -90,6 +90,30 @@ INCREMENT_STATES = {"one": None, "alpha": "aero/alpha-rad", "beta": "aero/beta-r
 def increment_prop(coefficient: str, state: str) -> str:
     """The run-time gain of ``state`` in an increment of ``coefficient`` (0 as loaded)."""
     return f"aerosim/increment/{coefficient}/{state}"
+
+
+#: The states a follower drives towards their measured values, per axis: (JSBSim property of the
+#: state, the property the run sets to its measured value). ``generate(..., follow=("lateral",))``.
+FOLLOWED_STATES = {
+    "lateral": {"phi": ("attitude/phi-rad", "aerosim/follow/phi-rad"),
+                "p": ("velocities/p-rad_sec", "aerosim/follow/p-rad_sec"),
+                "r": ("velocities/r-rad_sec", "aerosim/follow/r-rad_sec"),
+                "beta": ("aero/beta-rad", "aerosim/follow/beta-rad")},
+    "longitudinal": {"theta": ("attitude/theta-rad", "aerosim/follow/theta-rad"),
+                     "q": ("velocities/q-rad_sec", "aerosim/follow/q-rad_sec"),
+                     "alpha": ("aero/alpha-rad", "aerosim/follow/alpha-rad"),
+                     "vt": ("velocities/vt-fps", "aerosim/follow/vt-fps")},
+}
+#: The follower's bandwidth [rad/s]: attitude loops critically damped at this natural frequency,
+#: the rate and flow-angle loops first order at it. Bounded by Adams-Bashforth 4's stability (real
+#: poles within -0.3/dt, -36/s at 120 Hz): the roll-rate pole sits near -(2 w + roll damping), and
+#: 16 rad/s made the c172's output error diverge at 120 Hz; 6 leaves a roll damping of 20/s room.
+FOLLOW_BANDWIDTH = 6.0
+
+
+def follow_switch_prop(axis: str) -> str:
+    """1 to drive ``axis`` (lateral, longitudinal) by its measured states, 0 (as loaded) to fly it free."""
+    return f"aerosim/follow/{axis}"
 
 
 def basis_prop(key: str) -> str:
@@ -594,8 +618,16 @@ class GeneratedAircraft:
 
 
 def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analytic",
-             tol: float = 1e-4, dispersion: tuple[str, ...] = (), increments=()) -> GeneratedAircraft:
+             tol: float = 1e-4, dispersion: tuple[str, ...] = (), increments=(), follow=()) -> GeneratedAircraft:
     """Build the aircraft XML text for a vehicle and a parameter set (None in callback mode).
+
+    ``follow``: axes (``"lateral"``, ``"longitudinal"``) that a one-axis fit drives by their measured
+    states instead of flying them free: for each, the switch :func:`follow_switch_prop` (0 as
+    loaded) and the measured states' properties of :data:`FOLLOWED_STATES`, which the run sets
+    every step. When on, tracking loads of bandwidth :data:`FOLLOW_BANDWIDTH` join the model's own
+    (lateral: roll moment on phi and p, yawing moment on r, side force on beta; longitudinal:
+    pitching moment on theta and q, normal force on alpha, drag on airspeed), so the fitted axis
+    sees the other axis's motion as flown, as the standard tools do with measured states as inputs.
 
     ``increments``: (coefficient, state) pairs, or True for every coefficient and every state of
     :data:`INCREMENT_STATES`: each coefficient named gets a run-time increment
@@ -657,10 +689,50 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     if bad:
         raise AerosimError(f"increments: unknown (coefficient, state) {bad}; coefficients are "
                            f"{', '.join(COEFFICIENTS)}, states {', '.join(INCREMENT_STATES)}")
+    follow = tuple(dict.fromkeys(follow or ()))
+    bad = [a for a in follow if a not in FOLLOWED_STATES]
+    if bad:
+        raise AerosimError(f"follow: unknown axis {bad[0]!r}; expected {', '.join(FOLLOWED_STATES)}")
     active, tabs = _aerodynamics(aero, vehicle, params, mode, tol, dispersion, increments)
+    _followers(aero, vehicle, follow)
     ET.indent(root, space="  ")
     text = '<?xml version="1.0"?>\n' + ET.tostring(root, encoding="unicode") + "\n"
     return GeneratedAircraft(name, mode, text, active, tabs, tol if mode == "tabulated" else None)
+
+
+def _followers(aero: ET.Element, v: Vehicle, axes: tuple[str, ...]) -> None:
+    """The tracking loads of ``generate(..., follow=axes)``, in JSBSim's units (lbf, lbf ft)."""
+    w = FOLLOW_BANDWIDTH
+    m_slug = v.mass_kg / SLUG
+    inertia = {"ROLL": v.ixx_kg_m2 / SLUG_FT2, "PITCH": v.iyy_kg_m2 / SLUG_FT2, "YAW": v.izz_kg_m2 / SLUG_FT2}
+    axis_of = {a.get("name"): a for a in aero.findall("axis")}
+
+    def error(state: str, group: str) -> ET.Element:
+        own, measured = FOLLOWED_STATES[group][state]
+        return OP("difference", P(measured), P(own))
+
+    for group in axes:
+        ET.SubElement(aero, "property", value="0.0").text = follow_switch_prop(group)
+        for _, measured in FOLLOWED_STATES[group].values():
+            ET.SubElement(aero, "property", value="0.0").text = measured
+        on = P(follow_switch_prop(group))
+        if group == "lateral":
+            loads = {"ROLL": OP("product", on, V(inertia["ROLL"]),
+                                OP("sum", OP("product", V(w * w), error("phi", group)),
+                                   OP("product", V(2 * w), error("p", group)))),
+                     "YAW": OP("product", on, V(inertia["YAW"] * w), error("r", group)),
+                     # JSBSim's SIDE is positive right: a force to the right raises beta
+                     "SIDE": OP("product", on, V(m_slug * w), P("velocities/vt-fps"), error("beta", group))}
+        else:
+            loads = {"PITCH": OP("product", on, V(inertia["PITCH"]),
+                                 OP("sum", OP("product", V(w * w), error("theta", group)),
+                                    OP("product", V(2 * w), error("q", group)))),
+                     # lift up lowers alpha; drag lowers the airspeed
+                     "LIFT": OP("product", on, V(-m_slug * w), P("velocities/vt-fps"), error("alpha", group)),
+                     "DRAG": OP("product", on, V(-m_slug * w), error("vt", group))}
+        for axis, body in loads.items():
+            axis_of[axis].append(_function(f"aero/{axis.lower()}-follow", body,
+                                           f"{group} axis driven by its measured states (aerosim/follow/*)"))
 
 
 def _loc(parent: ET.Element, tag: str, pos_m, **attrib) -> None:
