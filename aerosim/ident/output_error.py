@@ -130,6 +130,12 @@ class OutputErrorResult:
 
 #: The relaxation stops when no channel's noise estimate changed by more than this (relative).
 R_TOLERANCE = 0.05
+#: A pass of Gauss-Newton stops at the first accepted step that lowers the cost by less than this
+#: share of it (a change of the estimates of order 1e-3 of their bounds on the c172 multistep).
+#: scipy's own ftol also needs the step's predicted and actual reductions to agree, which near the
+#: minimum they stop doing: the trust region then shrank and retried until the evaluation budget,
+#: four or five more Jacobians per pass that moved nothing (25 of 60 s on the c172 multistep).
+COST_TOLERANCE = 1e-5
 
 #: Cut-off of the zero-phase low-pass on the measured inputs [Hz] (None: raw inputs, the default).
 #: A 5 Hz low-pass made C_L_de 3-11 % large on the c172 multistep (seeds 32-34), the raw inputs
@@ -301,6 +307,20 @@ def input_noise_covariance(J: np.ndarray, M_inv: np.ndarray, base: np.ndarray, p
     return shifts.T @ shifts / max(len(perturbed), 1)
 
 
+class _Settled:
+    """least_squares callback: stop at the first accepted step that lowers the cost by less than
+    ``tol`` of it (:data:`COST_TOLERANCE`)."""
+
+    def __init__(self, tol: float):
+        self.tol, self.cost = tol, None
+
+    def __call__(self, intermediate_result) -> None:
+        cost = float(intermediate_result.cost)
+        if self.cost is not None and self.cost - cost < self.tol * cost:
+            raise StopIteration
+        self.cost = cost
+
+
 class _Model:
     """The dispersion aircraft: y_sim(theta, initial-state corrections) window by window."""
 
@@ -349,13 +369,13 @@ class _Model:
         try:
             try:
                 frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads,
-                                     properties=w.follow).data.frame
+                                     properties=w.follow, record_times=w.times - w.a).data.frame
             except JSBSimError as exc:
                 if isinstance(exc, SimulationError) or "after run_ic" not in str(exc):
                     raise
                 # run_ic converges from the previous run's state: once more from this one
                 frame = self.sim.run(ic, w.b - w.a, w.surfaces, surface_input="position", external=w.loads,
-                                     properties=w.follow).data.frame
+                                     properties=w.follow, record_times=w.times - w.a).data.frame
         except SimulationError as exc:
             frame = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
         self.window_runs += 1
@@ -610,35 +630,45 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
                                enumerate(centre([s.measured - y for s, y in zip(segs, ys)]))])
 
     cache = {}
+    steps = [0.05 * scale[j] if j < P else IC_STEPS[initial[(j - P) % K]] for j in range(P + K * len(windows))]
 
     def residual(x):
         ys = simulate(x)
         cache["x"], cache["ys"] = x.copy(), ys
         return weighted_of(ys)
 
+    runs = {}   # the last Jacobian's replays: (x, base outputs, perturbed outputs per column)
+
     def jacobian(x):
-        base = cache["ys"] if "x" in cache and np.array_equal(cache["x"], x) else simulate(x)
+        """Forward differences of the weighted residuals; the replays are kept, so that the same x
+        under new weights (the next pass of the relaxation, the bounds at the end) costs none."""
+        if "x" in runs and np.array_equal(runs["x"], x):
+            base, perturbed = runs["base"], runs["perturbed"]
+        else:
+            base = cache["ys"] if "x" in cache and np.array_equal(cache["x"], x) else simulate(x)
+            perturbed = [None] * x.size
+            # balance: this process takes the initial-state columns (K full replays' worth) and enough
+            # parameter columns to match each of the other workers' share
+            own = P if pool is None else min(P, max(int(round((P + K) / workers)) - K, 0))
+            pending, remote = [], list(range(own, P))
+            if remote:
+                theta, d_ic = split(x)
+                chunks = [remote[i::workers - 1] for i in range(workers - 1)]
+                pending = [(c, pool.submit(_pool_outputs, [theta + steps[j] * np.eye(P)[j] for j in c], d_ic))
+                           for c in chunks if c]
+            for j in list(range(own)) + list(range(P, x.size)):
+                xp = x.copy()
+                xp[j] += steps[j]
+                perturbed[j] = simulate(xp) if j < P else simulate(xp, only=(j - P) // K, base=base)
+            for cols, fut in pending:
+                for j, ys in zip(cols, fut.result()):
+                    perturbed[j] = ys
+            model.window_runs += len(remote) * len(windows)
+            runs.update(x=x.copy(), base=base, perturbed=perturbed)
         r0 = weighted_of(base)
-        J = np.zeros((r0.size, x.size))
-        steps = [0.05 * scale[j] if j < P else IC_STEPS[initial[(j - P) % K]] for j in range(x.size)]
-        # balance: this process takes the initial-state columns (K full replays' worth) and enough
-        # parameter columns to match each of the other workers' share
-        own = P if pool is None else min(P, max(int(round((P + K) / workers)) - K, 0))
-        pending, remote = [], list(range(own, P))
-        if remote:
-            theta, d_ic = split(x)
-            chunks = [remote[i::workers - 1] for i in range(workers - 1)]
-            pending = [(c, pool.submit(_pool_outputs, [theta + steps[j] * np.eye(P)[j] for j in c], d_ic))
-                       for c in chunks if c]
-        for j in list(range(own)) + list(range(P, x.size)):
-            xp = x.copy()
-            xp[j] += steps[j]
-            ys = simulate(xp) if j < P else simulate(xp, only=(j - P) // K, base=base)
+        J = np.empty((r0.size, x.size))
+        for j, ys in enumerate(perturbed):
             J[:, j] = (weighted_of(ys) - r0) / steps[j]
-        for cols, fut in pending:
-            for j, ys in zip(cols, fut.result()):
-                J[:, j] = (weighted_of(ys) - r0) / steps[j]
-        model.window_runs += len(remote) * len(windows)
         return J
 
     pool = None
@@ -659,7 +689,7 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
         weights = [noise.copy() for _ in segs]   # R starts at the sensors' noise (vehicle.toml)
         for k in range(passes):
             sol = least_squares(residual, x, jac=jacobian, method="trf", x_scale=scale, max_nfev=max_nfev,
-                                bounds=(-bound, bound), xtol=1e-10, ftol=1e-10)
+                                bounds=(-bound, bound), xtol=1e-10, ftol=1e-10, callback=_Settled(COST_TOLERANCE))
             iterations += int(sol.nfev)
             x = sol.x
             ys = simulate(x)

@@ -354,6 +354,10 @@ class Simulator:
                 for c, hist in prop_hist.items()]
         for setter, hist in surf + ext:
             setter(hist[0])
+        if hook is None:   # (a hook's override lasts one step: then every history is set every step)
+            # a history that never changes is set once (a thrust line's zero components, a surface at rest)
+            surf = [(f, h) for f, h in surf if h.count(h[0]) != len(h)]
+            ext = [(f, h) for f, h in ext if h.count(h[0]) != len(h)]
         if ctx is not None:
             hook(ctx)
         applied = self.set_initial_conditions(initial)
