@@ -63,3 +63,20 @@ def test_output_error_adds_the_inputs_noise_to_its_corrected_bounds(elevator_321
         for c in ("elevator_rad", "aileron_left_rad", "aileron_right_rad", "rudder_rad", "thrust_n"):
             s.noise.pop(c, None)
     assert input_noise_sigma(exact, flight.frame) == {}
+
+
+def test_a_pass_ends_when_its_steps_stop_lowering_the_cost(elevator_3211, monkeypatch):
+    """The stop of each Gauss-Newton pass (:data:`COST_TOLERANCE`) against running every pass to its
+    evaluation budget: fewer replays, the same estimates (to 1 % of a bound) and bounds."""
+    import aerosim.ident.output_error as oe
+
+    flight, _ = elevator_3211
+    vehicle, prior = Vehicle.load(C172), ParameterSet.load(C172 / "params" / "preflight.json")
+    m = [Manoeuvre(flight, 1.0, 13.0, "3211")]
+    res = identify_output_error(m, vehicle, prior, axes="longitudinal", input_noise_draws=0)
+    monkeypatch.setattr(oe, "COST_TOLERANCE", 0.0)
+    full = identify_output_error(m, vehicle, prior, axes="longitudinal", input_noise_draws=0)
+    assert res.names == full.names and res.replays < full.replays, (res.replays, full.replays)
+    gap = np.abs(res.estimate - full.estimate) / full.std_corrected
+    assert gap.max() < 0.01, dict(zip(res.names, np.round(gap, 4)))
+    np.testing.assert_allclose(res.std_corrected, full.std_corrected, rtol=0.01)

@@ -307,18 +307,13 @@ def input_noise_covariance(J: np.ndarray, M_inv: np.ndarray, base: np.ndarray, p
     return shifts.T @ shifts / max(len(perturbed), 1)
 
 
-class _Settled:
-    """least_squares callback: stop at the first accepted step that lowers the cost by less than
-    ``tol`` of it (:data:`COST_TOLERANCE`)."""
+class _Converged(Exception):
+    """Raised from the Jacobian at an accepted step that lowered the cost by less than
+    :data:`COST_TOLERANCE` of it: the pass ends there, without that Jacobian's replays."""
 
-    def __init__(self, tol: float):
-        self.tol, self.cost = tol, None
-
-    def __call__(self, intermediate_result) -> None:
-        cost = float(intermediate_result.cost)
-        if self.cost is not None and self.cost - cost < self.tol * cost:
-            raise StopIteration
-        self.cost = cost
+    def __init__(self, x: np.ndarray, cost: float, size: int):
+        super().__init__("converged")
+        self.x, self.cost, self.size = x, cost, size
 
 
 class _Model:
@@ -330,9 +325,8 @@ class _Model:
 
         self.vehicle, self.names = vehicle, names
         self.theta0 = np.array([params.value(n) for n in names])
-        gains = tuple(dict.fromkeys(n.rsplit(".", 1)[0] for n in names))
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-oe-")
-        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, dispersion=gains,
+        built = write_aircraft(vehicle, params, "tabulated", self._tmp.name, dispersion=tuple(names),
                                follow=(follow,) if follow else ())
         self.sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA,
                              max_rate_rad_s=5.0)
@@ -635,14 +629,31 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
     def residual(x):
         ys = simulate(x)
         cache["x"], cache["ys"] = x.copy(), ys
-        return weighted_of(ys)
+        cache["evals"] = cache.get("evals", 0) + 1
+        r = weighted_of(ys)
+        cache["cost"] = 0.5 * float(r @ r)
+        cache["size"] = r.size
+        return r
+
+    accepted = []   # the costs at which this pass computed Jacobians (least_squares's accepted steps)
+
+    def checked_jacobian(x):
+        if np.array_equal(cache.get("x"), x):
+            cost = cache["cost"]
+            if accepted and accepted[-1] - cost < COST_TOLERANCE * cost:
+                runs["converged"] = x.copy()
+                raise _Converged(x.copy(), cost, cache["size"])
+            accepted.append(cost)
+        return jacobian(x)
 
     runs = {}   # the last Jacobian's replays: (x, base outputs, perturbed outputs per column)
 
     def jacobian(x):
         """Forward differences of the weighted residuals; the replays are kept, so that the same x
-        under new weights (the next pass of the relaxation, the bounds at the end) costs none."""
-        if "x" in runs and np.array_equal(runs["x"], x):
+        under new weights (the next pass of the relaxation, the bounds at the end) costs none. At
+        the point a pass converged to (:class:`_Converged`: a step that moved the estimates by
+        about 1e-3 of their bounds) the sensitivities of the step's start serve."""
+        if "x" in runs and (np.array_equal(runs["x"], x) or np.array_equal(runs.get("converged"), x)):
             base, perturbed = runs["base"], runs["perturbed"]
         else:
             base = cache["ys"] if "x" in cache and np.array_equal(cache["x"], x) else simulate(x)
@@ -688,12 +699,17 @@ def identify_output_error(manoeuvres: list[Manoeuvre], vehicle: Vehicle, params:
 
         weights = [noise.copy() for _ in segs]   # R starts at the sensors' noise (vehicle.toml)
         for k in range(passes):
-            sol = least_squares(residual, x, jac=jacobian, method="trf", x_scale=scale, max_nfev=max_nfev,
-                                bounds=(-bound, bound), xtol=1e-10, ftol=1e-10, callback=_Settled(COST_TOLERANCE))
-            iterations += int(sol.nfev)
-            x = sol.x
-            ys = simulate(x)
-            history.append(float(sol.cost) / sol.fun.size)
+            evals = cache.setdefault("evals", 0)
+            accepted.clear()
+            try:
+                sol = least_squares(residual, x, jac=checked_jacobian, method="trf", x_scale=scale,
+                                    max_nfev=max_nfev, bounds=(-bound, bound), xtol=1e-10, ftol=1e-10)
+                x, cost, size = sol.x, float(sol.cost), sol.fun.size
+            except _Converged as done:
+                x, cost, size = done.x, done.cost, done.size
+            iterations += cache["evals"] - evals
+            ys = cache["ys"] if np.array_equal(cache["x"], x) else simulate(x)
+            history.append(cost / size)
             if progress is not None:
                 progress(k, history[-1], model.replays)
             new = noise_estimate(ys)

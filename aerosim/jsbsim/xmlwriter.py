@@ -636,7 +636,8 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     by JSBSim in the step, as the model's own terms are. Each pair costs JSBSim work every step
     (all 66: +30 % on FTB1's tabulated file): name only those a run will set.
 
-    ``dispersion`` (tabulated mode): gains whose F0 and Fsup may be changed at run time without
+    ``dispersion`` (tabulated mode): gains whose F0 and Fsup (or, named ``gain.F0`` or
+    ``gain.Fsup``, that part alone: a table less per step) may be changed at run time without
     reloading. Eq. 16 is linear in both, F = F0 S(M) + Fsup P(M), so such a gain is written as its
     table plus ``dF0 S(M) + dFsup P(M)`` with S and P tabulated to the same tolerance and dF0,
     dFsup the properties :func:`dispersion_prop` (0 as loaded): one loaded aircraft serves every
@@ -665,7 +666,9 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
                            f"are not those of {vehicle.source or vehicle.name} [model.terms] "
                            f"({show(vehicle.terms, vehicle.v_ref_m_s) or 'none'}); identify a parameter set for this vehicle")
     catalog = catalog_with(vehicle.inputs, vehicle.terms)
-    unknown = [g for g in dispersion if g not in {t.name for t in catalog}]
+    known = {t.name for t in catalog}
+    unknown = [g for g in dispersion if g not in known and not (g.rsplit(".", 1)[0] in known
+                                                                and g.rsplit(".", 1)[-1] in ("F0", "Fsup"))]
     if unknown:
         raise AerosimError(f"dispersion: unknown gain(s) {', '.join(unknown)}")
     name = model_name(vehicle, mode)
@@ -814,9 +817,17 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
     if mode == "callback":
         for c in COEFFICIENTS:
             ET.SubElement(aero, "property", value="0.0").text = COEFF_PROPS[c]
+    parts_of: dict[str, list[str]] = {}   # gain -> the parts of it dispersed
     for g in dispersion:
-        for which in ("F0", "Fsup"):
-            ET.SubElement(aero, "property", value="0.0").text = dispersion_prop(g, which)
+        gain, which = (g, None) if g in {t.name for t in catalog} else g.rsplit(".", 1)
+        parts_of.setdefault(gain, [])
+        for w in (("F0", "Fsup") if which is None else (which,)):
+            if w not in parts_of[gain]:
+                parts_of[gain].append(w)
+    for gain, parts in parts_of.items():
+        for which in parts:
+            ET.SubElement(aero, "property", value="0.0").text = dispersion_prop(gain, which)
+    dispersion = tuple(parts_of)
     if increments and mode == "callback":
         raise AerosimError("run-time increments need the analytic or tabulated mode")
     for c, state in increments:
@@ -854,6 +865,8 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
                     parts.append((tabs[t.name], []))
                 if t.name in dispersion:
                     for which, k in (("F0", I_F0), ("Fsup", I_FSUP)):
+                        if which not in parts_of[t.name]:
+                            continue
                         unit = theta.copy()
                         unit[I_F0] = unit[I_FSUP] = 0.0
                         unit[k] = 1.0
