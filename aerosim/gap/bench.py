@@ -104,6 +104,8 @@ def _run_scenario(args) -> dict:
         own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right,
+            "answer_set": [a["effect"] for a in d.answer_set],
+            "correct_in_set": d.ambiguous and d.top not in right and any(a["effect"] in right for a in d.answer_set),
             "top_score": top.score if top is not None else 0.0,
             "top_significant": bool(top.significant) if top is not None else False,
             "top_parameters": top.parameters if top is not None else {},
@@ -151,6 +153,8 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     summary = {
         "seed": seed, "scenarios": len(rows), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
         "top1_accuracy": float(np.mean([r["correct"] for r in rows])) if rows else None,
+        # a miss whose reported answer set (top candidates the held-out data cannot tell apart) holds the truth
+        "ambiguous_set_holds_truth": [r["scenario"] for r in rows if r.get("correct_in_set")],
         "null_false_alarm": bool(null["top"] != "none") if null is not None else None,
         "own_null_false_alarms": {r["scenario"]: r["own_null"]["top"] for r in rows if r.get("own_null")},
         "median_tic_shrink": float(np.median(shrinks)) if shrinks else None,
@@ -198,13 +202,16 @@ def table(summary: dict) -> str:
         shrink = f"{100 * r['tic_shrink']:.0f} %" if r["tic_shrink"] is not None else "—"
         shrink_e = f"{100 * r['tic_shrink_effect']:.0f} %" if r.get("tic_shrink_effect") is not None else "—"
         tics = f"{r['tic_before']:.4f} → {r['tic_after']:.4f}" if r["tic_before"] is not None else "—"
-        lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {r['top']} | {r['top_score']:.3f} | "
-                     f"{'yes' if r['correct'] else '**no**'} | {r['tic_channel'] or '—'} | {tics} | {shrink_e} | {shrink} |")
+        top = r["top"] + (f" (not separable from {', '.join(r['answer_set'][1:])})" if len(r.get("answer_set", [])) > 1 else "")
+        right = "yes" if r["correct"] else ("in the answer set" if r.get("correct_in_set") else "**no**")
+        lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {top} | {r['top_score']:.3f} | "
+                     f"{right} | {r['tic_channel'] or '—'} | {tics} | {shrink_e} | {shrink} |")
     for scen, top in (summary.get("own_null_false_alarms") or {}).items():
         lines.append(f"| {scen}, own null ({summary_mission(scen)} without the effect, its candidate only) | — | {top} | "
                      f"| {'yes' if top == 'none' else '**no**'} | | | | |")
     acc = summary["top1_accuracy"]
-    lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios; "
+    lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios "
+              f"(misses whose answer set holds the truth: {', '.join(summary.get('ambiguous_set_holds_truth') or []) or 'none'}); "
               f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "
               f"median held-out TIC shrink {100 * (summary['median_tic_shrink'] or 0):.0f} % re-identified "
               f"({100 * (summary.get('median_tic_shrink_effect_only') or 0):.0f} % with the effect alone); "

@@ -35,7 +35,7 @@ from ..vehicle import Vehicle
 from .candidates import CANDIDATES, LINEAR_INCREMENTS, NONE, Context, derivative_corrections, with_reidentification
 from .engine import GapReplay, compose
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
-from .which import Problem, Score, fit_candidate, make_folds, partial_f, score_candidate
+from .which import Problem, Score, _f, fit_candidate, inseparable, make_folds, partial_f, score_candidate
 
 
 #: Held-out score charged per fitted parameter when ranking (not when testing significance).
@@ -67,6 +67,12 @@ class Diagnosis:
     replays: int = 0
     excluded: dict[str, str] = field(default_factory=dict)   # candidates not offered, and why
     profile: list[dict] = field(default_factory=list)   # per stage: seconds, replay windows, JSBSim steps
+    answer_set: list[dict] = field(default_factory=list)  # the first round's answer and those it cannot be told from
+
+    @property
+    def ambiguous(self) -> bool:
+        """Whether the held-out data cannot tell the first round's answer from another significant one."""
+        return len(self.answer_set) > 1
 
     @property
     def ranking(self) -> list[Score]:
@@ -80,6 +86,8 @@ class Diagnosis:
     def summary(self) -> dict:
         return {
             "segment_s": list(self.segment), "folds": self.folds, "top": self.top,
+            "answer_set": [{k: (v if isinstance(v, str) else _f(v)) for k, v in a.items()} for a in self.answer_set],
+            "ambiguous": self.ambiguous,
             "accepted": [s.name for s in self.accepted],
             "reidentified": [s.as_dict() for s in self.reidentified],
             "regions": self.regions,
@@ -215,6 +223,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         sim_base = problem.simulated(r_base)
         mach = lambda t: np.interp(t, flight.frame["time_s"], flight.frame["mach"])  # noqa: E731
         rounds, accepted, reidentified = [], [], []
+        answer_set: list[dict] = []
         sim_effect = sim_after = sim_base
         pool = names
         for round_ in range(max(max_effects, 1)):
@@ -225,6 +234,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 s.heldout_simulated = problem.simulated(s.heldout_residual)
             stage(f"which, round {round_ + 1}: {len(pool)} candidates")
             scores = rank(scores)
+            if round_ == 0:
+                answer_set = inseparable(problem.time, held, r_base, scores)
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
             best = scores[0] if scores and scores[0].significant else None
@@ -278,7 +289,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
-                     excluded, profile)
+                     excluded, profile, answer_set)
 
 
 def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[tuple[int, int]]]:

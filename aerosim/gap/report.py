@@ -143,6 +143,14 @@ def markdown(diag, flight_label: str) -> str:
              f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
     answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
     lines += [f"**Answer:** {answer}.", ""]
+    answer_set = getattr(diag, "answer_set", [])
+    if len(answer_set) > 1:
+        first, others = answer_set[0], answer_set[1:]
+        lines += [f"**Not separable:** the held-out data cannot tell {first['effect']} from "
+                  + ", ".join(f"{a['effect']} (its lead {a['lead']:+.3f} ± {a['lead_se']:.3f} in held-out score)"
+                              for a in others)
+                  + f". The answer is one of {', '.join(a['effect'] for a in answer_set)}; {first['effect']} "
+                    "was carried forward. A manoeuvre exciting what tells them apart would separate them.", ""]
     if getattr(diag, "excluded", None):
         lines += ["Not offered, as they contradict what the vehicle description declares known: "
                   + "; ".join(f"{n} ({why})" for n, why in diag.excluded.items()) + ".", ""]

@@ -234,6 +234,57 @@ def _f(x) -> float | None:
     return x if np.isfinite(x) else None
 
 
+#: Blocks of held-out time over which two candidates' score difference is resampled [s]: longer
+#: than the residuals' correlation (a replay's residual is coloured over a fraction of a second).
+SEPARATION_BLOCK_S = 1.0
+#: Two candidates are told apart when the better one's held-out score leads by more than this
+#: many standard errors of the difference.
+SEPARATION_SIGMAS = 2.0
+
+
+def score_difference(time_s: np.ndarray, held: np.ndarray, r_base: np.ndarray, a: Score, b: Score,
+                     block_s: float = SEPARATION_BLOCK_S) -> tuple[float, float]:
+    """Held-out score of ``a`` minus that of ``b``, and its standard error.
+
+    The difference is the ratio (J_b - J_a) / J0 of sums over the held-out rows; its error comes
+    from the spread of both sums' totals over blocks of ``block_s`` of held-out time (each
+    channel's rows of a block together), treated as independent, by the linearised ratio
+    estimator (numerator and J0 vary together from block to block)."""
+    J0 = float(np.sum(r_base[held] ** 2))
+    if J0 <= 0 or a.heldout_residual is None or b.heldout_residual is None:
+        return 0.0, float("inf")
+    d = b.heldout_residual[held] ** 2 - a.heldout_residual[held] ** 2
+    t = time_s[held]
+    block = np.floor((t - t.min()) / block_s).astype(int)
+    present = np.bincount(block) > 0
+    num = np.bincount(block, weights=d)[present]
+    den = np.bincount(block, weights=r_base[held] ** 2)[present]
+    B = num.size
+    D = float(num.sum()) / J0
+    if B < 2:
+        return D, float("inf")
+    return D, float(np.sqrt(B / (B - 1) * np.sum((num - D * den) ** 2))) / J0
+
+
+def inseparable(time_s: np.ndarray, held: np.ndarray, r_base: np.ndarray, ranked: list[Score],
+                sigmas: float = SEPARATION_SIGMAS) -> list[dict]:
+    """The significant candidates the held-out data cannot tell from the first of ``ranked``
+    (its score lead within ``sigmas`` standard errors), the first included: each with its score
+    difference to the first and that difference's standard error. Empty when nothing is
+    significant."""
+    if not ranked or not ranked[0].significant:
+        return []
+    best = ranked[0]
+    out = [{"effect": best.name, "score": best.score, "lead": 0.0, "lead_se": 0.0}]
+    for s in ranked[1:]:
+        if not s.significant:
+            continue
+        D, se = score_difference(time_s, held, r_base, best, s)
+        if D <= sigmas * se:
+            out.append({"effect": s.name, "score": s.score, "lead": D, "lead_se": se})
+    return out
+
+
 def partial_f(J0: float, J1: float, p: int, n_eff: float) -> tuple[float, float]:
     """Partial F statistic and p-value of ``p`` added parameters lowering the cost from J0 to J1
     over ``n_eff`` independent samples (0, 1 when it does not lower it)."""

@@ -1,0 +1,60 @@
+"""When two candidates' held-out scores cannot be told apart (aerosim.gap.which.inseparable).
+
+The standard error of the score difference is checked against its spread over many independent
+draws of the residuals (a Monte Carlo written here), not against the formula it implements."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from aerosim.gap.which import Score, inseparable, score_difference
+
+
+def _case(rng, n=2000, rate=50.0, keep_a=0.5, keep_b=0.5, channels=2, extra=0.05):
+    """Held-out residuals of a base and of two candidates over ``n`` samples per channel: a gap
+    drawn as a coloured random process (0.3-s correlation) that the candidates explain ``keep_a``
+    and ``keep_b`` of, white sensor noise, and a little noise of each candidate's own."""
+    t = np.tile(np.arange(n) / rate, channels)
+    held = np.ones(t.size, bool)
+    held[: n // 4] = False                       # some rows are fit rows, not held out
+    phi = np.exp(-1.0 / (0.3 * rate))
+    e = rng.normal(0.0, np.sqrt(1 - phi ** 2), t.size)
+    gap = np.empty(t.size)
+    gap[0] = rng.normal()
+    for k in range(1, t.size):
+        gap[k] = phi * gap[k - 1] + e[k]
+    noise = rng.normal(0.0, 0.5, t.size)
+    r0 = gap + noise
+    a = Score("a", "", significant=True, heldout_residual=(1 - keep_a) * gap + noise + rng.normal(0.0, extra, t.size))
+    b = Score("b", "", significant=True, heldout_residual=(1 - keep_b) * gap + noise + rng.normal(0.0, extra, t.size))
+    return t, held, r0, a, b
+
+
+def test_the_difference_is_the_score_difference_and_its_error_matches_its_spread():
+    rng = np.random.default_rng(11)
+    draws, ses = [], []
+    for _ in range(200):
+        t, held, r0, a, b = _case(rng, keep_a=0.6, keep_b=0.5)
+        D, se = score_difference(t, held, r0, a, b)
+        J0 = np.sum(r0[held] ** 2)
+        direct = (np.sum(b.heldout_residual[held] ** 2) - np.sum(a.heldout_residual[held] ** 2)) / J0
+        assert np.isclose(D, direct, rtol=1e-12, atol=1e-15)
+        draws.append(D)
+        ses.append(se)
+    spread = float(np.std(draws))
+    assert 0.7 * spread < np.median(ses) < 1.4 * spread, (spread, np.median(ses))
+    assert np.mean(draws) > 2 * spread          # a removes more of the gap: a clear lead
+
+
+def test_a_clear_lead_is_an_answer_and_a_tie_is_a_set():
+    rng = np.random.default_rng(3)
+    t, held, r0, a, b = _case(rng, keep_a=0.8, keep_b=0.3)
+    assert [x["effect"] for x in inseparable(t, held, r0, [a, b])] == ["a"]
+    t, held, r0, a, b = _case(rng, keep_a=0.5, keep_b=0.5)
+    both = inseparable(t, held, r0, [a, b])
+    assert [x["effect"] for x in both] == ["a", "b"]
+    assert abs(both[1]["lead"]) <= 2 * both[1]["lead_se"] and both[1]["lead_se"] > 0
+    b.significant = False                          # only significant candidates join the set
+    assert [x["effect"] for x in inseparable(t, held, r0, [a, b])] == ["a"]
+    a.significant = False                          # nothing significant: no answer, no set
+    assert inseparable(t, held, r0, [a, b]) == []
