@@ -105,6 +105,7 @@ def _run_scenario(args) -> dict:
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right,
             "answer_set": [a["effect"] for a in d.answer_set],
+            "answer_set_leads": {a["effect"]: [a["lead"], a["lead_se"]] for a in d.answer_set[1:]},
             "correct_in_set": d.ambiguous and d.top not in right and any(a["effect"] in right for a in d.answer_set),
             "top_score": top.score if top is not None else 0.0,
             "top_significant": bool(top.significant) if top is not None else False,
@@ -122,6 +123,11 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     out.mkdir(parents=True, exist_ok=True)
     say = progress or (lambda msg: None)
     names = list(scenarios or SCENARIOS)
+    unknown = [n for n in names if n not in SCENARIOS]
+    if unknown:
+        from ..errors import AerosimError
+
+        raise AerosimError(f"unknown benchmark scenario(s) {', '.join(unknown)}; the suite has {', '.join(SCENARIOS)}")
     t0 = time.perf_counter()
     say("reference model: identifying a clean DTFT1 flight")
     ref = reference_model(seed, out)
