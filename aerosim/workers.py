@@ -85,10 +85,18 @@ def fork_map(fn: Callable, items: list, workers: int) -> Iterator[tuple[int, obj
     Every call starts from this process's state as it is now (a loaded JSBSim aircraft keeps
     bits of its history from run to run): the results do not depend on the order the items run
     in, nor on ``workers``, the number run at once. A child's exception is raised here; on any
-    exception or interrupt the running children are terminated.
+    exception or interrupt the running children are terminated. In a daemonic process (a Dask or
+    pool worker), which may not have children, the items run here one after the other: ``fn``
+    must then leave nothing behind that the next item would see (the diagnosis's candidates
+    reload their aircraft).
     """
     import multiprocessing
     from multiprocessing.connection import wait
+
+    if multiprocessing.current_process().daemon:
+        for i, item in enumerate(items):
+            yield i, fn(item)
+        return
 
     ctx = multiprocessing.get_context("fork")
     pending = list(enumerate(items))

@@ -215,3 +215,23 @@ def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_
              "r_rad_s": 0.768242, "theta_rad": 0.000499, "az_m_s2": 0.002702}
     for c, v in after.items():
         assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.1), c
+
+
+@pytest.mark.slow
+def test_the_benchmark_on_a_dask_cluster_gives_the_local_pools_answers(tmp_path):
+    """Two scenarios of the suite on the local pool and on a 2-worker ``LocalCluster``: the same
+    rows (answer, answer set, score and fitted parameters, bit for bit)."""
+    from aerosim.gap.bench import run_benchmark
+
+    distributed = pytest.importorskip("distributed")
+    names = ["null", "cg_offset"]
+    local = run_benchmark(tmp_path, seed=0, scenarios=names)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        remote = run_benchmark(tmp_path, seed=0, scenarios=names, scheduler=client)
+
+    def rows(s):
+        return [(r["scenario"], r["top"], r["top_score"], r["answer_set"], r["top_parameters"]) for r in s["rows"]]
+
+    assert rows(local) == rows(remote)
+    assert [r["scenario"] for r in remote["rows"]] == names and remote["rows"][1]["answer_set"]

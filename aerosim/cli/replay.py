@@ -117,7 +117,8 @@ def cmd_diagnose(args) -> dict:
         unknown = [n for n in (args.scenario or []) if n not in SCENARIOS]
         if unknown:
             raise AerosimError(f"unknown benchmark scenario(s) {', '.join(unknown)}; scenarios are {', '.join(SCENARIOS)}")
-        summary = run_benchmark(out, seed=args.seed, scenarios=args.scenario, progress=print)
+        summary = run_benchmark(out, seed=args.seed, scenarios=args.scenario, progress=print,
+                                workers=args.workers, scheduler=args.scheduler)
         atomic_write_text(out / "benchmark.md", "# Gap-diagnosis benchmark\n\n" + table(summary))
         summary = json.loads(json.dumps(summary, default=float))
         return {"command": "diagnose --bench", **summary, "outputs": ["benchmark.md", "summary.json"]}

@@ -30,7 +30,6 @@ channels the model predicts well in the null flight (TIC < 0.1) and the effect c
 from __future__ import annotations
 
 import os
-import tempfile
 import time
 from concurrent.futures import as_completed
 from pathlib import Path
@@ -83,7 +82,7 @@ def reference_model(seed: int, out: Path):
 
 
 def _run_scenario(args) -> dict:
-    name, index, seed, ref_path = args
+    name, index, seed, reference = args
     from ..params import ParameterSet
     from ..vehicle import Vehicle
     from ..world.flight import FTB1, fly
@@ -92,7 +91,7 @@ def _run_scenario(args) -> dict:
     effects, right = SCENARIOS[name]
     t0 = time.perf_counter()
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
-    vehicle, ref = Vehicle.load(FTB1), ParameterSet.load(ref_path)
+    vehicle, ref = Vehicle.load(FTB1), ParameterSet.from_dict(reference)
     flight = fly(mission, effects + BACKGROUND, seed=seed + index)
     # the scenarios run side by side on the cores; within one, its candidates one at a time
     d = diagnose(flight.measured, vehicle, ref, start=segment[0], end=segment[1], max_effects=1, workers=1)
@@ -117,8 +116,12 @@ def _run_scenario(args) -> dict:
             "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0}
 
 
-def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = None, progress=None) -> dict:
-    """Run the suite and return the summary (also written to ``out_dir``)."""
+def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = None, progress=None,
+                  scheduler=None) -> dict:
+    """Run the suite and return the summary (also written to ``out_dir``): the scenarios side by
+    side on a local process pool of ``workers``, or on a Dask cluster (``scheduler``: an address or
+    a ``distributed.Client``); each scenario is a pure function of its name, seed and the reference
+    parameter set, so the answers are the same either way."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     say = progress or (lambda msg: None)
@@ -131,23 +134,35 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     t0 = time.perf_counter()
     say("reference model: identifying a clean DTFT1 flight")
     ref = reference_model(seed, out)
-    with tempfile.TemporaryDirectory() as tmp:
-        ref_path = Path(tmp) / "reference.json"
-        ref.save(ref_path)
-        # a scenario's flight seed is seed + its place in SCENARIOS, so a subset flies the same flights
-        jobs = [(n, list(SCENARIOS).index(n), seed, str(ref_path)) for n in names]
+    reference = ref.to_dict()
+    # a scenario's flight seed is seed + its place in SCENARIOS, so a subset flies the same flights
+    jobs = [(n, list(SCENARIOS).index(n), seed, reference) for n in names]
+    # the long ones first (another mission: a longer record and its own null flight), so that no
+    # core waits alone for one at the end; the rows come back in the suite's order
+    order = sorted(range(len(jobs)), key=lambda i: jobs[i][0] not in MISSION)
+    got: dict[int, dict] = {}
+
+    def done(i, row):
+        got[i] = row
+        say(f"{row['scenario']:24s} top {row['top']:22s} score {row['top_score']:.3f} "
+            f"{'right' if row['correct'] else 'WRONG'} ({row['seconds']:.0f} s)")
+
+    if scheduler is not None:
+        from ..workers import dask_client
+
+        with dask_client(scheduler) as client:
+            from distributed import as_completed as dask_completed
+
+            futures = {client.submit(_run_scenario, jobs[i], pure=False): i for i in order}
+            for fut in dask_completed(list(futures)):
+                done(futures[fut], fut.result())
+    else:
         workers = workers or min(len(jobs), os.cpu_count() or 1)
-        # the long ones first (another mission: a longer record and its own null flight), so that no
-        # core waits alone for one at the end; the rows come back in the suite's order
-        order = sorted(range(len(jobs)), key=lambda i: jobs[i][0] not in MISSION)
-        got: dict[int, dict] = {}
         with process_pool(workers) as pool:
             futures = {pool.submit(_run_scenario, jobs[i]): i for i in order}
             for fut in as_completed(futures):
-                row = got[futures[fut]] = fut.result()
-                say(f"{row['scenario']:24s} top {row['top']:22s} score {row['top_score']:.3f} "
-                    f"{'right' if row['correct'] else 'WRONG'} ({row['seconds']:.0f} s)")
-        rows = [got[i] for i in range(len(jobs))]
+                done(futures[fut], fut.result())
+    rows = [got[i] for i in range(len(jobs))]
     null = next((r for r in rows if r["scenario"] == "null"), None)
     for r in rows:
         ref = r["own_null"] if r.get("own_null") else null
