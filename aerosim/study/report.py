@@ -166,6 +166,8 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
     stages = " · ".join(f"{s.name} {s.compute_seconds:.1f} s{' (cached)' if s.cached else ''}" for s in r.stages)
     d = r.diagnosis
     answer = " + ".join(s.name for s in d.accepted) or "none"
+    others = [a["effect"] for a in getattr(d, "answer_set", [])[1:]]   # (a diagnosis cached before answer sets: none)
+    undecided = f" (the held-out data cannot tell it from {', '.join(others)})" if others else ""
     q1 = rep1.loc["q_rad_s"] if "q_rad_s" in rep1.index else None
     q2 = rep2.loc["q_rad_s"] if "q_rad_s" in rep2.index else None
     lines = [
@@ -184,7 +186,7 @@ def _markdown(r: StudyResult, t1, fit, rep1, rep2, gap_md: str) -> str:
          if q1 is not None else None),
         (f"- DTFT2 predicted with the DTFT1 model, pitch rate TIC: preflight {q2['preflight']:.3f} → "
          f"identified {q2['identified']:.3f};" if q2 is not None else None),
-        f"- gap diagnosis of a DTFT1 flight with **{c.effect}** withheld from the model: answer **{answer}**.", "",
+        f"- gap diagnosis of a DTFT1 flight with **{c.effect}** withheld from the model: answer **{answer}**{undecided}.", "",
         "## 1. Preflight fit to the aerodynamic database (Eq. 32)", "",
         "Error of the structured model against the database, per coefficient, in % of the coefficient's range:", "",
         _md_table(fit.rename_axis("coefficient"), {}, index=True), "",
