@@ -325,13 +325,14 @@ class Simulator:
         t_grid = np.arange(n_steps + 1) * self.dt
         surf_hist = self._interpolate(surfaces, t_grid, self._surf_channels, "surfaces")
         ext_hist = self._interpolate(external, t_grid, {c: c for c in _EXTERNAL_COLUMNS}, "external")
-        prop_hist = {}
+        prop_hist, prop_nodes = {}, {}
         if properties is not None:
-            names = [c for c in properties.columns if c != "time_s"]
-            missing = [c for c in names if self.fdm.get_property_manager().get_node(c, False) is None]
+            pm = self.fdm.get_property_manager()
+            prop_nodes = {c: pm.get_node(c, False) for c in properties.columns if c != "time_s"}
+            missing = [c for c, n in prop_nodes.items() if n is None]
             if missing:
                 raise JSBSimError(f"properties: {self.path} has no property {missing[0]!r}")
-            prop_hist = self._interpolate(properties, t_grid, {c: c for c in names}, "properties")
+            prop_hist = self._interpolate(properties, t_grid, {c: c for c in prop_nodes}, "properties")
         by_position = surface_input == "position"
         self._fcs_execute.set_double_value(0.0 if by_position else 1.0)
         self._targets = self._pos_nodes if by_position else self._cmd_nodes
@@ -350,8 +351,7 @@ class Simulator:
         surf = [(self._targets[s].set_double_value, hist.tolist()) for s, hist in surf_hist.items()]
         ext = [(self._ext_nodes[c][0].set_double_value, (hist * self._ext_nodes[c][1]).tolist())
                for c, hist in ext_hist.items()]
-        ext += [(self.fdm.get_property_manager().get_node(c, False).set_double_value, hist.tolist())
-                for c, hist in prop_hist.items()]
+        ext += [(prop_nodes[c].set_double_value, hist.tolist()) for c, hist in prop_hist.items()]
         for setter, hist in surf + ext:
             setter(hist[0])
         if hook is None:   # (a hook's override lasts one step: then every history is set every step)
