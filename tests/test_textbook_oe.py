@@ -70,13 +70,16 @@ def test_the_reference_model_is_aerosims_model(c172):
 
 @pytest.mark.slow
 def test_output_error_against_the_textbook_on_a_c172_multistep(c172, tmp_path):
-    """Both estimators on the same flight and the same 27 free parameters (seed 31).
+    """Both estimators on the same flight and the same 27 free parameters (seed 31), all 60 s.
 
     Measured: the textbook simulation at the truth reproduces the record to within its sensors'
-    noise (so the world flies what truth/ says); the two estimators agree within 2 of aerosim's
-    corrected sigma on every parameter, and each has at least 80 % of them within 2 corrected
-    sigma of the truth. The issue's 0.3-sigma agreement is not reached on this record: its cause is
-    the measured inputs' noise (the test below: with exact inputs the two agree to 0.48 sigma).
+    noise (so the world flies what truth/ says); the two estimators agree within 1.26 of aerosim's
+    corrected sigma (median 0.45; 2.27 / 0.56 of the coloured-residual bound), and each has at least
+    80 % of the parameters within 2 corrected sigma of the truth. With the world's exact inputs the
+    same fit agrees to 0.09 (test below): what remains is the measured inputs' noise, whose effect
+    on the estimates depends on how each simulation reconstructs the inputs between samples
+    (aerosim alone moves C_D0 by 0.3 sigma between its 1/120-s and 1/100-s steps; the surfaces'
+    noise makes 1.05 of the gap, the thrust's 0.45). On the 3-2-1-1 alone the two agree to 0.13.
     """
     from aerosim.flightdata import FlightData
     from aerosim.ident.output_error import Manoeuvre, identify_output_error
@@ -97,9 +100,9 @@ def test_output_error_against_the_textbook_on_a_c172_multistep(c172, tmp_path):
         assert rms < 2.0 * tb.noise[i], (c, rms, tb.noise[i])
     ref = tb.fit()
     res = identify_output_error([Manoeuvre(data, 0.0, 60.0, "multistep")], vehicle, prior, names=names)
-    sd = res.std_coloured          # the bound the textbook has too (no share of the inputs' noise)
+    sd = res.std_corrected
     gap = (res.estimate - ref.estimate) / sd
-    assert np.all(np.abs(gap) < 2.0), dict(zip(names, np.round(gap, 2)))
+    assert np.all(np.abs(gap) < 1.5) and np.median(np.abs(gap)) < 0.6, dict(zip(names, np.round(gap, 2)))
     t = np.array([truth.value(n) for n in names])
     assert np.mean(np.abs((res.estimate - t) / sd) < 2.0) >= 0.8
     assert np.mean(np.abs((ref.estimate - t) / sd) < 2.0) >= 0.8
@@ -108,13 +111,9 @@ def test_output_error_against_the_textbook_on_a_c172_multistep(c172, tmp_path):
 @pytest.mark.slow
 def test_output_error_agrees_with_the_textbook_when_the_inputs_are_exact(c172):
     """The same flight (seed 31, every output noisy) with its measured inputs replaced by the world's
-    exact surface positions and thrust: the two estimators then agree to a median 0.10 and a worst
-    0.48 of aerosim's corrected sigma (measured), against a median 0.48 and a worst 1.6 with the
-    noisy inputs (the test above). The remaining disagreement on the real record is the measured
-    inputs' noise (0.05 deg on the surfaces, 25 N on the thrust), which each simulation propagates
-    through its own quadrature (errors in the variables: surfaces alone 1.59 sigma, thrust alone
-    1.16 sigma); it is not a difference of the two estimators. (Sigma here is the coloured-residual
-    bound, which both estimators have; aerosim's corrected bound adds the inputs' noise share.)"""
+    exact surface positions and thrust: the two estimators then agree to a median 0.04 and a worst
+    0.09 of aerosim's corrected sigma (0.08 / 0.23 of the coloured-residual bound, which both
+    estimators have; measured), against 0.45 / 1.26 with the noisy inputs (the test above)."""
     from aerosim.flightdata import FlightData
     from aerosim.ident.output_error import Manoeuvre, identify_output_error
     from aerosim.world import fly
@@ -132,8 +131,8 @@ def test_output_error_agrees_with_the_textbook_when_the_inputs_are_exact(c172):
     names = prior.free_names
     ref = TextbookOutputError(data.frame, vehicle, prior, names, 0.0, 60.0).fit()
     res = identify_output_error([Manoeuvre(data, 0.0, 60.0, "multistep")], vehicle, prior, names=names)
-    gap = np.abs(res.estimate - ref.estimate) / res.std_coloured
-    assert np.median(gap) < 0.2 and np.max(gap) < 0.6, dict(zip(names, np.round(gap, 2)))
+    gap = np.abs(res.estimate - ref.estimate) / res.std_corrected
+    assert np.median(gap) < 0.1 and np.max(gap) < 0.3, dict(zip(names, np.round(gap, 2)))
 
 
 @pytest.mark.slow
@@ -154,23 +153,18 @@ def test_corrected_bounds_cover_the_truth_on_twenty_elevator_3211s():
 
 def test_output_error_agrees_with_the_textbook_within_a_third_of_its_sigma(c172):
     """The issue's estimator-to-estimator check, in the default run: the elevator 3-2-1-1 of the c172
-    multistep (seed 31, 1-13 s, longitudinal parameters, alpha/q/theta/V/a_x/a_z fitted, the
-    vane/gyro/accelerometer biases and the initial alpha, q, theta, V estimated by both), every
-    output noisy, the surfaces and thrust the world's exact ones. Measured: every common parameter
-    within 0.21 of aerosim's corrected sigma (median 0.03; 0.37 / 0.05 of the coloured-residual
-    bound). With the measured, noisy inputs the same fit gives a median 0.22 and a worst 0.60 (errors
-    in the variables, which each simulation integrates its own way; see the slow tests above)."""
-    from aerosim.flightdata import FlightData
+    multistep as the world recorded it (seed 31, 1-13 s, every output and input noisy), longitudinal
+    parameters, alpha/q/theta/V/a_x/a_z fitted, the vane/gyro/accelerometer biases and the initial
+    alpha, q, theta, V estimated by both. Measured: every common parameter within 0.13 of aerosim's
+    corrected sigma (median 0.04). The reference at a 0.02-s step was 0.60 away (its own estimates
+    moved by 0.65 sigma between 0.02 and 0.01 s: the inputs' noise integrated too coarsely), which is
+    what the earlier sessions read as the two simulations' disagreement."""
     from aerosim.ident.output_error import AXIS_CHANNELS, Manoeuvre, identify_output_error
     from aerosim.world import fly
 
     vehicle, prior = c172
-    noisy = fly("multistep", seed=31, aircraft_dir=C172)
-    exact = fly("multistep", seed=31, aircraft_dir=C172, noise=False)
-    frame = noisy.measured.frame.copy()
-    for c in [s.channel for s in vehicle.surfaces] + ["thrust_n"]:
-        frame[c] = exact.measured.frame[c].to_numpy()
-    data = FlightData(frame, dict(noisy.measured.meta))
+    flight = fly("multistep", seed=31, aircraft_dir=C172)
+    data = flight.measured
     res = identify_output_error([Manoeuvre(data, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
     fitted = tuple(c for c in AXIS_CHANNELS["longitudinal"] if c in res.channels)
     assert set(fitted) == set(res.channels) and len(res.names) >= 10
@@ -178,7 +172,23 @@ def test_output_error_agrees_with_the_textbook_within_a_third_of_its_sigma(c172)
                               initial=("alpha_rad", "q_rad_s", "theta_rad", "tas_m_s")).fit()
     gap = np.abs(res.estimate - ref.estimate) / res.std_corrected
     assert np.max(gap) < 0.3, dict(zip(res.names, np.round(gap, 2)))
-    truth = ParameterSet.from_dict(noisy.truth["parameters"])
+    truth = ParameterSet.from_dict(flight.truth["parameters"])
     t = np.array([truth.value(n) for n in res.names])
     for est in (res.estimate, ref.estimate):
         assert np.mean(np.abs(est - t) / res.std_corrected < 2.0) >= 0.8
+
+
+@pytest.mark.slow
+def test_the_reference_is_converged_in_its_step(c172):
+    """The textbook's estimates on the noisy 3-2-1-1 do not move between its 0.01-s default step and
+    0.005 s (measured: 0.00 of aerosim's corrected sigma; 0.02 s against 0.01 s: 0.65)."""
+    from aerosim.ident.output_error import AXIS_CHANNELS, Manoeuvre, identify_output_error
+    from aerosim.world import fly
+
+    vehicle, prior = c172
+    data = fly("multistep", seed=31, aircraft_dir=C172).measured
+    res = identify_output_error([Manoeuvre(data, 1.0, 13.0, "3211")], vehicle, prior, axes="longitudinal")
+    fitted = tuple(c for c in AXIS_CHANNELS["longitudinal"] if c in res.channels)
+    fits = [TextbookOutputError(data.frame, vehicle, prior, res.names, 1.0, 13.0, fitted=fitted, dt=dt,
+                                initial=("alpha_rad", "q_rad_s", "theta_rad", "tas_m_s")).fit() for dt in (0.01, 0.005)]
+    assert np.max(np.abs(fits[0].estimate - fits[1].estimate) / res.std_corrected) < 0.05

@@ -105,8 +105,24 @@ def test_truth_applies_table1_ratios(preflight):
     truth = truth_parameters(preflight)
     assert truth.value("CL.F_uw.Fsup") == pytest.approx(preflight.value("CL.F_uw.Fsup") * 7.97 / 8.14)
     assert truth.value("Cm.F_uu.Fsup") == pytest.approx(preflight.value("Cm.F_uu.Fsup") * 0.004 / -0.06)
-    changed = np.argwhere(truth.values != preflight.values)
-    assert len(changed) == 16  # the 16 Table 1 parameters, nothing else
+    image = truth_parameters(preflight, draw=False)
+    assert len(np.argwhere(image.values != preflight.values)) == 16  # the model's image: Table 1 alone
+
+
+def test_truth_is_off_the_preflight_everywhere_by_its_uncertainty(preflight):
+    """Every free parameter outside Table 1 is moved by a draw of its 1 sigma: the z-scores are a
+    standard normal sample (the same on every call), the fixed parameters are untouched."""
+    from aerosim.world.truth import table1_ratios
+
+    truth = truth_parameters(preflight)
+    assert np.array_equal(truth.values, truth_parameters(preflight).values)
+    listed = set(table1_ratios())
+    others = [n for n in preflight.free_names if n not in listed]
+    z = np.array([(truth.value(n) - preflight.value(n)) / preflight.std[preflight.index(n)] for n in others])
+    assert len(others) >= 100 and np.all(z != 0.0)
+    assert abs(np.mean(z)) < 0.3 and 0.8 < np.std(z) < 1.2 and np.max(np.abs(z)) < 4.5
+    fixed = ~preflight.free
+    assert np.array_equal(truth.values[fixed], preflight.values[fixed])
 
 
 def test_dtft2_is_a_different_longer_flight():

@@ -71,11 +71,16 @@ class Fit:
 class TextbookOutputError:
     """Output error of ``names`` (F0 of the gains) over ``flight`` [start, end], at ``rate_hz``.
 
+    ``dt`` is the Runge-Kutta step. With noisy measured inputs it must resolve the record's samples:
+    on the c172 3-2-1-1 (100-Hz record) the estimates at 0.02 s differ from those at 0.01 s by up to
+    0.65 of aerosim's corrected sigma (the inputs' noise, up to 50 Hz, integrated too coarsely), at
+    0.01 s from those at 0.005 s by less than 0.01 (tests/test_textbook_oe.py).
+
     ``input_lead_s`` reads the inputs that much later than their time stamps: how sensitive the
     estimates are to the input timing (+-2 ms moved them by 5-7 sigma on the c172 multistep)."""
 
     def __init__(self, flight: pd.DataFrame, vehicle: Vehicle, params: ParameterSet, names: list[str],
-                 start: float, end: float, rate_hz: float = 25.0, dt: float = 0.02, input_lead_s: float = 0.0,
+                 start: float, end: float, rate_hz: float = 25.0, dt: float = 0.01, input_lead_s: float = 0.0,
                  fitted: tuple[str, ...] = OUTPUTS, initial: tuple[str, ...] = IC):
         self.v, self.names, self.dt = vehicle, list(names), dt
         self.cols = [OUTPUTS.index(c) for c in fitted]          # the outputs fitted, of OUTPUTS

@@ -1,9 +1,13 @@
-"""The truth parameter set: the preflight set with the paper's Table 1 corrections (postflight/preflight).
+"""The truth parameter set: the preflight set off by its own uncertainty, with the paper's Table 1
+corrections on top.
 
-Table 1 of the paper lists, for the gains DTFT1 could identify, the preflight value and the
-postflight estimate with its standard deviation. The synthetic world's truth multiplies each listed
-parameter of the current preflight set by the ratio postflight/preflight, so it follows the
-preflight set automatically when that is refitted to the database.
+A real vehicle differs from its preflight database everywhere, not only where a flight happens to
+identify it: every free parameter of the truth is the preflight value moved by one seeded normal
+draw of its 1 sigma (the database's uncertainty), so the gains a flight cannot identify are wrong
+in the prior as they would be on the real vehicle. Table 1 of the paper then lists, for the gains
+DTFT1 could identify, the preflight value and the postflight estimate with its standard deviation;
+the truth sets each listed parameter to the current preflight value times postflight/preflight, so
+it follows the preflight set when that is refitted to the database.
 """
 
 from __future__ import annotations
@@ -33,21 +37,24 @@ def table1_ratios() -> dict[str, float]:
     return out
 
 
-def truth_parameters(preflight: ParameterSet, vehicle: str = "ftb1") -> ParameterSet:
-    """The truth: ``preflight`` with every Table 1 parameter scaled by postflight/preflight.
+def truth_parameters(preflight: ParameterSet, vehicle: str = "ftb1", draw: bool = True) -> ParameterSet:
+    """The truth: every free parameter of ``preflight`` moved by a normal draw of its 1 sigma, from a
+    generator seeded by the vehicle's name (the same vehicle always has the same truth); for FTB1
+    the Table 1 parameters then set to their preflight value times postflight/preflight.
 
-    For a vehicle other than FTB1 (no published postflight table) the truth is drawn once from the
-    preflight uncertainty instead: every free parameter moved by a normal draw of its 1 sigma,
-    from a generator seeded by the vehicle's name, so the same vehicle always has the same truth.
+    ``draw=False`` leaves out the draw (FTB1: the preflight set with the Table 1 ratios alone, the
+    world built in the model's image that the earlier figures were measured in).
     """
+    truth = _drawn_truth(preflight, vehicle) if draw else preflight.copy()
     if vehicle != "ftb1":
-        return _drawn_truth(preflight, vehicle)
-    truth = preflight.copy()
-    truth.name = "truth (preflight x Table 1 postflight/preflight)"
+        return truth
+    truth.name = ("truth (preflight + one draw of its 1 sigma, Table 1 postflight/preflight on top)" if draw
+                  else "truth (preflight x Table 1 postflight/preflight)")
     truth.description = ("Synthetic-world truth: " + (preflight.name or "preflight")
-                         + " with the Table 1 parameters scaled by postflight/preflight.")
+                         + (" with every free parameter moved by N(0, std) and" if draw else " with")
+                         + " the Table 1 parameters scaled by postflight/preflight.")
     for name, ratio in table1_ratios().items():
-        truth.set(name, truth.value(name) * ratio)
+        truth.set(name, preflight.value(name) * ratio)
     truth.validate("truth parameter set")
     return truth
 
