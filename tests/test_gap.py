@@ -108,7 +108,7 @@ def test_the_full_benchmark_meets_its_targets(tmp_path):
     summary = run_benchmark(tmp_path, seed=4)
     print(table(summary))
     assert not summary["null_false_alarm"]
-    assert all(top == "none" for top in summary["own_null_false_alarms"].values()), summary["own_null_false_alarms"]
+    assert not summary["own_null_false_alarms"], summary["own_null_false_alarms"]
     assert summary["top1_accuracy"] >= 0.9
     assert summary["median_tic_shrink"] >= 0.7
 
@@ -159,22 +159,37 @@ def test_candidate_scores_do_not_depend_on_their_order_the_workers_or_the_cluste
 
 
 def test_a_campaign_ranks_the_effects_across_its_flights(tmp_path, capsys, reference, vehicle):
-    """Three flights, two carrying alpha-dot aerodynamics: the campaign names it on both and
-    counts each flight's answer once; several flights without --campaign are refused."""
+    """Three flights, two carrying alpha-dot aerodynamics, the reference model off in the parameters
+    its own flight did not identify (the world's truth is off the preflight everywhere): the clean
+    flight names no effect, the model being off is an answer of its own, each flight's answer is
+    counted once; several flights without --campaign are refused. Measured (12-s windows): the
+    longitudinal model error is the answer on the clean flight (held-out score 0.137 against
+    alpha-dot's 0.108) and on one alpha-dot flight (0.185 against 0.168), alpha-dot on the other
+    (0.137 against 0.122): on 12 s the two are nearly collinear (C_m,q against C_m,alpha-dot)."""
+    from aerosim.gap.bench import NO_EFFECT
     from aerosim.gap.campaign import diagnose_campaign
 
-    kw = dict(start=17.0, end=29.0, candidates=["unsteady_alphadot", "air_data_delay"], max_effects=1,
-              reidentify=False, refit_unidentified=False)
+    kw = dict(start=17.0, end=29.0, candidates=["unsteady_alphadot", "air_data_delay", "model_error_longitudinal"],
+              max_effects=1, reidentify=False, refit_unidentified=False)
     flights = [(f"unsteady-{seed}", fly("dtft1", ("unsteady",) + BACKGROUND, seed=seed, duration_s=31.0).measured)
                for seed in (5, 6)]
     flights.append(("clean-7", fly("dtft1", BACKGROUND, seed=7, duration_s=31.0).measured))
     camp = diagnose_campaign(flights, vehicle, reference, **kw)
     tops = [d.top for d in camp.diagnoses]
-    assert tops[:2] == ["unsteady_alphadot", "unsteady_alphadot"], tops
+    assert tops[2] in NO_EFFECT, tops                                  # no false alarm on the clean flight
+    assert "unsteady_alphadot" in tops[:2] and set(tops[:2]) <= {"unsteady_alphadot", "model_error_longitudinal"}
+    for d in camp.diagnoses[:2]:
+        assert next(s for s in d.ranking if s.name == "unsteady_alphadot").significant
     t = camp.table.set_index("effect")
-    assert t.loc["unsteady_alphadot", "answer"] == 2 and camp.table.iloc[0]["effect"] == "unsteady_alphadot"
-    assert int(t["answer"].sum()) == sum(1 for x in tops if x in t.index)
-    assert "| unsteady_alphadot | 2/3 |" in camp.markdown()
+    for name in set(tops):
+        assert t.loc[name, "answer"] == tops.count(name)
+    assert int(t["answer"].sum()) == 3 and camp.table.iloc[0]["answer"] == max(tops.count(x) for x in tops)
+    first = camp.table.iloc[0]["effect"]
+    assert f"| {first} | {tops.count(first)}/3 |" in camp.markdown()
+    report = camp.diagnoses[2]
+    from aerosim.gap.report import markdown
+
+    assert "Your model is wrong here (longitudinal)" in markdown(report, "clean-7")
     assert camp.summary()["flights"][2]["flight"] == "clean-7"
     a, b = tmp_path / "a.csv", tmp_path / "b.csv"
     flights[0][1].to_csv(a)

@@ -50,7 +50,13 @@ def test_identified_parameters_replay_dtft1_far_better_than_preflight(vehicle, p
 
 
 def test_a_diverging_replay_reports_when_it_left_the_envelope(vehicle, preflight, seeded):
-    run = replay(seeded.measured, vehicle, preflight, 17.0, 44.0, label="preflight")
+    """A parameter set more unstable in pitch than the vehicle (subsonic C_m,alpha 1.5 times the
+    preflight's) diverges in a 27-s open-loop replay: the report says when, nothing is invented
+    past it. (The preflight set itself no longer diverges here since the world's truth is off the
+    preflight everywhere, not only in Table 1.)"""
+    unstable = preflight.copy()
+    unstable.set("Cm.F_uw.F0", 1.5 * preflight.value("Cm.F_uw.F0"))
+    run = replay(seeded.measured, vehicle, unstable, 17.0, 44.0, label="unstable")
     assert len(run.diverged) == 1
     d = run.diverged[0]
     assert 17.0 < d["left_envelope_s"] < 44.0 and "diverged at t =" in d["message"]

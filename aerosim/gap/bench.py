@@ -21,7 +21,7 @@ the suite uses 2.5 deg, which an engineer would call a strongly non-linear contr
 
 The world's ``actuator`` effect (slower command-to-ram dynamics) sits behind the surface
 position sensors, so a replay driven by the measured positions cannot see it: its right answer is
-"none", and it is in the suite to show that. The held-out TIC shrink of a scenario is taken on the
+"none" (or "the model is wrong here", :data:`NO_EFFECT`), and it is in the suite to show that. The held-out TIC shrink of a scenario is taken on the
 TIC its effect added (over the null flight's) that the accepted effect removes, summed over the
 channels the model predicts well in the null flight (TIC < 0.1) and the effect clearly degrades
 (TIC above 1.5 times the null's): sum(before - after) / sum(before - null).
@@ -38,9 +38,13 @@ import numpy as np
 
 from ..workers import process_pool
 
+#: The answers that name no effect: nothing significant, or the base model off (the reference model
+#: carries at their preflight values the parameters its flight did not identify, and the world's
+#: truth is off the preflight everywhere).
+NO_EFFECT = ("none", "model_error_longitudinal", "model_error_lateral")
 #: scenario -> (world effect specs, candidate names that are a right answer)
 SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
-    "null": ((), ("none",)),
+    "null": ((), NO_EFFECT),
     "unsteady": (("unsteady",), ("unsteady_alphadot", "unsteady_betadot")),
     "wake_lag": (("wake_lag",), ("wake_lag",)),
     "transonic_break": (("transonic_break",), ("transonic_break",)),
@@ -52,7 +56,7 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "wind": (("wind",), ("wind_shear",)),
     "gust": (("gust",), ("vertical_gust",)),
     "parachute": (("parachute",), ("external_event",)),
-    "actuator_behind_sensors": (("actuator",), ("none",)),
+    "actuator_behind_sensors": (("actuator",), NO_EFFECT),
     "flow_separation": (("flow_separation",), ("flow_separation",)),
 }
 BACKGROUND = ("turbulence=1",)
@@ -168,7 +172,7 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         ref = r["own_null"] if r.get("own_null") else null
         r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, ref)
         r["tic_shrink_effect"] = _shrink(r, ref, "gap_after_effect")[3]
-    effect_rows = [r for r in rows if r["right_answers"] != ["none"]]
+    effect_rows = [r for r in rows if set(r["right_answers"]) - set(NO_EFFECT)]
     shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
     shrinks_effect = [r["tic_shrink_effect"] for r in effect_rows if r["tic_shrink_effect"] is not None]
     summary = {
@@ -176,8 +180,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "top1_accuracy": float(np.mean([r["correct"] for r in rows])) if rows else None,
         # a miss whose reported answer set (top candidates the held-out data cannot tell apart) holds the truth
         "ambiguous_set_holds_truth": [r["scenario"] for r in rows if r.get("correct_in_set")],
-        "null_false_alarm": bool(null["top"] != "none") if null is not None else None,
-        "own_null_false_alarms": {r["scenario"]: r["own_null"]["top"] for r in rows if r.get("own_null")},
+        # a false alarm names an effect where none was withheld ("the model is wrong here" is not one)
+        "null_false_alarm": bool(null["top"] not in NO_EFFECT) if null is not None else None,
+        "own_null_false_alarms": {r["scenario"]: r["own_null"]["top"] for r in rows
+                                  if r.get("own_null") and r["own_null"]["top"] not in NO_EFFECT},
         "median_tic_shrink": float(np.median(shrinks)) if shrinks else None,
         "median_tic_shrink_effect_only": float(np.median(shrinks_effect)) if shrinks_effect else None,
         "wall_seconds": time.perf_counter() - t0,

@@ -596,4 +596,21 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               _event, _event_start, linear=("fx_n", "fz_n"), grid=_event_grid, axes=("longitudinal",)),
 )}
 
+def _model_error(axis: str) -> Candidate:
+    from dataclasses import replace
+
+    base = derivative_corrections(None, None, axes=(axis,))
+    return replace(base, name=f"model_error_{axis}", acts_on="base model",
+                   description=f"no effect is missing: the base model's {axis} derivatives are off "
+                               "(constant corrections)", axes=(axis,))
+
+
+#: "The model is wrong here" as answers of their own (issue 22): constant corrections of one axis's
+#: derivatives, fitted and scored like any effect. A parameter set carries at their preflight value
+#: the parameters its flight could not identify, and those are off on a real vehicle; an effect is
+#: named only where it explains the held-out data better than such corrections do.
+MODEL_ERRORS: dict[str, Candidate] = {c.name: c for c in (_model_error("longitudinal"), _model_error("lateral"))}
+CANDIDATES.update(MODEL_ERRORS)
+
+
 NONE = Candidate("none", "—", "nothing is missing: the gap is what the noise and the parameters explain", (), _none)

@@ -8,7 +8,9 @@ nothing else (the synthetic world's truth cannot be passed in). Steps:
    parameter set did not identify, refitted into the base (a parameter error is not an effect);
 1. **where** (:mod:`.where`): residuals by time and regime, ranked gap regions, Mach x alpha map;
 2. **which** (:mod:`.which`): every candidate of :mod:`.candidates` fitted and scored on held-out
-   data; "none" when nothing is significant;
+   data; "none" when nothing is significant; "model_error_<axis>" (constant corrections of that
+   axis's derivatives, :data:`.candidates.MODEL_ERRORS`) when the base model being off explains the
+   gap better than any effect;
 3. **how far**: the winner joins the base model and is re-identified with it — its parameters and
    constant increments of the main derivatives of the axes it acts on fitted together on the same folds
    (:func:`.candidates.with_reidentification`; the identified derivatives had absorbed the effect
@@ -32,7 +34,8 @@ from ..ident.reconstruction import FlightPathReconstruction, ReconstructionSetti
 from ..params import ParameterSet
 from ..replay import tic
 from ..vehicle import Vehicle
-from .candidates import CANDIDATES, LINEAR_INCREMENTS, NONE, Context, derivative_corrections, with_reidentification
+from .candidates import (CANDIDATES, LINEAR_INCREMENTS, MODEL_ERRORS, NONE, Context, derivative_corrections,
+                         with_reidentification)
 from .engine import GapReplay, compose
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
 from .which import Problem, Score, _f, fit_candidate, inseparable, make_folds, partial_f, score_candidate
@@ -244,7 +247,11 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             accepted.append(best)
             effect = CANDIDATES[best.name]
             sim_effect = best.heldout_simulated
-            if reidentify:
+            if best.name in MODEL_ERRORS:
+                say(f"how far: the base model's corrections ({best.name}) join it")
+                base_augs.append(effect.augmentation(list(best.parameters.values()), vehicle))
+                sim_after = sim_effect
+            elif reidentify:
                 say(f"how far: {best.name} joins the base model, re-identified with it")
                 axes = derivative_corrections(params, vehicle, axes=effect.axes)
                 joint = with_reidentification(effect, np.array(list(best.parameters.values())), axes)

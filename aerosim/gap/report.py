@@ -143,6 +143,14 @@ def markdown(diag, flight_label: str) -> str:
              f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
     answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
     lines += [f"**Answer:** {answer}.", ""]
+    wrong = [s for s in diag.accepted if s.name.startswith("model_error_")]
+    for s in wrong:
+        axis = s.name.removeprefix("model_error_")
+        lines += [f"**Your model is wrong here ({axis}):** constant corrections of the {axis} derivatives "
+                  "explain the held-out data better than any unmodelled effect: "
+                  + ", ".join(f"{k} = {v:+.4g}" for k, v in s.parameters.items())
+                  + f". Re-identify the {axis} derivatives on this flight (output error) before looking for "
+                    "an effect.", ""]
     answer_set = getattr(diag, "answer_set", [])
     if len(answer_set) > 1:
         first, others = answer_set[0], answer_set[1:]
