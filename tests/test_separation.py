@@ -54,6 +54,11 @@ def test_a_clear_lead_is_an_answer_and_a_tie_is_a_set():
     both = inseparable(t, held, r0, [a, b])
     assert [x["effect"] for x in both] == ["a", "b"]
     assert abs(both[1]["lead"]) <= 2 * both[1]["lead_se"] and both[1]["lead_se"] > 0
+    a.name, b.name = "unsteady_alphadot", "model_error_lateral"   # a pitch effect, a lateral error:
+    assert [x["effect"] for x in inseparable(t, held, r0, [a, b])] == ["unsteady_alphadot"]   # not rivals
+    b.name = "model_error_longitudinal"
+    assert [x["effect"] for x in inseparable(t, held, r0, [a, b])] == ["unsteady_alphadot", "model_error_longitudinal"]
+    a.name, b.name = "a", "b"
     b.significant = False                          # only significant candidates join the set
     assert [x["effect"] for x in inseparable(t, held, r0, [a, b])] == ["a"]
     a.significant = False                          # nothing significant: no answer, no set

@@ -30,7 +30,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import f as f_dist
 
-from .candidates import Candidate, Context
+from .candidates import CANDIDATES, Candidate, Context
 from .engine import Augmentation, GapReplay
 
 
@@ -266,18 +266,25 @@ def score_difference(time_s: np.ndarray, held: np.ndarray, r_base: np.ndarray, a
     return D, float(np.sqrt(B / (B - 1) * np.sum((num - D * den) ** 2))) / J0
 
 
+def _axes(name: str) -> tuple[str, ...]:
+    """The axes a library hypothesis acts on (both for a name outside the library)."""
+    c = CANDIDATES.get(name)
+    return c.axes if c is not None else ("longitudinal", "lateral")
+
+
 def inseparable(time_s: np.ndarray, held: np.ndarray, r_base: np.ndarray, ranked: list[Score],
                 sigmas: float = SEPARATION_SIGMAS) -> list[dict]:
     """The significant candidates the held-out data cannot tell from the first of ``ranked``
     (its score lead within ``sigmas`` standard errors), the first included: each with its score
     difference to the first and that difference's standard error. Empty when nothing is
-    significant."""
+    significant. A candidate that acts on none of the first's axes (a lateral model error beside a
+    pitch effect) explains another part of the gap, not the same one: it is not an alternative."""
     if not ranked or not ranked[0].significant:
         return []
     best = ranked[0]
     out = [{"effect": best.name, "score": best.score, "lead": 0.0, "lead_se": 0.0}]
     for s in ranked[1:]:
-        if not s.significant:
+        if not s.significant or not set(_axes(s.name)) & set(_axes(best.name)):
             continue
         D, se = score_difference(time_s, held, r_base, best, s)
         if D <= sigmas * se:
