@@ -282,39 +282,51 @@ class TextbookOutputError:
         noise = self.noise[self.cols]
         R = noise ** 2
         total = 0
+
+        def with_sensitivities(at):
+            """Residuals at ``at`` (row 0) and at each forward-difference step (one batch)."""
+            return self._residuals(np.vstack([at, at + np.diag(steps)]))
+
+        V = with_sensitivities(x)          # residuals at x and its perturbations (neither depends on R)
         for _ in range(passes):
-            v0 = self._residuals(x[None])[0]
-            cost = 0.5 * np.sum(v0 ** 2 / R)
+            cost = 0.5 * np.sum(V[0] ** 2 / R)
             for _ in range(iterations):
-                batch = np.vstack([x, x + np.diag(steps)])
-                V = self._residuals(batch)
-                v0 = V[0]
+                if V is None:
+                    V = with_sensitivities(x)
                 S = -(V[1:] - V[0]) / steps[:, None, None]                # d y / d x, (n_x, N, ny)
                 Sw = (S / np.sqrt(R)).reshape(len(x), -1).T
-                vw = (v0 / np.sqrt(R)).ravel()
-                M = Sw.T @ Sw
-                dx = np.linalg.solve(M, Sw.T @ vw)
-                lam = 1.0
-                for _ in range(8):
-                    trial = self._residuals((x + lam * dx)[None])[0]
-                    new = 0.5 * np.sum(trial ** 2 / R)
-                    if new <= cost:
-                        break
-                    lam /= 2
+                vw = (V[0] / np.sqrt(R)).ravel()
+                dx = np.linalg.solve(Sw.T @ Sw, Sw.T @ vw)
+                # the full step is tried with its own perturbations in the same batch: accepted (the
+                # usual case) it brings the next Jacobian along; else halved, up to 7 times
+                lam, V_next = 1.0, with_sensitivities(x + dx)
+                new = 0.5 * np.sum(V_next[0] ** 2 / R)
+                if new > cost:
+                    V_next = None
+                    for _ in range(7):
+                        lam /= 2
+                        trial = self._residuals((x + lam * dx)[None])[0]
+                        new = 0.5 * np.sum(trial ** 2 / R)
+                        if new <= cost:
+                            break
+                    else:
+                        lam /= 2
                 total += 1
                 x = x + lam * dx
+                V = V_next
                 done = abs(cost - new) < 1e-7 * cost
                 cost = new
                 if done:
                     break
-            v0 = self._residuals(x[None])[0]
-            R_new = np.maximum(np.mean(v0 ** 2, axis=0), (0.25 * noise) ** 2)
+            if V is None:
+                V = with_sensitivities(x)
+            R_new = np.maximum(np.mean(V[0] ** 2, axis=0), (0.25 * noise) ** 2)
             settled = np.max(np.abs(np.sqrt(R_new / R) - 1)) < 0.01
             R = R_new
             if settled:
                 break
-        batch = np.vstack([x, x + np.diag(steps)])
-        V = self._residuals(batch)
+        if V is None:
+            V = with_sensitivities(x)
         S = -(V[1:] - V[0]) / steps[:, None, None]
         Sw = (S / np.sqrt(R)).reshape(len(x), -1).T
         cov = np.linalg.inv(Sw.T @ Sw)
