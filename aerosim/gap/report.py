@@ -143,11 +143,14 @@ def markdown(diag, flight_label: str) -> str:
              f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
     answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
     lines += [f"**Answer:** {answer}.", ""]
-    wrong = [s for s in diag.accepted if s.name.startswith("model_error_")]
-    for s in wrong:
+    for i, s in enumerate(diag.accepted):
+        if not s.name.startswith("model_error_"):
+            continue
         axis = s.name.removeprefix("model_error_")
+        than = ("better than any unmodelled effect" if i == 0 else
+                f"left after {' + '.join(a.name for a in diag.accepted[:i])} better than any other candidate")
         lines += [f"**Your model is wrong here ({axis}):** constant corrections of the {axis} derivatives "
-                  "explain the held-out data better than any unmodelled effect: "
+                  f"explain the held-out data {than}: "
                   + ", ".join(f"{k} = {v:+.4g}" for k, v in s.parameters.items())
                   + f". Re-identify the {axis} derivatives on this flight (output error) before looking for "
                     "an effect.", ""]
