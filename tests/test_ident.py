@@ -211,7 +211,9 @@ def test_smoother_transfer_reproduces_the_smoother_on_its_own_model(flight, vehi
 
 @pytest.mark.slow
 def test_two_sigma_coverage_over_twenty_seeds():
-    """Measured: 97.0 % of 236 selected estimates within 2 corrected sigma (conventional 78.4 %)."""
+    """Measured in the world whose truth is off the preflight everywhere: 92.4 % of 238 selected
+    estimates within 2 corrected sigma (conventional 70.6 %); in the model's image 97.0 % of 236
+    (78.4 %)."""
     from aerosim.bench import two_step_coverage
 
     c = two_step_coverage(20)
