@@ -37,11 +37,12 @@ from pathlib import Path
 import numpy as np
 
 from ..workers import process_pool
+from .candidates import MODEL_ERRORS
 
 #: The answers that name no effect: nothing significant, or the base model off (the reference model
 #: carries at their preflight values the parameters its flight did not identify, and the world's
 #: truth is off the preflight everywhere).
-NO_EFFECT = ("none", "model_error_longitudinal", "model_error_lateral")
+NO_EFFECT = ("none",) + tuple(MODEL_ERRORS)
 #: scenario -> (world effect specs, candidate names that are a right answer)
 SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "null": ((), NO_EFFECT),

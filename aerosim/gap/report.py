@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..catalog import COEFFICIENTS
+from .candidates import MODEL_ERRORS
 from .engine import GAP_CHANNELS
 from .where import LABEL
 
@@ -144,9 +145,9 @@ def markdown(diag, flight_label: str) -> str:
     answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
     lines += [f"**Answer:** {answer}.", ""]
     for i, s in enumerate(diag.accepted):
-        if not s.name.startswith("model_error_"):
+        if s.name not in MODEL_ERRORS:
             continue
-        axis = s.name.removeprefix("model_error_")
+        axis = MODEL_ERRORS[s.name].axes[0]
         than = ("better than any unmodelled effect" if i == 0 else
                 f"left after {' + '.join(a.name for a in diag.accepted[:i])} better than any other candidate")
         lines += [f"**Your model is wrong here ({axis}):** constant corrections of the {axis} derivatives "
