@@ -68,10 +68,11 @@ class SensorView:
         return cls(float(vehicle.to_body(boom.position_m)[0]) if boom is not None else 0.0,
                    vehicle.to_body(imu.position_m) if imu is not None else None)
 
-    def sample(self, sim: pd.DataFrame, t0: float, tw: np.ndarray, channels) -> dict[str, np.ndarray]:
-        """``channels`` of a run started at ``t0`` at the absolute times ``tw``: the vanes with the
-        rate-induced flow at the boom, the accelerations at the IMU; NaN after the run ended."""
-        ts = sim["time_s"].to_numpy() + t0
+    def sample(self, sim, t0: float, tw: np.ndarray, channels) -> dict[str, np.ndarray]:
+        """``channels`` of a run started at ``t0`` (its record: a DataFrame or ``{channel: array}``)
+        at the absolute times ``tw``: the vanes with the rate-induced flow at the boom, the
+        accelerations at the IMU; NaN after the run ended."""
+        ts = np.asarray(sim["time_s"]) + t0
         inside = tw <= ts[-1] + 1e-9
 
         def at(c):

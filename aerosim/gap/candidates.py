@@ -326,10 +326,10 @@ def _air_data_delay(theta, vehicle):
     delay = float(theta[0])
 
     def outputs(frame):
-        t = frame["time_s"].to_numpy()
+        t = np.asarray(frame["time_s"])
         for c in ("alpha_rad", "beta_rad", "mach"):
             if c in frame:
-                y = frame[c].to_numpy()
+                y = np.asarray(frame[c])
                 ok = np.isfinite(y)
                 if ok.sum() > 2:
                     frame[c] = np.where(ok, np.interp(t - delay, t[ok], y[ok]), np.nan)

@@ -234,13 +234,14 @@ def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, 
 
 @dataclass
 class ReplayOutputs:
-    """Simulated channels at the measured (decimated) times, one frame per window."""
+    """Simulated channels at the measured (decimated) times, one ``{channel: array}`` per window
+    (``time_s`` among them: plain arrays, since a diagnosis builds thousands of these)."""
 
-    frames: list[pd.DataFrame]
+    frames: list[dict[str, np.ndarray]]
     diverged: list[float] = field(default_factory=list)  # window starts that left the envelope
 
     def frame(self) -> pd.DataFrame:
-        return pd.concat(self.frames, ignore_index=True)
+        return pd.concat([pd.DataFrame(f) for f in self.frames], ignore_index=True)
 
 
 def _add_loads(a: pd.DataFrame | None, b: pd.DataFrame | None) -> pd.DataFrame | None:
@@ -274,6 +275,9 @@ class GapReplay:
         self.times = [t[(t >= a - 1e-9) & (t <= b + 1e-9)][::step] for a, b in self.windows]
         self.measured = [pd.DataFrame({c: np.interp(tw, t, self.part[c]) for c in self.channels}) for tw in self.times]
         self.ics = [initial_state(self.part, a, vehicle, reconstruction) for a, _ in self.windows]
+        surfaces = self.part[["time_s"] + self.surf_cols]
+        self._surfaces = [self._from(surfaces, a) for a, _ in self.windows]
+        self._thrust = [shifted(self.thrust, a) for a, _ in self.windows]
         self.view = SensorView.of(vehicle)
         self._tmp = tempfile.TemporaryDirectory(prefix="aerosim-gap-")
         self.dt = dt
@@ -376,9 +380,15 @@ class GapReplay:
         self.reload()
 
     # ------------------------------------------------------------------ simulation
+    @staticmethod
+    def _from(frame: pd.DataFrame, a: float) -> dict[str, np.ndarray]:
+        """A surface history's rows from ``a`` on, its times counted from ``a``."""
+        t = frame["time_s"].to_numpy() - a
+        sel = t >= -1e-9
+        return {"time_s": t[sel], **{c: frame[c].to_numpy()[sel] for c in frame.columns if c != "time_s"}}
+
     def _simulate(self, aug: Augmentation, changed=None) -> ReplayOutputs:
         """Raw simulated channels; windows ``changed`` says are untouched reuse the base run."""
-        surfaces = self.part[["time_s"] + self.surf_cols]
         gains = aug.increments or {}
         missing = [k for k in gains if k not in self._increment_nodes]
         if missing:
@@ -386,20 +396,19 @@ class GapReplay:
                                f"has {list(self._increment_nodes)})")
         for key, node in self._increment_nodes.items():
             node.set_double_value(gains.get(key, 0.0))
+        windowed = self._surfaces
         if aug.surfaces is not None:
-            surfaces = aug.surfaces(surfaces.copy())
+            surfaces = aug.surfaces(self.part[["time_s"] + self.surf_cols].copy())
+            windowed = [self._from(surfaces, a) for a, _ in self.windows]
         frames, diverged = [], []
         for w, (a, b) in enumerate(self.windows):
             if changed is not None and not changed(a, b):
                 frames.append(self.base_raw.frames[w])
                 continue
-            s = surfaces.copy()
-            s["time_s"] = s["time_s"] - a
-            s = s[s["time_s"] >= -1e-9]
+            s = windowed[w]
             for prop in _CALM:  # what a hook set in the previous run must not carry over
                 self.sim.fdm[prop] = 0.0
-            ext = _add_loads(aug.external(a, b) if aug.external is not None else None,
-                             shifted(self.thrust, a))
+            ext = _add_loads(aug.external(a, b) if aug.external is not None else None, self._thrust[w])
 
             def make_hook(a=a, ext=ext):
                 hook = aug.hook(a) if aug.hook is not None else None
@@ -421,9 +430,10 @@ class GapReplay:
                     hook = make_hook()
                     res = self.sim.run(self.ics[w], b - a, s, surface_input="position", external=ext, hook=hook,
                                        record_times=self.times[w] - a)
-                sim, steps = res.data.frame, res.steps
+                sim, steps = res.channels(), res.steps
             except SimulationError as exc:
                 sim = exc.partial.frame if exc.partial is not None and len(exc.partial.frame) > 1 else None
+                sim = None if sim is None else {c: sim[c].to_numpy() for c in sim.columns}
                 steps = int(round(exc.time_s / self.dt)) if exc.time_s is not None else 0
                 diverged.append(a)
             except JSBSimError as exc:
@@ -433,11 +443,11 @@ class GapReplay:
             frames.append(self._sample(sim, a, self.times[w]))
         return ReplayOutputs(frames, diverged)
 
-    def _sample(self, sim: pd.DataFrame | None, a: float, tw: np.ndarray) -> pd.DataFrame:
+    def _sample(self, sim: dict[str, np.ndarray] | None, a: float, tw: np.ndarray) -> dict[str, np.ndarray]:
         """Simulated channels at the measured times, as the vanes and the IMU see them."""
         if sim is None:
-            return pd.DataFrame({"time_s": tw, **{c: np.full(tw.size, np.nan) for c in self.channels}})
-        return pd.DataFrame({"time_s": tw, **self.view.sample(sim, a, tw, self.channels)})
+            return {"time_s": tw, **{c: np.full(tw.size, np.nan) for c in self.channels}}
+        return {"time_s": tw, **self.view.sample(sim, a, tw, self.channels)}
 
     def _post(self, raw: ReplayOutputs, aug: Augmentation | None) -> ReplayOutputs:
         """The sensors' view: the base model's output transforms, then the candidate's."""
@@ -446,7 +456,7 @@ class GapReplay:
             return raw
         frames = []
         for f in raw.frames:
-            f = f.copy()
+            f = dict(f)   # an output transform replaces a channel's array, never writes into it
             for fn in fns:
                 f = fn(f)
             frames.append(f)
@@ -465,7 +475,7 @@ class GapReplay:
     # ------------------------------------------------------------------ residuals
     def vector(self, out: ReplayOutputs, scale: bool = True) -> np.ndarray:
         """(simulated - measured) stacked per window and channel (/ scale); NaN where not simulated."""
-        sim = np.concatenate([out.frames[w][c].to_numpy() for w, c, _ in self._rows])
+        sim = np.concatenate([out.frames[w][c] for w, c, _ in self._rows])
         r = sim - self.meas_vector
         r[self._heading] = (r[self._heading] + np.pi) % (2 * np.pi) - np.pi  # headings wrap at 2 pi
         return r / self.row_scale if scale else r

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Callable, Mapping
 
@@ -144,19 +145,33 @@ class SimulationResult:
 
     Attributes
     ----------
-    data : FlightData — recorded channels, one row per step, from the initial condition on
+    columns : channel names of ``record``'s columns
+    record : array, one row per recorded step (every step, or those ``record_times`` needs), from
+        the initial condition on, in SI units
     stop_reason : str — ``end_time`` or ``ground``
     coupling : str — ``xml`` or ``callback``
     dt_s : float — integration step [s]
     steps : int — JSBSim steps taken
+    data : FlightData — the record as a flight (built when first asked for: a caller that only
+        interpolates the record, as the diagnosis does thousands of times, reads ``columns``)
     """
 
-    data: FlightData
+    columns: pd.Index
+    record: np.ndarray
     stop_reason: str
     coupling: str
     dt_s: float
     steps: int
     meta: dict = field(default_factory=dict)
+    data_meta: dict = field(default_factory=dict, repr=False)
+
+    @cached_property
+    def data(self) -> FlightData:
+        return FlightData(pd.DataFrame(self.record, columns=self.columns, copy=False), dict(self.data_meta))
+
+    def channels(self) -> dict[str, np.ndarray]:
+        """The record as ``{channel: column}`` (views of ``record``, no copy)."""
+        return {c: self.record[:, i] for i, c in enumerate(self.columns)}
 
 
 class Simulator:
@@ -299,11 +314,12 @@ class Simulator:
         ----------
         initial : mapping — initial conditions (see :meth:`set_initial_conditions`)
         t_end : float — duration [s]
-        surfaces : DataFrame, optional — ``time_s`` and one ``<surface>_rad`` column per surface of
-            the vehicle (missing surfaces stay at 0); times relative to the start of the run
+        surfaces : DataFrame (or mapping of arrays), optional — ``time_s`` and one ``<surface>_rad``
+            column per surface of the vehicle (missing surfaces stay at 0); times relative to the
+            start of the run
         surface_input : ``position`` (the columns are surface positions: the actuators are switched off)
             or ``command`` (they are commands through the actuators of vehicle.toml)
-        external : DataFrame, optional — ``time_s`` and any of ``fx_n, fy_n, fz_n`` [N] and
+        external : DataFrame (or mapping of arrays), optional — ``time_s`` and any of ``fx_n, fy_n, fz_n`` [N] and
             ``mx_nm, my_nm, mz_nm`` [N m], body axes, applied at the CG
         hook : callable, optional — called before every step (and once before the initial
             condition) with a :class:`StepContext`, through which a closed loop (a flight-control
@@ -403,8 +419,9 @@ class Simulator:
             if ground:
                 stop = "ground"
                 break
-        data = self._to_flightdata(self._array(rows, factors, adots, callback))
-        return SimulationResult(data, stop, self.coupling, self.dt, k, {"initial": applied})
+        columns, record = self._record(self._array(rows, factors, adots, callback))
+        return SimulationResult(columns, record, stop, self.coupling, self.dt, k, {"initial": applied},
+                                self._data_meta())
 
     @staticmethod
     def _recorded_steps(x: np.ndarray, n_steps: int) -> np.ndarray:
@@ -429,28 +446,31 @@ class Simulator:
         return rec
 
     def _interpolate(self, frame, t_grid, columns: dict[str, str], what: str) -> dict[str, np.ndarray]:
+        """``frame``'s columns (a DataFrame or a mapping of arrays, ``time_s`` among them) at ``t_grid``."""
         if frame is None:
             return {}
-        if "time_s" not in frame.columns:
+        names = list(frame.columns) if isinstance(frame, pd.DataFrame) else list(frame)
+        if "time_s" not in names:
             raise JSBSimError(f"{what}: no 'time_s' column")
-        t = frame["time_s"].to_numpy(float)
+        t = np.asarray(frame["time_s"], float)
         if np.any(np.diff(t) <= 0) or not np.all(np.isfinite(t)):
             raise JSBSimError(f"{what}: 'time_s' must be finite and strictly increasing")
-        unknown = [c for c in frame.columns if c != "time_s" and c not in columns]
+        unknown = [c for c in names if c != "time_s" and c not in columns]
         if unknown:
             raise JSBSimError(f"{what}: unknown column(s) {', '.join(unknown)}; expected "
                               f"{', '.join(columns)}")
         out = {}
         for col, key in columns.items():
-            if col in frame.columns:
-                y = frame[col].to_numpy(float)
+            if col in names:
+                y = np.asarray(frame[col], float)
                 bad = np.flatnonzero(~np.isfinite(y))
                 if bad.size:
                     raise JSBSimError(f"{what}: column {col!r} not finite at row {bad[0]}")
                 out[key] = np.interp(t_grid, t, y)
         return out
 
-    def _to_flightdata(self, rec: np.ndarray) -> FlightData:
+    def _record(self, rec: np.ndarray) -> tuple[pd.Index, np.ndarray]:
+        """The recorded properties in the channels' units, the total forces as accelerations."""
         if self._columns is None:
             names = [ch for ch, _, _ in self._rec_nodes]
             keep = [i for i, n in enumerate(names) if not n.endswith("_total_lbf")]
@@ -462,9 +482,14 @@ class Simulator:
         out[:, :len(keep)] = rec[:, keep]
         out[:, len(keep):] = rec[:, forces] * (LBF / (self._mass.get_double_value() * SLUG))
         out[:, keep.index(t)] = np.round(rec[:, t], 9)
-        return FlightData(pd.DataFrame(out, columns=columns, copy=False),
-                          {"vehicle": self.vehicle.name, "aircraft": str(self.path), "coupling": self.coupling,
-                           "dt_s": self.dt})
+        return columns, out
+
+    def _data_meta(self) -> dict:
+        return {"vehicle": self.vehicle.name, "aircraft": str(self.path), "coupling": self.coupling, "dt_s": self.dt}
+
+    def _to_flightdata(self, rec: np.ndarray) -> FlightData:
+        columns, out = self._record(rec)
+        return FlightData(pd.DataFrame(out, columns=columns, copy=False), self._data_meta())
 
     def _diverged(self, rec: np.ndarray, k: int) -> None:
         """Raise for the state of step ``k``, the last row of ``rec`` (the rows before it: the
