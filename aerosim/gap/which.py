@@ -2,7 +2,8 @@
 
 Each candidate's parameters are fitted by output error — the windowed replay's scaled residuals,
 all channels at once — with scipy's bounded trust-region least squares on finite-difference
-sensitivities; the base parameters are held.
+sensitivities, updated by Broyden's rank-one formula between accepted steps and carried from one
+fold's solution to the next fold's start; the base parameters are held.
 
 Scores are out-of-sample. With one flight and no split time the folds are interleaved time blocks
 (``block_s``, alternating A/B across the whole segment): the candidate is fitted on A and predicts
@@ -117,16 +118,77 @@ class Fit:
     std: np.ndarray
     iterations: int
     converged: bool
+    jacobian: np.ndarray | None = None   # d(residual, every row)/d(theta) of the varied parameters at ``theta``
+    active: np.ndarray | None = None     # which parameters varied
+
+
+#: How far a Broyden-updated Jacobian may mispredict the residual change of the step it is updated
+#: on (|y - J s| / |y|) before the next Jacobian is taken by finite differences again.
+BROYDEN_MISPREDICTION = 0.5
+
+
+class _Sensitivities:
+    """The Jacobian of a fit's residual (every row) in the fit's scaled coordinates ``z``.
+
+    By forward differences of unit steps (scipy's ``2-point`` with ``diff_step=1``: the step turned
+    back at a bound) where there is no usable earlier Jacobian; after an accepted step, by
+    Broyden's rank-one update from the step and the residual change the fit already computed,
+    unless that Jacobian mispredicted the step's change by more than
+    :data:`BROYDEN_MISPREDICTION`. Each replay costs a whole windowed simulation; a
+    finite-difference Jacobian costs one per parameter, an update none.
+    """
+
+    def __init__(self, full, lb, ub, broyden: bool, z0=None, J0=None):
+        self.full, self.lb, self.ub, self.broyden = full, lb, ub, broyden
+        self.z = None if J0 is None else np.array(z0, float)
+        self.J = None if J0 is None else np.array(J0, float)
+        self.differenced = 0      # finite-difference Jacobians taken
+
+    def _differences(self, z, f0):
+        h = np.where(z >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(z))
+        x = z + h
+        back = ((x < self.lb) | (x > self.ub)) & (np.abs(h) <= np.maximum(self.lb - z, self.ub - z))
+        h = np.where(back, -h, h)
+        h = (z + h) - z
+        J = np.empty((f0.size, z.size))
+        for j in range(z.size):
+            zj = z.copy()
+            zj[j] += h[j]
+            J[:, j] = (self.full(zj) - f0) / h[j]
+        self.differenced += 1
+        return J
+
+    def __call__(self, z):
+        z = np.asarray(z, float)
+        f = self.full(z)
+        if self.J is not None and self.z is not None and np.array_equal(z, self.z):
+            return self.J
+        J = None
+        if self.broyden and self.J is not None:
+            s = z - self.z
+            y = f - self.full(self.z)
+            miss = y - self.J @ s
+            ss = float(s @ s)
+            if ss > 0 and np.linalg.norm(miss) <= BROYDEN_MISPREDICTION * np.linalg.norm(y):
+                J = self.J + np.outer(miss, s) / ss
+        if J is None:
+            J = self._differences(z, f)
+        self.z, self.J = z.copy(), J
+        return J
 
 
 def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
                   rows: np.ndarray, lower: np.ndarray, upper: np.ndarray, max_iter: int = 5,
-                  active: np.ndarray | None = None) -> Fit:
+                  active: np.ndarray | None = None, broyden: bool = True,
+                  start_jacobian: np.ndarray | None = None) -> Fit:
     """Output-error fit of the candidate's parameters on the scaled residuals of ``rows``.
 
     scipy's trust-region reflective least squares (bounded), in units of each parameter's
     finite-difference step (so that the Jacobian's columns are comparable); ``active`` selects the
-    parameters that vary, the others stay at ``x0``.
+    parameters that vary, the others stay at ``x0``. Sensitivities: :class:`_Sensitivities`
+    (Broyden updates between finite-difference Jacobians; ``broyden=False``: a finite-difference
+    Jacobian at every accepted step, scipy's own). ``start_jacobian``: the Jacobian at ``x0`` (all
+    rows, per unit of the varied parameters), e.g. the previous fold's at its solution.
     """
     v = problem.vehicle
     theta0 = np.clip(np.asarray(x0, float), lower, upper)
@@ -149,7 +211,10 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     ub = (upper[act] - theta0[act]) / step
     ub = np.where(ub <= lb, lb + 1e-9, ub)
     z0 = np.clip(np.zeros(act.sum()), lb, ub)
-    sol = least_squares(lambda z: full(z)[rows], z0, bounds=(lb, ub), method="trf", diff_step=1.0,
+    J0 = None if start_jacobian is None else np.asarray(start_jacobian, float) * step
+    sens = _Sensitivities(full, lb, ub, broyden, z0, J0)
+    jac = (lambda z: sens(z)[rows]) if broyden else "2-point"
+    sol = least_squares(lambda z: full(z)[rows], z0, jac=jac, bounds=(lb, ub), method="trf", diff_step=1.0,
                         x_scale=1.0, max_nfev=max_iter + 1, xtol=1e-3, ftol=1e-3)
     theta = theta_of(sol.x)
     r = full(sol.x)
@@ -160,7 +225,9 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     std_act = np.sqrt(np.clip(np.diag(np.linalg.pinv(A.T @ A)), 0, None) * cost / max(n - act.sum(), 1) * n / n_eff)
     std = np.zeros(theta.size)
     std[act] = std_act
-    return Fit(theta, r, cost, std, int(sol.nfev), bool(sol.status > 0))
+    at_solution = broyden and sens.z is not None and np.array_equal(sens.z, np.asarray(sol.x, float))
+    return Fit(theta, r, cost, std, int(sol.nfev), bool(sol.status > 0),
+               sens.J / step if at_solution else None, act)
 
 
 def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
@@ -324,7 +391,8 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     for fit_rows, test_rows in folds.pairs:
         if start is None:
             start = _best_start(problem, cand, ctx, fit_rows, lower, upper)
-        fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter)
+        carried = fold_fits[-1].jacobian if fold_fits and fold_fits[-1].active.all() else None
+        fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried)
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]
         start = fit.theta
