@@ -130,8 +130,8 @@ BROYDEN_MISPREDICTION = 0.5
 class _Sensitivities:
     """The Jacobian of a fit's residual (every row) in the fit's scaled coordinates ``z``.
 
-    By forward differences of unit steps (scipy's ``2-point`` with ``diff_step=1``: the step turned
-    back at a bound) where there is no usable earlier Jacobian; after an accepted step, by
+    By forward differences of one step unit (scipy's ``2-point`` with ``abs_step=1``: the step
+    turned back at a bound) where there is no usable earlier Jacobian; after an accepted step, by
     Broyden's rank-one update from the step and the residual change the fit already computed,
     unless that Jacobian mispredicted the step's change by more than
     :data:`BROYDEN_MISPREDICTION`. Each replay costs a whole windowed simulation; a
@@ -145,10 +145,12 @@ class _Sensitivities:
         self.differenced = 0      # finite-difference Jacobians taken
 
     def _differences(self, z, f0):
-        h = np.where(z >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(z))
+        h = np.ones(z.size)          # one step unit forward; backward where that leaves the bounds
+        lower, upper = z - self.lb, self.ub - z
         x = z + h
-        back = ((x < self.lb) | (x > self.ub)) & (np.abs(h) <= np.maximum(self.lb - z, self.ub - z))
-        h = np.where(back, -h, h)
+        fits = h <= np.maximum(lower, upper)
+        h = np.where(((x < self.lb) | (x > self.ub)) & fits, -h, h)
+        h = np.where(fits, h, np.where(upper >= lower, upper, -lower))
         h = (z + h) - z
         J = np.empty((f0.size, z.size))
         for j in range(z.size):
