@@ -34,6 +34,7 @@ from .jsbsim.build import write_aircraft
 from .jsbsim.simulator import SimulationError, Simulator
 from .params import ParameterSet
 from .vehicle import Vehicle
+from .vectors import cross
 
 #: Display names of the channels in figures.
 LABELS = {"alpha_rad": "α", "beta_rad": "β", "p_rad_s": "p", "q_rad_s": "q", "r_rad_s": "r", "phi_rad": "φ",
@@ -88,7 +89,7 @@ class SensorView:
         if self.r_imu is not None and "pdot_rad_s2" in sim:
             w = np.column_stack([at(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")])
             wd = np.column_stack([at(c) for c in ("pdot_rad_s2", "qdot_rad_s2", "rdot_rad_s2")])
-            lever = np.cross(wd, self.r_imu) + np.cross(w, np.cross(w, self.r_imu))
+            lever = cross(wd, self.r_imu) + cross(w, cross(w, self.r_imu))
             for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
                 if c in out:
                     out[c] += lever[:, i]

@@ -95,3 +95,14 @@ def test_replay_cli(tmp_path, seeded):
     metrics = pd.read_csv(out / "metrics.csv")
     assert {"rms", "max", "bias", "correlation", "tic"} <= set(metrics.columns)
     assert metrics["window_start_s"].dropna().nunique() == 4
+
+
+def test_the_fast_cross_product_is_numpys_bit_for_bit():
+    """aerosim.vectors.cross (used by the filters' and replays' per-sample loops) against np.cross:
+    (N, 3) x (N, 3), (3,) x (N, 3), (N, 3) x (3,), with random values, the same bits."""
+    from aerosim.vectors import cross
+
+    rng = np.random.default_rng(0)
+    a, b, c = rng.normal(size=(50, 3)), rng.normal(size=(50, 3)), rng.normal(size=3)
+    for x, y in ((a, b), (c, b), (a, c), (c, c)):
+        assert np.array_equal(cross(x, y), np.cross(x, y))

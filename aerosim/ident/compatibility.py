@@ -39,6 +39,7 @@ from scipy.optimize import least_squares
 from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..vehicle import Vehicle
+from ..vectors import cross
 from .postflight import coloured_bounds
 
 OMEGA_E = 7.292115e-5
@@ -138,7 +139,7 @@ class _Kinematics:
         w = self.w[None, :, :] - B[:, None, 0:3]
         wdot = np.gradient(w, self.t, axis=1)
         r = self.r_imu
-        lever = np.cross(wdot, r) + np.cross(w, np.cross(w, r))
+        lever = cross(wdot, r) + cross(w, cross(w, r))
         a = self.a[None, :, :] - B[:, None, 3:6] - lever
         att = np.empty((K, N, 3))
         vel = np.empty((K, N, 3))

@@ -38,6 +38,7 @@ from ..aero import body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
 from ..ukf import BatchUKF, ForwardPass, SmootherLinearisation
 from ..vehicle import Vehicle
+from ..vectors import cross
 
 G0 = 9.80665
 GM = 3.986004418e14          # WGS84 gravitational parameter [m^3/s^2]
@@ -149,10 +150,10 @@ class FlightPathReconstruction:
         qs = qbar * v.area_m2
         Fa = qs[:, None] * X[:, 10:13]
         F = Fa + self._thrust_f
-        M = (qs * v.length_m)[:, None] * X[:, 13:16] + np.cross(self.r_mrp, Fa) + self._thrust_m
+        M = (qs * v.length_m)[:, None] * X[:, 13:16] + cross(self.r_mrp, Fa) + self._thrust_m
         omega = X[:, 3:6]
         Iw = omega @ self.I.T
-        wdot = (M - np.cross(omega, Iw)) @ self.Iinv.T
+        wdot = (M - cross(omega, Iw)) @ self.Iinv.T
         sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(th), np.cos(th)
         m = v.mass_kg
         Rbn = _dcm_body_to_ned(phi, th, X[:, 8])
@@ -191,7 +192,7 @@ class FlightPathReconstruction:
         a[:, 0] = cent * math.sin(lat)
         a[:, 2] = g - cent * math.cos(lat)
         om = np.array([OMEGA_E * math.cos(lat), 0.0, -OMEGA_E * math.sin(lat)])
-        return a - 2.0 * np.cross(om, v_ned)
+        return a - 2.0 * cross(om, v_ned)
 
     def fx(self, X: np.ndarray, dt: float) -> np.ndarray:
         k1, _, _ = self._derivatives(X)
@@ -203,7 +204,7 @@ class FlightPathReconstruction:
     def h_imu(self, X):
         _, F, wdot = self._derivatives(X)
         omega = X[:, 3:6]
-        a = F / self.v.mass_kg + np.cross(wdot, self.r_imu) + np.cross(omega, np.cross(omega, self.r_imu))
+        a = F / self.v.mass_kg + cross(wdot, self.r_imu) + cross(omega, cross(omega, self.r_imu))
         return np.column_stack([omega + X[:, 16:19], a + X[:, 19:22], X[:, 6:9]])
 
     def h_air(self, X):
