@@ -213,13 +213,14 @@ def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, 
         def hook(ctx):
             if ctx.k == 0:
                 return
-            got = nodes.get(id(ctx.sim))
-            if got is None:
-                got = nodes[id(ctx.sim)] = [ctx.sim._node(_PROPS[k]) for k in keys]
-            s = {k: n.get_double_value() for k, n in zip(keys, got)}
+            sim = ctx.sim
+            getters = nodes.get(id(sim))
+            if getters is None:
+                getters = nodes[id(sim)] = [sim._node(_PROPS[k]).get_double_value for k in keys]
+            s = dict(zip(keys, [g() for g in getters]))
             s["qbar_pa"] = s["qbar_psf"] * PSF
             s["vt_m_s"] = max(s["vt_fps"] * FT, 1.0)
-            dCD, dCS, dCL, dCl, dCm, dCn = delta(s, ctx.sim.dt)
+            dCD, dCS, dCL, dCl, dCm, dCn = delta(s, sim.dt)
             ca, sa, cb, sb = math.cos(s["alpha"]), math.sin(s["alpha"]), math.cos(s["beta"]), math.sin(s["beta"])
             qs = s["qbar_pa"] * S
             fx = -qs * (ca * cb * dCD - ca * sb * dCS - sa * dCL)
