@@ -377,10 +377,12 @@ def test_a_record_at_the_sample_times_interpolates_like_a_record_of_every_step(t
 
 def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path, vehicle, preflight):
     """``increments=True``: with random gains on every (coefficient, state), the coefficients JSBSim
-    records equal the numpy model's at the recorded states plus sum_s k_(C,s) x_s (Eq. 10 rates);
-    with the gains at 0 the file is the model's."""
+    records equal the numpy model's at the recorded states plus sum_s k_(C,s) x_s (Eq. 10 rates;
+    the Gaussian of Mach at its run-time centre and width; the moments' body-axis force states
+    from the recorded force coefficients, written here in numpy); with the gains at 0 the file is
+    the model's."""
     from aerosim.catalog import COEFFICIENTS
-    from aerosim.jsbsim.xmlwriter import INCREMENT_STATES, increment_prop
+    from aerosim.jsbsim.xmlwriter import INCREMENT_PARAMETERS, INCREMENT_STATES, increment_prop
 
     surf = pd.read_csv(SCENARIO / "doublets.csv")
     surf = surf.assign(rudder_rad=0.02 * np.sin(surf["time_s"]))
@@ -388,9 +390,14 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     built = write_aircraft(vehicle, preflight, "analytic", tmp_path, increments=True)
     sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False)
     rng = np.random.default_rng(3)
-    gains = {(c, st): float(rng.normal(0.0, 0.01)) for c in COEFFICIENTS for st in INCREMENT_STATES}
+    forces = ("cx", "cy", "cz")
+    gains = {(c, st): float(rng.normal(0.0, 0.01)) if not (st in forces and c in ("CD", "CS", "CL")) else 0.0
+             for c in COEFFICIENTS for st in INCREMENT_STATES}
     for (c, st), k in gains.items():
-        sim.fdm[increment_prop(c, st)] = k
+        if k:
+            sim.fdm[increment_prop(c, st)] = k
+    centre, width = INCREMENT_PARAMETERS
+    sim.fdm[centre], sim.fdm[width] = 0.9, 0.35
     f = sim.run(ic, 2.0, surf).data.frame.iloc[1::20]
     model = StructuredAeroModel(preflight)
     L, v = vehicle.length_m, f["tas_m_s"].to_numpy()
@@ -399,7 +406,14 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
          "rhat": f["r_rad_s"].to_numpy() * L / v, "adothat": f["alphadot_rad_s"].to_numpy() * L / v,
          "bdothat": f["betadot_rad_s"].to_numpy() * L / v, "de": f["de_rad"].to_numpy(),
          "da": f["da_rad"].to_numpy(), "dr": f["dr_rad"].to_numpy()}
-    assert np.ptp(x["dr"]) > 0.01 and np.ptp(x["qhat"]) > 1e-4
+    a, b, m = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy(), f["mach"].to_numpy()
+    x["mach_peak"] = a * np.exp(-0.5 * ((m - 0.9) / 0.35) ** 2)
+    CD, CS, CL = (f[c].to_numpy() for c in ("CD", "CS", "CL"))
+    x["cx"] = -(np.cos(a) * np.cos(b) * CD - np.cos(a) * np.sin(b) * CS - np.sin(a) * CL)
+    x["cy"] = -(np.sin(b) * CD + np.cos(b) * CS)
+    x["cz"] = -(np.sin(a) * np.cos(b) * CD - np.sin(a) * np.sin(b) * CS + np.cos(a) * CL)
+    assert set(x) == set(INCREMENT_STATES)
+    assert np.ptp(x["dr"]) > 0.01 and np.ptp(x["qhat"]) > 1e-4 and np.ptp(x["mach_peak"]) > 1e-3
     for i, (_, row) in enumerate(f.iterrows()):
         own = model.coefficients_one(row["mach"], row["alpha_rad"], row["beta_rad"], x["phat"][i], x["qhat"][i],
                                      x["rhat"][i], x["adothat"][i], x["bdothat"][i], row["de_rad"], row["da_rad"],

@@ -46,6 +46,7 @@ import pandas as pd
 from scipy.signal import lfilter
 
 from ..jsbsim.units import FT
+from ..jsbsim.xmlwriter import INCREMENT_PARAMETERS
 from ..vehicle import Vehicle
 from .engine import Augmentation, coefficient_hook, compose
 
@@ -171,15 +172,12 @@ def _wake_lag(theta, vehicle):
 
 
 def _transonic(theta, vehicle):
-    a_cm, a_cl, m0, width = theta
-
-    def make():
-        def delta(s, dt):
-            g = math.exp(-0.5 * ((s["mach"] - m0) / width) ** 2) * s["alpha"]
-            return 0.0, 0.0, a_cl * g, 0.0, a_cm * g, 0.0
-        return delta
-
-    return Augmentation(hook=coefficient_hook(vehicle, make, ("mach",)))
+    """Increments a_L g and a_m g of C_L and C_m, g = alpha exp(-((M - M_c) / w)^2 / 2), evaluated by
+    JSBSim in the step (the derived state ``mach_peak`` and its run-time centre and width)."""
+    a_cm, a_cl, m0, width = (float(x) for x in theta)
+    centre, width_prop = INCREMENT_PARAMETERS
+    return Augmentation(increments={("CL", "mach_peak"): a_cl, ("Cm", "mach_peak"): a_cm},
+                        properties={centre: m0, width_prop: width})
 
 
 def _transonic_start(cand, ctx: Context):
@@ -339,21 +337,14 @@ def _air_data_delay(theta, vehicle):
 
 
 def _cg_offset(theta, vehicle):
-    dx, dz = theta  # body axes: x forward, z down
-    L, b = vehicle.length_m, vehicle.span_m
-
-    def make():
-        def delta(s, dt):
-            ca, sa, cb, sb = math.cos(s["alpha"]), math.sin(s["alpha"]), math.cos(s["beta"]), math.sin(s["beta"])
-            CD, CS, CL = s["CD"], s["CS"], s["CL"]
-            CX = -(ca * cb * CD - ca * sb * CS - sa * CL)
-            CY = -(sb * CD + cb * CS)
-            CZ = -(sa * cb * CD - sa * sb * CS + ca * CL)
-            # moment about the true CG: M + (r_nominal - r_true) x F, r_true - r_nominal = (dx, 0, dz)
-            return 0.0, 0.0, 0.0, dz * CY / b, (dx * CZ - dz * CX) / L, -dx * CY / b
-        return delta
-
-    return Augmentation(hook=coefficient_hook(vehicle, make, ("CD", "CS", "CL")))
+    """The moments about the true CG: M + (r_nominal - r_true) x F with r_true - r_nominal = (dx, 0, dz)
+    (body x forward, z down): increments of C_l, C_m, C_n linear in the body-axis force coefficients
+    (the derived states ``cx, cy, cz``), evaluated by JSBSim in the step; all moments over the
+    vehicle length, as the model's (Eq. 9)."""
+    dx, dz = (float(x) for x in theta)
+    L = vehicle.length_m
+    return Augmentation(increments={("Cl", "cy"): dz / L, ("Cm", "cz"): dx / L, ("Cm", "cx"): -dz / L,
+                                    ("Cn", "cy"): -dx / L})
 
 
 def _mass_error(theta, vehicle):
@@ -472,9 +463,11 @@ _CORRECTION_KEYS = {"dCS_dbeta": ("CS", "beta"), "dCl_dbeta": ("Cl", "beta"), "d
                     "dCm_dde": ("Cm", "de")}
 
 
-#: Every (coefficient, state) increment the library's linear hypotheses set: what the diagnosis's
+#: Every (coefficient, state) increment the library's hypotheses evaluated by JSBSim set (derivative
+#: corrections, alpha-dot and beta-dot terms, the transonic break, the CG offset): what the diagnosis's
 #: aircraft is built with (:class:`~.engine.GapReplay`).
-LINEAR_INCREMENTS = tuple(_CORRECTION_KEYS.values()) + tuple((c, st) for st, cs in _UNSTEADY.values() for c in cs)
+LINEAR_INCREMENTS = (tuple(_CORRECTION_KEYS.values()) + tuple((c, st) for st, cs in _UNSTEADY.values() for c in cs)
+                     + (("CL", "mach_peak"), ("Cm", "mach_peak"), ("Cl", "cy"), ("Cm", "cx"), ("Cm", "cz"), ("Cn", "cy")))
 
 
 def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | None = None) -> Candidate | None:

@@ -28,7 +28,7 @@ from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
-from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS, increment_prop
+from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS, INCREMENT_PARAMETERS, increment_prop
 from ..params import ParameterSet
 from ..replay import _EXTRA, REPLAY_RECORD, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
@@ -68,6 +68,9 @@ class Augmentation:
         :data:`aerosim.jsbsim.xmlwriter.INCREMENT_STATES`, evaluated by JSBSim within the step as the
         model's own terms are (no per-step Python: the cheap way for a linear hypothesis); the
         :class:`GapReplay` must have been built with those keys
+    properties : {property: value} — run-time parameters of derived increment states
+        (:data:`aerosim.jsbsim.xmlwriter.INCREMENT_PARAMETERS`, e.g. the centre and width of a Gaussian
+        of Mach), set for the run; the others keep the values the aircraft was loaded with
     """
 
     surfaces: Callable[[pd.DataFrame], pd.DataFrame] | None = None
@@ -76,11 +79,12 @@ class Augmentation:
     outputs: Callable[[pd.DataFrame], pd.DataFrame] | None = None
     windows: Callable[[float, float], bool] | None = None
     increments: dict[tuple[str, str], float] | None = None
+    properties: dict[str, float] | None = None
 
     @property
     def simulates(self) -> bool:
         return (self.surfaces is not None or self.hook is not None or self.external is not None
-                or bool(self.increments))
+                or bool(self.increments) or bool(self.properties))
 
 
 class _Loads:
@@ -141,9 +145,14 @@ def compose(augs: list[Augmentation]) -> Augmentation:
     if len(augs) == 1:
         return augs[0]
     increments: dict[tuple[str, str], float] = {}
+    properties: dict[str, float] = {}
     for a in augs:
         for k, g in (a.increments or {}).items():
             increments[k] = increments.get(k, 0.0) + g
+        for k, x in (a.properties or {}).items():
+            if k in properties and properties[k] != x:
+                raise AerosimError(f"augmentations set the run-time parameter {k} to {properties[k]:g} and {x:g}")
+            properties[k] = x
     surf = [a.surfaces for a in augs if a.surfaces]
     hooks = [a.hook for a in augs if a.hook]
     ext = [a.external for a in augs if a.external]
@@ -187,7 +196,7 @@ def compose(augs: list[Augmentation]) -> Augmentation:
         return any(a.windows is None or a.windows(t0, t1) for a in wins)
 
     return Augmentation(surfaces if surf else None, hook if hooks else None, external if ext else None,
-                        outputs if outs else None, windows if wins else None, increments or None)
+                        outputs if outs else None, windows if wins else None, increments or None, properties or None)
 
 
 _ALWAYS = ("alpha", "beta", "qbar_psf", "vt_fps")
@@ -195,12 +204,13 @@ _ALWAYS = ("alpha", "beta", "qbar_psf", "vt_fps")
 
 def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, float], tuple]],
                      needs: tuple[str, ...] = ()) -> Callable:
-    """A hook factory applying coefficient increments (dCD, dCS, dCL, dCl, dCm, dCn) as loads.
+    """A hook factory applying coefficient increments (dCD, dCS, dCL, dCl, dCm, dCn) as loads (the
+    moments with the vehicle length as for the model's own, Eq. 9).
 
     ``make_delta()`` gives a fresh (stateful) increment function per window; it is called with the
     state (alpha, beta, qbar_pa, vt_m_s and the ``needs`` of :data:`_PROPS`) and the time step.
     """
-    S, L, b = vehicle.area_m2, vehicle.length_m, vehicle.span_m
+    S, L = vehicle.area_m2, vehicle.length_m
     keys = tuple(dict.fromkeys(_ALWAYS + tuple(needs)))
     unknown = [k for k in keys if k not in _PROPS]
     if unknown:
@@ -226,7 +236,7 @@ def coefficient_hook(vehicle: Vehicle, make_delta: Callable[[], Callable[[dict, 
             fx = -qs * (ca * cb * dCD - ca * sb * dCS - sa * dCL)
             fy = -qs * (sb * dCD + cb * dCS)
             fz = -qs * (sa * cb * dCD - sa * sb * dCS + ca * dCL)
-            ctx.body_loads(fx, fy, fz, qs * b * dCl, qs * L * dCm, qs * b * dCn)
+            ctx.body_loads(fx, fy, fz, qs * L * dCl, qs * L * dCm, qs * L * dCn)
 
         return hook
 
@@ -364,11 +374,15 @@ class GapReplay:
         self.sim = Simulator(self._path, self.vehicle, dt=self.dt, check_load=False, extra_channels=_EXTRA,
                              max_rate_rad_s=5.0, record=REPLAY_RECORD)
         self._increment_nodes = {k: self.sim._node(increment_prop(*k)) for k in self.increments}
+        declared = {st for _, st in self.increments}
+        self._parameter_nodes = {p: (self.sim._node(p), x) for p, x in INCREMENT_PARAMETERS.items()
+                                 if "mach_peak" in declared}
 
     def __getstate__(self) -> dict:
         """Pickled (for a Dask worker) with the aircraft file's text instead of the loaded aircraft;
         the base run, scales and folds travel as computed, not recomputed."""
-        state = {k: v for k, v in self.__dict__.items() if k not in ("sim", "_tmp", "_increment_nodes")}
+        state = {k: v for k, v in self.__dict__.items() if k not in ("sim", "_tmp", "_increment_nodes",
+                                                                      "_parameter_nodes")}
         state["_path"] = (self._path.name, self._path.read_text(encoding="utf-8"))
         return state
 
@@ -397,6 +411,12 @@ class GapReplay:
                                f"has {list(self._increment_nodes)})")
         for key, node in self._increment_nodes.items():
             node.set_double_value(gains.get(key, 0.0))
+        values = aug.properties or {}
+        unknown = [p for p in values if p not in self._parameter_nodes]
+        if unknown:
+            raise AerosimError(f"diagnosis replay: run-time parameter(s) {unknown} not in its aircraft")
+        for prop, (node, default) in self._parameter_nodes.items():
+            node.set_double_value(values.get(prop, default))
         windowed = self._surfaces
         if aug.surfaces is not None:
             surfaces = aug.surfaces(self.part[["time_s"] + self.surf_cols].copy())

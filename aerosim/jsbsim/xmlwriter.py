@@ -87,6 +87,21 @@ INCREMENT_STATES = {"one": None, "alpha": "aero/alpha-rad", "beta": "aero/beta-r
                     "de": CONTROL_PROPS["de"], "da": CONTROL_PROPS["da"], "dr": CONTROL_PROPS["dr"]}
 
 
+#: States an increment may be linear in that are functions the file computes (``DERIVED_STATES``):
+#: ``mach_peak`` = alpha exp(-((M - M_c) / w)^2 / 2), a Gaussian of Mach whose centre M_c and width w
+#: are run-time properties (:data:`INCREMENT_PARAMETERS`); ``cx, cy, cz``: the body-axis force
+#: coefficients of C_D, C_S, C_L, CX = -(cos a cos b C_D - cos a sin b C_S - sin a C_L),
+#: CY = -(sin b C_D + cos b C_S), CZ = -(sin a cos b C_D - sin a sin b C_S + cos a C_L) (forces
+#: aft-positive drag to body x forward, z down). They read the force coefficients, so only the
+#: moments (C_l, C_m, C_n) may be incremented in them.
+DERIVED_STATES = {"mach_peak": "aerosim/state/mach-peak-alpha", "cx": "aerosim/state/cx", "cy": "aerosim/state/cy",
+                  "cz": "aerosim/state/cz"}
+INCREMENT_STATES.update(DERIVED_STATES)
+#: The run-time parameters of the derived states, with the values they are loaded with.
+INCREMENT_PARAMETERS = {"aerosim/increment/mach-peak/centre": 1.0, "aerosim/increment/mach-peak/width": 0.1}
+_FORCE_STATES = ("cx", "cy", "cz")
+
+
 def increment_prop(coefficient: str, state: str) -> str:
     """The run-time gain of ``state`` in an increment of ``coefficient`` (0 as loaded)."""
     return f"aerosim/increment/{coefficient}/{state}"
@@ -388,6 +403,24 @@ def plain_prop(name: str) -> str:
     return PLAIN_PREFIX + name.removeprefix("aerosim/")
 
 
+def _body_force_states() -> list[ET.Element]:
+    """CX, CY, CZ of :data:`DERIVED_STATES` from the force coefficients' functions."""
+    ca, sa = OP("cos", P("aero/alpha-rad")), OP("sin", P("aero/alpha-rad"))
+    cb, sb = OP("cos", P("aero/beta-rad")), OP("sin", P("aero/beta-rad"))
+    CD, CS, CL = (P(COEFF_PROPS[c]) for c in ("CD", "CS", "CL"))
+
+    def c(e: ET.Element) -> ET.Element:
+        return ET.fromstring(ET.tostring(e))
+
+    cx = OP("product", V(-1.0), OP("difference", OP("product", c(ca), c(cb), c(CD)), OP("product", c(ca), c(sb), c(CS)),
+                                   OP("product", c(sa), c(CL))))
+    cy = OP("product", V(-1.0), OP("sum", OP("product", c(sb), c(CD)), OP("product", c(cb), c(CS))))
+    cz = OP("product", V(-1.0), OP("sum", OP("difference", OP("product", c(sa), c(cb), c(CD)),
+                                               OP("product", c(sa), c(sb), c(CS))), OP("product", c(ca), c(CL))))
+    return [_function(DERIVED_STATES[k], e, f"body-axis force coefficient {k.upper()}")
+            for k, e in (("cx", cx), ("cy", cy), ("cz", cz))]
+
+
 def _plain_copies(aero: ET.Element) -> None:
     """Make the functions that other functions read write a plain property, and read that.
 
@@ -686,12 +719,15 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     _flight_control(root, vehicle)
     aero = ET.SubElement(root, "aerodynamics")
     if increments is True:
-        increments = [(c, st) for c in COEFFICIENTS for st in INCREMENT_STATES]
+        increments = [(c, st) for c in COEFFICIENTS for st in INCREMENT_STATES
+                      if not (st in _FORCE_STATES and c in ("CD", "CS", "CL"))]
     increments = tuple(dict.fromkeys(tuple(k) for k in (increments or ())))
-    bad = [k for k in increments if k[0] not in COEFFICIENTS or k[1] not in INCREMENT_STATES]
+    bad = [k for k in increments if k[0] not in COEFFICIENTS or k[1] not in INCREMENT_STATES
+           or (k[1] in _FORCE_STATES and k[0] in ("CD", "CS", "CL"))]
     if bad:
         raise AerosimError(f"increments: unknown (coefficient, state) {bad}; coefficients are "
-                           f"{', '.join(COEFFICIENTS)}, states {', '.join(INCREMENT_STATES)}")
+                           f"{', '.join(COEFFICIENTS)}, states {', '.join(INCREMENT_STATES)} (the body-axis "
+                           f"force states {', '.join(_FORCE_STATES)} for the moments only)")
     follow = tuple(dict.fromkeys(follow or ()))
     bad = [a for a in follow if a not in FOLLOWED_STATES]
     if bad:
@@ -833,6 +869,10 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
     for c, state in increments:
         ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
     incremented = {c: [st for k, st in increments if k == c] for c in COEFFICIENTS}
+    derived = {st for _, st in increments if st in DERIVED_STATES}
+    if "mach_peak" in derived:
+        for prop, value in INCREMENT_PARAMETERS.items():
+            ET.SubElement(aero, "property", value=_num(value)).text = prop
     # Eq. 10, 25: rates made non-dimensional with L / V (air-relative rates, true airspeed)
     aero.append(_function(L_OVER_V_PROP, OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))))
     for key, src in (("phat", "velocities/p-aero-rad_sec"), ("qhat", "velocities/q-aero-rad_sec"),
@@ -921,14 +961,22 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             body = [c for c in f if c.tag != "description"][0]
             f[list(f).index(body)] = _flatten(body)
         aero.extend(pieces.functions)
-        for c in COEFFICIENTS:
-            if not incremented[c]:
-                continue
-            terms = [P(increment_prop(c, st)) if INCREMENT_STATES[st] is None
-                     else OP("product", P(increment_prop(c, st)), P(INCREMENT_STATES[st])) for st in incremented[c]]
-            aero.append(_function(f"aerosim/increment/{c}", terms[0] if len(terms) == 1 else OP("sum", *terms),
-                                  f"run-time increment of {c}, linear in the states"))
-        aero.extend(coefficient_functions)
+        if "mach_peak" in derived:
+            centre, width = INCREMENT_PARAMETERS
+            z = OP("quotient", OP("difference", P("velocities/mach"), P(centre)), P(width))
+            aero.append(_function(DERIVED_STATES["mach_peak"], OP("product", P("aero/alpha-rad"), OP(
+                "exp", OP("product", V(-0.5), z, z))), "alpha times a Gaussian of Mach (run-time centre, width)"))
+        # each coefficient's increment just before it, the body-axis force states after C_L: the
+        # functions are evaluated in the file's order, so nothing reads a value of the last step
+        for c, function in zip(COEFFICIENTS, coefficient_functions):
+            if incremented[c]:
+                terms = [P(increment_prop(c, st)) if INCREMENT_STATES[st] is None
+                         else OP("product", P(increment_prop(c, st)), P(INCREMENT_STATES[st])) for st in incremented[c]]
+                aero.append(_function(f"aerosim/increment/{c}", terms[0] if len(terms) == 1 else OP("sum", *terms),
+                                      f"run-time increment of {c}, linear in the states"))
+            aero.append(function)
+            if c == "CL" and derived & set(_FORCE_STATES):
+                aero.extend(_body_force_states())
         if mode == "analytic":
             _plain_copies(aero)
     scale = {"DRAG": ("CD", S_ft2), "SIDE": ("CS", -S_ft2), "LIFT": ("CL", S_ft2),
