@@ -379,10 +379,10 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     """``increments=True``: with random gains on every (coefficient, state), the coefficients JSBSim
     records equal the numpy model's at the recorded states plus sum_s k_(C,s) x_s (Eq. 10 rates;
     the Gaussian of Mach at its run-time centre and width; the moments' body-axis force states
-    from the recorded force coefficients, written here in numpy); with the gains at 0 the file is
-    the model's."""
+    from the recorded force coefficients; the lag of alpha stepped along the recorded alpha, all
+    written here in numpy); with the gains at 0 the file is the model's."""
     from aerosim.catalog import COEFFICIENTS
-    from aerosim.jsbsim.xmlwriter import INCREMENT_PARAMETERS, INCREMENT_STATES, increment_prop
+    from aerosim.jsbsim.xmlwriter import ALPHA_LAG_PREVIOUS, INCREMENT_PARAMETERS, INCREMENT_STATES, increment_prop
 
     surf = pd.read_csv(SCENARIO / "doublets.csv")
     surf = surf.assign(rudder_rad=0.02 * np.sin(surf["time_s"]))
@@ -396,9 +396,17 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     for (c, st), k in gains.items():
         if k:
             sim.fdm[increment_prop(c, st)] = k
-    centre, width = INCREMENT_PARAMETERS
-    sim.fdm[centre], sim.fdm[width] = 0.9, 0.35
-    f = sim.run(ic, 2.0, surf).data.frame.iloc[1::20]
+    centre, width, lengths = INCREMENT_PARAMETERS
+    sim.fdm[centre], sim.fdm[width], sim.fdm[lengths] = 0.9, 0.35, 2.5
+    sim.fdm[ALPHA_LAG_PREVIOUS] = ic["alpha_rad"]
+    every = sim.run(ic, 2.0, surf).data.frame
+    lag = np.empty(len(every))
+    a_all, v_all = every["alpha_rad"].to_numpy(), every["tas_m_s"].to_numpy()
+    lag[0] = ic["alpha_rad"]
+    for k in range(1, lag.size):
+        tau = max(2.5 * vehicle.length_m / v_all[k], 1e-4)
+        lag[k] = lag[k - 1] + (a_all[k] - lag[k - 1]) * sim.dt / (tau + sim.dt)
+    f = every.iloc[1::20]
     model = StructuredAeroModel(preflight)
     L, v = vehicle.length_m, f["tas_m_s"].to_numpy()
     x = {"one": np.ones(len(f)), "alpha": f["alpha_rad"].to_numpy(), "beta": f["beta_rad"].to_numpy(),
@@ -408,6 +416,8 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
          "da": f["da_rad"].to_numpy(), "dr": f["dr_rad"].to_numpy()}
     a, b, m = f["alpha_rad"].to_numpy(), f["beta_rad"].to_numpy(), f["mach"].to_numpy()
     x["mach_peak"] = a * np.exp(-0.5 * ((m - 0.9) / 0.35) ** 2)
+    x["alpha_lag"] = lag[1::20] - a
+    assert np.ptp(x["alpha_lag"]) > 1e-4
     CD, CS, CL = (f[c].to_numpy() for c in ("CD", "CS", "CL"))
     x["cx"] = -(np.cos(a) * np.cos(b) * CD - np.cos(a) * np.sin(b) * CS - np.sin(a) * CL)
     x["cy"] = -(np.sin(b) * CD + np.cos(b) * CS)

@@ -50,6 +50,10 @@ from ..jsbsim.xmlwriter import INCREMENT_PARAMETERS
 from ..vehicle import Vehicle
 from .engine import Augmentation, coefficient_hook, compose
 
+#: The wake lag's run-time time constant in vehicle lengths (:data:`INCREMENT_PARAMETERS`).
+_ALPHA_LAG_LENGTHS = "aerosim/increment/alpha-lag/lengths"
+
+
 @dataclass(frozen=True)
 class CandidateParameter:
     name: str
@@ -152,30 +156,19 @@ def _unsteady(rate: str):
 
 
 def _wake_lag(theta, vehicle):
-    n_lengths, g_cl, g_cm = theta
-    L = vehicle.length_m
-
-    def make():
-        lag = [None]
-
-        def delta(s, dt):
-            a = s["alpha"]
-            if lag[0] is None:
-                lag[0] = a
-            tau = max(n_lengths * L / s["vt_m_s"], 1e-4)
-            lag[0] += (a - lag[0]) * dt / (tau + dt)
-            d = lag[0] - a
-            return 0.0, 0.0, g_cl * d, 0.0, g_cm * d, 0.0
-        return delta
-
-    return Augmentation(hook=coefficient_hook(vehicle, make, ()))
+    """Increments g_L (a_lag - alpha) and g_m (a_lag - alpha) of C_L and C_m, a_lag a first-order
+    lag of alpha with time constant n L / V, evaluated by JSBSim in the step (the derived state
+    ``alpha_lag`` and its run-time n)."""
+    n_lengths, g_cl, g_cm = (float(x) for x in theta)
+    return Augmentation(increments={("CL", "alpha_lag"): g_cl, ("Cm", "alpha_lag"): g_cm},
+                        properties={_ALPHA_LAG_LENGTHS: n_lengths})
 
 
 def _transonic(theta, vehicle):
     """Increments a_L g and a_m g of C_L and C_m, g = alpha exp(-((M - M_c) / w)^2 / 2), evaluated by
     JSBSim in the step (the derived state ``mach_peak`` and its run-time centre and width)."""
     a_cm, a_cl, m0, width = (float(x) for x in theta)
-    centre, width_prop = INCREMENT_PARAMETERS
+    centre, width_prop = list(INCREMENT_PARAMETERS)[:2]
     return Augmentation(increments={("CL", "mach_peak"): a_cl, ("Cm", "mach_peak"): a_cm},
                         properties={centre: m0, width_prop: width})
 
@@ -464,10 +457,11 @@ _CORRECTION_KEYS = {"dCS_dbeta": ("CS", "beta"), "dCl_dbeta": ("Cl", "beta"), "d
 
 
 #: Every (coefficient, state) increment the library's hypotheses evaluated by JSBSim set (derivative
-#: corrections, alpha-dot and beta-dot terms, the transonic break, the CG offset): what the diagnosis's
+#: corrections, alpha-dot and beta-dot terms, the wake lag, the transonic break, the CG offset): what the diagnosis's
 #: aircraft is built with (:class:`~.engine.GapReplay`).
 LINEAR_INCREMENTS = (tuple(_CORRECTION_KEYS.values()) + tuple((c, st) for st, cs in _UNSTEADY.values() for c in cs)
-                     + (("CL", "mach_peak"), ("Cm", "mach_peak"), ("Cl", "cy"), ("Cm", "cx"), ("Cm", "cz"), ("Cn", "cy")))
+                     + (("CL", "mach_peak"), ("Cm", "mach_peak"), ("Cl", "cy"), ("Cm", "cx"), ("Cm", "cz"), ("Cn", "cy"),
+                        ("CL", "alpha_lag"), ("Cm", "alpha_lag")))
 
 
 def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | None = None) -> Candidate | None:

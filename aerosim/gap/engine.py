@@ -28,7 +28,8 @@ from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
-from ..jsbsim.xmlwriter import COEFF_PROPS, CONTROL_PROPS, INCREMENT_PARAMETERS, increment_prop
+from ..jsbsim.xmlwriter import (ALPHA_LAG_PREVIOUS, COEFF_PROPS, CONTROL_PROPS, INCREMENT_PARAMETERS, PARAMETER_STATE,
+                                increment_prop)
 from ..params import ParameterSet
 from ..replay import _EXTRA, REPLAY_RECORD, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
@@ -376,13 +377,14 @@ class GapReplay:
         self._increment_nodes = {k: self.sim._node(increment_prop(*k)) for k in self.increments}
         declared = {st for _, st in self.increments}
         self._parameter_nodes = {p: (self.sim._node(p), x) for p, x in INCREMENT_PARAMETERS.items()
-                                 if "mach_peak" in declared}
+                                 if PARAMETER_STATE[p] in declared}
+        self._alpha_lag = self.sim._node(ALPHA_LAG_PREVIOUS) if "alpha_lag" in declared else None
 
     def __getstate__(self) -> dict:
         """Pickled (for a Dask worker) with the aircraft file's text instead of the loaded aircraft;
         the base run, scales and folds travel as computed, not recomputed."""
         state = {k: v for k, v in self.__dict__.items() if k not in ("sim", "_tmp", "_increment_nodes",
-                                                                      "_parameter_nodes")}
+                                                                      "_parameter_nodes", "_alpha_lag")}
         state["_path"] = (self._path.name, self._path.read_text(encoding="utf-8"))
         return state
 
@@ -429,6 +431,8 @@ class GapReplay:
             s = windowed[w]
             for prop in _CALM:  # what a hook set in the previous run must not carry over
                 self.sim.fdm[prop] = 0.0
+            if self._alpha_lag is not None:   # the lagged alpha starts settled
+                self._alpha_lag.set_double_value(self.ics[w]["alpha_rad"])
             ext = _add_loads(aug.external(a, b) if aug.external is not None else None, self._thrust[w])
 
             def make_hook(a=a, ext=ext):

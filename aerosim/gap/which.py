@@ -370,12 +370,46 @@ def partial_f(J0: float, J1: float, p: int, n_eff: float) -> tuple[float, float]
     return 0.0, 1.0
 
 
+#: A candidate whose linearisation at its start can remove less than this share of the base
+#: model's cost on the first fold's rows is not fitted further (its score is taken as 0): a
+#: hypothesis must remove 7 % of the held-out gap (a sensor's, 3.5 % and half of one of its
+#: channels') to count, and a fit of p parameters to noise alone removes about p / N_eff.
+EARLY_EXIT_SHARE = 0.01
+
+
+def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows: np.ndarray,
+                     lower: np.ndarray, upper: np.ndarray) -> tuple[float, np.ndarray]:
+    """The most the candidate's linearisation at ``theta`` can remove of the base cost on ``rows``
+    (the share of the residual in the span of its sensitivities), and those sensitivities (every
+    row, per unit of each parameter) for the fit that follows."""
+    step = cand.steps
+    lb, ub = (lower - theta) / step, (upper - theta) / step
+    ub = np.where(ub <= lb, lb + 1e-9, ub)
+    seen: dict[bytes, np.ndarray] = {}
+
+    def full(z):
+        key = np.asarray(z, float).tobytes()
+        if key not in seen:
+            seen[key] = problem.residual(cand.augmentation(np.clip(theta + z * step, lower, upper), problem.vehicle))
+        return seen[key]
+
+    z0 = np.clip(np.zeros(theta.size), lb, ub)
+    J = _Sensitivities(full, lb, ub, broyden=False)(z0)
+    r = full(z0)[rows]
+    A = J[rows]
+    coef, *_ = np.linalg.lstsq(A, -r, rcond=None)
+    removed = float(np.sum(r ** 2) - np.sum((r + A @ coef) ** 2))
+    return removed, J / step
+
+
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
-                    max_iter: int = 6) -> Score:
+                    max_iter: int = 6, early_exit: bool = True) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
-    the flight cannot excite is not fitted: it scores 0, not significant, with the reason)."""
+    the flight cannot excite is not fitted: it scores 0, not significant, with the reason; nor, with
+    ``early_exit``, one whose linearisation at its start removes less than :data:`EARLY_EXIT_SHARE`
+    of the first fold's gap)."""
     import time
 
     if cand.excited is not None and (why := cand.excited(cand, ctx)):
@@ -391,9 +425,17 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     fold_fits = []
     start = None
     for fit_rows, test_rows in folds.pairs:
+        carried = fold_fits[-1].jacobian if fold_fits and fold_fits[-1].active.all() else None
         if start is None:
             start = _best_start(problem, cand, ctx, fit_rows, lower, upper)
-        carried = fold_fits[-1].jacobian if fold_fits and fold_fits[-1].active.all() else None
+            if early_exit:
+                removed, carried = linear_reduction(problem, cand, start, fit_rows, lower, upper)
+                j0 = float(np.sum(r_base[fit_rows] ** 2))
+                if j0 > 0 and removed < EARLY_EXIT_SHARE * j0:
+                    return Score(cand.name, cand.acts_on, heldout_residual=r_base.copy(),
+                                 evaluations=problem.evaluations - ev0, seconds=time.perf_counter() - t_start,
+                                 note=f"not fitted: linearised at its start it can remove {100 * removed / j0:.2g} % "
+                                      f"of the gap (< {100 * EARLY_EXIT_SHARE:g} %)")
         fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried)
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]

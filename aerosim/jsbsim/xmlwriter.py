@@ -93,12 +93,21 @@ INCREMENT_STATES = {"one": None, "alpha": "aero/alpha-rad", "beta": "aero/beta-r
 #: coefficients of C_D, C_S, C_L, CX = -(cos a cos b C_D - cos a sin b C_S - sin a C_L),
 #: CY = -(sin b C_D + cos b C_S), CZ = -(sin a cos b C_D - sin a sin b C_S + cos a C_L) (forces
 #: aft-positive drag to body x forward, z down). They read the force coefficients, so only the
-#: moments (C_l, C_m, C_n) may be incremented in them.
+#: moments (C_l, C_m, C_n) may be incremented in them. ``alpha_lag``: a_lag - alpha, a_lag a
+#: first-order lag of alpha, a_lag <- a_lag + (alpha - a_lag) dt / (tau + dt) each step with
+#: tau = n L / V (n vehicle lengths travelled, a run-time property); a_lag is kept in
+#: :data:`ALPHA_LAG_PREVIOUS` between steps, which a run sets to the initial alpha (a window's
+#: history before its start is unknown: the lag starts settled).
 DERIVED_STATES = {"mach_peak": "aerosim/state/mach-peak-alpha", "cx": "aerosim/state/cx", "cy": "aerosim/state/cy",
-                  "cz": "aerosim/state/cz"}
+                  "cz": "aerosim/state/cz", "alpha_lag": "aerosim/state/alpha-lag-minus-alpha"}
 INCREMENT_STATES.update(DERIVED_STATES)
 #: The run-time parameters of the derived states, with the values they are loaded with.
-INCREMENT_PARAMETERS = {"aerosim/increment/mach-peak/centre": 1.0, "aerosim/increment/mach-peak/width": 0.1}
+INCREMENT_PARAMETERS = {"aerosim/increment/mach-peak/centre": 1.0, "aerosim/increment/mach-peak/width": 0.1,
+                        "aerosim/increment/alpha-lag/lengths": 1.0}
+#: Which derived state each run-time parameter belongs to.
+PARAMETER_STATE = {"aerosim/increment/mach-peak/centre": "mach_peak", "aerosim/increment/mach-peak/width": "mach_peak",
+                   "aerosim/increment/alpha-lag/lengths": "alpha_lag"}
+ALPHA_LAG_PREVIOUS = "aerosim/state/alpha-lag-previous"
 _FORCE_STATES = ("cx", "cy", "cz")
 
 
@@ -403,6 +412,19 @@ def plain_prop(name: str) -> str:
     return PLAIN_PREFIX + name.removeprefix("aerosim/")
 
 
+def _alpha_lag_state() -> list[ET.Element]:
+    """The lagged alpha (written on to :data:`ALPHA_LAG_PREVIOUS` for the next step) and
+    ``alpha_lag`` = lagged alpha - alpha of :data:`DERIVED_STATES`."""
+    prev, alpha = P(ALPHA_LAG_PREVIOUS), "aero/alpha-rad"
+    tau = OP("max", OP("product", P("aerosim/increment/alpha-lag/lengths"), P(L_OVER_V_PROP)), V(1e-4))
+    gain = OP("quotient", P("simulation/dt"), OP("sum", tau, P("simulation/dt")))
+    lag = _function("aerosim/state/alpha-lag", OP("sum", prev, OP("product", OP("difference", P(alpha), P(
+        ALPHA_LAG_PREVIOUS)), gain)), "first-order lag of alpha, time constant n L / V")
+    lag.set("copyto", ALPHA_LAG_PREVIOUS)
+    return [lag, _function(DERIVED_STATES["alpha_lag"], OP("difference", P("aerosim/state/alpha-lag"), P(alpha)),
+                           "lagged alpha - alpha")]
+
+
 def _body_force_states() -> list[ET.Element]:
     """CX, CY, CZ of :data:`DERIVED_STATES` from the force coefficients' functions."""
     ca, sa = OP("cos", P("aero/alpha-rad")), OP("sin", P("aero/alpha-rad"))
@@ -429,7 +451,8 @@ def _plain_copies(aero: ET.Element) -> None:
     ``copyto``) reads faster, which is worth 8-10 % of an analytic file's step (measured). The names
     themselves stay the functions' (``aerosim/mach/...``, ``aerosim/state/...``) for users; the
     coefficients, which only the axis functions read, keep no copy."""
-    funcs = [f for f in aero.findall("function") if not f.get("name").startswith("aerosim/coeff/")]
+    funcs = [f for f in aero.findall("function")
+             if not f.get("name").startswith("aerosim/coeff/") and f.get("copyto") is None]
     copies = {f.get("name"): plain_prop(f.get("name")) for f in funcs}
     for e in aero.iter():
         if e.tag in ("property", "independentVar") and e.text in copies:
@@ -870,9 +893,11 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
     incremented = {c: [st for k, st in increments if k == c] for c in COEFFICIENTS}
     derived = {st for _, st in increments if st in DERIVED_STATES}
-    if "mach_peak" in derived:
-        for prop, value in INCREMENT_PARAMETERS.items():
+    for prop, value in INCREMENT_PARAMETERS.items():
+        if PARAMETER_STATE[prop] in derived:
             ET.SubElement(aero, "property", value=_num(value)).text = prop
+    if "alpha_lag" in derived:
+        ET.SubElement(aero, "property", value="0.0").text = ALPHA_LAG_PREVIOUS
     # Eq. 10, 25: rates made non-dimensional with L / V (air-relative rates, true airspeed)
     aero.append(_function(L_OVER_V_PROP, OP("quotient", V(L_ft), OP("max", P("velocities/vt-fps"), V(1e-6)))))
     for key, src in (("phat", "velocities/p-aero-rad_sec"), ("qhat", "velocities/q-aero-rad_sec"),
@@ -961,8 +986,10 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             body = [c for c in f if c.tag != "description"][0]
             f[list(f).index(body)] = _flatten(body)
         aero.extend(pieces.functions)
+        if "alpha_lag" in derived:
+            aero.extend(_alpha_lag_state())
         if "mach_peak" in derived:
-            centre, width = INCREMENT_PARAMETERS
+            centre, width = list(INCREMENT_PARAMETERS)[:2]
             z = OP("quotient", OP("difference", P("velocities/mach"), P(centre)), P(width))
             aero.append(_function(DERIVED_STATES["mach_peak"], OP("product", P("aero/alpha-rad"), OP(
                 "exp", OP("product", V(-0.5), z, z))), "alpha times a Gaussian of Mach (run-time centre, width)"))
