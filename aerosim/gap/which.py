@@ -370,18 +370,19 @@ def partial_f(J0: float, J1: float, p: int, n_eff: float) -> tuple[float, float]
     return 0.0, 1.0
 
 
-#: A candidate whose linearisation at its start can remove less than this share of the base
-#: model's cost on the first fold's rows is not fitted further (its score is taken as 0): a
-#: hypothesis must remove 7 % of the held-out gap (a sensor's, 3.5 % and half of one of its
-#: channels') to count, and a fit of p parameters to noise alone removes about p / N_eff.
+#: A candidate whose start (its amplitudes fitted) and the best step of its linearisation there
+#: together remove less than this share of the base model's cost on the first fold's rows is not
+#: fitted further (its score is taken as 0): a hypothesis must remove 7 % of the held-out gap (a
+#: sensor's, 3.5 % and half of one of its channels') to count, and a fit of p parameters to noise
+#: alone removes about p / N_eff.
 EARLY_EXIT_SHARE = 0.01
 
 
 def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows: np.ndarray,
                      lower: np.ndarray, upper: np.ndarray) -> tuple[float, np.ndarray]:
-    """The most the candidate's linearisation at ``theta`` can remove of the base cost on ``rows``
-    (the share of the residual in the span of its sensitivities), and those sensitivities (every
-    row, per unit of each parameter) for the fit that follows."""
+    """The cost on ``rows`` the candidate's linearisation at ``theta`` predicts at its best (the
+    residual at ``theta`` less its part in the span of the sensitivities), and those sensitivities
+    (every row, per unit of each parameter) for the fit that follows."""
     step = cand.steps
     lb, ub = (lower - theta) / step, (upper - theta) / step
     ub = np.where(ub <= lb, lb + 1e-9, ub)
@@ -398,8 +399,7 @@ def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows:
     r = full(z0)[rows]
     A = J[rows]
     coef, *_ = np.linalg.lstsq(A, -r, rcond=None)
-    removed = float(np.sum(r ** 2) - np.sum((r + A @ coef) ** 2))
-    return removed, J / step
+    return float(np.sum((r + A @ coef) ** 2)), J / step
 
 
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
@@ -408,8 +408,8 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     max_iter: int = 6, early_exit: bool = True) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
     the flight cannot excite is not fitted: it scores 0, not significant, with the reason; nor, with
-    ``early_exit``, one whose linearisation at its start removes less than :data:`EARLY_EXIT_SHARE`
-    of the first fold's gap)."""
+    ``early_exit``, one whose start and the best step of its linearisation there remove less than
+    :data:`EARLY_EXIT_SHARE` of the first fold's gap)."""
     import time
 
     if cand.excited is not None and (why := cand.excited(cand, ctx)):
@@ -429,12 +429,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
         if start is None:
             start = _best_start(problem, cand, ctx, fit_rows, lower, upper)
             if early_exit:
-                removed, carried = linear_reduction(problem, cand, start, fit_rows, lower, upper)
+                predicted, carried = linear_reduction(problem, cand, start, fit_rows, lower, upper)
                 j0 = float(np.sum(r_base[fit_rows] ** 2))
+                removed = j0 - predicted   # by the start (its amplitudes fitted) and the linearisation's best step
                 if j0 > 0 and removed < EARLY_EXIT_SHARE * j0:
                     return Score(cand.name, cand.acts_on, heldout_residual=r_base.copy(),
                                  evaluations=problem.evaluations - ev0, seconds=time.perf_counter() - t_start,
-                                 note=f"not fitted: linearised at its start it can remove {100 * removed / j0:.2g} % "
+                                 note=f"not fitted: its start and the best linearised step remove {100 * removed / j0:.2g} % "
                                       f"of the gap (< {100 * EARLY_EXIT_SHARE:g} %)")
         fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried)
         fold_fits.append(fit)
