@@ -86,25 +86,48 @@ def reference_model(seed: int, out: Path):
     return params
 
 
-def _run_scenario(args) -> dict:
-    name, index, seed, reference = args
-    from ..params import ParameterSet
+def _prepare_scenario(args) -> dict:
+    """A scenario's measured flight (and, on another mission, its own null flight), each with the
+    step-1 reconstruction the diagnosis starts from: what does not need the reference model, so
+    that it runs while the reference is identified."""
+    name, index, seed = args
     from ..vehicle import Vehicle
     from ..world.flight import FTB1, fly
+    from .diagnose import _reconstruct
+
+    t0 = time.perf_counter()
+    effects, _ = SCENARIOS[name]
+    mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
+    vehicle = Vehicle.load(FTB1)
+    out = {"flight": fly(mission, effects + BACKGROUND, seed=seed + index).measured}
+    out["reconstruction"] = _reconstruct(out["flight"], vehicle, *segment)
+    if mission != "dtft1":
+        out["null_flight"] = fly(mission, BACKGROUND, seed=seed + index).measured
+        out["null_reconstruction"] = _reconstruct(out["null_flight"], vehicle, *segment)
+    out["seconds"] = time.perf_counter() - t0
+    return out
+
+
+def _run_scenario(args) -> dict:
+    name, index, seed, reference = args[:4]
+    from ..params import ParameterSet
+    from ..vehicle import Vehicle
+    from ..world.flight import FTB1
     from .diagnose import diagnose
 
     effects, right = SCENARIOS[name]
     t0 = time.perf_counter()
+    prepared = args[4] if len(args) > 4 and args[4] is not None else _prepare_scenario((name, index, seed))
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     vehicle, ref = Vehicle.load(FTB1), ParameterSet.from_dict(reference)
-    flight = fly(mission, effects + BACKGROUND, seed=seed + index)
     # the scenarios run side by side on the cores; within one, its candidates one at a time
-    d = diagnose(flight.measured, vehicle, ref, start=segment[0], end=segment[1], max_effects=1, workers=1)
+    d = diagnose(prepared["flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1, workers=1,
+                 reconstruction=prepared["reconstruction"])
     top = d.ranking[0] if d.ranking else None
     own_null = None
     if mission != "dtft1":  # its own null flight: the TIC the effect added, and the candidate's false alarm
-        n = diagnose(fly(mission, BACKGROUND, seed=seed + index).measured, vehicle, ref, start=segment[0],
-                     end=segment[1], max_effects=1, candidates=list(right), workers=1)
+        n = diagnose(prepared["null_flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1,
+                     candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"])
         own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right,
@@ -118,7 +141,7 @@ def _run_scenario(args) -> dict:
             "scores": [s.as_dict() for s in d.ranking],
             "gap_before": d.gap_before, "gap_after": d.gap_after, "gap_after_effect": d.gap_after_effect,
             "mission": mission, "own_null": own_null,
-            "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0}
+            "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0 + prepared["seconds"]}
 
 
 def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = None, progress=None,
@@ -137,11 +160,8 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
 
         raise AerosimError(f"unknown benchmark scenario(s) {', '.join(unknown)}; the suite has {', '.join(SCENARIOS)}")
     t0 = time.perf_counter()
-    say("reference model: identifying a clean DTFT1 flight")
-    ref = reference_model(seed, out)
-    reference = ref.to_dict()
     # a scenario's flight seed is seed + its place in SCENARIOS, so a subset flies the same flights
-    jobs = [(n, list(SCENARIOS).index(n), seed, reference) for n in names]
+    jobs = [(n, list(SCENARIOS).index(n), seed) for n in names]
     # the long ones first (another mission: a longer record and its own null flight), so that no
     # core waits alone for one at the end; the rows come back in the suite's order
     order = sorted(range(len(jobs)), key=lambda i: jobs[i][0] not in MISSION)
@@ -155,16 +175,23 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     if scheduler is not None:
         from ..workers import dask_client
 
+        say("reference model: identifying a clean DTFT1 flight")
+        reference = reference_model(seed, out).to_dict()
         with dask_client(scheduler) as client:
             from distributed import as_completed as dask_completed
 
-            futures = {client.submit(_run_scenario, jobs[i], pure=False): i for i in order}
+            futures = {client.submit(_run_scenario, jobs[i] + (reference,), pure=False): i for i in order}
             for fut in dask_completed(list(futures)):
                 done(futures[fut], fut.result())
     else:
         workers = workers or min(len(jobs), os.cpu_count() or 1)
         with process_pool(workers) as pool:
-            futures = {pool.submit(_run_scenario, jobs[i]): i for i in order}
+            # the flights and their reconstructions on the pool while this process identifies the reference
+            prepared = {i: pool.submit(_prepare_scenario, jobs[i]) for i in order}
+            say("reference model: identifying a clean DTFT1 flight (the scenarios' flights and "
+                "reconstructions alongside)")
+            reference = reference_model(seed, out).to_dict()
+            futures = {pool.submit(_run_scenario, jobs[i] + (reference, prepared[i].result())): i for i in order}
             for fut in as_completed(futures):
                 done(futures[fut], fut.result())
     rows = [got[i] for i in range(len(jobs))]
