@@ -202,10 +202,19 @@ def test_a_campaign_ranks_the_effects_across_its_flights(tmp_path, capsys, refer
 @pytest.mark.slow
 def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_path):
     """The README's DTFT1 example (identified on seed 1, diagnosed on seed 3 with alpha-dot
-    aerodynamics withheld), against the answers of the implementation before sparse records,
-    run-time increments in JSBSim and a fresh aircraft per candidate (measured 2026-12-18 at
-    8793b68): the same top two with their scores within 0.01, the winner's parameters within their
-    1 sigma, the longitudinal gaps before within 1 % and every gap after within 10 %."""
+    aerodynamics withheld), against the answers of the implementation before Broyden sensitivities,
+    array-only replays, the wake lag, transonic break and CG offset evaluated by JSBSim and the
+    early exit (measured 2026-12-19 at 3d59f06, in the world whose truth is off the preflight
+    everywhere): the same top two with their scores within 0.01, the winner's C_m parameter within
+    its 1 sigma and its C_L parameter within 1.5 sigma, the longitudinal gaps before within 1 % and
+    every gap after within 10 %.
+
+    Why 1.5 sigma for dC_L/d(alpha-dot L/V): the candidates' fits stop at ftol = xtol = 1e-3
+    (:data:`aerosim.gap.which.FIT_TOLERANCE`), and the cost is flat along that gain (measured on the
+    first fold: +0.13 of 1829 for one unit, its sigma being 2.7), so either implementation stops
+    anywhere within about 1.4 sigma of the optimum. Run to 1e-6, scipy's finite differences,
+    Broyden's updates and central differences of 1 % steps all end within 0.05 sigma of each other
+    there (4.58, 4.44, 4.49)."""
     from aerosim.flightdata import FlightData
     from aerosim.params import ParameterSet
     from aerosim.vehicle import Vehicle
@@ -218,16 +227,18 @@ def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_
     d = diagnose(FlightData.read(tmp_path / "f3" / "flight.csv"), Vehicle.load(ROOT / "aircraft" / "ftb1"),
                  ParameterSet.load(tmp_path / "ident" / "params.json"), start=17.0, end=45.0)
     assert [s.name for s in d.ranking[:2]] == ["unsteady_alphadot", "wake_lag"]
-    assert d.ranking[0].score == pytest.approx(0.4012, abs=0.01)
-    assert d.ranking[1].score == pytest.approx(0.4000, abs=0.01)
+    assert d.ranking[0].score == pytest.approx(0.40107, abs=0.01)
+    assert d.ranking[1].score == pytest.approx(0.39855, abs=0.01)
     best = d.accepted[0]
-    for name, (value, sd) in {"dCL_dalphadot_hat": (9.5155, 5.851), "dCm_dalphadot_hat": (-6.4165, 0.2388)}.items():
-        assert abs(best.parameters[name] - value) < sd, name
-    before = {"alpha_rad": 0.037647, "q_rad_s": 0.135184, "theta_rad": 0.00558, "az_m_s2": 0.048874}
+    for name, (value, sd, within) in {"dCL_dalphadot_hat": (7.4838, 3.9696, 1.5),
+                                      "dCm_dalphadot_hat": (-6.3716, 0.2371, 1.0)}.items():
+        assert abs(best.parameters[name] - value) < within * sd, name
+    before = {"alpha_rad": 0.038368, "q_rad_s": 0.137262, "theta_rad": 0.005757, "az_m_s2": 0.049878}
     for c, v in before.items():
         assert d.gap_before[c]["tic"] == pytest.approx(v, rel=0.01), c
-    after = {"alpha_rad": 0.011853, "beta_rad": 0.80498, "p_rad_s": 0.771022, "q_rad_s": 0.023362,
-             "r_rad_s": 0.768242, "theta_rad": 0.000499, "az_m_s2": 0.002702}
+    after = {"alpha_rad": 0.011953, "beta_rad": 0.663355, "p_rad_s": 0.729854, "q_rad_s": 0.022539,
+             "r_rad_s": 0.83283, "phi_rad": 0.304363, "theta_rad": 0.000466, "psi_rad": 0.048994,
+             "ax_m_s2": 0.004599, "ay_m_s2": 0.550383, "az_m_s2": 0.002115, "mach": 0.001119}
     for c, v in after.items():
         assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.1), c
 

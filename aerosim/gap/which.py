@@ -122,6 +122,9 @@ class Fit:
     active: np.ndarray | None = None     # which parameters varied
 
 
+#: scipy's xtol and ftol of a candidate's fit (relative changes of the step-scaled parameters and
+#: of the cost that end it).
+FIT_TOLERANCE = 1e-3
 #: How far a Broyden-updated Jacobian may mispredict the residual change of the step it is updated
 #: on (|y - J s| / |y|) before the next Jacobian is taken by finite differences again.
 BROYDEN_MISPREDICTION = 0.5
@@ -217,7 +220,7 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     sens = _Sensitivities(full, lb, ub, broyden, z0, J0)
     jac = (lambda z: sens(z)[rows]) if broyden else "2-point"
     sol = least_squares(lambda z: full(z)[rows], z0, jac=jac, bounds=(lb, ub), method="trf", diff_step=1.0,
-                        x_scale=1.0, max_nfev=max_iter + 1, xtol=1e-3, ftol=1e-3)
+                        x_scale=1.0, max_nfev=max_iter + 1, xtol=FIT_TOLERANCE, ftol=FIT_TOLERANCE)
     theta = theta_of(sol.x)
     r = full(sol.x)
     cost = float(np.sum(r[rows] ** 2))
