@@ -4,8 +4,9 @@ The machine is shared and noisy, so each speed is given against a baseline measu
 (interleaved rounds, best of several): the FTB1 aircraft's JSBSim steps/s against JSBSim's own
 shipped x24b and ball; a replay against a bare JSBSim loop of the same steps; the step-1 UKF
 against a plain filterpy loop of the same filter; a Monte Carlo on two workers against one. Also
-timed: model evaluation (batch and single state), the preflight fit, one diagnosis, and the peak
-memory of the Monte Carlo run. The world is used only to make flights to time things on; what is
+timed: model evaluation (batch and single state), the preflight fit, one diagnosis of the DTFT1
+window and one of a 60-s, 50-Hz record, the withheld-effect benchmark (and four of its scenarios on
+a Dask cluster against the local pool), and the peak memory of the Monte Carlo run. The world is used only to make flights to time things on; what is
 timed is given the measured data and the parameter set identified from them.
 """
 
@@ -232,6 +233,57 @@ def diagnosis(vehicle, params, effect_flight) -> dict:
     return out
 
 
+def record_diagnosis(rate_hz: float = 50.0) -> dict:
+    """A full-library diagnosis of a 60-s record at ``rate_hz`` on 2 workers: the c172's multistep
+    manoeuvre (elevator 3-2-1-1, aileron and rudder doublets, a thrust step) as a 50-Hz data system
+    would record it, against the c172's preflight set (every axis's derivatives refitted first)."""
+    from .flightdata import FlightData
+    from .gap import diagnose
+    from .params import ParameterSet
+    from .vehicle import Vehicle
+    from .world import fly
+
+    c172 = FTB1.parent / "c172"
+    vehicle = Vehicle.load(c172)
+    prior = ParameterSet.load(c172 / "params" / "preflight.json")
+    full = fly("multistep", seed=3, aircraft_dir=c172).measured
+    step = max(int(round(1.0 / (rate_hz * float(np.median(np.diff(full.frame["time_s"])))))), 1)
+    flight = FlightData(full.frame.iloc[::step].reset_index(drop=True), dict(full.meta))
+    d = diagnose(flight, vehicle, prior, workers=2)
+    return {"seconds": d.seconds, "record_s": float(np.ptp(flight.frame["time_s"])), "rate_hz": rate_hz,
+            "answer": d.top, "replay_windows": d.replays, "target_s": 120}
+
+
+def gap_benchmark(out: Path, scenarios=None) -> dict:
+    """``aerosim diagnose --bench`` (``scenarios``: a subset) on the local pool, and four of its
+    scenarios on the local pool and on a 2-worker Dask ``LocalCluster`` back to back (when
+    ``distributed`` is installed): the times and whether the answers are the same."""
+    from .gap.bench import run_benchmark
+
+    t = time.perf_counter()
+    whole = run_benchmark(out / "gap-suite", seed=0, scenarios=scenarios)
+    res = {"suite_seconds": time.perf_counter() - t, "scenarios": whole["scenarios"],
+           "top1_accuracy": whole["top1_accuracy"], "null_false_alarm": whole["null_false_alarm"],
+           "target_s": 240}
+    four = ["cg_offset", "unsteady", "null", "wake_lag"]
+    try:
+        import distributed
+    except ImportError:
+        return res
+    t = time.perf_counter()
+    local = run_benchmark(out / "gap-local", seed=0, scenarios=four)
+    res["four_local_s"] = time.perf_counter() - t
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        t = time.perf_counter()
+        dask = run_benchmark(out / "gap-dask", seed=0, scenarios=four, scheduler=client)
+        res["four_dask_s"] = time.perf_counter() - t
+    res["dask_over_local"] = res["four_dask_s"] / res["four_local_s"]
+    keys = ("top", "answer_set", "top_score", "top_parameters")
+    res["dask_same_answers"] = all(all(a[k] == b[k] for k in keys) for a, b in zip(local["rows"], dask["rows"]))
+    return res
+
+
 def montecarlo(flight, vehicle, params, reconstruction, n: int, out: Path) -> dict:
     """The dispersion on one worker and on two: the scaling, and the peak memory of each."""
     from .montecarlo import run_montecarlo
@@ -371,6 +423,10 @@ def run_bench(out: Path, quick: bool = False, progress: Callable[[str], None] | 
     results["preflight_fit"] = preflight_fit(prior, starts=1 if quick else 3, every=3 if quick else 1)
     say("one diagnosis")
     results["diagnosis"] = diagnosis(vehicle, ident.params, fly("dtft1", ["unsteady", "turbulence=1"], seed=3).measured)
+    say("a diagnosis of a 60-s, 50-Hz record (c172)")
+    results["record_diagnosis"] = record_diagnosis()
+    say("the withheld-effect benchmark" + (" (four scenarios)" if quick else "") + "; four scenarios on Dask")
+    results["gap_benchmark"] = gap_benchmark(out, ["cg_offset", "unsteady", "null", "wake_lag"] if quick else None)
     n = 100 if quick else 1000
     say(f"Monte Carlo: {n} replays on 1 and on 2 workers")
     with tempfile.TemporaryDirectory(prefix="aerosim-bench-mc-", dir=out) as tmp:
@@ -420,6 +476,16 @@ def table(r: dict) -> str:
               f"| Monte Carlo peak memory | worker {mc['workers_2']['peak_worker_rss_mb']:.0f} MB, parent "
               f"{mc['parent_peak_rss_mb']:.0f} MB | | < 2 GB |",
               ]
+    if (rd := r.get("record_diagnosis")) is not None:
+        lines.append(f"| diagnosis of a {rd['record_s']:.0f}-s, {rd['rate_hz']:g}-Hz record (c172), whole library, 2 workers | "
+                     f"{rd['seconds']:.1f} s (answer {rd['answer']}) | | ≤ {rd['target_s']} s |")
+    if (gb := r.get("gap_benchmark")) is not None:
+        lines.append(f"| `aerosim diagnose --bench`, {gb['scenarios']} scenarios, local pool | {gb['suite_seconds']:.0f} s "
+                     f"(top-1 {100 * gb['top1_accuracy']:.0f} %) | | ≤ {gb['target_s']} s for 14 |")
+        if "four_dask_s" in gb:
+            lines.append(f"| four of its scenarios on a 2-worker Dask LocalCluster | {gb['four_dask_s']:.1f} s | local pool "
+                         f"{gb['four_local_s']:.1f} s (×{gb['dask_over_local']:.2f}; same answers: "
+                         f"{gb['dask_same_answers']}) | ≤ 1.10× |")
     if (oe := r.get("output_error")) is not None:
         two = oe["workers_2"]
         one = oe.get("workers_1")

@@ -83,11 +83,17 @@ def test_bench_table_renders_every_measurement():
                         "speedup_2_over_1": 1.8, "seconds_per_1000_on_2": 110.0, "parent_peak_rss_mb": 300},
          "coverage": {"seeds": 3, "c172_3211_output_error": {"estimates": 27, "corrected": 0.8519,
                                                              "conventional": 0.7037, "seconds": 120.0},
-                      "ftb1_dtft1_two_step": {"estimates": 36, "corrected": 0.9167, "conventional": 0.5, "seconds": 60.0}}}
+                      "ftb1_dtft1_two_step": {"estimates": 36, "corrected": 0.9167, "conventional": 0.5, "seconds": 60.0}},
+         "record_diagnosis": {"seconds": 23.4, "record_s": 60.0, "rate_hz": 50.0, "answer": "none", "target_s": 120},
+         "gap_benchmark": {"suite_seconds": 236.0, "scenarios": 14, "top1_accuracy": 1.0, "target_s": 240,
+                           "four_local_s": 65.2, "four_dask_s": 70.4, "dask_over_local": 1.08,
+                           "dask_same_answers": True}}
     md = bench.table(r)
     for text in ("3 seeds each", "| output error, c172 elevator 3-2-1-1 (longitudinal) | 27 | 85.2 % | 70.4 % | 120 |",
                  "| two-step, FTB1 DTFT1 | 36 | 91.7 % | 50.0 % | 60 |", "FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s",
-                 "1.60x over 1 worker", "which, round 1: 15 candidates | 30.0 | 3000 | 1,500,000", "(×1.43) | ≤ 1.5× |"):
+                 "1.60x over 1 worker", "which, round 1: 15 candidates | 30.0 | 3000 | 1,500,000", "(×1.43) | ≤ 1.5× |",
+                 "60-s, 50-Hz record (c172), whole library, 2 workers | 23.4 s (answer none) | | ≤ 120 s |",
+                 "14 scenarios, local pool | 236 s (top-1 100 %)", "70.4 s | local pool 65.2 s (×1.08; same answers: True)"):
         assert text in md, text
 
 
@@ -97,6 +103,7 @@ def test_bench_quick_end_to_end(tmp_path):
 
     assert main(["bench", "--quick", "--coverage-seeds", "1", "--out", str(tmp_path)]) == 0
     s = json.loads((tmp_path / "summary.json").read_text())
-    assert {"jsbsim", "model", "replay", "ukf", "preflight_fit", "diagnosis", "montecarlo", "coverage"} <= set(s)
+    assert {"jsbsim", "model", "replay", "ukf", "preflight_fit", "diagnosis", "record_diagnosis", "gap_benchmark",
+            "montecarlo", "coverage"} <= set(s)
     assert 0.0 <= s["coverage"]["ftb1_dtft1_two_step"]["corrected"] <= 1.0
     assert (tmp_path / "bench.md").stat().st_size > 0
