@@ -43,6 +43,31 @@ PERCENTILES = (2.5, 25.0, 50.0, 75.0, 97.5)
 CHANNEL_LIST = tuple(CHANNELS)
 
 
+
+def nanpercentile_columns(y: np.ndarray, q) -> np.ndarray:
+    """``np.nanpercentile(y, q, axis=0)`` (linear interpolation), vectorised over the columns.
+
+    Once any value is NaN (a draw that left the envelope), numpy computes each column's percentiles
+    in a Python loop, which for a Monte Carlo's thousands of sample times cost more than the replays.
+    Here: one sort (NaNs last), then numpy's own interpolation between the order statistics of each
+    column's finite values, so the same numbers; NaN where a column has none."""
+    y = np.asarray(y, float)
+    s = np.sort(y, axis=0)
+    n = np.sum(~np.isnan(y), axis=0)
+    qs = np.atleast_1d(np.asarray(q, float)) / 100.0
+    out = np.full((qs.size,) + y.shape[1:], np.nan)
+    ok = n > 0
+    cols, m = np.flatnonzero(ok), n[ok]
+    for i, f in enumerate(qs):
+        v = (m - 1) * f
+        lo = np.floor(v).astype(int)
+        hi = np.minimum(lo + 1, m - 1)
+        t = v - lo
+        a, b = s[lo, cols], s[hi, cols]
+        d = b - a
+        out[i, cols] = np.where(t >= 0.5, b - d * (1 - t), a + d * t)
+    return out
+
 def draw_parameters(params: ParameterSet, n: int, seed: int = 0) -> tuple[list[str], np.ndarray]:
     """The free parameters' names and an (n, k) array of draws: independent normals, value +- std."""
     has_std = params.std[params.free] > 0
@@ -237,10 +262,10 @@ def run_montecarlo(flight: FlightData, vehicle: Vehicle, params: ParameterSet, n
         if not np.isfinite(y).any():
             bands[c] = np.full((len(PERCENTILES), times.size), np.nan)
             continue
-        bands[c] = np.nanpercentile(y, PERCENTILES, axis=0)
+        bands[c] = nanpercentile_columns(y, PERCENTILES)
         if c in noise:  # what the sensor would read: each draw plus its seeded noise
             rng = np.random.default_rng([seed, j])
-            predictive[c] = np.nanpercentile(y + noise[c] * rng.standard_normal(y.shape), (2.5, 97.5), axis=0)
+            predictive[c] = nanpercentile_columns(y + noise[c] * rng.standard_normal(y.shape), (2.5, 97.5))
         if c in measured_channels(flight):
             m = np.interp(times, f["time_s"], f[c])
             measured[c] = m

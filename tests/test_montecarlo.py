@@ -114,3 +114,22 @@ def test_montecarlo_cli_writes_bands(tmp_path, few_free, dtft1):
     assert not list(out.glob(".*tmp*"))
     assert main(["montecarlo", str(tmp_path / "flight.csv"), "--params", str(tmp_path / "p.json"), "-n", "0",
                  "--out", str(tmp_path / "bad")]) == 2
+
+
+def test_the_column_percentiles_are_numpys_nanpercentile_bit_for_bit():
+    """The bands' percentiles (vectorised over the sample times) against np.nanpercentile on draws
+    with NaNs (diverged draws) and an all-NaN column: the same numbers, bit for bit."""
+    import warnings
+
+    from aerosim.montecarlo import PERCENTILES, nanpercentile_columns
+
+    rng = np.random.default_rng(1)
+    for rows in (1, 2, 57, 300):
+        y = rng.normal(size=(rows, 400))
+        y[rng.random(y.shape) < 0.15] = np.nan
+        y[:, 0] = np.nan
+        for q in (PERCENTILES, (2.5, 97.5)):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)   # numpy on the all-NaN column
+                ref = np.nanpercentile(y, q, axis=0)
+            assert np.array_equal(nanpercentile_columns(y, q), ref, equal_nan=True), (rows, q)
