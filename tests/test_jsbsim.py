@@ -382,7 +382,8 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     from the recorded force coefficients; the lag of alpha stepped along the recorded alpha, all
     written here in numpy); with the gains at 0 the file is the model's."""
     from aerosim.catalog import COEFFICIENTS
-    from aerosim.jsbsim.xmlwriter import ALPHA_LAG_PREVIOUS, INCREMENT_PARAMETERS, INCREMENT_STATES, increment_prop
+    from aerosim.jsbsim.xmlwriter import (ALPHA_LAG_LENGTHS, ALPHA_LAG_PREVIOUS, INCREMENT_STATES, MACH_PEAK_CENTRE,
+                                          MACH_PEAK_WIDTH, increment_prop)
 
     surf = pd.read_csv(SCENARIO / "doublets.csv")
     surf = surf.assign(rudder_rad=0.02 * np.sin(surf["time_s"]))
@@ -396,8 +397,7 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     for (c, st), k in gains.items():
         if k:
             sim.fdm[increment_prop(c, st)] = k
-    centre, width, lengths = INCREMENT_PARAMETERS
-    sim.fdm[centre], sim.fdm[width], sim.fdm[lengths] = 0.9, 0.35, 2.5
+    sim.fdm[MACH_PEAK_CENTRE], sim.fdm[MACH_PEAK_WIDTH], sim.fdm[ALPHA_LAG_LENGTHS] = 0.9, 0.35, 2.5
     sim.fdm[ALPHA_LAG_PREVIOUS] = ic["alpha_rad"]
     every = sim.run(ic, 2.0, surf).data.frame
     lag = np.empty(len(every))

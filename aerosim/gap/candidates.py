@@ -46,13 +46,9 @@ import pandas as pd
 from scipy.signal import lfilter
 
 from ..jsbsim.units import FT
-from ..jsbsim.xmlwriter import INCREMENT_PARAMETERS
+from ..jsbsim.xmlwriter import ALPHA_LAG_LENGTHS, MACH_PEAK_CENTRE, MACH_PEAK_WIDTH
 from ..vehicle import Vehicle
 from .engine import Augmentation, coefficient_hook, compose
-
-#: The wake lag's run-time time constant in vehicle lengths (:data:`INCREMENT_PARAMETERS`).
-_ALPHA_LAG_LENGTHS = "aerosim/increment/alpha-lag/lengths"
-
 
 @dataclass(frozen=True)
 class CandidateParameter:
@@ -161,16 +157,15 @@ def _wake_lag(theta, vehicle):
     ``alpha_lag`` and its run-time n)."""
     n_lengths, g_cl, g_cm = (float(x) for x in theta)
     return Augmentation(increments={("CL", "alpha_lag"): g_cl, ("Cm", "alpha_lag"): g_cm},
-                        properties={_ALPHA_LAG_LENGTHS: n_lengths})
+                        properties={ALPHA_LAG_LENGTHS: n_lengths})
 
 
 def _transonic(theta, vehicle):
     """Increments a_L g and a_m g of C_L and C_m, g = alpha exp(-((M - M_c) / w)^2 / 2), evaluated by
     JSBSim in the step (the derived state ``mach_peak`` and its run-time centre and width)."""
     a_cm, a_cl, m0, width = (float(x) for x in theta)
-    centre, width_prop = list(INCREMENT_PARAMETERS)[:2]
     return Augmentation(increments={("CL", "mach_peak"): a_cl, ("Cm", "mach_peak"): a_cm},
-                        properties={centre: m0, width_prop: width})
+                        properties={MACH_PEAK_CENTRE: m0, MACH_PEAK_WIDTH: width})
 
 
 def _transonic_start(cand, ctx: Context):

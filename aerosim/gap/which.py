@@ -130,6 +130,33 @@ FIT_TOLERANCE = 1e-3
 BROYDEN_MISPREDICTION = 0.5
 
 
+class _Scaled:
+    """A candidate's residual in a fit's coordinates ``z``: theta = theta0 + z x step on the varied
+    parameters (``active``), clipped to the bounds; each residual (one replay) computed once."""
+
+    def __init__(self, problem: Problem, cand: Candidate, x0, lower, upper, active=None):
+        self.problem, self.cand, self.lower, self.upper = problem, cand, lower, upper
+        self.theta0 = np.clip(np.asarray(x0, float), lower, upper)
+        self.act = np.ones(self.theta0.size, bool) if active is None else np.asarray(active, bool)
+        self.step = cand.steps[self.act]
+        self.lb = (lower[self.act] - self.theta0[self.act]) / self.step
+        ub = (upper[self.act] - self.theta0[self.act]) / self.step
+        self.ub = np.where(ub <= self.lb, self.lb + 1e-9, ub)
+        self.z0 = np.clip(np.zeros(self.act.sum()), self.lb, self.ub)
+        self._seen: dict[bytes, np.ndarray] = {}
+
+    def theta(self, z) -> np.ndarray:
+        th = self.theta0.copy()
+        th[self.act] = np.clip(self.theta0[self.act] + z * self.step, self.lower[self.act], self.upper[self.act])
+        return th
+
+    def full(self, z) -> np.ndarray:
+        key = np.asarray(z, float).tobytes()
+        if key not in self._seen:
+            self._seen[key] = self.problem.residual(self.cand.augmentation(self.theta(z), self.problem.vehicle))
+        return self._seen[key]
+
+
 class _Sensitivities:
     """The Jacobian of a fit's residual (every row) in the fit's scaled coordinates ``z``.
 
@@ -185,7 +212,7 @@ class _Sensitivities:
 def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
                   rows: np.ndarray, lower: np.ndarray, upper: np.ndarray, max_iter: int = 5,
                   active: np.ndarray | None = None, broyden: bool = True,
-                  start_jacobian: np.ndarray | None = None) -> Fit:
+                  start_jacobian: np.ndarray | None = None, scaled: "_Scaled | None" = None) -> Fit:
     """Output-error fit of the candidate's parameters on the scaled residuals of ``rows``.
 
     scipy's trust-region reflective least squares (bounded), in units of each parameter's
@@ -194,45 +221,28 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     (Broyden updates between finite-difference Jacobians; ``broyden=False``: a finite-difference
     Jacobian at every accepted step, scipy's own). ``start_jacobian``: the Jacobian at ``x0`` (all
     rows, per unit of the varied parameters), e.g. the previous fold's at its solution.
+    ``scaled``: the :class:`_Scaled` residual of these ``x0`` and ``active`` with the replays it
+    already ran (:func:`linear_reduction`'s), so that they are not run again.
     """
-    v = problem.vehicle
-    theta0 = np.clip(np.asarray(x0, float), lower, upper)
-    act = np.ones(theta0.size, bool) if active is None else np.asarray(active, bool)
-    step = cand.steps[act]
-    seen: dict[bytes, np.ndarray] = {}
-
-    def theta_of(z):
-        th = theta0.copy()
-        th[act] = np.clip(theta0[act] + z * step, lower[act], upper[act])
-        return th
-
-    def full(z):
-        key = np.asarray(z, float).tobytes()
-        if key not in seen:
-            seen[key] = problem.residual(cand.augmentation(theta_of(z), v))
-        return seen[key]
-
-    lb = (lower[act] - theta0[act]) / step
-    ub = (upper[act] - theta0[act]) / step
-    ub = np.where(ub <= lb, lb + 1e-9, ub)
-    z0 = np.clip(np.zeros(act.sum()), lb, ub)
+    sc = scaled if scaled is not None else _Scaled(problem, cand, x0, lower, upper, active)
+    step, full = sc.step, sc.full
     J0 = None if start_jacobian is None else np.asarray(start_jacobian, float) * step
-    sens = _Sensitivities(full, lb, ub, broyden, z0, J0)
+    sens = _Sensitivities(full, sc.lb, sc.ub, broyden, sc.z0, J0)
     jac = (lambda z: sens(z)[rows]) if broyden else "2-point"
-    sol = least_squares(lambda z: full(z)[rows], z0, jac=jac, bounds=(lb, ub), method="trf", diff_step=1.0,
+    sol = least_squares(lambda z: full(z)[rows], sc.z0, jac=jac, bounds=(sc.lb, sc.ub), method="trf", diff_step=1.0,
                         x_scale=1.0, max_nfev=max_iter + 1, xtol=FIT_TOLERANCE, ftol=FIT_TOLERANCE)
-    theta = theta_of(sol.x)
+    theta = sc.theta(sol.x)
     r = full(sol.x)
     cost = float(np.sum(r[rows] ** 2))
     A = sol.jac / step
     n = int(rows.sum())
     n_eff = problem.effective_samples(r, rows)
-    std_act = np.sqrt(np.clip(np.diag(np.linalg.pinv(A.T @ A)), 0, None) * cost / max(n - act.sum(), 1) * n / n_eff)
+    std_act = np.sqrt(np.clip(np.diag(np.linalg.pinv(A.T @ A)), 0, None) * cost / max(n - sc.act.sum(), 1) * n / n_eff)
     std = np.zeros(theta.size)
-    std[act] = std_act
+    std[sc.act] = std_act
     at_solution = broyden and sens.z is not None and np.array_equal(sens.z, np.asarray(sol.x, float))
     return Fit(theta, r, cost, std, int(sol.nfev), bool(sol.status > 0),
-               sens.J / step if at_solution else None, act)
+               sens.J / step if at_solution else None, sc.act)
 
 
 def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
@@ -382,27 +392,17 @@ EARLY_EXIT_SHARE = 0.01
 
 
 def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows: np.ndarray,
-                     lower: np.ndarray, upper: np.ndarray) -> tuple[float, np.ndarray]:
+                     lower: np.ndarray, upper: np.ndarray) -> tuple[float, np.ndarray, _Scaled]:
     """The cost on ``rows`` the candidate's linearisation at ``theta`` predicts at its best (the
-    residual at ``theta`` less its part in the span of the sensitivities), and those sensitivities
-    (every row, per unit of each parameter) for the fit that follows."""
-    step = cand.steps
-    lb, ub = (lower - theta) / step, (upper - theta) / step
-    ub = np.where(ub <= lb, lb + 1e-9, ub)
-    seen: dict[bytes, np.ndarray] = {}
-
-    def full(z):
-        key = np.asarray(z, float).tobytes()
-        if key not in seen:
-            seen[key] = problem.residual(cand.augmentation(np.clip(theta + z * step, lower, upper), problem.vehicle))
-        return seen[key]
-
-    z0 = np.clip(np.zeros(theta.size), lb, ub)
-    J = _Sensitivities(full, lb, ub, broyden=False)(z0)
-    r = full(z0)[rows]
+    residual at ``theta`` less its part in the span of the sensitivities), those sensitivities
+    (every row, per unit of each parameter) and the residual with its replays, for the fit that
+    follows."""
+    sc = _Scaled(problem, cand, theta, lower, upper)
+    J = _Sensitivities(sc.full, sc.lb, sc.ub, broyden=False)(sc.z0)
+    r = sc.full(sc.z0)[rows]
     A = J[rows]
     coef, *_ = np.linalg.lstsq(A, -r, rcond=None)
-    return float(np.sum((r + A @ coef) ** 2)), J / step
+    return float(np.sum((r + A @ coef) ** 2)), J / sc.step, sc
 
 
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
@@ -426,13 +426,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     held = folds.heldout
     r_held = r_base.copy()
     fold_fits = []
-    start = None
+    start = scaled = None
     for fit_rows, test_rows in folds.pairs:
         carried = fold_fits[-1].jacobian if fold_fits and fold_fits[-1].active.all() else None
         if start is None:
             start = _best_start(problem, cand, ctx, fit_rows, lower, upper)
             if early_exit:
-                predicted, carried = linear_reduction(problem, cand, start, fit_rows, lower, upper)
+                predicted, carried, scaled = linear_reduction(problem, cand, start, fit_rows, lower, upper)
                 j0 = float(np.sum(r_base[fit_rows] ** 2))
                 removed = j0 - predicted   # by the start (its amplitudes fitted) and the linearisation's best step
                 if j0 > 0 and removed < EARLY_EXIT_SHARE * j0:
@@ -440,7 +440,9 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                                  evaluations=problem.evaluations - ev0, seconds=time.perf_counter() - t_start,
                                  note=f"not fitted: its start and the best linearised step remove {100 * removed / j0:.2g} % "
                                       f"of the gap (< {100 * EARLY_EXIT_SHARE:g} %)")
-        fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried)
+        fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried,
+                            scaled=scaled)
+        scaled = None
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]
         start = fit.theta

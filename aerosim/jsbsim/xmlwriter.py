@@ -101,14 +101,15 @@ INCREMENT_STATES = {"one": None, "alpha": "aero/alpha-rad", "beta": "aero/beta-r
 DERIVED_STATES = {"mach_peak": "aerosim/state/mach-peak-alpha", "cx": "aerosim/state/cx", "cy": "aerosim/state/cy",
                   "cz": "aerosim/state/cz", "alpha_lag": "aerosim/state/alpha-lag-minus-alpha"}
 INCREMENT_STATES.update(DERIVED_STATES)
-#: The run-time parameters of the derived states, with the values they are loaded with.
-INCREMENT_PARAMETERS = {"aerosim/increment/mach-peak/centre": 1.0, "aerosim/increment/mach-peak/width": 0.1,
-                        "aerosim/increment/alpha-lag/lengths": 1.0}
-#: Which derived state each run-time parameter belongs to.
-PARAMETER_STATE = {"aerosim/increment/mach-peak/centre": "mach_peak", "aerosim/increment/mach-peak/width": "mach_peak",
-                   "aerosim/increment/alpha-lag/lengths": "alpha_lag"}
+MACH_PEAK_CENTRE = "aerosim/increment/mach-peak/centre"
+MACH_PEAK_WIDTH = "aerosim/increment/mach-peak/width"
+ALPHA_LAG_LENGTHS = "aerosim/increment/alpha-lag/lengths"
+#: The run-time parameters of the derived states: property -> (its state, the value it is loaded with).
+INCREMENT_PARAMETERS = {MACH_PEAK_CENTRE: ("mach_peak", 1.0), MACH_PEAK_WIDTH: ("mach_peak", 0.1),
+                        ALPHA_LAG_LENGTHS: ("alpha_lag", 1.0)}
 ALPHA_LAG_PREVIOUS = "aerosim/state/alpha-lag-previous"
 _FORCE_STATES = ("cx", "cy", "cz")
+_FORCES = ("CD", "CS", "CL")
 
 
 def increment_prop(coefficient: str, state: str) -> str:
@@ -416,7 +417,7 @@ def _alpha_lag_state() -> list[ET.Element]:
     """The lagged alpha (written on to :data:`ALPHA_LAG_PREVIOUS` for the next step) and
     ``alpha_lag`` = lagged alpha - alpha of :data:`DERIVED_STATES`."""
     prev, alpha = P(ALPHA_LAG_PREVIOUS), "aero/alpha-rad"
-    tau = OP("max", OP("product", P("aerosim/increment/alpha-lag/lengths"), P(L_OVER_V_PROP)), V(1e-4))
+    tau = OP("max", OP("product", P(ALPHA_LAG_LENGTHS), P(L_OVER_V_PROP)), V(1e-4))
     gain = OP("quotient", P("simulation/dt"), OP("sum", tau, P("simulation/dt")))
     lag = _function("aerosim/state/alpha-lag", OP("sum", prev, OP("product", OP("difference", P(alpha), P(
         ALPHA_LAG_PREVIOUS)), gain)), "first-order lag of alpha, time constant n L / V")
@@ -425,11 +426,18 @@ def _alpha_lag_state() -> list[ET.Element]:
                            "lagged alpha - alpha")]
 
 
+def _mach_peak_state() -> ET.Element:
+    """``mach_peak`` of :data:`DERIVED_STATES`: alpha times a Gaussian of Mach."""
+    z = OP("quotient", OP("difference", P("velocities/mach"), P(MACH_PEAK_CENTRE)), P(MACH_PEAK_WIDTH))
+    return _function(DERIVED_STATES["mach_peak"], OP("product", P("aero/alpha-rad"), OP(
+        "exp", OP("product", V(-0.5), z, z))), "alpha times a Gaussian of Mach (run-time centre, width)")
+
+
 def _body_force_states() -> list[ET.Element]:
     """CX, CY, CZ of :data:`DERIVED_STATES` from the force coefficients' functions."""
     ca, sa = OP("cos", P("aero/alpha-rad")), OP("sin", P("aero/alpha-rad"))
     cb, sb = OP("cos", P("aero/beta-rad")), OP("sin", P("aero/beta-rad"))
-    CD, CS, CL = (P(COEFF_PROPS[c]) for c in ("CD", "CS", "CL"))
+    CD, CS, CL = (P(COEFF_PROPS[c]) for c in _FORCES)
 
     def c(e: ET.Element) -> ET.Element:
         return ET.fromstring(ET.tostring(e))
@@ -743,10 +751,10 @@ def generate(vehicle: Vehicle, params: ParameterSet | None, mode: str = "analyti
     aero = ET.SubElement(root, "aerodynamics")
     if increments is True:
         increments = [(c, st) for c in COEFFICIENTS for st in INCREMENT_STATES
-                      if not (st in _FORCE_STATES and c in ("CD", "CS", "CL"))]
+                      if not (st in _FORCE_STATES and c in _FORCES)]
     increments = tuple(dict.fromkeys(tuple(k) for k in (increments or ())))
     bad = [k for k in increments if k[0] not in COEFFICIENTS or k[1] not in INCREMENT_STATES
-           or (k[1] in _FORCE_STATES and k[0] in ("CD", "CS", "CL"))]
+           or (k[1] in _FORCE_STATES and k[0] in _FORCES)]
     if bad:
         raise AerosimError(f"increments: unknown (coefficient, state) {bad}; coefficients are "
                            f"{', '.join(COEFFICIENTS)}, states {', '.join(INCREMENT_STATES)} (the body-axis "
@@ -893,8 +901,8 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
     incremented = {c: [st for k, st in increments if k == c] for c in COEFFICIENTS}
     derived = {st for _, st in increments if st in DERIVED_STATES}
-    for prop, value in INCREMENT_PARAMETERS.items():
-        if PARAMETER_STATE[prop] in derived:
+    for prop, (state, value) in INCREMENT_PARAMETERS.items():
+        if state in derived:
             ET.SubElement(aero, "property", value=_num(value)).text = prop
     if "alpha_lag" in derived:
         ET.SubElement(aero, "property", value="0.0").text = ALPHA_LAG_PREVIOUS
@@ -989,10 +997,7 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         if "alpha_lag" in derived:
             aero.extend(_alpha_lag_state())
         if "mach_peak" in derived:
-            centre, width = list(INCREMENT_PARAMETERS)[:2]
-            z = OP("quotient", OP("difference", P("velocities/mach"), P(centre)), P(width))
-            aero.append(_function(DERIVED_STATES["mach_peak"], OP("product", P("aero/alpha-rad"), OP(
-                "exp", OP("product", V(-0.5), z, z))), "alpha times a Gaussian of Mach (run-time centre, width)"))
+            aero.append(_mach_peak_state())
         # each coefficient's increment just before it, the body-axis force states after C_L: the
         # functions are evaluated in the file's order, so nothing reads a value of the last step
         for c, function in zip(COEFFICIENTS, coefficient_functions):
