@@ -99,7 +99,7 @@ def _prepare_scenario(args) -> dict:
     effects, _ = SCENARIOS[name]
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     vehicle = Vehicle.load(FTB1)
-    out = {"flight": fly(mission, effects + BACKGROUND, seed=seed + index).measured}
+    out = {"vehicle_dir": str(FTB1), "flight": fly(mission, effects + BACKGROUND, seed=seed + index).measured}
     out["reconstruction"] = _reconstruct(out["flight"], vehicle, *segment)
     if mission != "dtft1":
         out["null_flight"] = fly(mission, BACKGROUND, seed=seed + index).measured
@@ -112,14 +112,14 @@ def _run_scenario(args) -> dict:
     name, index, seed, reference = args[:4]
     from ..params import ParameterSet
     from ..vehicle import Vehicle
-    from ..world.flight import FTB1
     from .diagnose import diagnose
 
     effects, right = SCENARIOS[name]
     t0 = time.perf_counter()
     prepared = args[4] if len(args) > 4 and args[4] is not None else _prepare_scenario((name, index, seed))
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
-    vehicle, ref = Vehicle.load(FTB1), ParameterSet.from_dict(reference)
+    # the diagnosis sees the measured flights, their reconstructions and the vehicle, not the world
+    vehicle, ref = Vehicle.load(prepared["vehicle_dir"]), ParameterSet.from_dict(reference)
     # the scenarios run side by side on the cores; within one, its candidates one at a time
     d = diagnose(prepared["flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1, workers=1,
                  reconstruction=prepared["reconstruction"])
