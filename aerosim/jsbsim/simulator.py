@@ -123,13 +123,10 @@ class StepContext:
 
     def body_loads(self, fx: float, fy: float, fz: float, mx: float, my: float, mz: float) -> None:
         """``external`` of all six components [N, N m] (a hook that sets them every step)."""
-        (sx, kx), (sy, ky), (sz, kz), (sl, kl), (sm, km), (sn, kn) = self.sim._body_load_setters
-        sx(fx * kx)
-        sy(fy * ky)
-        sz(fz * kz)
-        sl(mx * kl)
-        sm(my * km)
-        sn(mz * kn)
+        e = self.sim._ext_nodes
+        for c, v in (("fx_n", fx), ("fy_n", fy), ("fz_n", fz), ("mx_nm", mx), ("my_nm", my), ("mz_nm", mz)):
+            n, factor = e[c]
+            n.set_double_value(v * factor)
 
 
 class SimulationError(JSBSimError):
@@ -243,8 +240,6 @@ class Simulator:
         self._adot_cols = [names.index(c) for c in ("alphadot_rad_s", "betadot_rad_s") if c in names]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
         self._ext_nodes = {c: (node(prop), k) for c, (prop, k) in _EXTERNAL_COLUMNS.items()}
-        self._body_load_setters = tuple((self._ext_nodes[c][0].set_double_value, self._ext_nodes[c][1])
-                                        for c in ("fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"))
         self._ext_magnitudes = [node(prop) for prop in _EXTERNAL_MAGNITUDES]
         self._pos_nodes = {s: node(surface_pos_prop(s)) for s in self._surf_names}
         self._fcs_execute = node(FCS_EXECUTE_PROP)
@@ -324,8 +319,8 @@ class Simulator:
             start of the run
         surface_input : ``position`` (the columns are surface positions: the actuators are switched off)
             or ``command`` (they are commands through the actuators of vehicle.toml)
-        external : DataFrame (or mapping of arrays), optional — ``time_s`` and any of ``fx_n, fy_n, fz_n`` [N] and
-            ``mx_nm, my_nm, mz_nm`` [N m], body axes, applied at the CG
+        external : DataFrame (or mapping of arrays), optional — ``time_s`` and any of
+            ``fx_n, fy_n, fz_n`` [N] and ``mx_nm, my_nm, mz_nm`` [N m], body axes, applied at the CG
         hook : callable, optional — called before every step (and once before the initial
             condition) with a :class:`StepContext`, through which a closed loop (a flight-control
             system, a gust, an event) reads the state and sets surfaces, external loads and
