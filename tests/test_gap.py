@@ -205,16 +205,15 @@ def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_
     aerodynamics withheld), against the answers of the implementation before Broyden sensitivities,
     array-only replays, the wake lag, transonic break and CG offset evaluated by JSBSim and the
     early exit (measured 2026-12-19 at 3d59f06, in the world whose truth is off the preflight
-    everywhere): the same top two with their scores within 0.01, the winner's C_m parameter within
-    its 1 sigma and its C_L parameter within 1.5 sigma, the longitudinal gaps before within 1 % and
-    every gap after within 10 %.
+    everywhere): the same top two with their scores within 0.01, the winner's parameters within
+    the earlier 1 sigma, the longitudinal gaps before within 1 % and every gap after within 10 % (or
+    0.001 of TIC, for the channels whose gap the effect all but closes: theta 0.0005).
 
-    Why 1.5 sigma for dC_L/d(alpha-dot L/V): the candidates' fits stop at ftol = xtol = 1e-3
-    (:data:`aerosim.gap.which.FIT_TOLERANCE`), and the cost is flat along that gain (measured on the
-    first fold: +0.13 of 1829 for one unit, its sigma being 2.7), so either implementation stops
-    anywhere within about 1.4 sigma of the optimum. Run to 1e-6, scipy's finite differences,
-    Broyden's updates and central differences of 1 % steps all end within 0.05 sigma of each other
-    there (4.58, 4.44, 4.49)."""
+    The winner's parameters are polished (:func:`aerosim.gap.which.polish`, to 1e-6): the cost is
+    flat along dC_L/d(alpha-dot L/V) (on the first fold +0.13 of 1829 for one unit, its sigma 2.7),
+    and a fit ended at the ranking's 1e-3 stops anywhere within about 1.4 sigma of the optimum; the
+    earlier implementation's 7.48 was such a value (measured 2026-12-20: polished 10.2 +- 6.2, its
+    folds 4.0 and 16.4; before polishing 1.06 of the earlier sigma away)."""
     from aerosim.flightdata import FlightData
     from aerosim.params import ParameterSet
     from aerosim.vehicle import Vehicle
@@ -230,9 +229,8 @@ def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_
     assert d.ranking[0].score == pytest.approx(0.40107, abs=0.01)
     assert d.ranking[1].score == pytest.approx(0.39855, abs=0.01)
     best = d.accepted[0]
-    for name, (value, sd, within) in {"dCL_dalphadot_hat": (7.4838, 3.9696, 1.5),
-                                      "dCm_dalphadot_hat": (-6.3716, 0.2371, 1.0)}.items():
-        assert abs(best.parameters[name] - value) < within * sd, name
+    for name, (value, sd) in {"dCL_dalphadot_hat": (7.4838, 3.9696), "dCm_dalphadot_hat": (-6.3716, 0.2371)}.items():
+        assert abs(best.parameters[name] - value) < sd, name
     before = {"alpha_rad": 0.038368, "q_rad_s": 0.137262, "theta_rad": 0.005757, "az_m_s2": 0.049878}
     for c, v in before.items():
         assert d.gap_before[c]["tic"] == pytest.approx(v, rel=0.01), c
@@ -240,7 +238,7 @@ def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_
              "r_rad_s": 0.83283, "phi_rad": 0.304363, "theta_rad": 0.000466, "psi_rad": 0.048994,
              "ax_m_s2": 0.004599, "ay_m_s2": 0.550383, "az_m_s2": 0.002115, "mach": 0.001119}
     for c, v in after.items():
-        assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.1), c
+        assert d.gap_after[c]["tic"] == pytest.approx(v, rel=0.1, abs=0.001), c
 
 
 @pytest.mark.slow

@@ -113,3 +113,51 @@ def test_a_broyden_fit_lands_on_the_converged_least_squares_solution_with_fewer_
     assert cost[True] < cost[False], cost
     # the Jacobian at the solution travels with the fit (for the next fold's start)
     assert fit.jacobian is not None and fit.jacobian.shape == (300, 2)
+
+
+class _RidgeResponse(_StepResponse):
+    """A lag seen for a fraction of its time constant: gain and time constant nearly collinear
+    (the response is close to gain x t / tau), so the cost hardly changes along a ridge."""
+
+    def __init__(self, seed=5):
+        rng = np.random.default_rng(seed)
+        self.t = np.linspace(0.0, 1.5, 300)
+        self.channel = np.array(["y"] * self.t.size)
+        self.y = self.model(np.array([2.0, 2.5])) + rng.normal(0.0, 0.02, self.t.size)
+        self.evaluations = 0
+
+    def residual(self, theta):
+        self.evaluations += 1
+        return ((0.0 if theta is None else self.model(theta)) - self.y) / 0.02
+
+
+def test_polishing_an_accepted_effect_reaches_the_converged_fit_of_each_fold():
+    """``polish`` refits each fold from the fold solutions of a score at :data:`FIT_TOLERANCE` to
+    :data:`POLISH_TOLERANCE`: every fold's parameters then within 0.05 of their 1 sigma of scipy's
+    ``least_squares`` run to 1e-14 on that fold's rows, where the looser fits stopped further off
+    along the ridge (measured: 0.0002 sigma polished, 1.05 sigma at the ranking's tolerance)."""
+    from aerosim.gap.which import FIT_TOLERANCE, Folds, POLISH_TOLERANCE, polish, score_candidate
+
+    assert POLISH_TOLERANCE < FIT_TOLERANCE
+    problem = _RidgeResponse()
+    params = (CandidateParameter("gain", 0.5, 0.0, 20.0, 0.05, "-"),
+              CandidateParameter("tau_s", 0.5, 0.05, 20.0, 0.02, "s"))
+    cand = Candidate("ridge", "test", "a lag seen briefly", params, build=lambda theta, vehicle: theta)
+    a = np.floor(problem.t / 0.25).astype(int) % 2 == 0
+    folds = Folds("blocks", [(a, ~a), (~a, a)], "test")
+    r_base = problem.residual(None)
+    args = (r_base, folds, None, (0.0, 1.5), 1)
+    loose = score_candidate(problem, cand, *args)
+    tight = polish(problem, cand, loose, *args)
+    offsets = {}
+    for name, score in (("loose", loose), ("tight", tight)):
+        off = []
+        for (rows, _), theta in zip(folds.pairs, score.fold_parameters):
+            ref = least_squares(lambda th: problem.residual(th)[rows], cand.x0(None), bounds=(cand.lower, cand.upper),
+                                xtol=1e-14, ftol=1e-14, gtol=1e-14)
+            sd = np.sqrt(np.diag(np.linalg.inv(ref.jac.T @ ref.jac)) * 2 * ref.cost / (rows.sum() - 2))
+            off.append(np.max(np.abs(np.array([theta["gain"], theta["tau_s"]]) - ref.x) / sd))
+        offsets[name] = max(off)
+    assert offsets["tight"] < 0.05, offsets
+    assert offsets["loose"] > 2 * offsets["tight"], offsets
+    assert tight.evaluations > loose.evaluations

@@ -11,7 +11,9 @@ nothing else (the synthetic world's truth cannot be passed in). Steps:
    data; "none" when nothing is significant; "model_error_<axis>" (constant corrections of that
    axis's derivatives, :data:`.candidates.MODEL_ERRORS`) when the base model being off explains the
    gap better than any effect;
-3. **how far**: the winner joins the base model and is re-identified with it — its parameters and
+3. **how far**: the winner's parameters are fitted to convergence on every fold
+   (:func:`.which.polish`; the ranking's fits stop at a looser tolerance), it joins the base model
+   and is re-identified with it — its parameters and
    constant increments of the main derivatives of the axes it acts on fitted together on the same folds
    (:func:`.candidates.with_reidentification`; the identified derivatives had absorbed the effect
    while it was missing); the refitted base is kept if it predicts the held-out data significantly
@@ -38,7 +40,8 @@ from .candidates import (CANDIDATES, LINEAR_INCREMENTS, MODEL_ERRORS, NONE, Cont
                          with_reidentification)
 from .engine import GapReplay, compose
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
-from .which import Problem, Score, _f, fit_candidate, inseparable, make_folds, partial_f, score_candidate
+from .which import (Problem, Score, _f, fit_candidate, inseparable, make_folds, partial_f, polish,
+                    score_candidate)
 
 
 #: Held-out score charged per fitted parameter when ranking (not when testing significance).
@@ -239,6 +242,12 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             scores = rank(scores)
             if round_ == 0:
                 answer_set = inseparable(problem.time, held, r_base, scores)
+            if scores and scores[0].significant and scores[0].name not in MODEL_ERRORS:
+                say(f"how far: {scores[0].name}'s parameters fitted to convergence")
+                scores[0] = polish(problem, CANDIDATES[scores[0].name], scores[0], r_base, folds, ctx, seg,
+                                   len(names), alpha, min_score)
+                scores[0].heldout_simulated = problem.simulated(scores[0].heldout_residual)
+                stage(f"how far: {scores[0].name} polished")
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
             best = scores[0] if scores and scores[0].significant else None

@@ -123,8 +123,13 @@ class Fit:
 
 
 #: scipy's xtol and ftol of a candidate's fit (relative changes of the step-scaled parameters and
-#: of the cost that end it).
+#: of the cost that end it): enough to rank the candidates.
 FIT_TOLERANCE = 1e-3
+#: The tolerance and the iteration limit of the fit that polishes an accepted effect's parameters
+#: (:func:`polish`): along a direction the cost hardly changes on (the alpha-dot gain of C_L on the
+#: DTFT1 example), a fit ended at :data:`FIT_TOLERANCE` stops anywhere within about 1.4 sigma.
+POLISH_TOLERANCE = 1e-6
+POLISH_ITERATIONS = 30
 #: How far a Broyden-updated Jacobian may mispredict the residual change of the step it is updated
 #: on (|y - J s| / |y|) before the next Jacobian is taken by finite differences again.
 BROYDEN_MISPREDICTION = 0.5
@@ -212,7 +217,8 @@ class _Sensitivities:
 def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
                   rows: np.ndarray, lower: np.ndarray, upper: np.ndarray, max_iter: int = 5,
                   active: np.ndarray | None = None, broyden: bool = True,
-                  start_jacobian: np.ndarray | None = None, scaled: "_Scaled | None" = None) -> Fit:
+                  start_jacobian: np.ndarray | None = None, scaled: "_Scaled | None" = None,
+                  tolerance: float = FIT_TOLERANCE) -> Fit:
     """Output-error fit of the candidate's parameters on the scaled residuals of ``rows``.
 
     scipy's trust-region reflective least squares (bounded), in units of each parameter's
@@ -222,7 +228,8 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     Jacobian at every accepted step, scipy's own). ``start_jacobian``: the Jacobian at ``x0`` (all
     rows, per unit of the varied parameters), e.g. the previous fold's at its solution.
     ``scaled``: the :class:`_Scaled` residual of these ``x0`` and ``active`` with the replays it
-    already ran (:func:`linear_reduction`'s), so that they are not run again.
+    already ran (:func:`linear_reduction`'s), so that they are not run again. ``tolerance``: scipy's
+    ``xtol`` and ``ftol``.
     """
     sc = scaled if scaled is not None else _Scaled(problem, cand, x0, lower, upper, active)
     step, full = sc.step, sc.full
@@ -230,7 +237,7 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
     sens = _Sensitivities(full, sc.lb, sc.ub, broyden, sc.z0, J0)
     jac = (lambda z: sens(z)[rows]) if broyden else "2-point"
     sol = least_squares(lambda z: full(z)[rows], sc.z0, jac=jac, bounds=(sc.lb, sc.ub), method="trf", diff_step=1.0,
-                        x_scale=1.0, max_nfev=max_iter + 1, xtol=FIT_TOLERANCE, ftol=FIT_TOLERANCE)
+                        x_scale=1.0, max_nfev=max_iter + 1, xtol=tolerance, ftol=tolerance)
     theta = sc.theta(sol.x)
     r = full(sol.x)
     cost = float(np.sum(r[rows] ** 2))
@@ -408,11 +415,14 @@ def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows:
 def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
-                    max_iter: int = 6, early_exit: bool = True) -> Score:
+                    max_iter: int = 6, early_exit: bool = True, tolerance: float = FIT_TOLERANCE,
+                    fold_starts: list[np.ndarray] | None = None) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
     the flight cannot excite is not fitted: it scores 0, not significant, with the reason; nor, with
     ``early_exit``, one whose start and the best step of its linearisation there remove less than
-    :data:`EARLY_EXIT_SHARE` of the first fold's gap)."""
+    :data:`EARLY_EXIT_SHARE` of the first fold's gap). ``fold_starts``: each fold's starting point
+    (e.g. an earlier score's fold solutions; else the candidate's best start, then the previous
+    fold's solution); ``tolerance``: the fits' (:func:`fit_candidate`)."""
     import time
 
     if cand.excited is not None and (why := cand.excited(cand, ctx)):
@@ -427,9 +437,12 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     r_held = r_base.copy()
     fold_fits = []
     start = scaled = None
-    for fit_rows, test_rows in folds.pairs:
+    for k, (fit_rows, test_rows) in enumerate(folds.pairs):
         carried = fold_fits[-1].jacobian if fold_fits and fold_fits[-1].active.all() else None
-        if start is None:
+        if fold_starts is not None:
+            start = np.clip(np.asarray(fold_starts[k], float), lower, upper)
+            carried = carried if k and np.array_equal(start, fold_fits[-1].theta) else None
+        elif start is None:
             start = _best_start(problem, cand, ctx, fit_rows, lower, upper)
             if early_exit:
                 predicted, carried, scaled = linear_reduction(problem, cand, start, fit_rows, lower, upper)
@@ -441,7 +454,7 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                                  note=f"not fitted: its start and the best linearised step remove {100 * removed / j0:.2g} % "
                                       f"of the gap (< {100 * EARLY_EXIT_SHARE:g} %)")
         fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried,
-                            scaled=scaled)
+                            scaled=scaled, tolerance=tolerance)
         scaled = None
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]
@@ -481,3 +494,18 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
                  problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores, rank)
+
+
+def polish(problem: Problem, cand: Candidate, score: Score, *args) -> Score:
+    """``score``'s candidate refitted on every fold from its fold solutions to
+    :data:`POLISH_TOLERANCE`, and scored again (``args``: :func:`score_candidate`'s after ``cand``):
+    the values reported for an accepted effect. The ranking is that of the looser fits."""
+    if not score.fold_parameters:
+        return score
+    starts = [np.array([d[n] for n in cand.names]) for d in score.fold_parameters]
+    evaluations, seconds = score.evaluations, score.seconds
+    out = score_candidate(problem, cand, *args, max_iter=POLISH_ITERATIONS, early_exit=False,
+                          tolerance=POLISH_TOLERANCE, fold_starts=starts)
+    out.evaluations += evaluations
+    out.seconds += seconds
+    return out
