@@ -131,38 +131,47 @@ def model_evaluation(params, n: int = 100_000) -> dict:
             "targets": {"batch_states_per_s": 200_000, "single_state_us": 50}}
 
 
-def replay_speed(flight, vehicle, params) -> dict:
-    """A 27-s DTFT1 replay at 120 Hz (tabulated) against a bare JSBSim loop of the same steps
-    (``params``: a set that replays the whole window, e.g. the one identified on the flight)."""
+def replay_speed(flight, vehicle, params, rounds: int = 7) -> dict:
+    """A 27-s DTFT1 replay at 120 Hz (tabulated) against a bare JSBSim loop of the same steps from
+    the same initial state (``params``: a set that replays the whole window, e.g. the one
+    identified on the flight).
+
+    Three runs of one aircraft, measured in turn ``rounds`` times (the best of each kept, so that
+    the host's load falls on all three alike): the ``replay`` command's run (every channel at the
+    flight's 100-Hz times: the initial state, the steps, the record, the sensor view); the
+    diagnosis's unit (the same run recording only what its 20-Hz residuals interpolate); and the
+    bare loop (the initial condition set, then ``fdm.run()`` alone). ``replay_s`` is also the
+    command's own timing of its run, without building the aircraft (``build_s``)."""
     from .jsbsim.build import write_aircraft
     from .jsbsim.simulator import Simulator
-    from .replay import _EXTRA, REPLAY_RECORD, replay
+    from .replay import _EXTRA, REPLAY_RECORD, check_flight, initial_state, replay, run_windows
 
-    runs = [replay(flight, vehicle, params, 17.0, 44.0, mode="tabulated") for _ in range(3)]
-    rep = min(r.seconds for r in runs)
+    command = [replay(flight, vehicle, params, 17.0, 44.0, mode="tabulated") for _ in range(3)]
     with tempfile.TemporaryDirectory(prefix="aerosim-bench-") as tmp:
         built = write_aircraft(vehicle, params, "tabulated", tmp)
         sim = Simulator(built.path, vehicle, dt=1 / 120, check_load=False, extra_channels=_EXTRA,
-                        record=REPLAY_RECORD)
-        sim.set_initial_conditions({"h_m": 18000, "mach": 0.6, "alpha_rad": 0.12, "theta_rad": -1.3})
-
-        def bare():
-            for _ in range(runs[0].steps):
-                sim.fdm.run()
-
-        t_bare = _best(bare, 3)
-        # the diagnosis's unit: the same run recording only what its 20-Hz residuals interpolate
-        from .replay import check_flight, initial_state
-
+                        max_rate_rad_s=5.0, record=REPLAY_RECORD)
         part = check_flight(flight, vehicle, 17.0, 44.0)
         surfaces = part[["time_s"] + [s.channel for s in vehicle.surfaces]].assign(time_s=part["time_s"] - 17.0)
         ic = initial_state(part, 17.0, vehicle, None)
         t20 = np.arange(0.0, 27.0 + 1e-9, 0.05)
-        t_diag = _best(lambda: sim.run(ic, 27.0, surfaces, record_times=t20), 3)
-        t_bare_ic = _best(lambda: (sim.set_initial_conditions(ic), bare()), 3)
-    return {"replay_s": rep, "steps": runs[0].steps, "bare_jsbsim_s": t_bare, "replay_over_bare": rep / t_bare,
-            "diagnosis_run_s": t_diag, "bare_with_ic_s": t_bare_ic, "diagnosis_run_over_bare": t_diag / t_bare_ic,
-            "build_s": min(r.build_seconds for r in runs), "target_replay_s": 0.1}
+        steps = command[0].steps
+
+        def bare():
+            sim.set_initial_conditions(ic)
+            for _ in range(steps):
+                sim.fdm.run()
+
+        runs = {"replay": lambda: run_windows(sim, part, vehicle, [(17.0, 44.0)]),
+                "diagnosis": lambda: sim.run(ic, 27.0, surfaces, record_times=t20), "bare": bare}
+        best = {k: float("inf") for k in runs}
+        for _ in range(rounds):
+            for k, fn in runs.items():
+                best[k] = min(best[k], _best(fn, 1))
+    return {"replay_s": min(r.seconds for r in command), "replay_run_s": best["replay"], "steps": steps,
+            "bare_jsbsim_s": best["bare"], "replay_over_bare": best["replay"] / best["bare"],
+            "diagnosis_run_s": best["diagnosis"], "diagnosis_run_over_bare": best["diagnosis"] / best["bare"],
+            "build_s": min(r.build_seconds for r in command), "target_replay_s": 0.1}
 
 
 def ukf_speed(flight, vehicle, n_plain: int = 200) -> dict:
@@ -455,11 +464,13 @@ def table(r: dict) -> str:
     lines += ["", "| measurement | value | against | target |", "|---|---:|---|---:|",
               f"| model, batch | {m['batch_states_per_s']:,.0f} states/s | | ≥ 200,000 |",
               f"| model, single state | {m['single_state_us']:.1f} µs | | ≤ 50 µs |",
-              f"| 27-s DTFT1 replay at 120 Hz (tabulated) | {rp['replay_s']:.3f} s | bare JSBSim loop "
-              f"{rp['bare_jsbsim_s']:.3f} s (×{rp['replay_over_bare']:.2f}) | ≤ 0.1 s |",
-              f"| the same run as the diagnosis runs it (20-Hz residuals) | {rp['diagnosis_run_s']:.3f} s | bare "
-              f"JSBSim loop with its initial condition {rp['bare_with_ic_s']:.3f} s "
-              f"(×{rp['diagnosis_run_over_bare']:.2f}) | ≤ 1.5× |",
+              f"| 27-s DTFT1 replay at 120 Hz (tabulated), the `replay` command's run | {rp['replay_s']:.3f} s "
+              f"(building the aircraft {rp['build_s']:.1f} s) | | ≤ 0.1 s |",
+              f"| the same run, all channels at the flight's 100-Hz times | {rp['replay_run_s']:.3f} s | bare JSBSim "
+              f"loop of its steps from its initial state {rp['bare_jsbsim_s']:.3f} s (×{rp['replay_over_bare']:.2f}) "
+              f"| ≤ 1.5× |",
+              f"| the same run as the diagnosis runs it (20-Hz residuals) | {rp['diagnosis_run_s']:.3f} s | the bare "
+              f"loop (×{rp['diagnosis_run_over_bare']:.2f}) | ≤ 1.5× |",
               f"| step-1 UKF per step | {u['us_per_step']:.0f} µs | plain filterpy loop "
               f"{u['plain_filterpy_us_per_step']:.0f} µs (×{u['speedup_over_plain_filterpy']:.1f} faster) | |",
               f"| step 1 over 27 s at 100 Hz (filter + smoother; linearised for step 2) | "

@@ -56,7 +56,8 @@ def test_replay_and_reconstruction_time(vehicle, preflight, seeded_dtft1):
     params = identify_flight(seeded_dtft1.measured, vehicle, preflight).params
     rep = bench.replay_speed(seeded_dtft1.measured, vehicle, params)
     ukf = bench.ukf_speed(seeded_dtft1.measured, vehicle)
-    print(f"\nreplay: {rep['replay_s']:.3f} s for {rep['steps']} steps (bare JSBSim x{rep['replay_over_bare']:.2f})"
+    print(f"\nreplay: {rep['replay_s']:.3f} s for {rep['steps']} steps (bare JSBSim x{rep['replay_over_bare']:.2f}, "
+          f"the diagnosis's run x{rep['diagnosis_run_over_bare']:.2f})"
           f"\nstep-1 UKF: {ukf['us_per_step']:.0f} us/step, plain filterpy {ukf['plain_filterpy_us_per_step']:.0f} "
           f"us/step (x{ukf['speedup_over_plain_filterpy']:.1f})")
     assert rep["replay_s"] > 0 and ukf["us_per_step"] > 0
@@ -70,8 +71,8 @@ def test_bench_table_renders_every_measurement():
                     "targets_ratio_to_x24b": {"FTB1 tabulated": 0.8},
                     "mach_flown": {"FTB1 tabulated": (0.74, 0.81), "x24b": (0.8, 0.9)}, "seconds_flown": 10.0},
          "model": {"batch_states_per_s": 1e6, "single_state_us": 10.0},
-         "replay": {"replay_s": 0.05, "bare_jsbsim_s": 0.02, "replay_over_bare": 2.5, "diagnosis_run_s": 0.03,
-                    "bare_with_ic_s": 0.021, "diagnosis_run_over_bare": 1.43},
+         "replay": {"replay_s": 0.05, "replay_run_s": 0.05, "bare_jsbsim_s": 0.02, "replay_over_bare": 2.5,
+                    "diagnosis_run_s": 0.03, "diagnosis_run_over_bare": 1.5, "build_s": 1.9},
          "ukf": {"us_per_step": 500.0, "plain_filterpy_us_per_step": 15000.0, "speedup_over_plain_filterpy": 30.0,
                  "step1_seconds": 1.5, "step1_linearised_seconds": 3.25},
          "preflight_fit": {"rows": 10, "starts": 1, "seconds": 1.0, "map_seconds": 0.5, "map_converged": True,
@@ -91,7 +92,7 @@ def test_bench_table_renders_every_measurement():
     md = bench.table(r)
     for text in ("3 seeds each", "| output error, c172 elevator 3-2-1-1 (longitudinal) | 27 | 85.2 % | 70.4 % | 120 |",
                  "| two-step, FTB1 DTFT1 | 36 | 91.7 % | 50.0 % | 60 |", "FTB1 tabulated", "0.50", "≥ 0.8", "0.74-0.81", "10 s timed", "×1.80", "110.0 s", "answer none", "×30.0 faster", "3.25 s",
-                 "1.60x over 1 worker", "which, round 1: 15 candidates | 30.0 | 3000 | 1,500,000", "(×1.43) | ≤ 1.5× |",
+                 "1.60x over 1 worker", "which, round 1: 15 candidates | 30.0 | 3000 | 1,500,000", "(×2.50) | ≤ 1.5× |", "the bare loop (×1.50) | ≤ 1.5× |", "(building the aircraft 1.9 s)",
                  "60-s, 50-Hz record (c172), whole library, 2 workers | 23.4 s (answer none) | | ≤ 120 s |",
                  "14 scenarios, local pool | 236 s (top-1 100 %)", "70.4 s | local pool 65.2 s (×1.08; same answers: True)"):
         assert text in md, text

@@ -404,18 +404,26 @@ class Simulator:
                 ctx.k, ctx.t = k, k * self.dt
                 hook(ctx)
             step()
-            # comparisons with NaN are false: a non-finite rate fails the check too
-            if not (-li <= gp() <= li and -lj <= gq() <= lj and -lm <= gr() <= lm):
-                rows.append([g() for g in getters])
-                self._diverged(self._array(rows, factors, adots, callback), k)
-            ground = agl() < 0.0
-            if need is None or need[k] or ground:
+            # comparisons with NaN are false: a non-finite rate fails the check too; on a recorded
+            # step the rates are read from its row
+            if need is None or need[k]:
                 vals = [g() for g in getters]
                 rows.append(vals)
                 if adots is not None:
                     adots.append(callback.alphadot_betadot)
-                if not math.isfinite(sum(vals)):  # NaN or inf anywhere shows in the sum
+                if not (-li <= vals[i] <= li and -lj <= vals[j] <= lj and -lm <= vals[m] <= lm) \
+                        or not math.isfinite(sum(vals)):   # NaN or inf anywhere shows in the sum
                     self._diverged(self._array(rows, factors, adots, callback), k)
+                ground = agl() < 0.0
+            else:
+                if not (-li <= gp() <= li and -lj <= gq() <= lj and -lm <= gr() <= lm):
+                    rows.append([g() for g in getters])
+                    self._diverged(self._array(rows, factors, adots, callback), k)
+                ground = agl() < 0.0
+                if ground:
+                    rows.append([g() for g in getters])
+                    if adots is not None:
+                        adots.append(callback.alphadot_betadot)
             if ground:
                 stop = "ground"
                 break
