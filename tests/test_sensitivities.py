@@ -142,7 +142,10 @@ def test_polishing_an_accepted_effect_reaches_the_converged_fit_of_each_fold():
     problem = _RidgeResponse()
     params = (CandidateParameter("gain", 0.5, 0.0, 20.0, 0.05, "-"),
               CandidateParameter("tau_s", 0.5, 0.05, 20.0, 0.02, "s"))
-    cand = Candidate("ridge", "test", "a lag seen briefly", params, build=lambda theta, vehicle: theta)
+    # both declared amplitudes, so that the polish refits both (a replay's residual is non-linear in
+    # an effect's amplitudes too)
+    cand = Candidate("ridge", "test", "a lag seen briefly", params, build=lambda theta, vehicle: theta,
+                     linear=("gain", "tau_s"))
     a = np.floor(problem.t / 0.25).astype(int) % 2 == 0
     folds = Folds("blocks", [(a, ~a), (~a, a)], "test")
     r_base = problem.residual(None)
@@ -161,3 +164,10 @@ def test_polishing_an_accepted_effect_reaches_the_converged_fit_of_each_fold():
     assert offsets["tight"] < 0.05, offsets
     assert offsets["loose"] > 2 * offsets["tight"], offsets
     assert tight.evaluations > loose.evaluations
+    # a shape parameter (not an amplitude) is held at the fold solutions, with the looser fits' sigma
+    shaped = Candidate("ridge", "test", "a lag seen briefly", params, build=lambda theta, vehicle: theta,
+                       linear=("gain",))
+    held = polish(problem, shaped, loose, *args)
+    assert [d["tau_s"] for d in held.fold_parameters] == [d["tau_s"] for d in loose.fold_parameters]
+    assert held.std["tau_s"] == loose.std["tau_s"]
+    assert [d["gain"] for d in held.fold_parameters] != [d["gain"] for d in loose.fold_parameters]

@@ -99,7 +99,8 @@ class Candidate:
     parameters: tuple[CandidateParameter, ...]
     build: Callable[[np.ndarray, Vehicle], Augmentation | None]
     start: Callable[["Candidate", Context], np.ndarray] | None = None
-    linear: tuple[str, ...] = ()      # amplitudes fitted first, the shape parameters held
+    linear: tuple[str, ...] = ()      # amplitudes (the effect linear in them): fitted first, the shape
+                                      # parameters held; polished to convergence once accepted
     sensor_channels: tuple[str, ...] = ()  # a sensor's error: the only channels it can change
     grid: Callable[["Candidate", Context], list[np.ndarray]] | None = None  # alternative starts
     axes: tuple[str, ...] = ("longitudinal", "lateral")  # whose derivatives absorb it while it is missing
@@ -527,10 +528,11 @@ def _p(name, start, lower, upper, step, unit):
 CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("unsteady_alphadot", "aerodynamics", "alpha-dot terms of C_L and C_m beyond the model's",
               (_p("dCL_dalphadot_hat", 0, -40, 40, 2.0, "1"), _p("dCm_dalphadot_hat", 0, -40, 40, 1.0, "1")),
-              _unsteady("alpha"), axes=("longitudinal",)),
+              _unsteady("alpha"), linear=("dCL_dalphadot_hat", "dCm_dalphadot_hat"), axes=("longitudinal",)),
     Candidate("unsteady_betadot", "aerodynamics", "beta-dot terms of C_S, C_l and C_n beyond the model's",
               (_p("dCS_dbetadot_hat", 0, -3, 3, 0.2, "1"), _p("dCl_dbetadot_hat", 0, -0.5, 0.5, 0.02, "1"),
-               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady("beta"), axes=("lateral",)),
+               _p("dCn_dbetadot_hat", 0, -1, 1, 0.05, "1")), _unsteady("beta"),
+              linear=("dCS_dbetadot_hat", "dCl_dbetadot_hat", "dCn_dbetadot_hat"), axes=("lateral",)),
     Candidate("wake_lag", "aerodynamics", "part of C_L and C_m follows a first-order lag of alpha",
               (_p("lag_lengths", 3.0, 0.3, 10.0, 0.5, "L/V"), _p("dCL_dalpha_lagged", 0, -6, 6, 0.3, "1/rad"),
                _p("dCm_dalpha_lagged", 0, -3, 3, 0.1, "1/rad")), _wake_lag,
@@ -562,7 +564,7 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               sensor_channels=("alpha_rad", "beta_rad", "mach")),
     Candidate("cg_offset", "vehicle", "the CG is not where the mass properties say",
               (_p("dx_m", 0, -0.6, 0.6, 0.02, "m"), _p("dz_m", 0, -0.3, 0.3, 0.02, "m")), _cg_offset,
-              contradicts=("cg",)),
+              linear=("dx_m", "dz_m"), contradicts=("cg",)),
     Candidate("mass_error", "vehicle", "mass and inertias off by a ratio",
               (_p("mass_ratio", 1.0, 0.7, 1.4, 0.01, "1"),), _mass_error, contradicts=("mass", "inertia")),
     Candidate("wind_shear", "environment", "a horizontal wind changing linearly with altitude",

@@ -11,7 +11,7 @@ nothing else (the synthetic world's truth cannot be passed in). Steps:
    data; "none" when nothing is significant; "model_error_<axis>" (constant corrections of that
    axis's derivatives, :data:`.candidates.MODEL_ERRORS`) when the base model being off explains the
    gap better than any effect;
-3. **how far**: the winner's parameters are fitted to convergence on every fold
+3. **how far**: the winner's amplitudes are fitted to convergence on every fold
    (:func:`.which.polish`; the ranking's fits stop at a looser tolerance), it joins the base model
    and is re-identified with it — its parameters and
    constant increments of the main derivatives of the axes it acts on fitted together on the same folds
@@ -242,12 +242,12 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             scores = rank(scores)
             if round_ == 0:
                 answer_set = inseparable(problem.time, held, r_base, scores)
-            if scores and scores[0].significant and scores[0].name not in MODEL_ERRORS:
-                say(f"how far: {scores[0].name}'s parameters fitted to convergence")
+            if scores and scores[0].significant and CANDIDATES[scores[0].name].linear_mask.any():
+                say(f"how far: {scores[0].name}'s amplitudes fitted to convergence")
                 scores[0] = polish(problem, CANDIDATES[scores[0].name], scores[0], r_base, folds, ctx, seg,
                                    len(names), alpha, min_score)
                 scores[0].heldout_simulated = problem.simulated(scores[0].heldout_residual)
-                stage(f"how far: {scores[0].name} polished")
+                stage(f"how far: {scores[0].name}'s amplitudes polished")
             rounds.append(_with_none(scores, Score("none", NONE.acts_on,
                                                    significant=not any(s.significant for s in scores))))
             best = scores[0] if scores and scores[0].significant else None

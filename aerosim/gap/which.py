@@ -416,13 +416,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
                     max_iter: int = 6, early_exit: bool = True, tolerance: float = FIT_TOLERANCE,
-                    fold_starts: list[np.ndarray] | None = None) -> Score:
+                    fold_starts: list[np.ndarray] | None = None, active: np.ndarray | None = None) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
     the flight cannot excite is not fitted: it scores 0, not significant, with the reason; nor, with
     ``early_exit``, one whose start and the best step of its linearisation there remove less than
     :data:`EARLY_EXIT_SHARE` of the first fold's gap). ``fold_starts``: each fold's starting point
     (e.g. an earlier score's fold solutions; else the candidate's best start, then the previous
-    fold's solution); ``tolerance``: the fits' (:func:`fit_candidate`)."""
+    fold's solution); ``tolerance``, ``active``: the fits' (:func:`fit_candidate`)."""
     import time
 
     if cand.excited is not None and (why := cand.excited(cand, ctx)):
@@ -454,7 +454,7 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                                  note=f"not fitted: its start and the best linearised step remove {100 * removed / j0:.2g} % "
                                       f"of the gap (< {100 * EARLY_EXIT_SHARE:g} %)")
         fit = fit_candidate(problem, cand, start, fit_rows, lower, upper, max_iter, start_jacobian=carried,
-                            scaled=scaled, tolerance=tolerance)
+                            scaled=scaled, tolerance=tolerance, active=active)
         scaled = None
         fold_fits.append(fit)
         r_held[test_rows] = fit.residual[test_rows]
@@ -497,15 +497,20 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
 
 
 def polish(problem: Problem, cand: Candidate, score: Score, *args) -> Score:
-    """``score``'s candidate refitted on every fold from its fold solutions to
-    :data:`POLISH_TOLERANCE`, and scored again (``args``: :func:`score_candidate`'s after ``cand``):
-    the values reported for an accepted effect. The ranking is that of the looser fits."""
-    if not score.fold_parameters:
+    """``score``'s candidate with its amplitudes (:attr:`Candidate.linear`; the shape parameters
+    held) refitted on every fold from its fold solutions to :data:`POLISH_TOLERANCE`, and scored
+    again (``args``: :func:`score_candidate`'s after ``cand``): the values reported for an accepted
+    effect. The effect is linear in its amplitudes, so their fit converges in a few steps; a
+    candidate without amplitudes is returned as scored. The ranking is that of the looser fits."""
+    active = cand.linear_mask
+    if not score.fold_parameters or not active.any():
         return score
     starts = [np.array([d[n] for n in cand.names]) for d in score.fold_parameters]
-    evaluations, seconds = score.evaluations, score.seconds
     out = score_candidate(problem, cand, *args, max_iter=POLISH_ITERATIONS, early_exit=False,
-                          tolerance=POLISH_TOLERANCE, fold_starts=starts)
-    out.evaluations += evaluations
-    out.seconds += seconds
+                          tolerance=POLISH_TOLERANCE, fold_starts=starts, active=active)
+    for name, held in zip(cand.names, ~active):   # a held parameter keeps the looser fits' sigma
+        if held:
+            out.std[name] = score.std[name]
+    out.evaluations += score.evaluations
+    out.seconds += score.seconds
     return out
