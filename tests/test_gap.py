@@ -113,6 +113,28 @@ def test_the_full_benchmark_meets_its_targets(tmp_path):
     assert summary["median_tic_shrink"] >= 0.7
 
 
+def test_out_of_library_scenarios_are_scored_apart_and_named_in_the_table(tmp_path):
+    """A summary with an out-of-library row: kept out of the in-library top-1 accuracy and the TIC
+    shrink, and reported with what the diagnosis answered; an unknown scenario is named."""
+    from aerosim.errors import AerosimError
+    from aerosim.gap.bench import ALL_SCENARIOS, OUT_OF_LIBRARY, SCENARIOS, run_benchmark, table
+
+    assert set(OUT_OF_LIBRARY).isdisjoint(SCENARIOS) and list(ALL_SCENARIOS)[:len(SCENARIOS)] == list(SCENARIOS)
+    row = {"scenario": "cg_offset", "effects": ["cg_offset"], "top": "cg_offset", "top_score": 0.5, "correct": True,
+           "tic_channel": "q_rad_s", "tic_before": 0.1, "tic_after": 0.01, "tic_shrink": 0.9, "tic_shrink_effect": 0.8}
+    ool = dict(row, scenario="structural_mode", effects=["structural_mode"], top="model_error_lateral", correct=False,
+               tic_channel=None, tic_before=None, tic_shrink=None, tic_shrink_effect=None)
+    summary = {"rows": [row, ool], "scenarios": 1, "top1_accuracy": 1.0, "null_false_alarm": False,
+               "median_tic_shrink": 0.9, "median_tic_shrink_effect_only": 0.8, "wall_seconds": 10.0,
+               "out_of_library": {"structural_mode": "model_error_lateral"}}
+    md = table(summary)
+    assert "0 of 1 unexplained; answered structural_mode: model_error_lateral" in md
+    assert "top-1 accuracy 100 % over 1 in-library scenarios" in md
+    with pytest.raises(AerosimError, match="no_such_scenario"):
+        run_benchmark(tmp_path / "bench", scenarios=["no_such_scenario"])
+    assert not (tmp_path / "bench").exists()
+
+
 def test_known_mass_properties_rule_out_the_candidates_that_contradict_them(tmp_path):
     from aerosim.errors import VehicleError
     from aerosim.gap.candidates import CANDIDATES

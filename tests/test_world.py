@@ -91,6 +91,35 @@ def test_every_effect_changes_the_measured_flight_beyond_noise(effect, nominal_c
     assert f.truth["effects"] == {effect: EFFECTS[effect].resolve()}
 
 
+def test_the_out_of_library_effects_act_on_the_imu_only(nominal_clean_sensors):
+    """The structural mode rings at its natural frequency in the IMU's pitch rate (the peak of the
+    difference's spectrum, found by numpy's FFT here, within 0.3 Hz of 6 Hz), and its vertical
+    acceleration is the mode shape times the slope acceleration: the flight path itself (alpha,
+    theta, the air data) does not change to the bit. The saturated gyros read the clean rates
+    inside their range and their range outside it."""
+    base = nominal_clean_sensors.measured.frame
+    mode = fly("dtft1", effects=["structural_mode"], noise=False).measured.frame
+    for c in ("alpha_rad", "theta_rad", "mach", "p_rad_s", "r_rad_s"):
+        assert np.array_equal(mode[c].to_numpy(), base[c].to_numpy()), c
+    dq = (mode["q_rad_s"] - base["q_rad_s"]).to_numpy()
+    dt = float(np.median(np.diff(base["time_s"])))
+    spectrum = np.abs(np.fft.rfft(dq - dq.mean()))
+    freq = np.fft.rfftfreq(dq.size, dt)
+    assert abs(freq[np.argmax(spectrum)] - EFFECTS["structural_mode"].resolve()["freq_hz"]) < 0.3
+    daz = (mode["az_m_s2"] - base["az_m_s2"]).to_numpy()
+    slope_acc = np.gradient(dq, dt)   # the slope rate's derivative, by finite differences
+    k = float(np.dot(daz, slope_acc) / np.dot(slope_acc, slope_acc))
+    assert k == pytest.approx(EFFECTS["structural_mode"].resolve()["dz_per_slope_m"], rel=0.1)
+
+    limit = math.radians(1.5)
+    sat = fly("dtft1", effects=["gyro_saturation=1.5"], noise=False).measured.frame
+    for c in ("p_rad_s", "q_rad_s", "r_rad_s"):
+        inside = np.abs(base[c]) < limit
+        assert np.array_equal(sat[c][inside], base[c][inside]), c
+        assert np.allclose(sat[c][~inside], np.sign(base[c][~inside]) * limit), c
+    assert (np.abs(base["q_rad_s"]) >= limit).sum() > 10
+
+
 def test_effect_specs_parse_and_bad_ones_are_named():
     assert parse_effect("wake_lag") == ("wake_lag", {})
     assert parse_effect("wake_lag=6") == ("wake_lag", {"lag_lengths": 6.0})

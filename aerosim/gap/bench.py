@@ -60,6 +60,16 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "actuator_behind_sensors": (("actuator",), NO_EFFECT),
     "flow_separation": (("flow_separation",), ("flow_separation",)),
 }
+#: Effects outside the candidate library (:mod:`aerosim.world.effects`' ``structure`` and ``sensor``
+#: categories), run with ``--out-of-library``: the right answer is "unexplained"
+#: (:mod:`.unexplained`); they are scored apart from the suite's top-1 accuracy, with what was
+#: answered.
+OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "structural_mode": (("structural_mode",), ("unexplained",)),
+    "gyro_saturation": (("gyro_saturation",), ("unexplained",)),
+}
+#: Every scenario; a scenario's flight seed is the run's seed plus its place here.
+ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY}
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
 #: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
@@ -96,7 +106,7 @@ def _prepare_scenario(args) -> dict:
     from .diagnose import _reconstruct
 
     t0 = time.perf_counter()
-    effects, _ = SCENARIOS[name]
+    effects, _ = ALL_SCENARIOS[name]
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     vehicle = Vehicle.load(FTB1)
     out = {"vehicle_dir": str(FTB1), "flight": fly(mission, effects + BACKGROUND, seed=seed + index).measured}
@@ -114,7 +124,7 @@ def _run_scenario(args) -> dict:
     from ..vehicle import Vehicle
     from .diagnose import diagnose
 
-    effects, right = SCENARIOS[name]
+    effects, right = ALL_SCENARIOS[name]
     t0 = time.perf_counter()
     prepared = args[4] if len(args) > 4 and args[4] is not None else _prepare_scenario((name, index, seed))
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
@@ -150,18 +160,19 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     side on a local process pool of ``workers``, or on a Dask cluster (``scheduler``: an address or
     a ``distributed.Client``); each scenario is a pure function of its name, seed and the reference
     parameter set, so the answers are the same either way."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    say = progress or (lambda msg: None)
     names = list(scenarios or SCENARIOS)
-    unknown = [n for n in names if n not in SCENARIOS]
+    unknown = [n for n in names if n not in ALL_SCENARIOS]
     if unknown:
         from ..errors import AerosimError
 
-        raise AerosimError(f"unknown benchmark scenario(s) {', '.join(unknown)}; the suite has {', '.join(SCENARIOS)}")
+        raise AerosimError(f"unknown benchmark scenario(s) {', '.join(unknown)}; the suite has "
+                           f"{', '.join(ALL_SCENARIOS)}")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    say = progress or (lambda msg: None)
     t0 = time.perf_counter()
-    # a scenario's flight seed is seed + its place in SCENARIOS, so a subset flies the same flights
-    jobs = [(n, list(SCENARIOS).index(n), seed) for n in names]
+    # a scenario's flight seed is seed + its place in ALL_SCENARIOS, so a subset flies the same flights
+    jobs = [(n, list(ALL_SCENARIOS).index(n), seed) for n in names]
     # the long ones first (another mission: a longer record and its own null flight), so that no
     # core waits alone for one at the end; the rows come back in the suite's order
     order = sorted(range(len(jobs)), key=lambda i: jobs[i][0] not in MISSION)
@@ -200,12 +211,15 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         ref = r["own_null"] if r.get("own_null") else null
         r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, ref)
         r["tic_shrink_effect"] = _shrink(r, ref, "gap_after_effect")[3]
-    effect_rows = [r for r in rows if set(r["right_answers"]) - set(NO_EFFECT)]
+    library = [r for r in rows if r["scenario"] not in OUT_OF_LIBRARY]
+    effect_rows = [r for r in library if set(r["right_answers"]) - set(NO_EFFECT)]
     shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
     shrinks_effect = [r["tic_shrink_effect"] for r in effect_rows if r["tic_shrink_effect"] is not None]
     summary = {
-        "seed": seed, "scenarios": len(rows), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
-        "top1_accuracy": float(np.mean([r["correct"] for r in rows])) if rows else None,
+        "seed": seed, "scenarios": len(library), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
+        "top1_accuracy": float(np.mean([r["correct"] for r in library])) if library else None,
+        # effects outside the library: what the diagnosis answered (the right answer: "unexplained")
+        "out_of_library": {r["scenario"]: r["top"] for r in rows if r["scenario"] in OUT_OF_LIBRARY},
         # a miss whose reported answer set (top candidates the held-out data cannot tell apart) holds the truth
         "ambiguous_set_holds_truth": [r["scenario"] for r in rows if r.get("correct_in_set")],
         # a false alarm names an effect where none was withheld ("the model is wrong here" is not one)
@@ -264,8 +278,13 @@ def table(summary: dict) -> str:
     for scen, top in (summary.get("own_null_false_alarms") or {}).items():
         lines.append(f"| {scen}, own null ({summary_mission(scen)} without the effect, its candidate only) | — | {top} | "
                      f"| {'yes' if top == 'none' else '**no**'} | | | | |")
+    ool = summary.get("out_of_library") or {}
+    if ool:
+        lines.append(f"\nout of the library (right answer: unexplained): "
+                     f"{sum(top == 'unexplained' for top in ool.values())} of {len(ool)} unexplained; answered "
+                     + ", ".join(f"{scen}: {top}" for scen, top in ool.items()))
     acc = summary["top1_accuracy"]
-    lines += ["", f"top-1 accuracy {100 * acc:.0f} % over {summary['scenarios']} scenarios "
+    lines += ["", f"top-1 accuracy {100 * (acc or 0):.0f} % over {summary['scenarios']} in-library scenarios "
               f"(misses whose answer set holds the truth: {', '.join(summary.get('ambiguous_set_holds_truth') or []) or 'none'}); "
               f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "
               f"median held-out TIC shrink {100 * (summary['median_tic_shrink'] or 0):.0f} % re-identified "

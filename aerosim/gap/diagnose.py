@@ -8,7 +8,9 @@ nothing else (the synthetic world's truth cannot be passed in). Steps:
    parameter set did not identify, refitted into the base (a parameter error is not an effect);
 1. **where** (:mod:`.where`): residuals by time and regime, ranked gap regions, Mach x alpha map;
 2. **which** (:mod:`.which`): every candidate of :mod:`.candidates` fitted and scored on held-out
-   data; "none" when nothing is significant; "model_error_<axis>" (constant corrections of that
+   data; "none" when nothing is significant — or "unexplained" when the data hold more than the
+   sensor noise allows (:mod:`.unexplained`: the gyros against the attitude, the residuals'
+   high-frequency power), which no hypothesis of the library accounts for; "model_error_<axis>" (constant corrections of that
    axis's derivatives, :data:`.candidates.MODEL_ERRORS`) when the base model being off explains the
    gap better than any effect;
 3. **how far**: the winner's amplitudes are fitted to convergence on every fold
@@ -39,6 +41,7 @@ from ..vehicle import Vehicle
 from .candidates import (CANDIDATES, LINEAR_INCREMENTS, MODEL_ERRORS, NONE, Context, derivative_corrections,
                          with_reidentification)
 from .engine import GapReplay, compose
+from .unexplained import evidence as unexplained_evidence
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
 from .which import (Problem, Score, _f, fit_candidate, inseparable, make_folds, partial_f, polish,
                     score_candidate)
@@ -74,6 +77,7 @@ class Diagnosis:
     excluded: dict[str, str] = field(default_factory=dict)   # candidates not offered, and why
     profile: list[dict] = field(default_factory=list)   # per stage: seconds, replay windows, JSBSim steps
     answer_set: list[dict] = field(default_factory=list)  # the first round's answer and those it cannot be told from
+    unexplained: list[dict] = field(default_factory=list)  # what the data show beyond the sensor noise (.unexplained)
 
     @property
     def ambiguous(self) -> bool:
@@ -86,8 +90,22 @@ class Diagnosis:
 
     @property
     def top(self) -> str:
-        """The first round's answer: the best significant candidate, or ``none``."""
+        """The first round's answer: the best significant candidate — but ``unexplained`` when the
+        data hold more than the sensor noise allows (:mod:`.unexplained`) and no effect (only the
+        base model's corrections, or nothing) was significant; ``none`` when nothing was."""
+        if self.accepted and self.accepted[0].name not in MODEL_ERRORS:
+            return self.accepted[0].name
+        if self.unexplained:
+            return "unexplained"
         return self.accepted[0].name if self.accepted else "none"
+
+    def best_removal(self) -> dict[str, float]:
+        """Per channel of the unexplained findings: the share of its held-out gap the best-scoring
+        candidate (significant or not) removes."""
+        best = next((s for s in self.ranking if s.name != "none" and s.channel_scores), None)
+        if best is None:
+            return {}
+        return {u["channel"]: float(best.channel_scores.get(u["channel"], 0.0)) for u in self.unexplained}
 
     def summary(self) -> dict:
         return {
@@ -104,6 +122,7 @@ class Diagnosis:
             "gap_after_effect": self.gap_after_effect, "gap_after": self.gap_after,
             "seconds": round(self.seconds, 2), "replay_windows_run": self.replays, "profile": self.profile,
             "not_offered": self.excluded,
+            "unexplained": self.unexplained,
         }
 
 
@@ -223,6 +242,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         say("where: residuals by time and regime")
         coef = coefficient_residuals(rec, flight, vehicle, params, *seg)
         rep = replay_residuals(engines[0])
+        beyond_noise = unexplained_evidence(flight, vehicle, rep, *seg)
         regions = gap_regions(coef, rep)
         rmap = residual_map(coef)
         r_base = problem.residual(None)
@@ -305,7 +325,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
-                     excluded, profile, answer_set)
+                     excluded, profile, answer_set, beyond_noise)
 
 
 def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[tuple[int, int]]]:

@@ -142,8 +142,23 @@ def markdown(diag, flight_label: str) -> str:
     lines = [f"# Gap diagnosis of {flight_label}", "",
              f"Segment {diag.segment[0]:g}-{diag.segment[1]:g} s; held-out data: {diag.folds}; "
              f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
+    found = getattr(diag, "unexplained", [])
     answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
+    if diag.top == "unexplained":
+        answer = "**unexplained** (nothing in the library explains what the data show)" + (
+            " + " + " + ".join(f"**{s.name}**" for s in diag.accepted) if diag.accepted else "")
     lines += [f"**Answer:** {answer}.", ""]
+    if found:
+        removal = diag.best_removal()
+        best = next((s.name for s in diag.ranking if s.name != "none" and s.channel_scores), None)
+        lines += ["**Beyond the sensor noise** (against vehicle.toml's 1 sigma; "
+                  + ("no effect of the library explains it" if diag.top == "unexplained" else "besides the answer")
+                  + "):", ""]
+        for u in found[:6]:
+            share = removal.get(u["channel"])
+            lines.append(f"- {u['what']}" + (f"; the best candidate ({best}) removes {100 * share:.0f} % of "
+                                             f"its held-out gap" if share is not None and best else ""))
+        lines.append("")
     for i, s in enumerate(diag.accepted):
         if s.name not in MODEL_ERRORS:
             continue

@@ -14,7 +14,10 @@ Categories and where they act:
 * ``air_data``    — the alpha/beta vanes (:mod:`aerosim.world.sensors`);
 * ``vehicle``     — the truth's mass properties (the model keeps vehicle.toml's);
 * ``environment`` — wind, gusts, turbulence (JSBSim's winds model);
-* ``event``       — an external force localised in time (:mod:`aerosim.jsbsim` external load).
+* ``event``       — an external force localised in time (:mod:`aerosim.jsbsim` external load);
+* ``structure``, ``sensor`` — what the IMU reads (:mod:`aerosim.world.sensors`): a structural mode,
+  a gyro range. These two have no hypothesis in :mod:`aerosim.gap.candidates` on purpose: the
+  diagnosis's right answer for them is "unexplained".
 """
 
 from __future__ import annotations
@@ -126,6 +129,18 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "severity": _p(3.0, "-", "JSBSim MIL-F-8785C severity index (1 light ... 7 extreme)"),
         "wind20ft_m_s": _p(8.0, "m/s", "wind speed at 20 ft for the low-altitude model")},
         "continuous turbulence from JSBSim's winds model"),
+    Effect("structural_mode", "structure", "slope_per_rad", {
+        "slope_per_rad": _p(0.15, "rad/rad", "static slope of the fuselage at the IMU per radian of symmetric "
+                            "elevon, at the reference dynamic pressure (the mode's forcing)"),
+        "freq_hz": _p(6.0, "Hz", "natural frequency of the first bending mode"),
+        "zeta": _p(0.03, "1", "its damping ratio"),
+        "dz_per_slope_m": _p(0.3, "m", "vertical displacement at the IMU per unit slope (the mode shape)"),
+        "qbar_ref_pa": _p(20000.0, "Pa", "dynamic pressure the slope is given at (the load scales with it)")},
+        "out of the candidate library: a lightly damped fuselage bending mode excited by the elevons, "
+        "seen by the IMU as pitch rate and vertical acceleration (the flight path does not feel it)"),
+    Effect("gyro_saturation", "sensor", "limit_deg_s", {
+        "limit_deg_s": _p(2.5, "deg/s", "range of the rate gyros: readings beyond it are clipped")},
+        "out of the candidate library: rate gyros whose range the manoeuvre exceeds"),
     Effect("parachute", "event", "force_n", {
         "force_n": _p(6000.0, "N", "peak pull along -x body (aft)"),
         "start_s": _p(41.0, "s", "start of the pull"),

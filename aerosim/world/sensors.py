@@ -14,7 +14,9 @@ as a flight-test recorder does.
   the ``air_data`` effect adds bias, scale factor and delay to the vanes;
 * attitude (from the IMU's navigation solution): phi, theta, psi;
 * GPS (``gps``): altitude and north/east/down ground velocity, held between fixes;
-* surface position sensors: each surface's position.
+* surface position sensors: each surface's position;
+* the ``structural_mode`` effect adds a bending mode's slope rate and acceleration to the IMU's
+  pitch rate and vertical acceleration; ``gyro_saturation`` clips the rate gyros at their range.
 """
 
 from __future__ import annotations
@@ -66,6 +68,31 @@ def _total_over_static(M: np.ndarray) -> np.ndarray:
     sup = M > 1
     out[sup] = _pitot_ratio(M[sup])
     return out
+
+
+def _bending_mode(clean: pd.DataFrame, vehicle: Vehicle, e: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The ``structural_mode`` effect's slope rate and slope acceleration at the IMU on the clean
+    time base: eta'' + 2 zeta w eta' + w^2 eta = w^2 k (qbar / qbar_ref) delta_e, delta_e the mean
+    effective elevon (or elevator) deflection, integrated exactly for a first-order hold of the
+    forcing (scipy.signal.lsim)."""
+    from scipy.signal import lsim
+
+    t = clean["time_s"].to_numpy()
+    pitch = [s for s in vehicle.surfaces if s.name.startswith(("elevon", "elevator"))]
+    if not pitch:
+        return np.zeros(t.size), np.zeros(t.size)
+    col = lambda s: f"{s.name}_effective{s.channel[len(s.name):]}"  # noqa: E731
+    de = np.mean([clean[col(s)] if col(s) in clean else clean[s.channel] for s in pitch], axis=0)
+    qbar = 0.5 * GAMMA * clean["p_static_pa"].to_numpy() * clean["mach"].to_numpy() ** 2
+    u = e["slope_per_rad"] * qbar / e["qbar_ref_pa"] * de
+    w = 2.0 * math.pi * e["freq_hz"]
+    # states (eta, eta'): outputs eta' and eta''
+    A = np.array([[0.0, 1.0], [-w * w, -2.0 * e["zeta"] * w]])
+    B = np.array([[0.0], [w * w]])
+    C = np.array([[0.0, 1.0], [-w * w, -2.0 * e["zeta"] * w]])
+    D = np.array([[0.0], [w * w]])
+    _, y, _ = lsim((A, B, C, D), u, t)
+    return y[:, 0], y[:, 1]
 
 
 class SensorSuite:
@@ -130,8 +157,14 @@ class SensorSuite:
         vane_bias = rng["bias"].normal(0.0, _BIAS_SIGMA["vane"], 2) if self.noise else np.zeros(2)
         self.biases = {"gyro_rad_s": gyro_bias.tolist(), "accel_m_s2": acc_bias.tolist(),
                        "vane_rad": vane_bias.tolist()}
+        if (e := self.effects.get("structural_mode")) is not None:
+            slope_rate, slope_acc = _bending_mode(clean, v, e)
+            w[:, 1] += np.interp(t, t_clean, slope_rate)
+            a_imu[:, 2] += np.interp(t, t_clean, slope_acc) * e["dz_per_slope_m"]
         for i, c in enumerate(("p_rad_s", "q_rad_s", "r_rad_s")):
             out[c] = noisy(w[:, i] + gyro_bias[i], "imu", c, "gyro", _QUANTUM["rate"])
+            if (e := self.effects.get("gyro_saturation")) is not None:
+                out[c] = np.clip(out[c], -math.radians(e["limit_deg_s"]), math.radians(e["limit_deg_s"]))
         for i, c in enumerate(("ax_m_s2", "ay_m_s2", "az_m_s2")):
             out[c] = noisy(a_imu[:, i] + acc_bias[i], "imu", c, "accel", _QUANTUM["accel"])
         for c in ("phi_rad", "theta_rad", "psi_rad"):
