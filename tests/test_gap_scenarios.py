@@ -95,3 +95,15 @@ def test_hysteresis_figure_shows_both_branches(stall_diagnosis, vehicle, tmp_pat
     assert any("rising" in x for x in labels) and any("falling" in x for x in labels)
     assert any("flow_separation" in x for x in labels)
     assert save_figure(fig, tmp_path / "h.png").stat().st_size > 10_000
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("effect, channel", [("structural_mode", "q_rad_s"), ("gyro_saturation", "theta_rad")])
+def test_an_effect_outside_the_library_is_unexplained_and_located(reference, vehicle, effect, channel):
+    """The whole library offered; no effect passes, and the answer is "unexplained" with the channel
+    the world's effect corrupts (the structural mode's ringing in q; the clipped gyros against theta)."""
+    flight = fly("dtft1", (effect,) + BACKGROUND, seed=21, duration_s=SEGMENT[1] + 1.0)
+    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1)
+    assert d.top == "unexplained", ([(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]], d.unexplained)
+    assert d.unexplained[0]["channel"] == channel
+    assert set(d.best_removal()) == {u["channel"] for u in d.unexplained}

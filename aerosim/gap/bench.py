@@ -150,7 +150,7 @@ def _run_scenario(args) -> dict:
             "ranking": [(s.name, round(s.score, 4), s.significant) for s in d.ranking[:5]],
             "scores": [s.as_dict() for s in d.ranking],
             "gap_before": d.gap_before, "gap_after": d.gap_after, "gap_after_effect": d.gap_after_effect,
-            "mission": mission, "own_null": own_null,
+            "mission": mission, "own_null": own_null, "unexplained": d.unexplained,
             "diagnosis_seconds": d.seconds, "seconds": time.perf_counter() - t0 + prepared["seconds"]}
 
 

@@ -37,11 +37,15 @@ class Campaign:
                 r = rows.setdefault(s.name, {"effect": s.name, "answer": 0, "significant": 0, "scores": []})
                 r["significant"] += bool(s.significant)
                 r["scores"].append(float(s.score))
+            if d.top == "unexplained":   # nothing of the library: a row of its own, with no score
+                rows.setdefault("unexplained", {"effect": "unexplained", "answer": 0, "significant": 0, "scores": []})
             if d.top in rows:
                 rows[d.top]["answer"] += 1
         out = pd.DataFrame([{"effect": r["effect"], "answer": r["answer"], "significant": r["significant"],
-                             "flights": len(r["scores"]), "median_score": float(np.median(r["scores"])),
-                             "best_score": float(np.max(r["scores"]))} for r in rows.values()])
+                             "flights": len(r["scores"]),
+                             "median_score": float(np.median(r["scores"])) if r["scores"] else float("nan"),
+                             "best_score": float(np.max(r["scores"])) if r["scores"] else float("nan")}
+                            for r in rows.values()])
         return out.sort_values(["answer", "significant", "median_score"], ascending=False, ignore_index=True)
 
     def summary(self) -> dict:
