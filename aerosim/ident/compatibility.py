@@ -401,17 +401,27 @@ class _Fit:
                 v[:, self.psi_col] = (v[:, self.psi_col] + np.pi) % (2 * np.pi) - np.pi
             return v
 
+        reint = list(integ) + list(range(n_err, n_err + len(init_idx)))
+        last: dict = {}
+
+        def trajectories(x):
+            """The base and every re-integrated perturbation at ``x``, in one vectorised pass (its
+            cost is the per-sample loop, nearly the same for one trajectory or twenty), kept for the
+            Jacobian the fit asks for at an accepted point."""
+            key = np.asarray(x, float).tobytes()
+            if last.get("key") != key:
+                xs = np.repeat(np.asarray(x, float)[None], 1 + len(reint), axis=0)
+                for k, i in enumerate(reint):
+                    xs[k + 1, i] += steps[i]
+                last.update(key=key, xs=xs, traj=kin.run(batch(xs)))
+            return last["xs"], last["traj"]
+
         def weighted(x):
-            traj = kin.run(batch(x[None]))
-            return (residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0]))) / weights).ravel()
+            _, (att, vel, h) = trajectories(x)
+            return (residual_of(predict(x, (att[0], vel[0], h[0]))) / weights).ravel()
 
         def jacobian(x):
-            # the base and every re-integrated perturbation in one vectorised pass
-            reint = list(integ) + list(range(n_err, n_err + len(init_idx)))
-            xs = np.repeat(x[None], 1 + len(reint), axis=0)
-            for k, i in enumerate(reint):
-                xs[k + 1, i] += steps[i]
-            att, vel, h = kin.run(batch(xs))
+            xs, (att, vel, h) = trajectories(x)
             base = (residual_of(predict(x, (att[0], vel[0], h[0]))) / weights).ravel()
             J = np.zeros((base.size, x.size))
             for k, i in enumerate(reint):
@@ -429,14 +439,14 @@ class _Fit:
             x[:n_err] = [start.get(n, 0.0) for n in names]
             x[n_err:] = start.get("init", 0.0)
         iterations = 0
-        traj = kin.run(batch(x[None]))
+        _, traj = trajectories(x)
         weights = np.maximum(np.sqrt(np.mean(residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0]))) ** 2,
                                              axis=0)), self.noise)
         for _ in range(self.passes):
             sol = least_squares(weighted, x, jac=jacobian, method="lm", x_scale="jac", max_nfev=30)
             iterations += int(sol.nfev)
             x = sol.x
-            traj = kin.run(batch(x[None]))
+            _, traj = trajectories(x)
             res = residual_of(predict(x, (traj[0][0], traj[1][0], traj[2][0])))
             new = np.maximum(np.sqrt(np.mean(res ** 2, axis=0)), self.noise)
             settled = np.max(np.abs(new / weights - 1.0)) < 0.05
