@@ -92,3 +92,16 @@ def test_evidence_orders_both_checks_by_strength(vehicle):
     found = evidence(_pitching_record(clip=0.12), vehicle, _residuals(amplitude=3.0), 2.0, 28.0)
     assert {u["check"] for u in found} == {"kinematics", "spectrum"}
     assert [u["ratio"] for u in found] == sorted((u["ratio"] for u in found), reverse=True)
+
+
+def test_the_residual_map_has_one_colour_scale_of_at_least_three_sigma():
+    """A null's map (residuals within 1 sigma) is drawn on +-3 sigma, not stretched to its own
+    largest value; a map with a 7-sigma bin is drawn on +-7 on every panel."""
+    from aerosim.catalog import COEFFICIENTS
+    from aerosim.gap.report import MAP_SIGMAS, map_colour_limit
+
+    calm = pd.DataFrame({"mach": [0.8, 0.9], "alpha_deg": [5.0, 6.0], **{c: [0.2, -0.4] for c in COEFFICIENTS}})
+    assert map_colour_limit(calm) == MAP_SIGMAS == 3.0
+    rough = calm.copy()
+    rough.loc[1, "Cm"] = -7.0
+    assert map_colour_limit(rough) == 7.0

@@ -4,6 +4,7 @@ a flight-test engineer reads top to bottom — where, which, how far."""
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
 from ..catalog import COEFFICIENTS
 from .candidates import MODEL_ERRORS
@@ -11,27 +12,45 @@ from .engine import GAP_CHANNELS
 from .where import LABEL
 
 
+#: The residual map's colour scale reaches at least this many explained sigma, the same on every
+#: panel: a flight whose residuals are within their 1 sigma looks pale, not as saturated as one
+#: whose residuals are ten sigma off.
+MAP_SIGMAS = 3.0
+
+
+def map_colour_limit(m: pd.DataFrame) -> float:
+    """The residual map's shared colour limit [explained sigma]: :data:`MAP_SIGMAS`, or the largest
+    |mean residual| of any panel beyond it."""
+    values = [np.abs(m[c].to_numpy(float)) for c in COEFFICIENTS if c in m and len(m)]
+    peak = max((float(np.nanmax(v)) for v in values if np.isfinite(v).any()), default=0.0)
+    return max(MAP_SIGMAS, peak)
+
+
 def plot_residual_map(diag):
-    """Mean coefficient residual over Mach x alpha, in explained 1 sigma (one panel per coefficient)."""
+    """Mean coefficient residual over Mach x alpha, in explained 1 sigma (one panel per coefficient,
+    one colour scale for all: :func:`map_colour_limit`)."""
     from ..report import _pyplot
 
     plt = _pyplot()
     m = diag.residual_map
     fig, axes = plt.subplots(2, 3, figsize=(12, 6), sharex=True, sharey=True)
+    lim = map_colour_limit(m) if not m.empty else MAP_SIGMAS
+    sc = None
     for ax, c in zip(axes.ravel(), COEFFICIENTS):
         if m.empty:
             continue
-        lim = max(float(np.nanmax(np.abs(m[c]))), 1e-9)
         sc = ax.scatter(m["mach"], m["alpha_deg"], c=m[c], cmap="RdBu_r", vmin=-lim, vmax=lim, s=60, marker="s")
-        fig.colorbar(sc, ax=ax, fraction=0.046, pad=0.02)
         ax.set_title(f"{LABEL[c]} residual / explained σ", fontsize=9)
         ax.grid(alpha=0.3)
     for ax in axes[-1]:
         ax.set_xlabel("Mach")
     for ax in axes[:, 0]:
         ax.set_ylabel("α [deg]")
-    fig.suptitle("Where: reconstructed minus modelled coefficients over Mach × α", fontsize=11)
+    fig.suptitle("Where: reconstructed minus modelled coefficients over Mach × α "
+                 f"(one scale, ±{lim:.1f} σ)", fontsize=11)
     fig.tight_layout()
+    if sc is not None:
+        fig.colorbar(sc, ax=axes.ravel().tolist(), fraction=0.025, pad=0.02, label="mean residual / explained σ")
     return fig
 
 
