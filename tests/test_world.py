@@ -120,6 +120,23 @@ def test_the_out_of_library_effects_act_on_the_imu_only(nominal_clean_sensors):
     assert (np.abs(base["q_rad_s"]) >= limit).sum() > 10
 
 
+def test_floating_elevons_give_under_their_hinge_moments_behind_the_position_sensors():
+    """delta_eff = delta_ram - (qbar / qbar_ref) (k_d delta_ram + k_a alpha), with the dynamic
+    pressure and alpha of the state the step starts from (numpy here, on the clean record); the
+    position sensors read the rams, and the rudder does not float."""
+    f = fly("dtft1", effects=["surface_float"], noise=False)
+    c, e = f.clean, EFFECTS["surface_float"].resolve()
+    load = c["qbar_pa"].to_numpy()[:-1] / e["qbar_ref_pa"]
+    for s in ("elevon_left", "elevon_right"):
+        ram = c[f"{s}_rad"].to_numpy()[1:]
+        expected = ram - load * (e["per_deflection"] * ram + e["per_alpha_rad"] * c["alpha_rad"].to_numpy()[:-1])
+        np.testing.assert_allclose(c[f"{s}_effective_rad"].to_numpy()[1:], expected, atol=1e-9)
+        assert np.max(np.abs(ram - expected)) > np.radians(0.1)
+    assert np.array_equal(c["rudder_effective_rad"], c["rudder_rad"])
+    m = f.measured.frame
+    assert np.array_equal(m["elevon_left_rad"], np.interp(m["time_s"], c["time_s"], c["elevon_left_rad"]))
+
+
 def test_effect_specs_parse_and_bad_ones_are_named():
     assert parse_effect("wake_lag") == ("wake_lag", {})
     assert parse_effect("wake_lag=6") == ("wake_lag", {"lag_lengths": 6.0})

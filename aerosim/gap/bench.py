@@ -67,6 +67,7 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "structural_mode": (("structural_mode",), ("unexplained",)),
     "gyro_saturation": (("gyro_saturation",), ("unexplained",)),
+    "surface_float": (("surface_float",), ("unexplained",)),
 }
 #: Every scenario; a scenario's flight seed is the run's seed plus its place here.
 ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY}

@@ -16,8 +16,9 @@ Categories and where they act:
 * ``environment`` — wind, gusts, turbulence (JSBSim's winds model);
 * ``event``       — an external force localised in time (:mod:`aerosim.jsbsim` external load);
 * ``structure``, ``sensor`` — what the IMU reads (:mod:`aerosim.world.sensors`): a structural mode,
-  a gyro range. These two have no hypothesis in :mod:`aerosim.gap.candidates` on purpose: the
-  diagnosis's right answer for them is "unexplained".
+  a gyro range. These two and ``surface_float`` (elevons floating under their hinge moments) have no
+  hypothesis in :mod:`aerosim.gap.candidates` on purpose: the diagnosis's right answer for them is
+  "unexplained".
 """
 
 from __future__ import annotations
@@ -141,6 +142,14 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
     Effect("gyro_saturation", "sensor", "limit_deg_s", {
         "limit_deg_s": _p(2.5, "deg/s", "range of the rate gyros: readings beyond it are clipped")},
         "out of the candidate library: rate gyros whose range the manoeuvre exceeds"),
+    Effect("surface_float", "actuator", "per_deflection", {
+        "per_deflection": _p(0.15, "1", "effectiveness the compliant elevon linkages lose at the reference "
+                             "dynamic pressure (hinge moment from the deflection)"),
+        "per_alpha_rad": _p(0.05, "rad/rad", "float of the elevons per radian of alpha at the reference dynamic "
+                            "pressure (hinge moment from the angle of attack)"),
+        "qbar_ref_pa": _p(20000.0, "Pa", "dynamic pressure the two are given at (they scale with it)")},
+        "out of the candidate library: elevons floating on compliant linkages under their hinge moments, "
+        "delta_eff = delta - (qbar / qbar_ref) (k_d delta + k_a alpha), behind the position sensors"),
     Effect("parachute", "event", "force_n", {
         "force_n": _p(6000.0, "N", "peak pull along -x body (aft)"),
         "start_s": _p(41.0, "s", "start of the pull"),

@@ -128,7 +128,7 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
     clean = result.data.frame
     if mission.thrust_n is not None:
         clean["thrust_n"] = [mission.thrust_n(t) for t in clean["time_s"]]
-    if loop.linkage is not None:  # the sensors measure the rams; the flow saw the lagged deflections
+    if loop.ram:  # the sensors measure the rams; the flow saw the lagged or floating deflections
         rams = np.array([loop.ram[k] for k in range(len(clean))])
         for i, s in enumerate(true_vehicle.surfaces):
             clean[f"{s.name}_effective{s.channel[len(s.name):]}"] = clean[s.channel]
@@ -200,6 +200,8 @@ class _Loop:
         self.fx = fx
         lag = fx.get("surface_lag")
         self.linkage = [_Linkage(lag["delay_s"], lag["tau_s"], dt) for _ in names] if lag is not None else None
+        self.float = fx.get("surface_float")
+        self.floats = [n.startswith(("elevon", "elevator")) for n in names]
         self.ram: dict[int, list[float]] = {}
         self.seed = seed
 
@@ -209,9 +211,16 @@ class _Loop:
         if ctx.k % self.every == 0:
             self._fcs(ctx)
         positions = [act.step(u) if ctx.k > 0 else act.x for act, u in zip(self.actuators, self.commands)]
-        if self.linkage is not None:
+        if self.linkage is not None or self.float is not None:   # the position sensors read the rams
             self.ram[ctx.k] = positions
+        if self.linkage is not None:
             positions = [lk.step(x, ctx.k > 0) for lk, x in zip(self.linkage, positions)]
+        if self.float is not None and ctx.k > 0:   # compliant linkages give under the hinge moments
+            f = self.float
+            load = ctx.get("aero/qbar-psf") * PSF / f["qbar_ref_pa"]
+            alpha = ctx.get("aero/alpha-rad")
+            positions = [x - load * (f["per_deflection"] * x + f["per_alpha_rad"] * alpha) if floats else x
+                         for x, floats in zip(positions, self.floats)]
         for name, x in zip(self.names, positions):
             ctx.surface(name, x)
         self._events(ctx)
