@@ -33,6 +33,13 @@ a ``speed`` term)::
       "terms": {"CS": ["vww", "vwww"], "Cm": ["uwww", "speed"]},
       "v_ref_m_s": 55.0,
 
+A set an identification made records the flight conditions it was identified over (the 0.5 %
+and 99.5 % quantiles of its states, :mod:`aerosim.envelope`), which the diagnosis compares with
+the flight it is given::
+
+      "envelope": {"mach": [0.57, 1.09], "alpha_deg": [0.9, 7.2], "beta_deg": [0.02, 0.06],
+                   "q_hat": [-0.0017, 0.0014], "de_deg": [-1.2, 0.1]},
+
 Every gain of the catalog must be present, with all 12 parameters, each with ``value`` (finite),
 ``std`` (finite, >= 0) and ``free`` (boolean). Anything else is refused with a message naming the
 file and the field.
@@ -61,7 +68,9 @@ VERSION = 1
 #: Largest magnitude of any value or std: beyond it a number is a typo or a unit slip, and the
 #: model's sums would overflow (a gain of 1e300 replays as inf, then NaN).
 ABSURD = 1e6
-_TOP_KEYS = ("format", "version", "name", "description", "inputs", "terms", "v_ref_m_s", "gains")
+_TOP_KEYS = ("format", "version", "name", "description", "inputs", "terms", "v_ref_m_s", "envelope", "gains")
+#: The flight conditions a set can record it was identified over (``envelope``: quantity -> [low, high]).
+ENVELOPE_QUANTITIES = ("mach", "alpha_deg", "beta_deg", "q_hat", "de_deg")
 _PARAM_INDEX = {p: i for i, p in enumerate(PARAM_NAMES)}
 _VALIDITY_GRID = np.linspace(*VALID_MACH_RANGE, 121)
 
@@ -121,6 +130,23 @@ def all_parameter_names(inputs: Mapping[str, tuple[str, ...]] | None = None,
     return list(_parameter_names(_key(inputs, terms)))
 
 
+def _check_envelope(envelope: Any, where: str) -> dict[str, tuple[float, float]]:
+    """The ``envelope`` field: each known quantity a [low, high] pair of finite numbers."""
+    if not isinstance(envelope, Mapping):
+        raise ParameterError(f"{where}: field 'envelope' must be an object of quantity: [low, high]")
+    out = {}
+    for k, v in envelope.items():
+        if k not in ENVELOPE_QUANTITIES:
+            raise ParameterError(f"{where}: envelope.{k}: unknown quantity{did_you_mean(k, ENVELOPE_QUANTITIES)}; "
+                                 f"expected {', '.join(ENVELOPE_QUANTITIES)}")
+        ok = (isinstance(v, (list, tuple)) and len(v) == 2
+              and all(not isinstance(x, bool) and isinstance(x, (int, float)) and math.isfinite(x) for x in v))
+        if not ok or v[0] > v[1]:
+            raise ParameterError(f"{where}: envelope.{k}: must be [low, high], finite, low <= high; got {v!r}")
+        out[k] = (float(v[0]), float(v[1]))
+    return out
+
+
 def _check_terms(terms: Any, v_ref: Any, where: str) -> tuple[dict[str, tuple[str, ...]], float | None]:
     """The ``terms`` field and the ``v_ref_m_s`` a ``speed`` term needs (:func:`aerosim.catalog.check_terms`)."""
     try:
@@ -167,6 +193,9 @@ class ParameterSet:
         Further terms per coefficient beyond the paper's (:func:`aerosim.catalog.extended_terms`).
     v_ref_m_s : float or None
         The reference speed of the ``speed`` terms [m/s].
+    envelope : dict
+        The flight conditions the set was identified over (quantity of
+        :data:`ENVELOPE_QUANTITIES` -> (low, high)); empty for a set no flight made.
     """
 
     values: np.ndarray
@@ -178,8 +207,10 @@ class ParameterSet:
     inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
     terms: dict[str, tuple[str, ...]] = field(default_factory=dict)
     v_ref_m_s: float | None = None
+    envelope: dict[str, tuple[float, float]] = field(default_factory=dict)
 
     def __post_init__(self):
+        self.envelope = _check_envelope(self.envelope, self.source or "parameter set")
         self.inputs = _check_inputs(self.inputs, self.source or "parameter set")
         self.terms, self.v_ref_m_s = _check_terms(self.terms, self.v_ref_m_s, self.source or "parameter set")
         shape = (len(self.catalog), N_PARAMS)
@@ -314,7 +345,8 @@ class ParameterSet:
                     raise ParameterError(f"{fld}.free: must be true or false, got {p['free']!r}")
                 values[gi, pi], std[gi, pi], free[gi, pi] = p["value"], p["std"], p["free"]
         pset = cls(values, std, free, str(data.get("name", "")), str(data.get("description", "")), source,
-                   inputs=inputs, terms=terms, v_ref_m_s=v_ref)
+                   inputs=inputs, terms=terms, v_ref_m_s=v_ref,
+                   envelope=_check_envelope(data.get("envelope", {}), where))
         pset.validate(where)
         return pset
 
@@ -348,6 +380,8 @@ class ParameterSet:
             out["terms"] = {k: list(v) for k, v in self.terms.items()}
         if self.v_ref_m_s is not None:
             out["v_ref_m_s"] = self.v_ref_m_s
+        if self.envelope:
+            out["envelope"] = {k: [lo, hi] for k, (lo, hi) in self.envelope.items()}
         return {**out, "gains": gains}
 
     def save(self, path: str | os.PathLike) -> Path:
@@ -390,7 +424,7 @@ class ParameterSet:
     def copy(self) -> "ParameterSet":
         return ParameterSet(self.values.copy(), self.std.copy(), self.free.copy(),
                             self.name, self.description, self.source, dict(self.inputs), dict(self.terms),
-                            self.v_ref_m_s)
+                            self.v_ref_m_s, dict(self.envelope))
 
     def value(self, name: str) -> float:
         gi, pi = self.index(name)

@@ -73,6 +73,8 @@ def test_flow_separation_is_localised_ranked_first_and_shrinks_the_gap(stall_dia
         assert d.gap_after[c]["tic"] < 0.6 * d.gap_before[c]["tic"], c
     best = d.accepted[0]
     assert 9.0 < best.parameters["alpha_star_deg"] < 14.0
+    # the reference model was identified on DTFT1 (alpha 1-7 deg): the stall flies beyond it
+    assert "alpha_deg" in [o["quantity"] for o in d.outside_envelope]
     assert best.parameters["dCD_separated"] > 0 and best.parameters["dCL_separated"] < 0
 
 

@@ -288,3 +288,20 @@ def test_corrected_least_squares_removes_the_surface_noise_bias(preflight):
     bias_corr = np.abs(np.mean(corrected, axis=0) - true)
     assert bias_plain[2] > 0.05 * abs(true[2])       # the elevator gain is attenuated
     assert np.all(bias_corr < bias_plain / 3)
+
+
+def test_the_identification_records_the_envelope_it_flew(identified, flight, vehicle):
+    """Against the measured Mach and angle of attack over the identification windows (the vane's
+    reading, boom flow included: within 0.5 deg of the reconstructed alpha's range)."""
+    from aerosim.ident.postflight import default_windows
+
+    env = identified.params.envelope
+    assert set(env) == {"mach", "alpha_deg", "beta_deg", "q_hat", "de_deg"}
+    f = flight.measured.frame
+    sel = np.zeros(len(f), bool)
+    for a, b, _ in default_windows(flight.measured, vehicle).values():
+        sel |= (f["time_s"] >= a) & (f["time_s"] <= b)
+    mach = np.quantile(f["mach"][sel], [0.005, 0.995])
+    alpha = np.degrees(np.quantile(f["alpha_rad"][sel], [0.005, 0.995]))
+    assert env["mach"] == pytest.approx(tuple(mach), abs=0.01)
+    assert env["alpha_deg"] == pytest.approx(tuple(alpha), abs=0.5)

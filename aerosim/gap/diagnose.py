@@ -32,6 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from ..envelope import beyond, envelope_of
 from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..ident.reconstruction import FlightPathReconstruction, ReconstructionSettings
@@ -78,6 +79,7 @@ class Diagnosis:
     profile: list[dict] = field(default_factory=list)   # per stage: seconds, replay windows, JSBSim steps
     answer_set: list[dict] = field(default_factory=list)  # the first round's answer and those it cannot be told from
     unexplained: list[dict] = field(default_factory=list)  # what the data show beyond the sensor noise (.unexplained)
+    outside_envelope: list[dict] = field(default_factory=list)  # where the flight leaves the identified envelope
 
     @property
     def ambiguous(self) -> bool:
@@ -122,7 +124,7 @@ class Diagnosis:
             "gap_after_effect": self.gap_after_effect, "gap_after": self.gap_after,
             "seconds": round(self.seconds, 2), "replay_windows_run": self.replays, "profile": self.profile,
             "not_offered": self.excluded,
-            "unexplained": self.unexplained,
+            "unexplained": self.unexplained, "outside_envelope": self.outside_envelope,
         }
 
 
@@ -241,6 +243,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         stage("base replay and refit of the unidentified derivatives")
         say("where: residuals by time and regime")
         coef = coefficient_residuals(rec, flight, vehicle, params, *seg)
+        outside = beyond(params.envelope, envelope_of(coef["mach"], coef["alpha_rad"], coef["beta_rad"],
+                                                      coef["q_hat"], coef["de_rad"]))
         rep = replay_residuals(engines[0])
         beyond_noise = unexplained_evidence(flight, vehicle, rep, *seg)
         regions = gap_regions(coef, rep)
@@ -325,7 +329,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
-                     excluded, profile, answer_set, beyond_noise)
+                     excluded, profile, answer_set, beyond_noise, outside)
 
 
 def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[tuple[int, int]]]:

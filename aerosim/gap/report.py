@@ -197,6 +197,17 @@ def markdown(diag, flight_label: str) -> str:
                               for a in others)
                   + f". The answer is one of {', '.join(a['effect'] for a in answer_set)}; {first['effect']} "
                     "was carried forward. A manoeuvre exciting what tells them apart would separate them.", ""]
+    outside = getattr(diag, "outside_envelope", [])
+    if outside:
+        unit = {"mach": "", "alpha_deg": "°", "beta_deg": "°", "q_hat": "", "de_deg": "°"}
+        name = {"mach": "Mach", "alpha_deg": "α", "beta_deg": "β", "q_hat": "q̂", "de_deg": "δe"}
+        lines += ["**Outside the identified envelope:** this flight goes where the parameter set was not "
+                  "identified — " + "; ".join(
+                      f"{name[o['quantity']]} {o['flown'][0]:.3g}–{o['flown'][1]:.3g}{unit[o['quantity']]} flown "
+                      f"against {o['identified'][0]:.3g}–{o['identified'][1]:.3g}{unit[o['quantity']]} identified"
+                      for o in outside)
+                  + ". The model's derivatives are extrapolated there: a gap in that region is first a reason to "
+                    "re-identify on this flight, before it is an effect.", ""]
     if getattr(diag, "excluded", None):
         lines += ["Not offered, as they contradict what the vehicle description declares known: "
                   + "; ".join(f"{n} ({why})" for n, why in diag.excluded.items()) + ".", ""]

@@ -73,7 +73,8 @@ def coefficient_residuals(reconstruction: pd.DataFrame, flight: FlightData, vehi
     sds = std[std > 0]
     jac = model.jacobian(state, names)
     rec = reconstruction[(reconstruction["time_s"] >= start - 1e-9) & (reconstruction["time_s"] <= end + 1e-9)]
-    out = {"time_s": t, "mach": state.mach, "alpha_rad": state.alpha, "q_hat": state.q_hat, "de_rad": state.de,
+    out = {"time_s": t, "mach": state.mach, "alpha_rad": state.alpha, "beta_rad": state.beta, "q_hat": state.q_hat,
+           "de_rad": state.de,
            "alphadot_hat": state.alphadot_hat, "tas_m_s": np.interp(t, rec["time_s"], rec["tas_m_s"])}
     for k, name in enumerate(COEFFICIENTS):
         J, cn = jac.of(name)

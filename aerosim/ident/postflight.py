@@ -67,6 +67,7 @@ from scipy.linalg import lstsq
 from ..aero import STATE_FIELDS, AeroState, StructuredAeroModel, body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
 from ..catalog import COEFFICIENTS, is_extension
+from ..envelope import envelope_of
 from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..params import ParameterSet
@@ -629,5 +630,6 @@ def identify_flight(flight: FlightData, vehicle: Vehicle, prior: ParameterSet,
     for w in results.values():
         for n in w.selected:
             params.set(n, free=True)
+    params.envelope = envelope_of(state.mach, state.alpha, state.beta, state.q_hat, state.de)
     params.validate("postflight parameter set")
     return PostflightResult(params, prior, results, rec)

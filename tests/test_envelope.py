@@ -1,0 +1,43 @@
+"""The identified envelope (aerosim.envelope, ParameterSet.envelope): recorded by the two-step
+identification, kept by the parameter file, checked against the flight a diagnosis is given."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from aerosim.envelope import MARGIN, beyond, envelope_of
+from aerosim.errors import ParameterError
+from aerosim.params import ParameterSet
+
+
+def test_the_envelope_is_the_quantiles_of_the_states_in_their_units():
+    n = 1001
+    x = np.linspace(0.0, 1.0, n)
+    env = envelope_of(0.6 + 0.4 * x, np.radians(2 + 6 * x), np.radians(-1 + 2 * x), -0.01 + 0.02 * x, np.radians(-3 * x))
+    assert env["mach"] == pytest.approx((0.602, 0.998), abs=1e-9)        # numpy's quantiles, 0.5 % in
+    assert env["alpha_deg"] == pytest.approx((2.03, 7.97), abs=1e-9)
+    assert env["de_deg"] == pytest.approx((-2.985, -0.015), abs=1e-9)
+
+
+def test_a_flight_is_beyond_the_envelope_only_past_the_margin():
+    identified = {"mach": (0.6, 1.1), "alpha_deg": (1.0, 7.0)}
+    assert beyond(identified, {"mach": (0.6 - 0.5 * MARGIN["mach"], 1.1), "alpha_deg": (1.0, 7.9)}) == []
+    out = beyond(identified, {"mach": (0.3, 1.0), "alpha_deg": (5.7, 16.1), "beta_deg": (-3.0, 3.0)})
+    assert [(o["quantity"], round(o["beyond"], 6)) for o in out] == [("mach", 0.3), ("alpha_deg", 9.1)]
+
+
+def test_the_parameter_file_keeps_the_envelope_and_names_a_bad_one(preflight, tmp_path):
+    p = preflight.copy()
+    p.envelope = {"mach": (0.57, 1.09), "alpha_deg": (0.9, 7.2)}
+    path = p.save(tmp_path / "p.json")
+    assert ParameterSet.load(path).envelope == p.envelope
+    assert "envelope" not in json.loads(preflight.save(tmp_path / "q.json").read_text())
+    data = json.loads(path.read_text())
+    for bad, what in (({"mach": [1.1, 0.5]}, "envelope.mach"), ({"alfa_deg": [0, 1]}, "envelope.alfa_deg"),
+                      ({"mach": [0.5, float("nan")]}, "envelope.mach")):
+        data["envelope"] = bad
+        with pytest.raises(ParameterError, match=what):
+            ParameterSet.from_dict(data, source="p.json")
