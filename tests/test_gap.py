@@ -119,16 +119,22 @@ def test_out_of_library_scenarios_are_scored_apart_and_named_in_the_table(tmp_pa
     from aerosim.errors import AerosimError
     from aerosim.gap.bench import ALL_SCENARIOS, OUT_OF_LIBRARY, SCENARIOS, run_benchmark, table
 
+    from aerosim.gap.bench import NULLS
+
     assert set(OUT_OF_LIBRARY).isdisjoint(SCENARIOS) and list(ALL_SCENARIOS)[:len(SCENARIOS)] == list(SCENARIOS)
+    assert set(NULLS) <= set(ALL_SCENARIOS) and set(NULLS).isdisjoint(SCENARIOS)
     row = {"scenario": "cg_offset", "effects": ["cg_offset"], "top": "cg_offset", "top_score": 0.5, "correct": True,
            "tic_channel": "q_rad_s", "tic_before": 0.1, "tic_after": 0.01, "tic_shrink": 0.9, "tic_shrink_effect": 0.8}
     ool = dict(row, scenario="structural_mode", effects=["structural_mode"], top="model_error_lateral", correct=False,
                tic_channel=None, tic_before=None, tic_shrink=None, tic_shrink_effect=None)
     summary = {"rows": [row, ool], "scenarios": 1, "top1_accuracy": 1.0, "null_false_alarm": False,
                "median_tic_shrink": 0.9, "median_tic_shrink_effect_only": 0.8, "wall_seconds": 10.0,
-               "out_of_library": {"structural_mode": "model_error_lateral"}}
+               "out_of_library": {"structural_mode": "model_error_lateral"},
+               "extended_nulls": {"null_calm": "none", "null_stall": "cg_offset"},
+               "extended_null_false_alarms": {"null_stall": "cg_offset"}}
     md = table(summary)
     assert "0 of 1 unexplained; answered structural_mode: model_error_lateral" in md
+    assert "null_calm: none, null_stall: cg_offset; false alarms: 1" in md
     assert "top-1 accuracy 100 % over 1 in-library scenarios" in md
     with pytest.raises(AerosimError, match="no_such_scenario"):
         run_benchmark(tmp_path / "bench", scenarios=["no_such_scenario"])

@@ -13,7 +13,9 @@ and to score the answers afterwards. Protocol, per run (``seed``):
 4. scoring: the top-ranked answer against the effect each scenario withheld.
 
 The flow-separation scenario flies the quasi-steady stall manoeuvre instead of DTFT1
-(:data:`MISSION`), diagnosed with the same DTFT1 reference model.
+(:data:`MISSION`), diagnosed with the same DTFT1 reference model. ``--extended`` adds effects no
+hypothesis describes (:data:`OUT_OF_LIBRARY`, right answer "unexplained") and further null
+flights (:data:`NULLS`), each scored apart from the suite's top-1 accuracy.
 
 Effects use the world's default parameters except ``control_nonlinearity``, whose default
 saturation scale (10 deg) changes the effectiveness by < 1 % at DTFT1's deflections (under 1.5 deg):
@@ -61,7 +63,7 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "flow_separation": (("flow_separation",), ("flow_separation",)),
 }
 #: Effects outside the candidate library (:mod:`aerosim.world.effects`' ``structure`` and ``sensor``
-#: categories), run with ``--out-of-library``: the right answer is "unexplained"
+#: categories, and floating elevons), run with ``--extended``: the right answer is "unexplained"
 #: (:mod:`.unexplained`); they are scored apart from the suite's top-1 accuracy, with what was
 #: answered.
 OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
@@ -69,13 +71,21 @@ OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "gyro_saturation": (("gyro_saturation",), ("unexplained",)),
     "surface_float": (("surface_float",), ("unexplained",)),
 }
+#: Null flights beyond the suite's DTFT1 one, run with ``--extended``: DTFT1 in calm air, DTFT2,
+#: the stall manoeuvre, each with the whole library and the DTFT1 reference model (the last two
+#: fly beyond its identified envelope); the right answer names no effect.
+NULLS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "null_calm": ((), NO_EFFECT), "null_dtft2": ((), NO_EFFECT), "null_stall": ((), NO_EFFECT)}
+#: Scenarios flown without the suite's light turbulence.
+CALM = ("null_calm",)
 #: Every scenario; a scenario's flight seed is the run's seed plus its place here.
-ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY}
+ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS}
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
 #: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
 #: needs the quasi-steady stall manoeuvre (alpha 5 -> 16 -> 5 deg; DTFT1 stays near 7 deg).
-MISSION = {"flow_separation": ("stall", (28.0, 72.0))}
+MISSION = {"flow_separation": ("stall", (28.0, 72.0)), "null_stall": ("stall", (28.0, 72.0)),
+           "null_dtft2": ("dtft2", (30.0, 90.0))}
 
 
 def reference_model(seed: int, out: Path):
@@ -110,13 +120,19 @@ def _prepare_scenario(args) -> dict:
     effects, _ = ALL_SCENARIOS[name]
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     vehicle = Vehicle.load(FTB1)
-    out = {"vehicle_dir": str(FTB1), "flight": fly(mission, effects + BACKGROUND, seed=seed + index).measured}
+    background = () if name in CALM else BACKGROUND
+    out = {"vehicle_dir": str(FTB1), "flight": fly(mission, effects + background, seed=seed + index).measured}
     out["reconstruction"] = _reconstruct(out["flight"], vehicle, *segment)
-    if mission != "dtft1":
+    if _own_null(name):
         out["null_flight"] = fly(mission, BACKGROUND, seed=seed + index).measured
         out["null_reconstruction"] = _reconstruct(out["null_flight"], vehicle, *segment)
     out["seconds"] = time.perf_counter() - t0
     return out
+
+
+def _own_null(name: str) -> bool:
+    """Whether a scenario flies its own null flight: an effect on another mission than DTFT1."""
+    return MISSION.get(name, ("dtft1",))[0] != "dtft1" and bool(set(ALL_SCENARIOS[name][1]) - set(NO_EFFECT))
 
 
 def _run_scenario(args) -> dict:
@@ -136,7 +152,7 @@ def _run_scenario(args) -> dict:
                  reconstruction=prepared["reconstruction"])
     top = d.ranking[0] if d.ranking else None
     own_null = None
-    if mission != "dtft1":  # its own null flight: the TIC the effect added, and the candidate's false alarm
+    if _own_null(name):  # its own null flight: the TIC the effect added, and the candidate's false alarm
         n = diagnose(prepared["null_flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1,
                      candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"])
         own_null = {"gap_before": n.gap_before, "top": n.top}
@@ -212,7 +228,7 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         ref = r["own_null"] if r.get("own_null") else null
         r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, ref)
         r["tic_shrink_effect"] = _shrink(r, ref, "gap_after_effect")[3]
-    library = [r for r in rows if r["scenario"] not in OUT_OF_LIBRARY]
+    library = [r for r in rows if r["scenario"] in SCENARIOS]
     effect_rows = [r for r in library if set(r["right_answers"]) - set(NO_EFFECT)]
     shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
     shrinks_effect = [r["tic_shrink_effect"] for r in effect_rows if r["tic_shrink_effect"] is not None]
@@ -221,6 +237,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "top1_accuracy": float(np.mean([r["correct"] for r in library])) if library else None,
         # effects outside the library: what the diagnosis answered (the right answer: "unexplained")
         "out_of_library": {r["scenario"]: r["top"] for r in rows if r["scenario"] in OUT_OF_LIBRARY},
+        # the further nulls: what they were answered, and those that named an effect
+        "extended_nulls": {r["scenario"]: r["top"] for r in rows if r["scenario"] in NULLS},
+        "extended_null_false_alarms": {r["scenario"]: r["top"] for r in rows
+                                       if r["scenario"] in NULLS and r["top"] not in NO_EFFECT},
         # a miss whose reported answer set (top candidates the held-out data cannot tell apart) holds the truth
         "ambiguous_set_holds_truth": [r["scenario"] for r in rows if r.get("correct_in_set")],
         # a false alarm names an effect where none was withheld ("the model is wrong here" is not one)
@@ -284,6 +304,11 @@ def table(summary: dict) -> str:
         lines.append(f"\nout of the library (right answer: unexplained): "
                      f"{sum(top == 'unexplained' for top in ool.values())} of {len(ool)} unexplained; answered "
                      + ", ".join(f"{scen}: {top}" for scen, top in ool.items()))
+    nulls = summary.get("extended_nulls") or {}
+    if nulls:
+        lines.append("\nfurther nulls (whole library, DTFT1 reference model): "
+                     + ", ".join(f"{scen}: {top}" for scen, top in nulls.items())
+                     + f"; false alarms: {len(summary.get('extended_null_false_alarms') or {})}")
     acc = summary["top1_accuracy"]
     lines += ["", f"top-1 accuracy {100 * (acc or 0):.0f} % over {summary['scenarios']} in-library scenarios "
               f"(misses whose answer set holds the truth: {', '.join(summary.get('ambiguous_set_holds_truth') or []) or 'none'}); "
