@@ -84,7 +84,7 @@ def test_diagnose_cli_writes_the_report(tmp_path, reference):
     assert s["top"] == "unsteady_alphadot"
     assert {r["effect"] for r in s["ranking"]} == {"unsteady_alphadot", "air_data_delay", "none"}
     assert s["answer_set"][0]["effect"] == "unsteady_alphadot" and s["ambiguous"] == (len(s["answer_set"]) > 1)
-    for name in ("report.md", "residual_map.png", "ranking.png", "before_after.png", "regions.csv"):
+    for name in ("report.md", "residual_map.png", "ranking.png", "before_after.png", "spectra.png", "regions.csv"):
         assert (out / name).stat().st_size > 0, name
     assert s["gap_after"]["q_rad_s"]["tic"] < s["gap_before"]["q_rad_s"]["tic"]
 

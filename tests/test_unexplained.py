@@ -105,3 +105,17 @@ def test_the_residual_map_has_one_colour_scale_of_at_least_three_sigma():
     rough = calm.copy()
     rough.loc[1, "Cm"] = -7.0
     assert map_colour_limit(rough) == 7.0
+
+
+def test_the_spectra_figure_draws_a_flagged_channel_bold(vehicle, tmp_path):
+    from aerosim.gap.report import plot_spectra
+    from aerosim.report import save_figure
+
+    class Diag:   # what plot_spectra reads of a Diagnosis
+        replay_residuals = _residuals(amplitude=3.0)
+        unexplained = high_frequency_excess(replay_residuals, vehicle)
+
+    fig = plot_spectra(Diag(), vehicle)
+    lines = {ln.get_label(): ln.get_linewidth() for ln in fig.axes[0].get_lines()}
+    assert lines["q (beyond the noise)"] == 2.0
+    assert save_figure(fig, tmp_path / "s.png").stat().st_size > 10_000

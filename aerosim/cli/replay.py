@@ -137,7 +137,8 @@ def cmd_diagnose(args) -> dict:
                            "do not apply")
     from ..flightdata import FlightData
     from ..gap import diagnose
-    from ..gap.report import markdown, plot_before_after, plot_hysteresis, plot_ranking, plot_residual_map
+    from ..gap.report import (markdown, plot_before_after, plot_hysteresis, plot_ranking, plot_residual_map,
+                              plot_spectra)
     from ..params import ParameterSet
     from ..vehicle import Vehicle
 
@@ -166,6 +167,7 @@ def cmd_diagnose(args) -> dict:
     save_figure(plot_ranking(diag), out / "ranking.png")
     save_figure(plot_before_after(diag), out / "before_after.png")
     save_figure(plot_hysteresis(diag, vehicle), out / "hysteresis.png")
+    save_figure(plot_spectra(diag, vehicle), out / "spectra.png")
     atomic_write_text(out / "report.md", markdown(diag, Path(args.flight).name))
     atomic_write_text(out / "regions.csv", __import__("pandas").DataFrame(diag.regions).to_csv(index=False))
     summary = json.loads(json.dumps(diag.summary(), default=lambda x: x.item() if hasattr(x, "item") else str(x)))
@@ -173,7 +175,7 @@ def cmd_diagnose(args) -> dict:
             "corrections": corr.source if corr is not None else None,
             "holdout": str(args.holdout) if args.holdout else None, **summary,
             "outputs": ["report.md", "residual_map.png", "hysteresis.png", "ranking.png", "before_after.png",
-                        "regions.csv",
+                        "spectra.png", "regions.csv",
                         "summary.json"]}
 
 

@@ -54,6 +54,33 @@ def plot_residual_map(diag):
     return fig
 
 
+def plot_spectra(diag, vehicle):
+    """The base replay's residual spectra over their sensors' white-noise level, one line per
+    channel, with the band and the threshold of the ``unexplained`` check (:mod:`.unexplained`): a
+    right model leaves about 1 above the rigid-body band; a flagged channel is drawn bold."""
+    from ..report import _pyplot
+    from .unexplained import HIGH_FREQUENCY_HZ, SPECTRAL_RATIO, residual_spectra
+
+    plt = _pyplot()
+    flagged = {u["channel"] for u in getattr(diag, "unexplained", []) if u["check"] == "spectrum"}
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for c, (freq, level) in residual_spectra(diag.replay_residuals, vehicle).items():
+        bold = c in flagged
+        ax.semilogy(freq, level, lw=2.0 if bold else 0.8, alpha=1.0 if bold else 0.6,
+                    label=LABEL.get(c, c) + (" (beyond the noise)" if bold else ""))
+    ax.axvspan(HIGH_FREQUENCY_HZ, ax.get_xlim()[1], color="0.9", zorder=0)
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.axhline(SPECTRAL_RATIO, color="C3", lw=0.8, ls="--", label=f"threshold (×{SPECTRAL_RATIO:g}, band mean)")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("residual PSD / sensor white noise")
+    ax.set_title(f"Unexplained? Replay residual spectra (shaded: above {HIGH_FREQUENCY_HZ:g} Hz, beyond "
+                 "the rigid-body modes)", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7, ncol=3)
+    fig.tight_layout()
+    return fig
+
+
 def plot_ranking(diag):
     """Held-out score of every candidate, significant ones filled."""
     from ..report import _pyplot

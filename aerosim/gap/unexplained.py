@@ -88,31 +88,45 @@ def kinematic_inconsistency(flight: FlightData, vehicle: Vehicle, start: float, 
     return sorted(out, key=lambda d: -d["ratio"])
 
 
-def high_frequency_excess(residuals: pd.DataFrame, vehicle: Vehicle,
-                          f_min: float = HIGH_FREQUENCY_HZ) -> list[dict]:
-    """Per replay channel: the residual's mean power spectral density above ``f_min`` over the
-    white level of its sensor noise (rows above :data:`SPECTRAL_RATIO` only, the worst first).
-    ``residuals``: :func:`.where.replay_residuals` (time_s, window, channel, residual)."""
-    out = []
+def residual_spectra(residuals: pd.DataFrame, vehicle: Vehicle) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Per replay channel with a stated sensor noise: the frequencies [Hz] and the residual's power
+    spectral density over the white level of that noise (Welch, 32-sample segments, per replay
+    window, averaged). ``residuals``: :func:`.where.replay_residuals` (time_s, window, channel,
+    residual)."""
+    out = {}
     for c, g in residuals.groupby("channel", sort=False):
         sigma = _noise(vehicle, c)
         if sigma <= 0:
             continue
-        spectra, fs = [], None
+        spectra, fs, nper = [], None, None
         for _, gw in g.groupby("window"):
             x = gw["residual"].to_numpy() / sigma
             if x.size < 16 or not np.all(np.isfinite(x)):
                 continue
             fs = 1.0 / float(np.median(np.diff(gw["time_s"])))
-            freq, psd = welch(x, fs=fs, nperseg=min(32, x.size), detrend="linear")
+            nper = min(32, x.size) if nper is None else nper
+            if x.size < nper:
+                continue
+            freq, psd = welch(x, fs=fs, nperseg=nper, detrend="linear")
             spectra.append(psd)
-        if not spectra or fs is None or fs / 2 <= f_min:
-            continue
-        psd = np.mean(spectra, axis=0)
+        if spectra and fs is not None:
+            out[c] = (freq, np.mean(spectra, axis=0) / (2.0 / fs))   # white noise of unit variance: 2 / fs
+    return out
+
+
+def high_frequency_excess(residuals: pd.DataFrame, vehicle: Vehicle,
+                          f_min: float = HIGH_FREQUENCY_HZ) -> list[dict]:
+    """Per replay channel: the residual's mean power spectral density above ``f_min`` over the
+    white level of its sensor noise (:func:`residual_spectra`; rows above :data:`SPECTRAL_RATIO`
+    only, the worst first)."""
+    out = []
+    for c, (freq, level) in residual_spectra(residuals, vehicle).items():
         band = freq >= f_min
-        ratio = float(np.mean(psd[band]) / (2.0 / fs))      # white noise of unit variance: 2 / fs
+        if freq[-1] <= f_min or not band.any():
+            continue
+        ratio = float(np.mean(level[band]))
         if ratio > SPECTRAL_RATIO:
-            peak = float(freq[band][np.argmax(psd[band])])
+            peak = float(freq[band][np.argmax(level[band])])
             out.append({"check": "spectrum", "channel": c, "ratio": ratio, "peak_hz": peak,
                         "what": f"the {c} residual holds {ratio:.1f} x its sensor noise's power above "
                                 f"{f_min:g} Hz, peaking at {peak:.1f} Hz: an oscillation no rigid-body "
