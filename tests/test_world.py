@@ -274,3 +274,42 @@ def test_world_cli_commands(tmp_path):
     assert main(["world", "adb", "--out", str(tmp_path / "adb")]) == 0
     assert AeroDatabase.load(tmp_path / "adb").meta["synthetic"] is True
     assert main(["world", "fly", "--effect", "nope", "--out", str(tmp_path / "g")]) == 2
+
+
+def test_the_ramp_gust_is_a_trapezoid():
+    from aerosim.world.flight import ramp_gust
+
+    g = EFFECTS["gust_ramp"].resolve()
+    a, t0, r, h = g["amplitude_m_s"], g["start_s"], g["rise_s"], g["hold_s"]
+    t = np.array([t0 - 1.0, t0, t0 + 0.5 * r, t0 + r, t0 + r + 0.5 * h, t0 + r + h, t0 + 1.5 * r + h, t0 + 2 * r + h])
+    np.testing.assert_allclose([ramp_gust(x, g) for x in t], [0, 0, 0.5 * a, a, a, a, 0.5 * a, 0], atol=1e-12)
+
+
+def test_the_indicial_lag_follows_wagners_two_exponentials(preflight):
+    """A step of alpha at t = 0 seen by the truth's indicial build-up: alpha_eff = alpha (1 - a1
+    exp(-t'/T1) - a2 exp(-t'/T2)), T_i = lengths_i L / V, t' lagging one step (the lags hold the
+    previous step's alpha over each step) -- the closed form, against the truth's stepping."""
+    from aerosim.world.aero import TruthAero
+    from aerosim.world.effects import EffectSet
+
+    class Node:
+        def __init__(self, v):
+            self.v = v
+
+        def get_double_value(self):
+            return self.v
+
+    e = EFFECTS["indicial_lag"].resolve()
+    aero = TruthAero(preflight, EffectSet.from_specs(["indicial_lag"]), length_m=8.0)
+    clock, vt = Node(0.0), Node(200.0 / 0.3048)
+    aero.bind(lambda name: {"simulation/sim-time-sec": clock, "velocities/vt-fps": vt}[name])
+    dt, step = 0.01, 0.1
+    assert aero._indicial_alpha(0.0) == 0.0
+    got, want = [], []
+    for k in range(1, 300):
+        clock.v = k * dt
+        got.append(aero._indicial_alpha(step))
+        tp = (k - 1) * dt
+        T1, T2 = e["lengths1"] * 8.0 / 200.0, e["lengths2"] * 8.0 / 200.0
+        want.append(step * (1.0 - e["a1"] * np.exp(-tp / T1) - e["a2"] * np.exp(-tp / T2)))
+    np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15)

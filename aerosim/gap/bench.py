@@ -14,8 +14,9 @@ and to score the answers afterwards. Protocol, per run (``seed``):
 
 The flow-separation scenario flies the quasi-steady stall manoeuvre instead of DTFT1
 (:data:`MISSION`), diagnosed with the same DTFT1 reference model. ``--extended`` adds effects no
-hypothesis describes (:data:`OUT_OF_LIBRARY`, right answer "unexplained") and further null
-flights (:data:`NULLS`), each scored apart from the suite's top-1 accuracy.
+hypothesis describes (:data:`OUT_OF_LIBRARY`, right answer "unexplained"), in-library effects in
+another form than their hypotheses (:data:`MISSPECIFIED`) and further null flights
+(:data:`NULLS`), each scored apart from the suite's top-1 accuracy.
 
 Effects use the world's default parameters except ``control_nonlinearity``, whose default
 saturation scale (10 deg) changes the effectiveness by < 1 % at DTFT1's deflections (under 1.5 deg):
@@ -71,6 +72,13 @@ OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "gyro_saturation": (("gyro_saturation",), ("unexplained",)),
     "surface_float": (("surface_float",), ("unexplained",)),
 }
+#: In-library effects in another form than their hypotheses (run with ``--extended``): Wagner's
+#: indicial build-up of lift (two exponentials) for the one-lag and alpha-dot hypotheses, a
+#: ramp-and-hold gust for the 1-cosine one.
+MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "indicial_lag": (("indicial_lag",), ("wake_lag", "unsteady_alphadot")),
+    "gust_ramp": (("gust_ramp",), ("vertical_gust",)),
+}
 #: Null flights beyond the suite's DTFT1 one, run with ``--extended``: DTFT1 in calm air, DTFT2,
 #: the stall manoeuvre, each with the whole library and the DTFT1 reference model (the last two
 #: fly beyond its identified envelope); the right answer names no effect.
@@ -79,7 +87,7 @@ NULLS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 #: Scenarios flown without the suite's light turbulence.
 CALM = ("null_calm",)
 #: Every scenario; a scenario's flight seed is the run's seed plus its place here.
-ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS}
+ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED}
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
 #: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
@@ -237,6 +245,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "top1_accuracy": float(np.mean([r["correct"] for r in library])) if library else None,
         # effects outside the library: what the diagnosis answered (the right answer: "unexplained")
         "out_of_library": {r["scenario"]: r["top"] for r in rows if r["scenario"] in OUT_OF_LIBRARY},
+        # in-library effects in other forms: the share answered right
+        "misspecified": {r["scenario"]: r["top"] for r in rows if r["scenario"] in MISSPECIFIED},
+        "misspecified_top1": (float(np.mean([r["correct"] for r in rows if r["scenario"] in MISSPECIFIED]))
+                              if any(r["scenario"] in MISSPECIFIED for r in rows) else None),
         # the further nulls: what they were answered, and those that named an effect
         "extended_nulls": {r["scenario"]: r["top"] for r in rows if r["scenario"] in NULLS},
         "extended_null_false_alarms": {r["scenario"]: r["top"] for r in rows
@@ -304,6 +316,10 @@ def table(summary: dict) -> str:
         lines.append(f"\nout of the library (right answer: unexplained): "
                      f"{sum(top == 'unexplained' for top in ool.values())} of {len(ool)} unexplained; answered "
                      + ", ".join(f"{scen}: {top}" for scen, top in ool.items()))
+    mis = summary.get("misspecified") or {}
+    if mis:
+        lines.append(f"\nin-library effects in other forms: {100 * (summary.get('misspecified_top1') or 0):.0f} % "
+                     "right; answered " + ", ".join(f"{scen}: {top}" for scen, top in mis.items()))
     nulls = summary.get("extended_nulls") or {}
     if nulls:
         lines.append("\nfurther nulls (whole library, DTFT1 reference model): "

@@ -29,6 +29,8 @@ class TruthAero:
         self._alpha_lag = None
         self.unsteady = effects.get("unsteady")
         self.wake = effects.get("wake_lag")
+        self.indicial = effects.get("indicial_lag")
+        self._indicial_lags = None
         self.brk = effects.get("transonic_break")
         self.sep = effects.get("flow_separation")
         self._x_sep = self._t_sep = None
@@ -41,6 +43,7 @@ class TruthAero:
         self._vt = get_node("velocities/vt-fps")
 
     def reset(self) -> None:
+        self._indicial_lags = None
         self._t_last = None
         self._alpha_lag = None
         self._x_sep = self._t_sep = None
@@ -67,6 +70,12 @@ class TruthAero:
             f = self.wake["fraction"]
             c[_CL] += f * (lagged[_CL] - c[_CL])
             c[_Cm] += f * (lagged[_Cm] - c[_Cm])
+        if self.indicial is not None:
+            a_eff = self._indicial_alpha(alpha)
+            built = self.model.coefficients_one(mach, a_eff, beta, *args, inputs=inputs, tas_m_s=tas_m_s)
+            f = self.indicial["fraction"]
+            c[_CL] += f * (built[_CL] - c[_CL])
+            c[_Cm] += f * (built[_Cm] - c[_Cm])
         if self.unsteady is not None:
             u = self.unsteady
             c[_Cm] += u["cm_alphadot"] * alphadot_hat
@@ -105,6 +114,25 @@ class TruthAero:
             self._x_sep += (x0 - self._x_sep) * (1.0 - math.exp(-(t - self._t_sep) / tau))
             self._t_sep = t
         return min(max(self._x_sep, 0.0), 1.0)
+
+    def _indicial_alpha(self, alpha: float) -> float:
+        """The effective alpha of Wagner's indicial response (Jones' two exponentials):
+        (1 - a1 - a2) alpha + a1 lag1(alpha) + a2 lag2(alpha), each lag first order with its time
+        constant in vehicle lengths travelled; advanced when the simulation time advances."""
+        e = self.indicial
+        t = self._time.get_double_value() if self._time is not None else 0.0
+        if self._indicial_lags is None:
+            self._indicial_lags = [alpha, alpha, t, alpha]       # lag1, lag2, time, previous alpha
+        lag1, lag2, t_last, prev = self._indicial_lags
+        if t > t_last:
+            v = max(self._vt.get_double_value() * 0.3048, 1.0) if self._vt is not None else 100.0
+            for i, key in ((0, "lengths1"), (1, "lengths2")):
+                tau = e[key] * self.length_m / v
+                self._indicial_lags[i] += (prev - self._indicial_lags[i]) * (1.0 - math.exp(-(t - t_last) / tau))
+            self._indicial_lags[2] = t
+        self._indicial_lags[3] = alpha
+        lag1, lag2 = self._indicial_lags[0], self._indicial_lags[1]
+        return (1.0 - e["a1"] - e["a2"]) * alpha + e["a1"] * lag1 + e["a2"] * lag2
 
     def _lagged_alpha(self, alpha: float) -> float:
         t = self._time.get_double_value() if self._time is not None else 0.0

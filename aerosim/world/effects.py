@@ -70,6 +70,14 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "lag_lengths": _p(4.0, "L/V", "time constant of the lagged alpha, in vehicle lengths travelled"),
         "fraction": _p(0.5, "1", "share of the static alpha-dependence of CL and Cm that lags")},
         "history of motion: part of C_L and C_m follows a first-order lag of alpha (wake, vortices)"),
+    Effect("indicial_lag", "aero", "fraction", {
+        "fraction": _p(0.6, "1", "share of the static alpha-dependence of CL and Cm that builds up indicially"),
+        "a1": _p(0.165, "1", "weight of the slow exponential (Jones' approximation of Wagner's function)"),
+        "lengths1": _p(11.0, "L/V", "its time constant, in vehicle lengths travelled"),
+        "a2": _p(0.335, "1", "weight of the fast exponential"),
+        "lengths2": _p(1.7, "L/V", "its time constant")},
+        "another form of an in-library effect: the lift and pitching moment build up after an alpha change "
+        "as Wagner's indicial function (two exponentials, Jones), not as one lag or alpha-dot terms"),
     Effect("transonic_break", "aero", "dcm_dalpha", {
         "dcm_dalpha": _p(-0.4, "1/rad", "peak change of the pitching-moment slope"),
         "dcl_dalpha": _p(-1.0, "1/rad", "peak change of the lift slope"),
@@ -126,6 +134,12 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "start_s": _p(25.0, "s", "start time"),
         "length_s": _p(1.5, "s", "duration of the 1-cosine gust")},
         "a discrete 1-cosine vertical gust"),
+    Effect("gust_ramp", "environment", "amplitude_m_s", {
+        "amplitude_m_s": _p(6.0, "m/s", "vertical gust held between the ramps (positive down)"),
+        "start_s": _p(25.0, "s", "start of the rise"),
+        "rise_s": _p(0.3, "s", "duration of the linear rise and of the fall"),
+        "hold_s": _p(1.2, "s", "duration at the full amplitude")},
+        "another form of an in-library effect: a ramp-and-hold (trapezoidal) vertical gust, not a 1-cosine"),
     Effect("turbulence", "environment", "severity", {
         "severity": _p(3.0, "-", "JSBSim MIL-F-8785C severity index (1 light ... 7 extreme)"),
         "wind20ft_m_s": _p(8.0, "m/s", "wind speed at 20 ft for the low-altitude model")},

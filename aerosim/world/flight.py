@@ -157,6 +157,16 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
                   truth_doc, clean)
 
 
+def ramp_gust(t: float, g: dict) -> float:
+    """The ``gust_ramp`` effect's vertical gust [m/s] at ``t``: a linear rise over ``rise_s``, the
+    amplitude held for ``hold_s``, a linear fall over ``rise_s``."""
+    x = t - g["start_s"]
+    r, h = g["rise_s"], g["hold_s"]
+    if x <= 0.0 or x >= 2 * r + h:
+        return 0.0
+    return g["amplitude_m_s"] * min(x / r, 1.0, (2 * r + h - x) / r)
+
+
 class _Linkage:
     """Transport delay then first-order lag from a ram position to the effective deflection."""
 
@@ -273,6 +283,8 @@ class _Loop:
             x = (t - g["start_s"]) / g["length_s"]
             w = 0.5 * g["amplitude_m_s"] * (1.0 - math.cos(2.0 * math.pi * x)) if 0.0 <= x <= 1.0 else 0.0
             ctx.set("atmosphere/gust-down-fps", w / FT)
+        if (g := self.fx.get("gust_ramp")) is not None:
+            ctx.set("atmosphere/gust-down-fps", ramp_gust(t, g) / FT)
         loads = {}
         if self.mission.thrust_n is not None:
             loads = {k: float(v) for k, v in self.vehicle.thrust_loads(self.mission.thrust_n(t)).items()}
