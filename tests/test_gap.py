@@ -131,8 +131,10 @@ def test_out_of_library_scenarios_are_scored_apart_and_named_in_the_table(tmp_pa
                "median_tic_shrink": 0.9, "median_tic_shrink_effect_only": 0.8, "wall_seconds": 10.0,
                "out_of_library": {"structural_mode": "model_error_lateral"},
                "extended_nulls": {"null_calm": "none", "null_stall": "cg_offset"},
-               "extended_null_false_alarms": {"null_stall": "cg_offset"}}
+               "extended_null_false_alarms": {"null_stall": "cg_offset"},
+               "misspecified": {"gust_ramp": "vertical_gust", "indicial_lag": "none"}, "misspecified_top1": 0.5}
     md = table(summary)
+    assert "in-library effects in other forms: 50 % right; answered gust_ramp: vertical_gust, indicial_lag: none" in md
     assert "0 of 1 unexplained; answered structural_mode: model_error_lateral" in md
     assert "null_calm: none, null_stall: cg_offset; false alarms: 1" in md
     assert "top-1 accuracy 100 % over 1 in-library scenarios" in md
