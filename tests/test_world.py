@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import functools
 import math
 
 import numpy as np
@@ -81,10 +82,16 @@ _NOISE = {"alpha_rad": 0.0026, "beta_rad": 0.0026, "q_rad_s": 0.0012, "p_rad_s":
           "az_m_s2": 0.02, "mach": 0.002, "h_m": 5.0, "ve_m_s": 0.1, "elevon_left_rad": math.radians(0.05)}
 
 
+@functools.lru_cache(maxsize=None)
+def _clean_flight(effect: str):
+    """DTFT1 with one effect and no sensor noise, flown once for the tests of this module."""
+    return fly("dtft1", effects=[effect], noise=False)
+
+
 @pytest.mark.parametrize("effect", sorted(EFFECTS))
 def test_every_effect_changes_the_measured_flight_beyond_noise(effect, nominal_clean_sensors):
     base = nominal_clean_sensors.measured.frame
-    f = fly("dtft1", effects=[effect], noise=False)
+    f = _clean_flight(effect)
     m = f.measured.frame
     ratio = {c: float(np.max(np.abs(m[c] - base[c])) / s) for c, s in _NOISE.items()}
     assert max(ratio.values()) > 5.0, ratio
@@ -98,7 +105,7 @@ def test_the_out_of_library_effects_act_on_the_imu_only(nominal_clean_sensors):
     theta, the air data) does not change to the bit. The saturated gyros read the clean rates
     inside their range and their range outside it."""
     base = nominal_clean_sensors.measured.frame
-    mode = fly("dtft1", effects=["structural_mode"], noise=False).measured.frame
+    mode = _clean_flight("structural_mode").measured.frame
     for c in ("alpha_rad", "theta_rad", "mach", "p_rad_s", "r_rad_s"):
         assert np.array_equal(mode[c].to_numpy(), base[c].to_numpy()), c
     dq = (mode["q_rad_s"] - base["q_rad_s"]).to_numpy()
@@ -124,7 +131,7 @@ def test_floating_elevons_give_under_their_hinge_moments_behind_the_position_sen
     """delta_eff = delta_ram - (qbar / qbar_ref) (k_d delta_ram + k_a alpha), with the dynamic
     pressure and alpha of the state the step starts from (numpy here, on the clean record); the
     position sensors read the rams, and the rudder does not float."""
-    f = fly("dtft1", effects=["surface_float"], noise=False)
+    f = _clean_flight("surface_float")
     c, e = f.clean, EFFECTS["surface_float"].resolve()
     load = c["qbar_pa"].to_numpy()[:-1] / e["qbar_ref_pa"]
     for s in ("elevon_left", "elevon_right"):
