@@ -64,18 +64,12 @@ class TruthAero:
             de, da, dr = s * math.tanh(de / s), s * math.tanh(da / s), s * math.tanh(dr / s)
         args = (p_hat, q_hat, r_hat, alphadot_hat, betadot_hat, de, da, dr)
         c = list(self.model.coefficients_one(mach, alpha, beta, *args, inputs=inputs, tas_m_s=tas_m_s))
-        if self.wake is not None:
-            a_lag = self._lagged_alpha(alpha)
-            lagged = self.model.coefficients_one(mach, a_lag, beta, *args, inputs=inputs, tas_m_s=tas_m_s)
-            f = self.wake["fraction"]
-            c[_CL] += f * (lagged[_CL] - c[_CL])
-            c[_Cm] += f * (lagged[_Cm] - c[_Cm])
-        if self.indicial is not None:
-            a_eff = self._indicial_alpha(alpha)
-            built = self.model.coefficients_one(mach, a_eff, beta, *args, inputs=inputs, tas_m_s=tas_m_s)
-            f = self.indicial["fraction"]
-            c[_CL] += f * (built[_CL] - c[_CL])
-            c[_Cm] += f * (built[_Cm] - c[_Cm])
+        # a share of C_L's and C_m's alpha-dependence follows an alpha with a history
+        for effect, history in ((self.wake, self._lagged_alpha), (self.indicial, self._indicial_alpha)):
+            if effect is not None:
+                late = self.model.coefficients_one(mach, history(alpha), beta, *args, inputs=inputs, tas_m_s=tas_m_s)
+                c[_CL] += effect["fraction"] * (late[_CL] - c[_CL])
+                c[_Cm] += effect["fraction"] * (late[_Cm] - c[_Cm])
         if self.unsteady is not None:
             u = self.unsteady
             c[_Cm] += u["cm_alphadot"] * alphadot_hat
@@ -123,7 +117,7 @@ class TruthAero:
         t = self._time.get_double_value() if self._time is not None else 0.0
         if self._indicial_lags is None:
             self._indicial_lags = [alpha, alpha, t, alpha]       # lag1, lag2, time, previous alpha
-        lag1, lag2, t_last, prev = self._indicial_lags
+        _, _, t_last, prev = self._indicial_lags
         if t > t_last:
             v = max(self._vt.get_double_value() * 0.3048, 1.0) if self._vt is not None else 100.0
             for i, key in ((0, "lengths1"), (1, "lengths2")):
