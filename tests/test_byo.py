@@ -16,7 +16,8 @@ import pytest
 from aerosim.cli import main
 from aerosim.params import ParameterSet
 from aerosim.vehicle import Vehicle
-from aerosim.world import fly, truth_parameters
+from aerosim.world import fly
+from aerosim.world import world_truth as truth_of
 
 ROOT = Path(__file__).resolve().parents[1]
 C172 = ROOT / "aircraft" / "c172"
@@ -44,8 +45,7 @@ def chain(tmp_path_factory):
 def world_truth():
     """What only the world knows about the shipped log (logs/build_log.py: seed 3, air_data effect)."""
     f = fly("multistep", effects=["air_data"], seed=3, aircraft_dir=C172)
-    pre = ParameterSet.load(C172 / "params" / "preflight.json")
-    return f, truth_parameters(pre, "c172")
+    return f, truth_of(C172)
 
 
 def test_shipped_files_match_their_scripts(world_truth):

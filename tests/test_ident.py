@@ -16,7 +16,7 @@ from aerosim.ident.postflight import coloured_covariance, identify_flight
 from aerosim.ident.preflight import fit_errors, fit_preflight
 from aerosim.ident.reconstruction import FlightPathReconstruction
 from aerosim.ukf import CovarianceRepairWarning, repair_covariance
-from aerosim.world import truth_parameters
+from aerosim.world import world_truth
 
 from conftest import FTB1, database_from_model
 
@@ -137,7 +137,7 @@ def test_selection_resembles_table1(identified):
 
 
 def test_identified_parameters_move_towards_the_truth(identified, preflight):
-    truth = truth_parameters(preflight)
+    truth = world_truth(FTB1)
     tab = identified.table(truth)
     before = np.abs(tab["preflight"] - tab["truth"])
     after = np.abs(tab["estimate"] - tab["truth"])
@@ -147,7 +147,7 @@ def test_identified_parameters_move_towards_the_truth(identified, preflight):
 
 
 def test_selected_parameters_lie_within_three_sigma_of_the_truth(identified, preflight):
-    tab = identified.table(truth_parameters(preflight))
+    tab = identified.table(world_truth(FTB1))
     z = (tab["estimate"] - tab["truth"]) / tab["std_corrected"]
     assert len(tab) >= 8
     assert np.all(np.abs(z) < 3.0), dict(zip(tab["parameter"], z.round(2)))
@@ -157,7 +157,7 @@ def test_carried_parameters_stay_within_a_few_prior_sigma_of_the_truth(identifie
     """Excited but not identifiable parameters keep their joint-fit values with their prior added
     (MAP): the combinations the data cannot tell apart stay at the prior instead of wandering off
     (Cm's delta_e and delta_e x alpha gains went 166 prior sigma out without it)."""
-    truth = truth_parameters(preflight)
+    truth = world_truth(FTB1)
     p = identified.params
     carried = (p.values != preflight.values) & ~p.free
     assert carried.sum() >= 5

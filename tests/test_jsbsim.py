@@ -178,9 +178,13 @@ def test_shipped_aircraft_files_regenerate(vehicle, preflight):
 
 
 def test_the_regeneration_check_sees_a_changed_number(vehicle, preflight):
+    import re
+
     text = (FTB1 / "jsbsim" / "ftb1_tabulated.xml").read_text(encoding="utf-8")
-    i = text.index("0.9712000000000001 ") + len("0.9712000000000001 ")
-    changed = text[:i] + text[i:].replace("-0.1051624102", "-0.1051624112", 1)
+    i = text.index("<tableData>")
+    number = re.compile(r"-?\d\.\d{9}").search(text, text.index("\n", text.index("\n", i) + 1))
+    digit = "1" if number.group()[-1] != "1" else "2"   # the 10th significant digit of a table value
+    changed = text[:number.end() - 1] + digit + text[number.end():]
     a, b = _text_and_numbers(text), _text_and_numbers(changed)
     assert a[0] == b[0] and not np.allclose(a[1], b[1], rtol=1e-12, atol=1e-300)
 

@@ -12,7 +12,7 @@ from aerosim.errors import AerosimError
 from aerosim.flightdata import FlightData
 from aerosim.ident.postflight import identify_flight
 from aerosim.replay import compare, replay, tic
-from aerosim.world import fly, truth_parameters
+from aerosim.world import fly, world_truth
 
 from conftest import FTB1
 
@@ -27,7 +27,7 @@ def seeded(seeded_dtft1):
 def test_replay_with_the_truth_and_perfect_sensors_reproduces_the_flight(vehicle, preflight):
     """Pins the alignment, the initial state and the surface mapping."""
     f = fly("dtft1", noise=False)
-    run = replay(f.measured, vehicle, truth_parameters(preflight), 17.0, 44.0, label="truth", mode="analytic")
+    run = replay(f.measured, vehicle, world_truth(FTB1), 17.0, 44.0, label="truth", mode="analytic")
     assert run.diverged == [] and run.steps == round(27 * 120)
     m = compare(f.measured, [run]).set_index("channel")
     assert m.loc["theta_rad", "rms"] < 1e-4

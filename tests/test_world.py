@@ -13,7 +13,7 @@ import pytest
 from aerosim.adb import AeroDatabase
 from aerosim.errors import AerosimError
 from aerosim.vehicle import Vehicle
-from aerosim.world import EFFECTS, fly, parse_effect, truth_parameters
+from aerosim.world import EFFECTS, fly, parse_effect, truth_parameters, world_base, world_truth
 from aerosim.world.adb_standin import COEFFICIENT_UNCERTAINTY, TRANSONIC_FACTOR, build_database
 
 from conftest import FTB1, ROOT
@@ -154,7 +154,8 @@ def test_effect_specs_parse_and_bad_ones_are_named():
         parse_effect("gust:speed=3")
 
 
-def test_truth_applies_table1_ratios(preflight):
+def test_truth_applies_table1_ratios():
+    preflight = world_base(FTB1)
     truth = truth_parameters(preflight)
     assert truth.value("CL.F_uw.Fsup") == pytest.approx(preflight.value("CL.F_uw.Fsup") * 7.97 / 8.14)
     assert truth.value("Cm.F_uu.Fsup") == pytest.approx(preflight.value("Cm.F_uu.Fsup") * 0.004 / -0.06)
@@ -162,11 +163,12 @@ def test_truth_applies_table1_ratios(preflight):
     assert len(np.argwhere(image.values != preflight.values)) == 16  # the model's image: Table 1 alone
 
 
-def test_truth_is_off_the_preflight_everywhere_by_its_uncertainty(preflight):
+def test_truth_is_off_the_preflight_everywhere_by_its_uncertainty():
     """Every free parameter outside Table 1 is moved by a draw of its 1 sigma: the z-scores are a
     standard normal sample (the same on every call), the fixed parameters are untouched."""
     from aerosim.world.truth import table1_ratios
 
+    preflight = world_base(FTB1)
     truth = truth_parameters(preflight)
     assert np.array_equal(truth.values, truth_parameters(preflight).values)
     listed = set(table1_ratios())
@@ -176,6 +178,25 @@ def test_truth_is_off_the_preflight_everywhere_by_its_uncertainty(preflight):
     assert abs(np.mean(z)) < 0.3 and 0.8 < np.std(z) < 1.2 and np.max(np.abs(z)) < 4.5
     fixed = ~preflight.free
     assert np.array_equal(truth.values[fixed], preflight.values[fixed])
+
+
+def test_the_worlds_vehicle_does_not_move_with_the_shipped_preflight_set(tmp_path):
+    """The truth starts from the world's own frozen base (world/truth_base.json), not from the
+    preflight set identification starts from: refitting or replacing params/preflight.json leaves
+    the flights' truth and FCS as they are."""
+    import shutil
+
+    from aerosim.params import ParameterSet
+
+    assert (FTB1 / "world" / "truth_base.json").is_file()
+    copy = tmp_path / "ftb1"
+    shutil.copytree(FTB1, copy, ignore=shutil.ignore_patterns("jsbsim"))
+    shutil.copy(FTB1 / "params" / "prior.json", copy / "params" / "preflight.json")
+    a = fly("dtft1", noise=False, duration_s=3.0)
+    b = fly("dtft1", noise=False, duration_s=3.0, aircraft_dir=copy)
+    assert a.truth["parameters"] == b.truth["parameters"]
+    assert np.array_equal(a.clean["q_rad_s"].to_numpy(), b.clean["q_rad_s"].to_numpy())
+    assert ParameterSet.from_dict(a.truth["parameters"]).values.tolist() == world_truth(FTB1).values.tolist()
 
 
 def test_dtft2_is_a_different_longer_flight():

@@ -15,6 +15,7 @@ to a separate file that only this package and the tests read.
 
 from .effects import EFFECTS, Effect, parse_effect
 from .flight import SCENARIOS, Flight, fly
-from .truth import TABLE1, truth_parameters
+from .truth import TABLE1, truth_parameters, world_base, world_truth
 
-__all__ = ["EFFECTS", "Effect", "parse_effect", "SCENARIOS", "Flight", "fly", "TABLE1", "truth_parameters"]
+__all__ = ["EFFECTS", "Effect", "parse_effect", "SCENARIOS", "Flight", "fly", "TABLE1", "truth_parameters",
+           "world_base", "world_truth"]

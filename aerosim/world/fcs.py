@@ -1,6 +1,7 @@
 """The synthetic flights' flight-control system: alpha hold, wings level / bank, sideslip hold.
 
-The FCS is designed on the *preflight* model, as a real one is: a trim table of the elevator that
+The FCS is designed on the *preflight* model, as a real one is (the preflight set of the world's
+making, :func:`aerosim.world.truth.world_base`): a trim table of the elevator that
 zeroes C_m about the nominal CG over (Mach, alpha) gives the feed-forward, and feedback on top of it
 closes the loops on the truth vehicle. Gains are scheduled on dynamic pressure, with a load-factor
 limit on the alpha command:

@@ -37,7 +37,7 @@ from .effects import EffectSet
 from .fcs import FlightControl, TrimTable
 from .missions import MISSIONS, mission_for
 from .sensors import SensorSuite
-from .truth import truth_parameters
+from .truth import truth_parameters, world_base, world_base_path
 
 SCENARIOS = tuple(MISSIONS) + ("multistep", "longitudinal")
 FTB1 = Path(__file__).resolve().parents[2] / "aircraft" / "ftb1"
@@ -83,7 +83,7 @@ class Flight:
 @lru_cache(maxsize=4)
 def _trim_table(aircraft_dir: str, params_mtime: float) -> TrimTable:
     vehicle = Vehicle.load(aircraft_dir)
-    model = StructuredAeroModel(ParameterSet.load(Path(aircraft_dir) / "params" / "preflight.json"))
+    model = StructuredAeroModel(world_base(aircraft_dir))
     return TrimTable(model, vehicle)
 
 
@@ -107,14 +107,13 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         raise AerosimError(f"unknown scenario {scenario!r}; scenarios are {', '.join(SCENARIOS)}")
     aircraft_dir = Path(aircraft_dir)
     vehicle = Vehicle.load(aircraft_dir)
-    params_path = aircraft_dir / "params" / "preflight.json"
-    preflight = ParameterSet.load(params_path)
-    truth = truth_parameters(preflight, vehicle.name)
+    params_path = world_base_path(aircraft_dir)
+    truth = truth_parameters(ParameterSet.load(params_path), vehicle.name)
     fx = EffectSet.from_specs(effects)
     true_vehicle = truth_vehicle(vehicle, fx)
     # an open-loop manoeuvre starts from the trim the pilot finds on the real aircraft: the truth's
     mission = mission_for(scenario, fx, true_vehicle, StructuredAeroModel(truth))
-    trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)
+    trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)  # FCS designed on the base (.truth)
     duration = float(duration_s if duration_s is not None else mission.duration_s)
 
     with tempfile.TemporaryDirectory(prefix="aerosim-world-") as tmp:

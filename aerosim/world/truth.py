@@ -6,14 +6,45 @@ identify it: every free parameter of the truth is the preflight value moved by o
 draw of its 1 sigma (the database's uncertainty), so the gains a flight cannot identify are wrong
 in the prior as they would be on the real vehicle. Table 1 of the paper then lists, for the gains
 DTFT1 could identify, the preflight value and the postflight estimate with its standard deviation;
-the truth sets each listed parameter to the current preflight value times postflight/preflight, so
-it follows the preflight set when that is refitted to the database.
+the truth sets each listed parameter to its base value times postflight/preflight.
+
+The base the draw starts from is the world's own (:func:`world_base`): for FTB1 the file
+``aircraft/ftb1/world/truth_base.json``, the shipped preflight set as it was when the world was made
+(the plain least-squares fit; today the two files are equal). The real vehicle does not change when
+the preflight fit is redone: a refitted ``params/preflight.json`` moves where identification
+starts, not the flights. An aircraft folder without ``world/truth_base.json`` (a user's own, c172)
+has its ``params/preflight.json`` as the base.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from ..catalog import table1_gain
 from ..params import ParameterSet
+
+#: The world's own files in an aircraft folder: the truth's base, before the draw.
+TRUTH_BASE = Path("world") / "truth_base.json"
+
+
+def world_base_path(aircraft_dir) -> Path:
+    """The parameter file the world's truth and its FCS design start from (module docstring)."""
+    own = Path(aircraft_dir) / TRUTH_BASE
+    return own if own.is_file() else Path(aircraft_dir) / "params" / "preflight.json"
+
+
+def world_base(aircraft_dir) -> ParameterSet:
+    """The parameter set at :func:`world_base_path`."""
+    return ParameterSet.load(world_base_path(aircraft_dir))
+
+
+def world_truth(aircraft_dir, draw: bool = True) -> ParameterSet:
+    """The truth :func:`aerosim.world.fly` flies the aircraft folder with: :func:`truth_parameters`
+    of its world base, drawn for the vehicle's name."""
+    from ..vehicle import Vehicle
+
+    return truth_parameters(world_base(aircraft_dir), Vehicle.load(aircraft_dir).name, draw)
+
 
 #: Table 1: symbol -> (preflight, postflight, postflight 1 sigma), ../shared/notes/ftb1.md.
 TABLE1: dict[str, tuple[float, float, float]] = {
@@ -38,9 +69,10 @@ def table1_ratios() -> dict[str, float]:
 
 
 def truth_parameters(preflight: ParameterSet, vehicle: str = "ftb1", draw: bool = True) -> ParameterSet:
-    """The truth: every free parameter of ``preflight`` moved by a normal draw of its 1 sigma, from a
-    generator seeded by the vehicle's name (the same vehicle always has the same truth); for FTB1
-    the Table 1 parameters then set to their preflight value times postflight/preflight.
+    """The truth of a base set ``preflight`` (:func:`world_base`): every free parameter moved by a
+    normal draw of its 1 sigma, from a generator seeded by the vehicle's name (the same vehicle
+    always has the same truth); for FTB1 the Table 1 parameters then set to their base value times
+    postflight/preflight.
 
     ``draw=False`` leaves out the draw (FTB1: the preflight set with the Table 1 ratios alone, the
     world built in the model's image that the earlier figures were measured in).
