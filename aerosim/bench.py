@@ -213,14 +213,17 @@ def preflight_fit(prior, starts: int = 3, every: int = 1) -> dict:
 
     db = coarsen(AeroDatabase.load(FTB1 / "adb"), every)
     t = time.perf_counter()
-    _, report = fit_preflight(db, prior, starts=starts)
-    plain = time.perf_counter() - t
+    _, report = fit_preflight(db, prior, starts=starts)   # the default: the converged MAP fit
+    seconds = time.perf_counter() - t
     t = time.perf_counter()
-    _, converged = fit_preflight(db, prior, starts=starts, regularise=True)   # --map, side by side
-    return {"seconds": plain, "rows": len(db), "starts": starts,
+    _, plain = fit_preflight(db, prior, starts=starts, regularise=False)   # --plain, side by side
+    plain_seconds = time.perf_counter() - t
+    return {"seconds": seconds, "rows": len(db), "starts": starts,
             "stages": {s.name: round(s.seconds, 2) for s in report.stages},
-            "map_seconds": time.perf_counter() - t, "map_converged": all(s.converged for s in converged.stages),
-            "map_max_error_pct": max(converged.max_error_pct.values()), "target_s": 120}
+            "converged": all(s.converged for s in report.stages),
+            "max_error_pct": max(report.max_error_pct.values()),
+            "plain_seconds": plain_seconds, "plain_converged": all(s.converged for s in plain.stages),
+            "map_over_plain": seconds / plain_seconds, "target_s": 120}
 
 
 def diagnosis(vehicle, params, effect_flight) -> dict:
@@ -475,9 +478,10 @@ def table(r: dict) -> str:
               f"{u['plain_filterpy_us_per_step']:.0f} µs (×{u['speedup_over_plain_filterpy']:.1f} faster) | |",
               f"| step 1 over 27 s at 100 Hz (filter + smoother; linearised for step 2) | "
               f"{u['step1_seconds']:.2f} s; {u['step1_linearised_seconds']:.2f} s | | < 10 s |",
-              f"| preflight fit ({pf['rows']} rows, {pf['starts']} starts) | {pf['seconds']:.1f} s | | |",
-              f"| preflight MAP fit (`--map`, converged: {pf['map_converged']}) | {pf['map_seconds']:.1f} s | "
-              f"≤ {pf['target_s']} s | {pf['map_seconds'] / pf['seconds']:.2f}× the plain fit |",
+              f"| preflight fit, MAP ({pf['rows']} rows, {pf['starts']} starts; converged: {pf['converged']}, "
+              f"max error {pf['max_error_pct']:.2f} % of range) | {pf['seconds']:.1f} s | plain fit (`--plain`, "
+              f"converged: {pf['plain_converged']}) {pf['plain_seconds']:.1f} s (×{pf['map_over_plain']:.2f}) "
+              f"| ≤ {pf['target_s']} s |",
               f"| one diagnosis, whole library, 2 workers | {d['seconds']:.1f} s (answer {d['answer']}) | "
               f"{d['speedup_2_over_1']:.2f}x over 1 worker (same answers: {d['same_answers']}) | < 40 s |",
               f"| Monte Carlo, {mc['n']} replays, 1 worker | {mc['workers_1']['seconds']:.1f} s | | |",

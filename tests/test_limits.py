@@ -139,6 +139,23 @@ def test_identify_preflight_writes_the_limits(shipped_db, tmp_path):
         assert lim["basis_limit_pct"]["rms"] <= lim["mach_law_limit_pct"]["rms"] <= lim["achieved_pct"]["rms"] + 1e-9
         assert lim["achieved_pct"]["max"] == pytest.approx(summary["fit_error_pct"][c]["max"], abs=1e-3)
     assert "where the error lies" in (out / "limits.md").read_text()
+    assert summary["fit"] == "map" and summary["converged"]   # the converged MAP fit is the default
+
+
+def test_identify_preflight_plain_is_the_earlier_fit_and_refuses_select(shipped_db, tmp_path, capsys):
+    import json
+
+    from aerosim.cli import main
+
+    _small_database(shipped_db, tmp_path / "adb", machs=2)
+    out = tmp_path / "plain"
+    assert main(["identify", "preflight", "--adb", str(tmp_path / "adb"), "--plain", "--no-limits",
+                 "--out", str(out)]) == 0
+    assert json.loads((out / "summary.json").read_text())["fit"] == "plain"
+    assert main(["identify", "preflight", "--adb", str(tmp_path / "adb"), "--plain", "--select",
+                 "--out", str(tmp_path / "both")]) != 0
+    assert "cannot be used with --plain" in capsys.readouterr().err
+    assert not (tmp_path / "both" / "params.json").exists()
 
 
 @pytest.mark.slow

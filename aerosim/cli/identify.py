@@ -25,6 +25,8 @@ def cmd_identify_preflight(args) -> dict:
     db = AeroDatabase.load(adb_dir)
     prior_path = args.prior or aircraft / "params" / "prior.json"
     prior = _for_vehicle(ParameterSet.load(prior_path), vehicle)
+    if args.select and args.plain:
+        raise AerosimError("--select fits the chosen terms with the MAP fit; it cannot be used with --plain")
     selection = None
     if args.select:
         from ..ident.selection import select_terms
@@ -35,7 +37,7 @@ def cmd_identify_preflight(args) -> dict:
         prior = selection.apply(prior)
         for c, keys in selection.terms.items():
             print(f"  {c}: + {', '.join(keys)}", file=sys.stderr, flush=True)
-    regularise = bool(args.map or args.select)
+    regularise = not args.plain
     params, report = fit_preflight(db, prior, regularise=regularise, progress=lambda stage, r: print(
         f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.nfev:5d} evaluations, "
         f"{r.seconds:5.1f} s{'' if r.converged else '  NOT CONVERGED (stopped at the evaluation cap)'}",
@@ -293,15 +295,18 @@ def register(sub) -> None:
     add_aircraft(p, params=False)
     p.add_argument("--adb", type=Path, default=None, help="database folder (default: <aircraft>/adb)")
     p.add_argument("--prior", type=Path, default=None, help="starting parameter set (default: <aircraft>/params/prior.json)")
-    p.add_argument("--map", action="store_true",
-                   help="the converged maximum a posteriori fit (shape parameters with a prior at the starting set's "
-                        "values, each stage to convergence, reproducible across machines) instead of the plain "
-                        "least-squares fit the shipped preflight set came from")
+    fit = p.add_mutually_exclusive_group()
+    fit.add_argument("--map", action="store_true",
+                     help="the converged maximum a posteriori fit (shape parameters with a prior at the starting "
+                          "set's values, each stage to convergence, reproducible across machines): the default")
+    fit.add_argument("--plain", action="store_true",
+                     help="the plain least-squares fit of earlier versions instead, which made the shipped FTB1 set "
+                          "(stops at its evaluation budget; its last digits depend on the machine)")
     p.add_argument("--select", action="store_true",
                    help="choose further terms per coefficient before the fit (monomials in u, v, w beyond Eq. 20, by "
                         "held-out database error and the Cramér-Rao bound of the new gain; selection.md, "
                         "model_terms.toml for vehicle.toml; a second Eq. 16 gain where one cannot follow the Mach "
-                        "dependence); implies --map")
+                        "dependence); not with --plain")
     p.add_argument("--no-limits", action="store_true",
                    help="skip the report of where the model cannot follow the database (limits.md, "
                         "residual_map.png: the basis limit and Eq. 16's limit per coefficient; about as long as the fit)")

@@ -17,8 +17,9 @@ scipy's ``least_squares`` (trust-region reflective, bounded) minimises it with t
 Jacobian (Eq. 16's derivatives times the basis functions); stages whose cost can have several
 minima in the Mach-shape parameters start from several seeded points and keep the best.
 
-With ``regularise`` (``--map``) the fit is posed as a maximum a posteriori estimate, so that it has
-one answer and the optimiser reaches it. The database residual counts in units of :data:`DATABASE_SIGMA` (its stated accuracy, a
+By default (``regularise``; ``--plain`` / ``regularise=False`` is the plain least-squares fit of
+earlier versions) the fit is posed as a maximum a posteriori estimate, so that it has one answer and
+the optimiser reaches it. The database residual counts in units of :data:`DATABASE_SIGMA` (its stated accuracy, a
 share of each coefficient's range), and every fitted Mach-shape parameter has a Gaussian prior at the
 engineering prior's value with the stated 1-sigma of :data:`SHAPE_PRIOR_STD`. Shape parameters the
 database determines move as far as it says; those it does not (a supersonic ratio of a gain that is
@@ -160,15 +161,16 @@ def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], 
 
 def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, starts: int = 3,
                   seed: int = 0, progress=None, blas_threads: int | None = 1,
-                  regularise: bool = False) -> tuple[ParameterSet, FitReport]:
+                  regularise: bool = True) -> tuple[ParameterSet, FitReport]:
     """Fit ``prior``'s gains to ``db`` stage by stage; returns the fitted set and its report.
 
-    ``regularise`` is the maximum a posteriori fit of the module docstring, each stage run to
-    convergence, the same for any BLAS thread count and start moved in its last bits within
+    ``regularise`` (the default) is the maximum a posteriori fit of the module docstring, each stage
+    run to convergence, the same for any BLAS thread count and start moved in its last bits within
     :data:`REPRODUCIBLE_PREDICTION_PCT` / :data:`REPRODUCIBLE_PARAMETER_SIGMA` (tests/test_ident.py).
-    The default is still the plain least-squares fit that wrote the shipped FTB1 preflight set and
-    from which the synthetic world makes its truth; its stages stop at their evaluation budget on
-    Mach-shape parameters that run along flat valleys, so its last digits depend on the CPU.
+    ``regularise=False`` is the plain least-squares fit of earlier versions, which wrote the shipped
+    FTB1 preflight set, the base of the synthetic world's truth (``aircraft/ftb1/world/``); its
+    stages stop at their evaluation budget on Mach-shape parameters that run along flat valleys, so
+    its last digits depend on the CPU.
     ``blas_threads`` caps the BLAS threads (None: as the machine has); on these small matrices one
     thread is the faster (51 s against 77 s on 2 cores, measured)."""
     if blas_threads is None:
@@ -177,7 +179,7 @@ def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, st
         return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise)
 
 
-def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=False):
+def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=True):
     t_all = time.perf_counter()
     params = prior.copy()
     params.name = f"preflight fit to {db.meta.get('description', db.source or 'database')}"
