@@ -63,3 +63,24 @@ def test_a_clear_lead_is_an_answer_and_a_tie_is_a_set():
     assert [x["effect"] for x in inseparable(t, held, r0, [a, b])] == ["a"]
     a.significant = False                          # nothing significant: no answer, no set
     assert inseparable(t, held, r0, [a, b]) == []
+
+
+def test_a_second_effect_is_retried_on_the_share_of_the_gap_the_first_leaves():
+    """The issue's case: a gust removing 3 % of a gap whose alpha-dot aerodynamics remove 60 %
+    fell below the old cut-off (half of the 7 % materiality of the whole gap) and was never tried
+    against the base with the first effect in it; of the gap left it is 7.5 %."""
+    from aerosim.gap.diagnose import retry_pool
+
+    best = Score("unsteady_alphadot", "pitch", score=0.60, significant=True)
+    scores = [best, Score("vertical_gust", "pitch", score=0.03), Score("wind_shear", "pitch", score=0.005),
+              Score("cg_offset", "pitch", score=0.001, significant=True), Score("mass_error", "pitch", score=0.0)]
+    history: dict[str, float] = {}
+    pool = retry_pool(scores, best, 0.07, history)
+    assert pool == ["vertical_gust", "cg_offset"]       # the gust on 7.5 % of the rest; a significant one
+    assert history["vertical_gust"] == 0.03 / 0.4 and "unsteady_alphadot" not in history
+    # round 2: the gust is accepted; wind shear, weak in both rounds, is not tried again, while a
+    # candidate that fitted well in round 1 and was not scored in round 2 comes back
+    history["transonic_break"] = 0.05
+    second = Score("vertical_gust", "pitch", score=0.5, significant=True)
+    pool = retry_pool([second, Score("cg_offset", "pitch", score=0.0)], second, 0.07, history)
+    assert pool == ["transonic_break"] and "vertical_gust" not in history

@@ -112,7 +112,8 @@ def cmd_diagnose(args) -> dict:
 
     out = args.out
     if args.bench:
-        from ..gap.bench import ALL_SCENARIOS, MISSPECIFIED, NULLS, OUT_OF_LIBRARY, SCENARIOS, run_benchmark, table
+        from ..gap.bench import (ALL_SCENARIOS, MISSPECIFIED, NULLS, OUT_OF_LIBRARY, SCENARIOS, TWO_EFFECT,
+                                 run_benchmark, table)
 
         unknown = [n for n in (args.scenario or []) if n not in ALL_SCENARIOS]
         if unknown:
@@ -120,7 +121,7 @@ def cmd_diagnose(args) -> dict:
                                f"{', '.join(ALL_SCENARIOS)}")
         chosen = args.scenario or list(SCENARIOS)
         if args.extended:
-            chosen = chosen + [n for n in (*OUT_OF_LIBRARY, *MISSPECIFIED, *NULLS) if n not in chosen]
+            chosen = chosen + [n for n in (*OUT_OF_LIBRARY, *MISSPECIFIED, *NULLS, *TWO_EFFECT) if n not in chosen]
         summary = run_benchmark(out, seed=args.seed, scenarios=chosen, progress=print,
                                 workers=args.workers, scheduler=args.scheduler)
         atomic_write_text(out / "benchmark.md", "# Gap-diagnosis benchmark\n\n" + table(summary))
@@ -264,7 +265,8 @@ def register(sub) -> None:
     p.add_argument("--scenario", action="append", default=None, help="--bench: only these scenarios (repeatable)")
     p.add_argument("--extended", action="store_true",
                    help="--bench: add the effects no candidate describes (right answer: unexplained), in-library "
-                        "effects in other forms and further null flights (calm DTFT1, DTFT2, the stall manoeuvre)")
+                        "effects in other forms, further null flights (calm DTFT1, DTFT2, the stall manoeuvre) and "
+                        "two-effect flights (up to two effects accepted)")
     p.add_argument("--seed", type=count(0), default=0, help="--bench: seed of the run (default 0)")
     add_out(p)
     p.set_defaults(func=cmd_diagnose, command="diagnose")

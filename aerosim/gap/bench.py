@@ -84,10 +84,24 @@ MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 #: fly beyond its identified envelope); the right answer names no effect.
 NULLS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "null_calm": ((), NO_EFFECT), "null_dtft2": ((), NO_EFFECT), "null_stall": ((), NO_EFFECT)}
+#: Two withheld effects in one flight (run with ``--extended``), diagnosed with up to two effects:
+#: scenario -> (world effect specs, every right answer), and :data:`TWO_EFFECT_RIGHT` the right
+#: answers of each effect; "both found" when the accepted effects name one of each.
+TWO_EFFECT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "two_unsteady_gust": (("unsteady", "gust"), ("unsteady_alphadot", "unsteady_betadot", "vertical_gust")),
+    "two_surface_lag_air_data": (("surface_lag", "air_data"),
+                                 ("actuator_lag", "alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
+    "two_control_wind": (("control_nonlinearity=2.5", "wind"), ("control_nonlinearity", "wind_shear")),
+}
+TWO_EFFECT_RIGHT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "two_unsteady_gust": (("unsteady_alphadot", "unsteady_betadot"), ("vertical_gust",)),
+    "two_surface_lag_air_data": (("actuator_lag",), ("alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
+    "two_control_wind": (("control_nonlinearity",), ("wind_shear",)),
+}
 #: Scenarios flown without the suite's light turbulence.
 CALM = ("null_calm",)
 #: Every scenario; a scenario's flight seed is the run's seed plus its place here.
-ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED}
+ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED, **TWO_EFFECT}
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
 #: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
@@ -156,8 +170,9 @@ def _run_scenario(args) -> dict:
     # the diagnosis sees the measured flights, their reconstructions and the vehicle, not the world
     vehicle, ref = Vehicle.load(prepared["vehicle_dir"]), ParameterSet.from_dict(reference)
     # the scenarios run side by side on the cores; within one, its candidates one at a time
-    d = diagnose(prepared["flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1, workers=1,
-                 reconstruction=prepared["reconstruction"])
+    d = diagnose(prepared["flight"], vehicle, ref, start=segment[0], end=segment[1],
+                 max_effects=2 if name in TWO_EFFECT else 1, workers=1, reconstruction=prepared["reconstruction"])
+    accepted = [s.name for s in d.accepted]
     top = d.ranking[0] if d.ranking else None
     own_null = None
     if _own_null(name):  # its own null flight: the TIC the effect added, and the candidate's false alarm
@@ -165,7 +180,9 @@ def _run_scenario(args) -> dict:
                      candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"])
         own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
-            "top": d.top, "correct": d.top in right,
+            "top": d.top, "correct": d.top in right, "accepted": accepted,
+            "both_found": (all(any(a in r for a in accepted) for r in TWO_EFFECT_RIGHT[name])
+                           if name in TWO_EFFECT else None),
             "answer_set": [a["effect"] for a in d.answer_set],
             "answer_set_leads": {a["effect"]: [a["lead"], a["lead_se"]] for a in d.answer_set[1:]},
             "correct_in_set": d.ambiguous and d.top not in right and any(a["effect"] in right for a in d.answer_set),
@@ -249,6 +266,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "misspecified": {r["scenario"]: r["top"] for r in rows if r["scenario"] in MISSPECIFIED},
         "misspecified_top1": (float(np.mean([r["correct"] for r in rows if r["scenario"] in MISSPECIFIED]))
                               if any(r["scenario"] in MISSPECIFIED for r in rows) else None),
+        # two effects in one flight: what was accepted, and the share where both were found
+        "two_effect": {r["scenario"]: r["accepted"] for r in rows if r["scenario"] in TWO_EFFECT},
+        "two_effect_both_found": (float(np.mean([r["both_found"] for r in rows if r["scenario"] in TWO_EFFECT]))
+                                  if any(r["scenario"] in TWO_EFFECT for r in rows) else None),
         # the further nulls: what they were answered, and those that named an effect
         "extended_nulls": {r["scenario"]: r["top"] for r in rows if r["scenario"] in NULLS},
         "extended_null_false_alarms": {r["scenario"]: r["top"] for r in rows
@@ -320,6 +341,11 @@ def table(summary: dict) -> str:
     if mis:
         lines.append(f"\nin-library effects in other forms: {100 * (summary.get('misspecified_top1') or 0):.0f} % "
                      "right; answered " + ", ".join(f"{scen}: {top}" for scen, top in mis.items()))
+    two = summary.get("two_effect") or {}
+    if two:
+        lines.append(f"\ntwo effects in one flight (up to two accepted): both found in "
+                     f"{100 * (summary.get('two_effect_both_found') or 0):.0f} %; accepted "
+                     + ", ".join(f"{scen}: {' + '.join(acc) or 'none'}" for scen, acc in two.items()))
     nulls = summary.get("extended_nulls") or {}
     if nulls:
         lines.append("\nfurther nulls (whole library, DTFT1 reference model): "

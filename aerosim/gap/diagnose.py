@@ -21,7 +21,9 @@ nothing else (the synthetic world's truth cannot be passed in). Steps:
    while it was missing); the refitted base is kept if it predicts the held-out data significantly
    better than the effect alone (partial F test), else the base parameters stand. The held-out gap
    is measured before, with the effect alone and after re-identification (TIC and RMS per channel),
-   and the remaining candidates are tried again against the new base, up to ``max_effects``.
+   and the remaining candidates are tried again against the new base, up to ``max_effects``
+   (:func:`retry_pool`: those that fitted well in any earlier round, judged against the gap the
+   accepted effects leave).
 """
 
 from __future__ import annotations
@@ -256,6 +258,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         answer_set: list[dict] = []
         sim_effect = sim_after = sim_base
         pool = names
+        pool_history: dict[str, float] = {}   # candidate -> its best share of the gap left, over the rounds
         for round_ in range(max(max_effects, 1)):
             ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec)
             scores = _score_candidates(problem, pool, (r_base, folds, ctx, seg, len(names), alpha, min_score),
@@ -310,7 +313,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 say(f"how far: {best.name} joins the base model")
                 base_augs.append(effect.augmentation(list(best.parameters.values()), vehicle))
                 sim_after = sim_effect
-            pool = [s.name for s in scores if s.name != best.name and s.score >= 0.5 * min_score]
+            pool = retry_pool(scores, best, min_score, pool_history)
             if round_ + 1 >= max_effects or not pool:
                 break
             problem.set_base(compose(base_augs))
@@ -330,6 +333,26 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
                      excluded, profile, answer_set, beyond_noise, outside)
+
+
+def retry_pool(scores: list[Score], best: Score, min_score: float, history: dict[str, float] | None = None
+               ) -> list[str]:
+    """The candidates tried again against the base with ``best`` in it: every one significant in
+    this round, and every one whose held-out score reaches half of ``min_score`` of the gap that
+    ``best`` leaves, i.e. ``score / (1 - best.score) >= min_score / 2`` — a second effect's score in
+    the first round is a share of a gap the first one dominates (a gust that removes 3 % of a gap
+    of which the alpha-dot aerodynamics remove 60 % removes 7.5 % of the rest). ``history``
+    (updated here) keeps each candidate's best such share over the rounds, so one that fitted well
+    in an earlier round is retried in every later one."""
+    left = max(1.0 - best.score, 1e-9)
+    history = {} if history is None else history
+    for s in scores:
+        if s.name != best.name:
+            history[s.name] = max(history.get(s.name, 0.0), s.score / left)
+    history.pop(best.name, None)
+    return [s.name for s in scores if s.name != best.name
+            and (s.significant or history.get(s.name, 0.0) >= 0.5 * min_score)] + \
+        [n for n, share in history.items() if share >= 0.5 * min_score and n not in {s.name for s in scores}]
 
 
 def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[tuple[int, int]]]:
