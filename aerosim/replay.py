@@ -200,13 +200,19 @@ def replay(flight: FlightData, vehicle: Vehicle, params: ParameterSet, start: fl
     with tempfile.TemporaryDirectory(prefix="aerosim-replay-") as tmp:
         built = write_aircraft(vehicle, params, mode, aircraft_dir or tmp)
         sim = Simulator(built.path, vehicle, dt=dt, check_load=False, extra_channels=_EXTRA, max_rate_rad_s=5.0,
-                        record=REPLAY_RECORD)
+                        record=REPLAY_RECORD, max_angle_rad=np.radians(MAX_ANGLE_DEG))
         build_seconds = time.perf_counter() - t_build
         t_start = time.perf_counter()
         frame, diverged, steps = run_windows(sim, part, vehicle, windows, reconstruction,
                                              initial_correction=initial_correction)
         seconds = time.perf_counter() - t_start
     return ReplayRun(label or params.name or "parameters", frame, windows, diverged, seconds, steps, build_seconds)
+
+
+#: A replay whose angle of attack or sideslip goes beyond this has left the envelope [deg]: the
+#: structured model is fitted over a database's alpha range (FTB1: -2 to 16 deg) and means nothing
+#: at a departure's tens of degrees, where the body rates may still be small.
+MAX_ANGLE_DEG = 40.0
 
 
 def replay_windows(start: float, end: float, window: float | None) -> list[tuple[float, float]]:

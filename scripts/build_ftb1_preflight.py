@@ -3,15 +3,10 @@
     python scripts/build_ftb1_preflight.py
 
 Fits aircraft/ftb1/params/prior.json to aircraft/ftb1/adb/ with aerosim.ident.preflight and writes
-aircraft/ftb1/params/preflight.json; the same as ``aerosim identify preflight --plain``. A slow
-test checks the shipped file is what this writes.
-
-The shipped set is the plain least-squares fit, not the converged MAP fit that is the default for a
-user's database: it is the base of the synthetic world's truth (aircraft/ftb1/world/truth_base.json)
-and the study compares its Table 1 against that truth parameter by parameter, which needs the
-preflight set's Mach shapes to be the truth's. Identified from the MAP fit, whose shapes differ,
-the same flights give 60-64 % of Table 1 within 2 sigma of the truth expressed in the MAP shapes
-(27 % against the raw truth): an honest world, but no longer a test of the estimator alone.
+aircraft/ftb1/params/preflight.json; the same as ``aerosim identify preflight`` (the converged MAP
+fit). A slow test checks the shipped file is what this writes. The synthetic world's truth does not
+follow this file: it starts from its own copy, aircraft/ftb1/world/truth_base.json, made by this
+script when the world was.
 """
 
 from __future__ import annotations
@@ -29,9 +24,9 @@ def build():
 
     db = AeroDatabase.load(FTB1 / "adb")
     prior = ParameterSet.load(FTB1 / "params" / "prior.json")
-    params, report = fit_preflight(db, prior, regularise=False)
+    params, report = fit_preflight(db, prior)
     params.name = "FTB1 preflight (fit to the database)"
-    params.description = ("aircraft/ftb1/params/prior.json fitted to aircraft/ftb1/adb/ (Eq. 32, "
+    params.description = ("aircraft/ftb1/params/prior.json fitted to aircraft/ftb1/adb/ (Eq. 32, MAP, "
                           "scripts/build_ftb1_preflight.py); 1-sigma from the database's uncertainty model.")
     return params, report
 

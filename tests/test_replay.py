@@ -50,16 +50,19 @@ def test_identified_parameters_replay_dtft1_far_better_than_preflight(vehicle, p
 
 
 def test_a_diverging_replay_reports_when_it_left_the_envelope(vehicle, preflight, seeded):
-    """A parameter set more unstable in pitch than the vehicle (subsonic C_m,alpha 1.5 times the
-    preflight's) diverges in a 27-s open-loop replay: the report says when, nothing is invented
-    past it. (The preflight set itself no longer diverges here since the world's truth is off the
-    preflight everywhere, not only in Table 1.)"""
+    """A parameter set more unstable in pitch than the vehicle (subsonic C_m,alpha 3 times the
+    preflight's) departs in a 27-s open-loop replay, to alpha 66 deg with body rates that stay
+    below the divergence limit: the angle bound catches it, the report says when, nothing is
+    invented past it. (1.5 times, alpha reaches 15 deg and the replay is not stopped.)"""
     unstable = preflight.copy()
-    unstable.set("Cm.F_uw.F0", 1.5 * preflight.value("Cm.F_uw.F0"))
+    unstable.set("Cm.F_uw.F0", 3.0 * preflight.value("Cm.F_uw.F0"))
     run = replay(seeded.measured, vehicle, unstable, 17.0, 44.0, label="unstable")
     assert len(run.diverged) == 1
     d = run.diverged[0]
     assert 17.0 < d["left_envelope_s"] < 44.0 and "diverged at t =" in d["message"]
+    assert "angle of attack or sideslip beyond 40 deg" in d["message"]
+    last = run.frame["alpha_rad"].dropna()
+    assert np.degrees(np.abs(last).max()) <= 41.0
     assert np.isnan(run.frame["alpha_rad"].iloc[-1])       # nothing invented past the divergence
     m = compare(seeded.measured, [run]).set_index("channel")
     assert m.loc["alpha_rad", "coverage"] < 1.0

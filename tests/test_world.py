@@ -34,7 +34,10 @@ def test_dtft1_matches_the_published_envelope(nominal):
     t = c["time_s"].to_numpy()
     mach = c["mach"].to_numpy()
     assert abs(np.interp(17.0, t, mach) - 0.57) <= 0.05
-    assert 1.05 <= mach[t < 40].max() <= 1.10
+    # the published state at the safety mode (t = 39 s: M 1.04, h 13,885 m) and the window's peak (~1.08)
+    assert abs(np.interp(39.0, t, mach) - 1.04) <= 0.02
+    assert abs(np.interp(39.0, t, c["h_m"].to_numpy()) - 13_885) <= 500
+    assert 1.04 <= mach[t <= 44].max() <= 1.10
     w = (t >= 20) & (t <= 38)
     alpha = np.degrees(c["alpha_rad"].to_numpy()[w])
     assert np.all(np.abs(alpha - 7.0) <= 1.0)
@@ -154,13 +157,24 @@ def test_effect_specs_parse_and_bad_ones_are_named():
         parse_effect("gust:speed=3")
 
 
-def test_truth_applies_table1_ratios():
+def test_truth_holds_the_table1_postflight_values():
+    """Table 1's gains at the paper's postflight estimates, on a base whose values of them are mostly
+    near the paper's preflight column: 12 of 16 within a factor 1.5 for the MAP fit (not C_D's two uw
+    gains, which the database does not tell from its uu and ww ones at one alpha, C_L's supersonic
+    delta_e gain and C_m's supersonic uw gain); the plain fit had 9."""
+    from aerosim.world.truth import TABLE1, table1_postflight
+
     preflight = world_base(FTB1)
     truth = truth_parameters(preflight)
-    assert truth.value("CL.F_uw.Fsup") == pytest.approx(preflight.value("CL.F_uw.Fsup") * 7.97 / 8.14)
-    assert truth.value("Cm.F_uu.Fsup") == pytest.approx(preflight.value("Cm.F_uu.Fsup") * 0.004 / -0.06)
+    assert truth.value("CL.F_uw.Fsup") == 7.97 and truth.value("Cm.F_uu.Fsup") == 0.004
+    assert len(table1_postflight()) == len(TABLE1) == 16
     image = truth_parameters(preflight, draw=False)
     assert len(np.argwhere(image.values != preflight.values)) == 16  # the model's image: Table 1 alone
+    from aerosim.catalog import table1_gain
+
+    near = [s for s, (pre, _, _) in TABLE1.items()
+            if 1 / 1.5 <= preflight.value(".".join(table1_gain(s))) / pre <= 1.5]
+    assert len(near) >= 12, near
 
 
 def test_truth_is_off_the_preflight_everywhere_by_its_uncertainty():

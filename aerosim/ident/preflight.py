@@ -167,10 +167,10 @@ def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, st
     ``regularise`` (the default) is the maximum a posteriori fit of the module docstring, each stage
     run to convergence, the same for any BLAS thread count and start moved in its last bits within
     :data:`REPRODUCIBLE_PREDICTION_PCT` / :data:`REPRODUCIBLE_PARAMETER_SIGMA` (tests/test_ident.py).
-    ``regularise=False`` is the plain least-squares fit of earlier versions, which wrote the shipped
-    FTB1 preflight set, the base of the synthetic world's truth (``aircraft/ftb1/world/``); its
-    stages stop at their evaluation budget on Mach-shape parameters that run along flat valleys, so
-    its last digits depend on the CPU.
+    It wrote the shipped FTB1 preflight set (and the synthetic world's truth base,
+    ``aircraft/ftb1/world/``). ``regularise=False`` is the plain least-squares fit of earlier
+    versions: its stages stop at their evaluation budget on Mach-shape parameters that run along
+    flat valleys, so its last digits depend on the CPU.
     ``blas_threads`` caps the BLAS threads (None: as the machine has); on these small matrices one
     thread is the faster (51 s against 77 s on 2 cores, measured)."""
     if blas_threads is None:

@@ -193,6 +193,9 @@ class Simulator:
         Load the file in a child process first, so that a JSBSim crash becomes an exception.
     max_rate_rad_s : float
         A body rate beyond this counts as divergence [rad/s].
+    max_angle_rad : float, optional
+        An angle of attack or sideslip beyond this (in magnitude) counts as divergence too [rad],
+        checked on the recorded steps; None: not checked.
     extra_channels : mapping, optional
         More channels to record: name -> (JSBSim property, factor to SI).
     """
@@ -200,11 +203,12 @@ class Simulator:
     def __init__(self, aircraft_xml, vehicle: Vehicle, model: StructuredAeroModel | None = None,
                  dt: float = 0.005, integrator: str = "ab4", check_load: bool = True,
                  max_rate_rad_s: float = 20.0, extra_channels: Mapping[str, tuple[str, float]] | None = None,
-                 record: tuple[str, ...] | None = None):
+                 record: tuple[str, ...] | None = None, max_angle_rad: float | None = None):
         self.path = Path(aircraft_xml)
         self.vehicle = vehicle
         self.dt = float(dt)
         self.max_rate = float(max_rate_rad_s)
+        self.max_angle = None if max_angle_rad is None else float(max_angle_rad)
         if not self.path.is_file():
             raise JSBSimError(f"{self.path}: aircraft file not found")
         text = self.path.read_text(encoding="utf-8")
@@ -236,6 +240,8 @@ class Simulator:
         self._rec_nodes += [(ch, node(prop), k) for ch, (prop, k) in (extra_channels or {}).items()]
         names = [ch for ch, _, _ in self._rec_nodes]
         self._rate_cols = [names.index(c) for c in ("p_rad_s", "q_rad_s", "r_rad_s")]
+        self._angle_cols = ((names.index("alpha_rad"), names.index("beta_rad"))
+                            if "alpha_rad" in names and "beta_rad" in names else (None, None))
         self._columns = None     # the record's columns, made on the first run
         self._adot_cols = [names.index(c) for c in ("alphadot_rad_s", "betadot_rad_s") if c in names]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
@@ -390,6 +396,10 @@ class Simulator:
         gp, gq, gr = rate_getters
         agl = self._agl.get_double_value
         li, lj, lm = (self.max_rate / abs(f) for f in (fi, fj, fm))   # the rate limit in JSBSim's units
+        ia, ib = self._angle_cols
+        la = lb = math.inf
+        if self.max_angle is not None and ia is not None:
+            la, lb = self.max_angle / abs(factors[ia]), self.max_angle / abs(factors[ib])
         need = None if record_times is None else self._recorded_steps(np.asarray(record_times, float) / self.dt,
                                                                       n_steps).tolist()
         stop = "end_time"
@@ -412,7 +422,8 @@ class Simulator:
                 if adots is not None:
                     adots.append(callback.alphadot_betadot)
                 if not (-li <= vals[i] <= li and -lj <= vals[j] <= lj and -lm <= vals[m] <= lm) \
-                        or not math.isfinite(sum(vals)):   # NaN or inf anywhere shows in the sum
+                        or not math.isfinite(sum(vals)) \
+                        or (ia is not None and not (-la <= vals[ia] <= la and -lb <= vals[ib] <= lb)):
                     self._diverged(self._array(rows, factors, adots, callback), k)
                 ground = agl() < 0.0
             else:
@@ -505,7 +516,13 @@ class Simulator:
         names = [ch for ch, _, _ in self._rec_nodes]
         row = rec[-1]
         bad = [n for n, v in zip(names, row) if not np.isfinite(v)]
-        what = f"{bad[0]} = nan" if bad else "a body rate beyond " f"{self.max_rate:g} rad/s"
+        rate = max(abs(row[c]) for c in self._rate_cols)
+        if bad:
+            what = f"{bad[0]} = nan"
+        elif rate > self.max_rate or self.max_angle is None or self._angle_cols[0] is None:
+            what = f"a body rate beyond {self.max_rate:g} rad/s"
+        else:
+            what = f"angle of attack or sideslip beyond {math.degrees(self.max_angle):g} deg"
         last = rec[-2]
         keys = ("time_s", "h_m", "mach", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s")
         state = ", ".join(f"{n}={last[names.index(n)]:.6g}" for n in keys)

@@ -148,9 +148,7 @@ def run_study(config: StudyConfig, cache_dir: Path | None, progress: Callable[[s
                          "loading" if adb_dir.is_dir() else "building the stand-in")
 
     def preflight():
-        # the plain fit, as the shipped set and the world's truth base were made
-        # (scripts/build_ftb1_preflight.py says why): Table 1 compares parameters in one structure
-        params, report = fit_preflight(db, prior, starts=config.preflight_starts, regularise=False)
+        params, report = fit_preflight(db, prior, starts=config.preflight_starts)
         params.name = f"{vehicle.name} preflight"
         return params, report
 

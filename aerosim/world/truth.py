@@ -1,19 +1,26 @@
-"""The truth parameter set: the preflight set off by its own uncertainty, with the paper's Table 1
-corrections on top.
+"""The truth parameter set: the world's preflight set off by its own uncertainty, with the
+paper's Table 1 postflight values on top.
 
 A real vehicle differs from its preflight database everywhere, not only where a flight happens to
-identify it: every free parameter of the truth is the preflight value moved by one seeded normal
-draw of its 1 sigma (the database's uncertainty), so the gains a flight cannot identify are wrong
-in the prior as they would be on the real vehicle. Table 1 of the paper then lists, for the gains
-DTFT1 could identify, the preflight value and the postflight estimate with its standard deviation;
-the truth sets each listed parameter to its base value times postflight/preflight.
+identify it: every free parameter of the truth is the base value moved by one seeded normal draw
+of its 1 sigma (the database's uncertainty), so the gains a flight cannot identify are wrong in the
+prior as they would be on the real vehicle. Table 1 of the paper then lists, for the gains DTFT1
+could identify, the preflight value and the postflight estimate with its standard deviation: the
+truth holds the postflight estimates.
 
 The base the draw starts from is the world's own (:func:`world_base`): for FTB1 the file
-``aircraft/ftb1/world/truth_base.json``, the shipped preflight set as it was when the world was made
-(the plain least-squares fit; today the two files are equal). The real vehicle does not change when
-the preflight fit is redone: a refitted ``params/preflight.json`` moves where identification
-starts, not the flights. An aircraft folder without ``world/truth_base.json`` (a user's own, c172)
-has its ``params/preflight.json`` as the base.
+``aircraft/ftb1/world/truth_base.json``, the shipped preflight set as it was when the world was
+made (the converged MAP fit; its Table 1 gains are near the paper's preflight column, so the
+postflight values sit on gains of the paper's shapes). The real vehicle does not change when the
+preflight fit is redone: a refitted ``params/preflight.json`` moves where identification starts,
+not the flights. An aircraft folder without ``world/truth_base.json`` (a user's own, c172) has its
+``params/preflight.json`` as the base, and no Table 1.
+
+Earlier worlds set the Table 1 gains to the base value times postflight/preflight, on a base from
+the plain least-squares fit. Its gains run along flat valleys of the database fit (C_D's supersonic
+u^2 gain -4.5 against the paper's -1.29, compensated by the ww gain's 11.9 against 4.81), where a
+ratio means nothing, and a refit on another CPU moved them: identified from that refit, 7 of 12 of
+the study's Table 1 were within 2 corrected sigma of the truth.
 """
 
 from __future__ import annotations
@@ -68,25 +75,34 @@ def table1_ratios() -> dict[str, float]:
     return out
 
 
+def table1_postflight() -> dict[str, float]:
+    """Full parameter name (``CL.F_uw.Fsup``) -> the postflight estimate of Table 1."""
+    out = {}
+    for symbol, (_, post, _) in TABLE1.items():
+        gain, param = table1_gain(symbol)
+        out[f"{gain}.{param}"] = post
+    return out
+
+
 def truth_parameters(preflight: ParameterSet, vehicle: str = "ftb1", draw: bool = True) -> ParameterSet:
     """The truth of a base set ``preflight`` (:func:`world_base`): every free parameter moved by a
     normal draw of its 1 sigma, from a generator seeded by the vehicle's name (the same vehicle
-    always has the same truth); for FTB1 the Table 1 parameters then set to their base value times
-    postflight/preflight.
+    always has the same truth); for FTB1 the Table 1 parameters then set to the paper's postflight
+    estimates.
 
-    ``draw=False`` leaves out the draw (FTB1: the preflight set with the Table 1 ratios alone, the
-    world built in the model's image that the earlier figures were measured in).
+    ``draw=False`` leaves out the draw (FTB1: the base with the Table 1 postflight values alone, the
+    world built in the model's image).
     """
     truth = _drawn_truth(preflight, vehicle) if draw else preflight.copy()
     if vehicle != "ftb1":
         return truth
-    truth.name = ("truth (preflight + one draw of its 1 sigma, Table 1 postflight/preflight on top)" if draw
-                  else "truth (preflight x Table 1 postflight/preflight)")
+    truth.name = ("truth (preflight + one draw of its 1 sigma, Table 1 postflight values on top)" if draw
+                  else "truth (preflight with the Table 1 postflight values)")
     truth.description = ("Synthetic-world truth: " + (preflight.name or "preflight")
                          + (" with every free parameter moved by N(0, std) and" if draw else " with")
-                         + " the Table 1 parameters scaled by postflight/preflight.")
-    for name, ratio in table1_ratios().items():
-        truth.set(name, preflight.value(name) * ratio)
+                         + " the Table 1 parameters at the paper's postflight estimates.")
+    for name, value in table1_postflight().items():
+        truth.set(name, value)
     truth.validate("truth parameter set")
     return truth
 

@@ -148,7 +148,6 @@
     <property value="0.0">aerosim/plain/mach/omx7</property>
     <property value="0.0">aerosim/plain/mach/omx8</property>
     <property value="0.0">aerosim/plain/mach/omx9</property>
-    <property value="0.0">aerosim/plain/mach/pow22</property>
     <property value="0.0">aerosim/plain/mach/omx10</property>
     <property value="0.0">aerosim/plain/mach/omx11</property>
     <property value="0.0">aerosim/plain/mach/omx12</property>
@@ -156,18 +155,19 @@
     <property value="0.0">aerosim/plain/mach/omx14</property>
     <property value="0.0">aerosim/plain/mach/omx15</property>
     <property value="0.0">aerosim/plain/mach/omx16</property>
-    <property value="0.0">aerosim/plain/mach/omx17</property>
-    <property value="0.0">aerosim/plain/mach/omx18</property>
     <property value="0.0">aerosim/plain/mach/hsub0</property>
     <property value="0.0">aerosim/plain/mach/hsup0</property>
+    <property value="0.0">aerosim/plain/mach/omx17</property>
+    <property value="0.0">aerosim/plain/mach/omx18</property>
     <property value="0.0">aerosim/plain/mach/omx19</property>
     <property value="0.0">aerosim/plain/mach/omx20</property>
     <property value="0.0">aerosim/plain/mach/omx21</property>
-    <property value="0.0">aerosim/plain/mach/omx22</property>
-    <property value="0.0">aerosim/plain/mach/omx23</property>
     <property value="0.0">aerosim/plain/mach/hsub1</property>
     <property value="0.0">aerosim/plain/mach/hsup1</property>
+    <property value="0.0">aerosim/plain/mach/omx22</property>
+    <property value="0.0">aerosim/plain/mach/omx23</property>
     <property value="0.0">aerosim/plain/mach/omx24</property>
+    <property value="0.0">aerosim/plain/mach/pow56</property>
     <property value="0.0">aerosim/plain/mach/omx25</property>
     <property value="0.0">aerosim/plain/mach/omx26</property>
     <property value="0.0">aerosim/plain/mach/omx27</property>
@@ -177,13 +177,6 @@
     <property value="0.0">aerosim/plain/mach/omx31</property>
     <property value="0.0">aerosim/plain/mach/omx32</property>
     <property value="0.0">aerosim/plain/mach/omx33</property>
-    <property value="0.0">aerosim/plain/mach/omx34</property>
-    <property value="0.0">aerosim/plain/mach/omx35</property>
-    <property value="0.0">aerosim/plain/mach/omx36</property>
-    <property value="0.0">aerosim/plain/mach/omx37</property>
-    <property value="0.0">aerosim/plain/mach/omx38</property>
-    <property value="0.0">aerosim/plain/mach/omx39</property>
-    <property value="0.0">aerosim/plain/mach/omx40</property>
     <property value="0.0">aerosim/plain/mach/hsub2</property>
     <property value="0.0">aerosim/plain/mach/hsub3</property>
     <property value="0.0">aerosim/plain/mach/hsub4</property>
@@ -430,13 +423,13 @@
       </ln>
     </function>
     <function name="aerosim/mach/omx0" copyto="aerosim/plain/mach/omx0">
-      <description>omx of {'xi': 11.999999772371797}</description>
+      <description>omx of {'xi': 9.623928126474887}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.08333333491408478</value>
+            <value>0.1039076754167621</value>
           </quotient>
         </exp>
       </difference>
@@ -456,226 +449,188 @@
       </product>
     </function>
     <function name="aerosim/mach/omx1" copyto="aerosim/plain/mach/omx1">
-      <description>omx of {'xi': 4.052519125054479}</description>
+      <description>omx of {'xi': 2.3897254367785927}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.24676009394195192</value>
+            <value>0.41845811431292457</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx2" copyto="aerosim/plain/mach/omx2">
-      <description>omx of {'xi': 9.464848726880266}</description>
+      <description>omx of {'xi': 6.718361511001822}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.10565409219483772</value>
+            <value>0.14884581580827777</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx3" copyto="aerosim/plain/mach/omx3">
-      <description>omx of {'xi': 10.741646995870424}</description>
+      <description>omx of {'xi': 8.751273615293382}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.09309559329071652</value>
+            <value>0.11426908173142242</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx4" copyto="aerosim/plain/mach/omx4">
-      <description>omx of {'xi': 1.3448435606733125}</description>
+      <description>omx of {'xi': 2.0000000000008273}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.7435809110015277</value>
+            <value>0.49999999999979317</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx5" copyto="aerosim/plain/mach/omx5">
-      <description>omx of {'xi': 0.859367416085929}</description>
+      <description>omx of {'xi': 1.9999999999999079}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.1636466327227015</value>
+            <value>0.5000000000000231</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx6" copyto="aerosim/plain/mach/omx6">
-      <description>omx of {'xi': 9.091628031752215}</description>
+      <description>omx of {'xi': 1.9999999999999465}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.10999130150370566</value>
+            <value>0.5000000000000134</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx7" copyto="aerosim/plain/mach/omx7">
-      <description>omx of {'xi': 0.5000579540031997}</description>
+      <description>omx of {'xi': 1.9999999999999998}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.999768210853419</value>
+            <value>0.5000000000000001</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx8" copyto="aerosim/plain/mach/omx8">
-      <description>omx of {'xi': 1.418639457420519}</description>
+      <description>omx of {'xi': 1.9999999999999991}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.7049007376534402</value>
+            <value>0.5000000000000002</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx9" copyto="aerosim/plain/mach/omx9">
-      <description>omx of {'xi': 6.3135824114828525}</description>
+      <description>omx of {'xi': 6.162227192124605}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.15838868249842533</value>
+            <value>0.16227898920669642</value>
           </quotient>
         </exp>
       </difference>
     </function>
-    <function name="aerosim/mach/pow22" copyto="aerosim/plain/mach/pow22">
-      <description>pow of {'y': 5.999999999999999}</description>
-      <exp>
-        <quotient>
-          <property>aerosim/plain/mach/lnmach0</property>
-          <value>0.16666666666666669</value>
-        </quotient>
-      </exp>
-    </function>
     <function name="aerosim/mach/omx10" copyto="aerosim/plain/mach/omx10">
-      <description>omx of {'xi': 0.5000000000000001}</description>
+      <description>omx of {'xi': 1.4499060188208954}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9999999999999996</value>
+            <value>0.6896998750396445</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx11" copyto="aerosim/plain/mach/omx11">
-      <description>omx of {'xi': 0.7912080992997088}</description>
+      <description>omx of {'xi': 2.0}</description>
       <difference>
         <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.2638899941558877</value>
-          </quotient>
-        </exp>
+        <property>aerosim/plain/mach/m2_0</property>
       </difference>
     </function>
     <function name="aerosim/mach/omx12" copyto="aerosim/plain/mach/omx12">
-      <description>omx of {'xi': 5.693613493468727}</description>
+      <description>omx of {'xi': 5.425657282626238}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.1756353853571414</value>
+            <value>0.1843094666524826</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx13" copyto="aerosim/plain/mach/omx13">
-      <description>omx of {'xi': 6.441579660260648}</description>
+      <description>omx of {'xi': 1.9999925425379956}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.15524142411359027</value>
+            <value>0.5000018643724529</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx14" copyto="aerosim/plain/mach/omx14">
-      <description>omx of {'xi': 6.3347914951414905}</description>
+      <description>omx of {'xi': 1.9701634816500988}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.15785839214549627</value>
+            <value>0.5075720920187069</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx15" copyto="aerosim/plain/mach/omx15">
-      <description>omx of {'xi': 5.532015505579735}</description>
+      <description>omx of {'xi': 4.1261025647681135}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.18076594308012586</value>
+            <value>0.24235946254433446</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx16" copyto="aerosim/plain/mach/omx16">
-      <description>omx of {'xi': 6.667862090926545}</description>
+      <description>omx of {'xi': 1.995401324411173}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.14997310777629524</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx17" copyto="aerosim/plain/mach/omx17">
-      <description>omx of {'xi': 11.999999999947024}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.08333333333370123</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx18" copyto="aerosim/plain/mach/omx18">
-      <description>omx of {'xi': 0.500022666241222}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9999093391449934</value>
+            <value>0.5011523184666082</value>
           </quotient>
         </exp>
       </difference>
@@ -708,62 +663,62 @@
         <property>aerosim/plain/mach/hsub0</property>
       </difference>
     </function>
-    <function name="aerosim/mach/omx19" copyto="aerosim/plain/mach/omx19">
-      <description>omx of {'xi': 5.819263431704208}</description>
+    <function name="aerosim/mach/omx17" copyto="aerosim/plain/mach/omx17">
+      <description>omx of {'xi': 5.3445128279341825}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.17184305397687483</value>
+            <value>0.187107793019655</value>
+          </quotient>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx18" copyto="aerosim/plain/mach/omx18">
+      <description>omx of {'xi': 2.9851892315737287}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <quotient>
+            <property>aerosim/plain/mach/lnmach0</property>
+            <value>0.334987138980406</value>
+          </quotient>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx19" copyto="aerosim/plain/mach/omx19">
+      <description>omx of {'xi': 1.999999999999998}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <quotient>
+            <property>aerosim/plain/mach/lnmach0</property>
+            <value>0.5000000000000006</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx20" copyto="aerosim/plain/mach/omx20">
-      <description>omx of {'xi': 5.997024170047017}</description>
+      <description>omx of {'xi': 6.1340131388527475}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.16674936962813006</value>
+            <value>0.16302540887400696</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx21" copyto="aerosim/plain/mach/omx21">
-      <description>omx of {'xi': 11.999885238086101}</description>
+      <description>omx of {'xi': 1.6278230423182831}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.08333413029869051</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx22" copyto="aerosim/plain/mach/omx22">
-      <description>omx of {'xi': 0.5023280165418191}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9907310901834785</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx23" copyto="aerosim/plain/mach/omx23">
-      <description>omx of {'xi': 6.324420833161967}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.15811724525928464</value>
+            <value>0.6143173883174908</value>
           </quotient>
         </exp>
       </difference>
@@ -796,212 +751,161 @@
         <property>aerosim/plain/mach/hsub1</property>
       </difference>
     </function>
-    <function name="aerosim/mach/omx24" copyto="aerosim/plain/mach/omx24">
-      <description>omx of {'xi': 5.849576928810436}</description>
+    <function name="aerosim/mach/omx22" copyto="aerosim/plain/mach/omx22">
+      <description>omx of {'xi': 5.176085407638391}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.17095253420376147</value>
+            <value>0.19319619388897485</value>
           </quotient>
         </exp>
       </difference>
     </function>
-    <function name="aerosim/mach/omx25" copyto="aerosim/plain/mach/omx25">
-      <description>omx of {'xi': 5.829575799722297}</description>
+    <function name="aerosim/mach/omx23" copyto="aerosim/plain/mach/omx23">
+      <description>omx of {'xi': 3.454441680331655}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.17153906808238722</value>
+            <value>0.28948238023343664</value>
+          </quotient>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/omx24" copyto="aerosim/plain/mach/omx24">
+      <description>omx of {'xi': 2.0000000000000044}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <quotient>
+            <property>aerosim/plain/mach/lnmach0</property>
+            <value>0.4999999999999989</value>
+          </quotient>
+        </exp>
+      </difference>
+    </function>
+    <function name="aerosim/mach/pow56" copyto="aerosim/plain/mach/pow56">
+      <description>pow of {'y': 0.9999999999999999}</description>
+      <exp>
+        <quotient>
+          <property>aerosim/plain/mach/lnmach0</property>
+          <value>1.0000000000000002</value>
+        </quotient>
+      </exp>
+    </function>
+    <function name="aerosim/mach/omx25" copyto="aerosim/plain/mach/omx25">
+      <description>omx of {'xi': 1.7514733043076958}</description>
+      <difference>
+        <value>1.0</value>
+        <exp>
+          <quotient>
+            <property>aerosim/plain/mach/lnmach0</property>
+            <value>0.5709478971449523</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx26" copyto="aerosim/plain/mach/omx26">
-      <description>omx of {'xi': 11.999999999999998}</description>
+      <description>omx of {'xi': 1.978611485290076}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.08333333333333334</value>
+            <value>0.5054049303941012</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx27" copyto="aerosim/plain/mach/omx27">
-      <description>omx of {'xi': 1.6970910964144656}</description>
+      <description>omx of {'xi': 1.999999999954304}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.589243560415085</value>
+            <value>0.500000000011424</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx28" copyto="aerosim/plain/mach/omx28">
-      <description>omx of {'xi': 0.5045315158716156}</description>
+      <description>omx of {'xi': 5.447789201915275}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9820367381261126</value>
+            <value>0.1835607001182114</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx29" copyto="aerosim/plain/mach/omx29">
-      <description>omx of {'xi': 2.7513945739120684}</description>
+      <description>omx of {'xi': 2.0000000000000013}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.36345205063705227</value>
+            <value>0.49999999999999967</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx30" copyto="aerosim/plain/mach/omx30">
-      <description>omx of {'xi': 11.99999999922407}</description>
+      <description>omx of {'xi': 6.107975860259639}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.08333333333872174</value>
+            <value>0.1637203589009423</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx31" copyto="aerosim/plain/mach/omx31">
-      <description>omx of {'xi': 0.5008731799630638}</description>
+      <description>omx of {'xi': 2.0000000000000067}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9965133690602952</value>
+            <value>0.49999999999999833</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx32" copyto="aerosim/plain/mach/omx32">
-      <description>omx of {'xi': 5.813828885836524}</description>
+      <description>omx of {'xi': 5.440613287070616}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.17200368632041615</value>
+            <value>0.18380280810923597</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/omx33" copyto="aerosim/plain/mach/omx33">
-      <description>omx of {'xi': 7.567149314051423}</description>
+      <description>omx of {'xi': 1.9999903469634872}</description>
       <difference>
         <value>1.0</value>
         <exp>
           <quotient>
             <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.1321501609784681</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx34" copyto="aerosim/plain/mach/omx34">
-      <description>omx of {'xi': 0.5000873647540204}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9996506020340532</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx35" copyto="aerosim/plain/mach/omx35">
-      <description>omx of {'xi': 0.5000007712191329}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9999969151282266</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx36" copyto="aerosim/plain/mach/omx36">
-      <description>omx of {'xi': 6.224816590754622}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.16064730348605694</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx37" copyto="aerosim/plain/mach/omx37">
-      <description>omx of {'xi': 0.5000019196783372}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9999923213161326</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx38" copyto="aerosim/plain/mach/omx38">
-      <description>omx of {'xi': 0.5000291982524931}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>1.9998832138099327</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx39" copyto="aerosim/plain/mach/omx39">
-      <description>omx of {'xi': 5.831451198832161}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.17148390098853364</value>
-          </quotient>
-        </exp>
-      </difference>
-    </function>
-    <function name="aerosim/mach/omx40" copyto="aerosim/plain/mach/omx40">
-      <description>omx of {'xi': 3.4819623068073047}</description>
-      <difference>
-        <value>1.0</value>
-        <exp>
-          <quotient>
-            <property>aerosim/plain/mach/lnmach0</property>
-            <value>0.28719437830931727</value>
+            <value>0.5000024132707759</value>
           </quotient>
         </exp>
       </difference>
     </function>
     <function name="aerosim/mach/hsub2" copyto="aerosim/plain/mach/hsub2">
-      <description>hsub of {'h': 36.181866426289986}</description>
+      <description>hsub of {'h': 23.458868527534417}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1012,7 +916,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.013819077051168832</value>
+                <value>0.021313900941690098</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1022,7 +926,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub3" copyto="aerosim/plain/mach/hsub3">
-      <description>hsub of {'h': 5.396583977613291}</description>
+      <description>hsub of {'h': 2.0000000000000004}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1033,7 +937,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.09265120344168747</value>
+                <value>0.24999999999999994</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1043,7 +947,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub4" copyto="aerosim/plain/mach/hsub4">
-      <description>hsub of {'h': 12.482514149725574}</description>
+      <description>hsub of {'h': 7.722571788309825}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1054,7 +958,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.040056033103795234</value>
+                <value>0.06474527057901663</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1064,7 +968,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub5" copyto="aerosim/plain/mach/hsub5">
-      <description>hsub of {'h': 14.265264565813414}</description>
+      <description>hsub of {'h': 13.379059816691706}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1075,7 +979,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.035050173636333795</value>
+                <value>0.037371833809742024</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1085,7 +989,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub6" copyto="aerosim/plain/mach/hsub6">
-      <description>hsub of {'h': 16.92882000507347}</description>
+      <description>hsub of {'h': 18.18137146976488}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1096,7 +1000,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.029535431285237418</value>
+                <value>0.02750067566858123</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1106,7 +1010,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub7" copyto="aerosim/plain/mach/hsub7">
-      <description>hsub of {'h': 10.782030566609338}</description>
+      <description>hsub of {'h': 7.990816583640935}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1117,7 +1021,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.046373454138447755</value>
+                <value>0.0625718278934867</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1127,7 +1031,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub8" copyto="aerosim/plain/mach/hsub8">
-      <description>hsub of {'h': 14.437341965262847}</description>
+      <description>hsub of {'h': 14.104698043864524}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1138,7 +1042,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.03463241372290214</value>
+                <value>0.0354491814319625</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1148,7 +1052,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub9" copyto="aerosim/plain/mach/hsub9">
-      <description>hsub of {'h': 6.844368631100646}</description>
+      <description>hsub of {'h': 6.408577397001004}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1159,7 +1063,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.07305275722993822</value>
+                <value>0.07802043558590445</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1169,7 +1073,7 @@
       </quotient>
     </function>
     <function name="aerosim/mach/hsub10" copyto="aerosim/plain/mach/hsub10">
-      <description>hsub of {'h': 5.125810386905437}</description>
+      <description>hsub of {'h': 8.3077841416651}</description>
       <quotient>
         <value>1.0</value>
         <difference>
@@ -1180,7 +1084,7 @@
                   <property>velocities/mach</property>
                   <value>1.0</value>
                 </difference>
-                <value>0.0975455512902538</value>
+                <value>0.060184519900126666</value>
               </quotient>
               <value>700.0</value>
             </min>
@@ -1198,14 +1102,14 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>1.4437695591964517</value>
+                  <value>1.5091661873229807</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-13002.308575235278</value>
+                    <value>-3.482827100807198e+36</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-7758.446587084431</value>
+                    <value>-3.055193975384519e+40</value>
                   </quotient>
                 </difference>
                 <difference>
@@ -1213,11 +1117,11 @@
                     <property>aerosim/plain/mach/omx0</property>
                     <property>aerosim/plain/mach/omx0</property>
                   </product>
-                  <value>-0.44376955919645167</value>
+                  <value>-0.5091661873229807</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>16.602113888354367</value>
+            <value>17.096881370196922</value>
           </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
@@ -1228,15 +1132,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>-4.5478733058751315</value>
+              <value>-0.971881939603655</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>580.9519329052931</value>
+                    <value>10.001717151527066</value>
                   </quotient>
                 </exp>
-                <value>-0.1862886389817908</value>
+                <value>-0.7739973227479314</value>
               </quotient>
             </difference>
             <difference>
@@ -1245,10 +1149,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.546060521364703</value>
+                    <value>0.3077345548522105</value>
                   </quotient>
                 </exp>
-                <value>-0.20000066890098303</value>
+                <value>-0.7732193314958407</value>
               </quotient>
             </difference>
           </quotient>
@@ -1260,14 +1164,14 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>1.013585577593046</value>
+                  <value>1.3952296735685483</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-38648.38896467895</value>
+                    <value>-14.768396185828724</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-386.58445153730304</value>
+                    <value>-11.99167722280678</value>
                   </quotient>
                 </difference>
                 <difference>
@@ -1275,11 +1179,11 @@
                     <property>aerosim/plain/mach/omx1</property>
                     <property>aerosim/plain/mach/omx1</property>
                   </product>
-                  <value>-0.013585577593046022</value>
+                  <value>-0.3952296735685483</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>71.16578205242456</value>
+            <value>-5.801495953092607</value>
           </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
@@ -1290,15 +1194,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>0.37468474150448583</value>
+              <value>4.025464618164615</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>1.2620616039495605</value>
+                    <value>1.3891730105806948</value>
                   </quotient>
                 </exp>
-                <value>1.475671782279149</value>
+                <value>0.29735967216957293</value>
               </quotient>
             </difference>
             <difference>
@@ -1307,10 +1211,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.16726098288511768</value>
+                    <value>0.4209168592045638</value>
                   </quotient>
                 </exp>
-                <value>-0.3882987705155999</value>
+                <value>-0.9282185590383908</value>
               </quotient>
             </difference>
           </quotient>
@@ -1322,14 +1226,14 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>4.5243374333381166</value>
+                  <value>1.8052311475228233</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-0.4137787374478182</value>
+                    <value>-3.525319300087228</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-0.3672869030870063</value>
+                    <value>-4.626723397564754</value>
                   </quotient>
                 </difference>
                 <difference>
@@ -1337,11 +1241,11 @@
                     <property>aerosim/plain/mach/omx2</property>
                     <property>aerosim/plain/mach/omx2</property>
                   </product>
-                  <value>-3.5243374333381166</value>
+                  <value>-0.8052311475228232</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>0.2356899669407638</value>
+            <value>0.21972074084705054</value>
           </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
@@ -1352,15 +1256,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>11.893444223955148</value>
+              <value>4.370329342096359</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>2322.0463127228113</value>
+                    <value>0.9996475133778289</value>
                   </quotient>
                 </exp>
-                <value>-0.08185188744184542</value>
+                <value>7.959669527400495</value>
               </quotient>
             </difference>
             <difference>
@@ -1369,10 +1273,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>1.1272327299271785</value>
+                    <value>0.9995703371577035</value>
                   </quotient>
                 </exp>
-                <value>-0.24033244488851246</value>
+                <value>-35.68169844131253</value>
               </quotient>
             </difference>
           </quotient>
@@ -1383,14 +1287,14 @@
           <sum>
             <product>
               <quotient>
-                <value>1.6615991791517213</value>
+                <value>1.554185001465249</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx3</property>
                       <property>aerosim/plain/mach/omx3</property>
                     </product>
-                    <value>-5.792258555458552</value>
+                    <value>-4.988113707987786</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1398,14 +1302,14 @@
             </product>
             <product>
               <quotient>
-                <value>43.28097180108985</value>
+                <value>186.42350498934377</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx4</property>
                       <property>aerosim/plain/mach/omx4</property>
                     </product>
-                    <value>-539004845.3687803</value>
+                    <value>-10000000002.053534</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1413,14 +1317,14 @@
             </product>
             <product>
               <quotient>
-                <value>2.817709999549912e-06</value>
+                <value>5.214384480256376e-07</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx5</property>
                       <property>aerosim/plain/mach/omx5</property>
                     </product>
-                    <value>-268176778842.46844</value>
+                    <value>-10000000000.915483</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1428,14 +1332,14 @@
             </product>
             <product>
               <quotient>
-                <value>73439.82944719998</value>
+                <value>79074.33126612131</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx6</property>
                       <property>aerosim/plain/mach/omx6</property>
                     </product>
-                    <value>-26400977276.411278</value>
+                    <value>-30607491644.255787</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1444,14 +1348,14 @@
             </product>
             <product>
               <quotient>
-                <value>9440145.98430793</value>
+                <value>890511.4785189235</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx7</property>
                       <property>aerosim/plain/mach/omx7</property>
                     </product>
-                    <value>-1222446588331098.2</value>
+                    <value>-10878061648141.049</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1459,14 +1363,14 @@
             </product>
             <product>
               <quotient>
-                <value>32.98997955631099</value>
+                <value>278001.77470410994</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx8</property>
                       <property>aerosim/plain/mach/omx8</property>
                     </product>
-                    <value>-30147.643071702125</value>
+                    <value>-2140858359213.5876</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1480,60 +1384,60 @@
           <sum>
             <product>
               <quotient>
-                <value>1.1875324781729553</value>
+                <value>2.059655216105358</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>1.2139902941610237</value>
+                      <value>0.791417746971703</value>
                     </quotient>
                   </exp>
-                  <value>-0.59287435477253</value>
+                  <value>-1.8016437148072875</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/vv</property>
             </product>
             <product>
               <quotient>
-                <value>215281.0809185533</value>
+                <value>22677688.270094294</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>1.169826163869183</value>
+                      <value>1.0000000000001894</value>
                     </quotient>
                   </exp>
-                  <value>-115479578.44344307</value>
+                  <value>-12164607758.531391</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
             </product>
             <product>
               <quotient>
-                <value>-3.425225006518488e-11</value>
+                <value>-0.11222854409571106</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.5726229169320253</value>
+                      <value>1.0000000000000087</value>
                     </quotient>
                   </exp>
-                  <value>-3.171479749883452</value>
+                  <value>-11495853192.084373</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
             </product>
             <product>
               <quotient>
-                <value>689705284.6034801</value>
+                <value>4519825396.730847</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>1.2752055499328712</value>
+                      <value>1.0000000000000107</value>
                     </quotient>
                   </exp>
-                  <value>-1525955592.5476465</value>
+                  <value>-9999999999.61002</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
@@ -1541,30 +1445,30 @@
             </product>
             <product>
               <quotient>
-                <value>574772895.9381555</value>
+                <value>81061655.74603833</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.2253449967357758</value>
+                      <value>0.999999999999998</value>
                     </quotient>
                   </exp>
-                  <value>-2128788501.666618</value>
+                  <value>-300228353.4864213</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
             </product>
             <product>
               <quotient>
-                <value>119112.68309847235</value>
+                <value>143603864.4277537</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>770.9515795348561</value>
+                      <value>0.9999999999999984</value>
                     </quotient>
                   </exp>
-                  <value>-626908.7535270873</value>
+                  <value>-755809811.5472738</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -1587,21 +1491,21 @@
         </quotient>
         <quotient>
           <property>aerosim/plain/basis/wp</property>
-          <value>10.497778631764511</value>
+          <value>10.497778631764508</value>
         </quotient>
         <product>
           <property>aerosim/plain/mach/hsub0</property>
           <sum>
             <product>
               <quotient>
-                <value>1.451859788029241</value>
+                <value>1.4518574987091781</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx9</property>
                       <property>aerosim/plain/mach/omx9</property>
                     </product>
-                    <value>-1.869362010415747</value>
+                    <value>-1.8771371357091848</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1609,14 +1513,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.26596091231742425</value>
+                <value>0.7512769295396722</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx10</property>
                       <property>aerosim/plain/mach/omx10</property>
                     </product>
-                    <value>-0.8363422653175623</value>
+                    <value>-6.877457392211378</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1624,14 +1528,14 @@
             </product>
             <product>
               <quotient>
-                <value>8145.221546166993</value>
+                <value>2545.609222846173</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx11</property>
                       <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-204767388947.85806</value>
+                    <value>-20000389856.94826</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1639,14 +1543,14 @@
             </product>
             <product>
               <quotient>
-                <value>-0.45929599897796386</value>
+                <value>-0.4704115196756087</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx12</property>
                       <property>aerosim/plain/mach/omx12</property>
                     </product>
-                    <value>-1.9596686762612212</value>
+                    <value>-2.096995990850934</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1659,50 +1563,55 @@
           <sum>
             <product>
               <quotient>
-                <value>21.177770892376625</value>
+                <value>5.524775720593701</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-50.66001329746098</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.384893111338652</value>
+                    </quotient>
+                  </exp>
+                  <value>-12.440130126176385</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
             </product>
             <product>
               <quotient>
-                <value>4.750050103433089e+31</value>
+                <value>2.3498415893434224e+17</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.16672907869807368</value>
+                      <value>1.0000000000000016</value>
                     </quotient>
                   </exp>
-                  <value>-1.710564491525047e+32</value>
+                  <value>-8.412742061767397e+17</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
             </product>
             <product>
               <quotient>
-                <value>329327741.8123831</value>
+                <value>359996152.0756162</value>
                 <difference>
-                  <exp>
-                    <quotient>
-                      <property>aerosim/plain/mach/lnmach0</property>
-                      <value>5.8300501116106345</value>
-                    </quotient>
-                  </exp>
-                  <value>-18295985652.89289</value>
+                  <property>velocities/mach</property>
+                  <value>-19999786222.9022</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
             </product>
             <product>
               <quotient>
-                <value>-4.696890909747509</value>
+                <value>-1.0540292040439918</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-23.491521636883217</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.4420795595434858</value>
+                    </quotient>
+                  </exp>
+                  <value>-4.467998639876571</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -1714,14 +1623,14 @@
           <sum>
             <product>
               <quotient>
-                <value>-0.0016201341309774239</value>
+                <value>-0.004762316150931204</value>
                 <sqrt>
                   <difference>
                     <product>
                       <property>aerosim/plain/mach/omx13</property>
                       <property>aerosim/plain/mach/omx13</property>
                     </product>
-                    <value>-0.0013246814053316045</value>
+                    <value>-512.2766745903241</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1729,14 +1638,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.05262200373608537</value>
+                <value>483593569653152.9</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx14</property>
-                      <property>aerosim/plain/mach/omx14</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-13.25518978038659</value>
+                    <value>-8.558626410125054e+32</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -1749,30 +1658,30 @@
           <sum>
             <product>
               <quotient>
-                <value>0.01150954770070831</value>
+                <value>1841.4728947714564</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.17486359416455974</value>
+                      <value>1.000000000194721</value>
                     </quotient>
                   </exp>
-                  <value>-0.2801034261120869</value>
+                  <value>-6769062.582800465</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/dr_alpha</property>
             </product>
             <product>
               <quotient>
-                <value>0.03603806513984007</value>
+                <value>2.16670788978763</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.1682728038265855</value>
+                      <value>1.000018702909513</value>
                     </quotient>
                   </exp>
-                  <value>-0.27151611566530015</value>
+                  <value>-147.39010761326136</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/dr_absdr</property>
@@ -1786,10 +1695,10 @@
       <sum>
         <product>
           <difference>
-            <value>0.24193271411889633</value>
+            <value>0.24193271411889355</value>
             <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-              <value>61.6121069467532</value>
+              <value>61.61210694677533</value>
             </quotient>
           </difference>
           <property>aerosim/plain/basis/wq</property>
@@ -1810,26 +1719,26 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>24.467821484930113</value>
+                  <value>8.720044132436797</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-685.9315380037508</value>
+                    <value>-198.64626707145732</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-20.477771997297868</value>
+                    <value>-196.1486655713506</value>
                   </quotient>
                 </difference>
                 <difference>
                   <product>
-                    <property>aerosim/plain/mach/omx15</property>
-                    <property>aerosim/plain/mach/omx15</property>
+                    <property>aerosim/plain/mach/omx14</property>
+                    <property>aerosim/plain/mach/omx14</property>
                   </product>
-                  <value>-23.467821484930113</value>
+                  <value>-7.720044132436798</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>25.002823882166428</value>
+            <value>25.142690214393117</value>
           </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
@@ -1840,15 +1749,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>-1.0194554232608142</value>
+              <value>-0.3245290655243903</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>6.274400723968512</value>
+                    <value>0.959408931867047</value>
                   </quotient>
                 </exp>
-                <value>-2.1267536755026817</value>
+                <value>-19.74989829487523</value>
               </quotient>
             </difference>
             <difference>
@@ -1857,10 +1766,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.8195766779189293</value>
+                    <value>0.48332132203523254</value>
                   </quotient>
                 </exp>
-                <value>-0.47003081451294293</value>
+                <value>-1.8557174688152536</value>
               </quotient>
             </difference>
           </quotient>
@@ -1872,26 +1781,26 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>5.197475381969</value>
+                  <value>2.166813527665734</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-0.4277933849380069</value>
+                    <value>-3.9608340803763102</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-0.33333509396335753</value>
+                    <value>-3.538649382548624</value>
                   </quotient>
                 </difference>
                 <difference>
                   <product>
-                    <property>aerosim/plain/mach/omx16</property>
-                    <property>aerosim/plain/mach/omx16</property>
+                    <property>aerosim/plain/mach/omx15</property>
+                    <property>aerosim/plain/mach/omx15</property>
                   </product>
-                  <value>-4.197475381969</value>
+                  <value>-1.166813527665734</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>0.21884303106790534</value>
+            <value>0.21273085350177243</value>
           </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
@@ -1902,15 +1811,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>12.82774030239449</value>
+              <value>10.917270609656972</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.28112903416338453</value>
+                    <value>1.037323767471083</value>
                   </quotient>
                 </exp>
-                <value>-0.11710767433159466</value>
+                <value>1.8313377980061363</value>
               </quotient>
             </difference>
             <difference>
@@ -1919,10 +1828,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.2865858840065766</value>
+                    <value>0.5382256352064572</value>
                   </quotient>
                 </exp>
-                <value>-0.3273949855641885</value>
+                <value>-1.0300954795533495</value>
               </quotient>
             </difference>
           </quotient>
@@ -1934,26 +1843,26 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>1.0172385710584841</value>
+                  <value>37.6944434089643</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-432418.9987971838</value>
+                    <value>-7.742100386479397e+30</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-768770.5309915016</value>
+                    <value>-2.1294426783290104e+36</value>
                   </quotient>
                 </difference>
                 <difference>
                   <product>
-                    <property>aerosim/plain/mach/omx17</property>
-                    <property>aerosim/plain/mach/omx17</property>
+                    <property>aerosim/plain/mach/omx16</property>
+                    <property>aerosim/plain/mach/omx16</property>
                   </product>
-                  <value>-0.0172385710584842</value>
+                  <value>-36.6944434089643</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>3.248036696539048</value>
+            <value>2.958641411706919</value>
           </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
@@ -1964,27 +1873,22 @@
           </difference>
           <quotient>
             <difference>
-              <value>-30.548793312565206</value>
+              <value>0.1797781901457868</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>1.1862348573476282</value>
+                    <value>0.9986471396842743</value>
                   </quotient>
                 </exp>
-                <value>-0.03500354849280716</value>
+                <value>-171.32406318995405</value>
               </quotient>
             </difference>
             <difference>
               <value>1.0</value>
               <quotient>
-                <exp>
-                  <quotient>
-                    <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.16666666688291254</value>
-                  </quotient>
-                </exp>
-                <value>-0.3608011212148027</value>
+                <property>velocities/mach</property>
+                <value>-4.056730140086482e+34</value>
               </quotient>
             </difference>
           </quotient>
@@ -1995,14 +1899,14 @@
           <sum>
             <product>
               <quotient>
-                <value>-11832751246563.656</value>
+                <value>-3100555499596422.0</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx18</property>
-                      <property>aerosim/plain/mach/omx18</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-1.3071888151538349e+29</value>
+                    <value>-8.698907188058349e+33</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2010,18 +1914,18 @@
             </product>
             <quotient>
               <property>aerosim/plain/basis/uq</property>
-              <value>0.4150425964984544</value>
+              <value>0.4150425964984543</value>
             </quotient>
             <product>
               <quotient>
-                <value>2.7698300090662604</value>
+                <value>2.856571218729262</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx19</property>
-                      <property>aerosim/plain/mach/omx19</property>
+                      <property>aerosim/plain/mach/omx17</property>
+                      <property>aerosim/plain/mach/omx17</property>
                     </product>
-                    <value>-1.9445084254748253</value>
+                    <value>-2.1314763826997414</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2029,14 +1933,14 @@
             </product>
             <product>
               <quotient>
-                <value>-0.9399758443860814</value>
+                <value>-0.8963094546030579</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx20</property>
-                      <property>aerosim/plain/mach/omx20</property>
+                      <property>aerosim/plain/mach/omx18</property>
+                      <property>aerosim/plain/mach/omx18</property>
                     </product>
-                    <value>-2.339436288594376</value>
+                    <value>-2.190526558174097</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2044,14 +1948,14 @@
             </product>
             <product>
               <quotient>
-                <value>-2.0566881460073945</value>
+                <value>-1.8717186749940344e+16</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx21</property>
-                      <property>aerosim/plain/mach/omx21</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-23.05734521201812</value>
+                    <value>-1.598931258980753e+33</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2059,14 +1963,14 @@
             </product>
             <product>
               <quotient>
-                <value>-1593195.7567403114</value>
+                <value>-18000.000663585768</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx22</property>
-                      <property>aerosim/plain/mach/omx22</property>
+                      <property>aerosim/plain/mach/omx19</property>
+                      <property>aerosim/plain/mach/omx19</property>
                     </product>
-                    <value>-78341750533644.3</value>
+                    <value>-10000000729.139208</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2079,10 +1983,15 @@
           <sum>
             <product>
               <quotient>
-                <value>-4.672739084702466</value>
+                <value>-0.8554458036911191</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-16.208184594107937</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.705959957429451</value>
+                    </quotient>
+                  </exp>
+                  <value>-2.2005369834117476</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/vv</property>
@@ -2099,60 +2008,60 @@
             </product>
             <product>
               <quotient>
-                <value>28.361010024046262</value>
+                <value>6.520185643458968</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.16666666667625793</value>
+                      <value>0.4401992086212008</value>
                     </quotient>
                   </exp>
-                  <value>-23.7248383635717</value>
+                  <value>-4.636859548409496</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
             </product>
             <product>
               <quotient>
-                <value>-0.6414880123504269</value>
+                <value>-2.0803203507534165</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.7921509054297743</value>
+                      <value>0.9518153394386439</value>
                     </quotient>
                   </exp>
-                  <value>-0.66505983481004</value>
+                  <value>-4.863519157431603</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
             </product>
             <product>
               <quotient>
-                <value>-0.6747734393263023</value>
+                <value>-5.8767999195740135</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.1861338557411316</value>
+                      <value>0.9972915140287901</value>
                     </quotient>
                   </exp>
-                  <value>-0.3342166013605124</value>
+                  <value>-17.975310481567426</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/de3</property>
             </product>
             <product>
               <quotient>
-                <value>-9.880488966224588e+21</value>
+                <value>-1800000003.496324</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>855.700015326666</value>
+                      <value>1.0000000000000002</value>
                     </quotient>
                   </exp>
-                  <value>-5.48916053645645e+22</value>
+                  <value>-10000000017.725853</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
@@ -2166,10 +2075,10 @@
       <sum>
         <product>
           <difference>
-            <value>-0.029466481950133086</value>
+            <value>-0.02946648195013309</value>
             <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-              <value>-88.55777548067466</value>
+              <value>-88.5577754806746</value>
             </quotient>
           </difference>
           <property>aerosim/plain/basis/up</property>
@@ -2180,31 +2089,31 @@
         </quotient>
         <product>
           <difference>
-            <value>-0.003400687734439477</value>
+            <value>-0.003400687734439473</value>
             <quotient>
               <property>aerosim/plain/mach/hsup1</property>
-              <value>-511.17390848074996</value>
+              <value>-511.17390848075075</value>
             </quotient>
           </difference>
           <property>aerosim/plain/basis/wp</property>
         </product>
         <quotient>
           <property>aerosim/plain/basis/wr</property>
-          <value>50.002332311846786</value>
+          <value>50.0023323118468</value>
         </quotient>
         <product>
           <property>aerosim/plain/mach/hsub0</property>
           <sum>
             <product>
               <quotient>
-                <value>-0.07124501627361117</value>
+                <value>-0.0712135650530585</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx23</property>
-                      <property>aerosim/plain/mach/omx23</property>
+                      <property>aerosim/plain/mach/omx20</property>
+                      <property>aerosim/plain/mach/omx20</property>
                     </product>
-                    <value>-1.8724801058955174</value>
+                    <value>-1.8797758676953489</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2212,14 +2121,14 @@
             </product>
             <product>
               <quotient>
-                <value>-0.07158042697875816</value>
+                <value>-0.22387795663304091</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx10</property>
-                      <property>aerosim/plain/mach/omx10</property>
+                      <property>aerosim/plain/mach/omx21</property>
+                      <property>aerosim/plain/mach/omx21</property>
                     </product>
-                    <value>-2.5900067068875594</value>
+                    <value>-25.6276168101533</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2227,14 +2136,14 @@
             </product>
             <product>
               <quotient>
-                <value>-0.09048986395712139</value>
+                <value>-0.0934911319097253</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx24</property>
-                      <property>aerosim/plain/mach/omx24</property>
+                      <property>aerosim/plain/mach/omx22</property>
+                      <property>aerosim/plain/mach/omx22</property>
                     </product>
-                    <value>-1.8886137969053918</value>
+                    <value>-2.0871925526188186</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2242,14 +2151,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.07590947883250661</value>
+                <value>0.07097172675622723</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx25</property>
-                      <property>aerosim/plain/mach/omx25</property>
+                      <property>aerosim/plain/mach/omx23</property>
+                      <property>aerosim/plain/mach/omx23</property>
                     </product>
-                    <value>-2.1875945373780463</value>
+                    <value>-1.9454064145699976</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2258,14 +2167,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.08980516823987218</value>
+                <value>3544025498846902.5</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx26</property>
-                      <property>aerosim/plain/mach/omx26</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-21.44652163589346</value>
+                    <value>-3.08713098974793e+34</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2276,14 +2185,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.33932737010883013</value>
+                <value>897.7768351897121</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx27</property>
-                      <property>aerosim/plain/mach/omx27</property>
+                      <property>aerosim/plain/mach/omx24</property>
+                      <property>aerosim/plain/mach/omx24</property>
                     </product>
-                    <value>-14685.8252861886</value>
+                    <value>-102806536403.85353</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2296,50 +2205,60 @@
           <sum>
             <product>
               <quotient>
-                <value>-1.038819142016332</value>
+                <value>-0.24029017746641368</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-50.64188432781616</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.4196799534207903</value>
+                    </quotient>
+                  </exp>
+                  <value>-10.912571747406622</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
             </product>
             <product>
               <quotient>
-                <value>-1.3998768817938153e+32</value>
+                <value>-59047382107481.695</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.16883067382482986</value>
+                      <value>1.0000000000014682</value>
                     </quotient>
                   </exp>
-                  <value>-3.1972189874651346e+33</value>
+                  <value>-1345661388527146.8</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
             </product>
             <product>
               <quotient>
-                <value>-0.8355158407286861</value>
+                <value>-0.19530015358305225</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-20.892815765907525</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.46892440483309583</value>
+                    </quotient>
+                  </exp>
+                  <value>-4.105827729513745</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
             </product>
             <product>
               <quotient>
-                <value>0.04706537018458818</value>
+                <value>0.11156212147326595</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>1.0843106958655384</value>
+                      <value>0.8560486527113923</value>
                     </quotient>
                   </exp>
-                  <value>-0.5134082648677495</value>
+                  <value>-2.7568777424826507</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -2347,15 +2266,15 @@
             </product>
             <product>
               <quotient>
-                <value>0.03185593312468102</value>
+                <value>134894309.80336148</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.43939951106189534</value>
+                      <value>1.0000000040221921</value>
                     </quotient>
                   </exp>
-                  <value>-0.2869353507142173</value>
+                  <value>-6894558817.321295</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
@@ -2365,15 +2284,10 @@
             </product>
             <product>
               <quotient>
-                <value>4.808626276365496</value>
+                <value>19976325305.33602</value>
                 <difference>
-                  <exp>
-                    <quotient>
-                      <property>aerosim/plain/mach/lnmach0</property>
-                      <value>469.0266711882614</value>
-                    </quotient>
-                  </exp>
-                  <value>-1716.3849435274594</value>
+                  <property>aerosim/plain/mach/pow56</property>
+                  <value>-7134401893036.624</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
@@ -2387,10 +2301,10 @@
       <sum>
         <product>
           <difference>
-            <value>-0.393140656391917</value>
+            <value>-0.3931406563919167</value>
             <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-              <value>-37.915159574758384</value>
+              <value>-37.91515957476238</value>
             </quotient>
           </difference>
           <property>aerosim/plain/basis/wq</property>
@@ -2411,26 +2325,26 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>15067.602161370802</value>
+                  <value>1.0455222475428708e+40</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-10.842583491110632</value>
+                    <value>-178101545425.4346</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-8.812516258452385</value>
+                    <value>-492208395018.35004</value>
                   </quotient>
                 </difference>
                 <difference>
                   <product>
-                    <property>aerosim/plain/mach/omx28</property>
-                    <property>aerosim/plain/mach/omx28</property>
+                    <property>aerosim/plain/mach/omx11</property>
+                    <property>aerosim/plain/mach/omx11</property>
                   </product>
-                  <value>-15066.602161370802</value>
+                  <value>-1.0455222475428708e+40</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>-50.065669176139345</value>
+            <value>-50.261811757729674</value>
           </quotient>
           <property>aerosim/plain/basis/uu</property>
         </product>
@@ -2441,27 +2355,22 @@
           </difference>
           <quotient>
             <difference>
-              <value>-0.05787737438352797</value>
+              <value>-0.045285368833954766</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>2.158274911257681</value>
+                    <value>0.8511134519378819</value>
                   </quotient>
                 </exp>
-                <value>15.373008288913686</value>
+                <value>107.94362680908216</value>
               </quotient>
             </difference>
             <difference>
               <value>1.0</value>
               <quotient>
-                <exp>
-                  <quotient>
-                    <property>aerosim/plain/mach/lnmach0</property>
-                    <value>6978.768568469659</value>
-                  </quotient>
-                </exp>
-                <value>-0.7900004122158107</value>
+                <property>velocities/mach</property>
+                <value>-1.4404592825378882e+38</value>
               </quotient>
             </difference>
           </quotient>
@@ -2473,26 +2382,26 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>2.0066911527434685</value>
+                  <value>1.6233688151729007</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-322.6369217719339</value>
+                    <value>-6.078764792568784e+38</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-6.779276025737198</value>
+                    <value>-3.0809462235233533e+38</value>
                   </quotient>
                 </difference>
                 <difference>
                   <product>
-                    <property>aerosim/plain/mach/omx29</property>
-                    <property>aerosim/plain/mach/omx29</property>
+                    <property>aerosim/plain/mach/omx25</property>
+                    <property>aerosim/plain/mach/omx25</property>
                   </product>
-                  <value>-1.0066911527434683</value>
+                  <value>-0.6233688151729007</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>19.864139505493416</value>
+            <value>21.21615556681216</value>
           </quotient>
           <property>aerosim/plain/basis/uw</property>
         </product>
@@ -2503,15 +2412,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>-0.19585340399247902</value>
+              <value>-0.42619610853020784</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>2266.993842697262</value>
+                    <value>1.075320058132034</value>
                   </quotient>
                 </exp>
-                <value>7.60809834384278</value>
+                <value>-9.840117253565634</value>
               </quotient>
             </difference>
             <difference>
@@ -2520,10 +2429,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.4913451930291181</value>
+                    <value>0.934592259456036</value>
                   </quotient>
                 </exp>
-                <value>-2.6783656362014385</value>
+                <value>-2.922798213835873</value>
               </quotient>
             </difference>
           </quotient>
@@ -2535,26 +2444,26 @@
             <sqrt>
               <quotient>
                 <difference>
-                  <value>1.2255327922284827</value>
+                  <value>13.90872364654966</value>
                   <quotient>
                     <property>aerosim/plain/mach/m2_0</property>
-                    <value>-11903593.304390438</value>
+                    <value>-235.9703631520432</value>
                   </quotient>
                   <quotient>
                     <property>aerosim/plain/mach/m3_0</property>
-                    <value>-177109828.36769032</value>
+                    <value>-185.38424059590594</value>
                   </quotient>
                 </difference>
                 <difference>
                   <product>
-                    <property>aerosim/plain/mach/omx30</property>
-                    <property>aerosim/plain/mach/omx30</property>
+                    <property>aerosim/plain/mach/omx26</property>
+                    <property>aerosim/plain/mach/omx26</property>
                   </product>
-                  <value>-0.2255327922284827</value>
+                  <value>-12.90872364654966</value>
                 </difference>
               </quotient>
             </sqrt>
-            <value>-11.864047031555677</value>
+            <value>-11.210166342733293</value>
           </quotient>
           <property>aerosim/plain/basis/ww</property>
         </product>
@@ -2565,15 +2474,15 @@
           </difference>
           <quotient>
             <difference>
-              <value>-0.023437549839637226</value>
+              <value>-0.12368116902692962</value>
               <quotient>
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>0.4108830280594228</value>
+                    <value>0.9987194704332945</value>
                   </quotient>
                 </exp>
-                <value>8.534497935766554</value>
+                <value>-103.48551476546496</value>
               </quotient>
             </difference>
             <difference>
@@ -2582,10 +2491,10 @@
                 <exp>
                   <quotient>
                     <property>aerosim/plain/mach/lnmach0</property>
-                    <value>42.11910963775</value>
+                    <value>0.9974661548838978</value>
                   </quotient>
                 </exp>
-                <value>-1.1180440920823302</value>
+                <value>-13.659037093736462</value>
               </quotient>
             </difference>
           </quotient>
@@ -2594,14 +2503,14 @@
         <product>
           <property>aerosim/plain/mach/hsub1</property>
           <quotient>
-            <value>-177039.04347411348</value>
+            <value>-693048.5347576961</value>
             <sqrt>
               <difference>
                 <product>
-                  <property>aerosim/plain/mach/omx31</property>
-                  <property>aerosim/plain/mach/omx31</property>
+                  <property>aerosim/plain/mach/omx27</property>
+                  <property>aerosim/plain/mach/omx27</property>
                 </product>
-                <value>-127227362530857.33</value>
+                <value>-1949884531530255.2</value>
               </difference>
             </sqrt>
           </quotient>
@@ -2610,15 +2519,15 @@
         <product>
           <property>aerosim/plain/mach/hsup1</property>
           <quotient>
-            <value>-194762500.53305766</value>
+            <value>-2153999855464804.0</value>
             <difference>
               <exp>
                 <quotient>
                   <property>aerosim/plain/mach/lnmach0</property>
-                  <value>103.80259062606522</value>
+                  <value>1.0000000000035918</value>
                 </quotient>
               </exp>
-              <value>-2470754946.775315</value>
+              <value>-2.7325024508883012e+16</value>
             </difference>
           </quotient>
           <property>aerosim/plain/basis/vv</property>
@@ -2632,14 +2541,14 @@
             </quotient>
             <product>
               <quotient>
-                <value>-2.1984660595029313</value>
+                <value>-2.2814122317572685</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx32</property>
-                      <property>aerosim/plain/mach/omx32</property>
+                      <property>aerosim/plain/mach/omx28</property>
+                      <property>aerosim/plain/mach/omx28</property>
                     </product>
-                    <value>-1.9321072697113857</value>
+                    <value>-2.147653067730505</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2647,14 +2556,14 @@
             </product>
             <product>
               <quotient>
-                <value>1.1095871446026004</value>
+                <value>903139291.1480072</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx33</property>
-                      <property>aerosim/plain/mach/omx33</property>
+                      <property>aerosim/plain/mach/omx29</property>
+                      <property>aerosim/plain/mach/omx29</property>
                     </product>
-                    <value>-6.309539313245572</value>
+                    <value>-4.622406044067388e+18</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2662,14 +2571,14 @@
             </product>
             <product>
               <quotient>
-                <value>26535.303140281314</value>
+                <value>148302987509.66473</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx34</property>
-                      <property>aerosim/plain/mach/omx34</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-6187851601.45711</value>
+                    <value>-1.514179840084727e+23</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2677,14 +2586,14 @@
             </product>
             <product>
               <quotient>
-                <value>1.2257149195884722</value>
+                <value>2101.7519798774147</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx35</property>
-                      <property>aerosim/plain/mach/omx35</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-600.8918725298199</value>
+                    <value>-1766944555.2645376</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2707,60 +2616,55 @@
             </product>
             <product>
               <quotient>
-                <value>-22.54084959851636</value>
+                <value>-5.180051383635532</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.16666666667069344</value>
+                      <value>0.43362420184840617</value>
                     </quotient>
                   </exp>
-                  <value>-23.70492240012118</value>
+                  <value>-4.616029005232469</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/de-rad</property>
             </product>
             <product>
               <quotient>
-                <value>1.1042789467008944</value>
+                <value>2.744591800924589</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>1.965523619473492</value>
+                      <value>0.9740588475776755</value>
                     </quotient>
                   </exp>
-                  <value>-1.9143956855053539</value>
+                  <value>-6.216086562987279</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/de_alpha</property>
             </product>
             <product>
               <quotient>
-                <value>0.5414364594149114</value>
+                <value>4.643819988596233</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.17345391625498086</value>
+                      <value>0.9971687617551067</value>
                     </quotient>
                   </exp>
-                  <value>-0.26880516326441983</value>
+                  <value>-17.404088666025785</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/de3</property>
             </product>
             <product>
               <quotient>
-                <value>159.92512428876944</value>
+                <value>314158294459.74506</value>
                 <difference>
-                  <exp>
-                    <quotient>
-                      <property>aerosim/plain/mach/lnmach0</property>
-                      <value>14.288448394136779</value>
-                    </quotient>
-                  </exp>
-                  <value>-3197.5506822842485</value>
+                  <property>aerosim/plain/mach/pow56</property>
+                  <value>-6283165889823.894</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/da2</property>
@@ -2774,28 +2678,28 @@
       <sum>
         <quotient>
           <property>aerosim/plain/basis/up</property>
-          <value>-208.21303657725886</value>
+          <value>-208.2130365772588</value>
         </quotient>
         <product>
           <difference>
             <value>-0.03962733779367796</value>
             <quotient>
               <property>aerosim/plain/mach/hsup0</property>
-              <value>-65.85065357247744</value>
+              <value>-65.85065357247736</value>
             </quotient>
           </difference>
           <property>aerosim/plain/basis/ur</property>
         </product>
         <quotient>
           <property>aerosim/plain/basis/wp</property>
-          <value>-99.9521048331171</value>
+          <value>-99.95210483311713</value>
         </quotient>
         <product>
           <difference>
-            <value>-0.004573338677144973</value>
+            <value>-0.0045733386771450125</value>
             <quotient>
               <property>aerosim/plain/mach/hsup1</property>
-              <value>-380.10367559553134</value>
+              <value>-380.1036755955218</value>
             </quotient>
           </difference>
           <property>aerosim/plain/basis/wr</property>
@@ -2805,14 +2709,14 @@
           <sum>
             <product>
               <quotient>
-                <value>0.07067656879915034</value>
+                <value>0.07096965922248058</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx36</property>
-                      <property>aerosim/plain/mach/omx36</property>
+                      <property>aerosim/plain/mach/omx30</property>
+                      <property>aerosim/plain/mach/omx30</property>
                     </product>
-                    <value>-1.8396474628116792</value>
+                    <value>-1.865786228438399</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2820,14 +2724,14 @@
             </product>
             <product>
               <quotient>
-                <value>-4009481987982476.0</value>
+                <value>-35789331604860.54</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx37</property>
-                      <property>aerosim/plain/mach/omx37</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-7.260823332025769e+33</value>
+                    <value>-5.755712118616487e+29</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2835,14 +2739,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.11597799869671847</value>
+                <value>893.8956050412943</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx38</property>
-                      <property>aerosim/plain/mach/omx38</property>
+                      <property>aerosim/plain/mach/omx31</property>
+                      <property>aerosim/plain/mach/omx31</property>
                     </product>
-                    <value>-1715.5234044868514</value>
+                    <value>-101919560277.61642</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2850,14 +2754,14 @@
             </product>
             <product>
               <quotient>
-                <value>-0.06312019947863091</value>
+                <value>-0.06525363671141746</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx39</property>
-                      <property>aerosim/plain/mach/omx39</property>
+                      <property>aerosim/plain/mach/omx32</property>
+                      <property>aerosim/plain/mach/omx32</property>
                     </product>
-                    <value>-1.9089955837376367</value>
+                    <value>-2.099836282441016</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2865,14 +2769,14 @@
             </product>
             <product>
               <quotient>
-                <value>0.0540721094341025</value>
+                <value>2.153453441169763e+20</value>
                 <sqrt>
                   <difference>
                     <product>
-                      <property>aerosim/plain/mach/omx26</property>
-                      <property>aerosim/plain/mach/omx26</property>
+                      <property>aerosim/plain/mach/omx11</property>
+                      <property>aerosim/plain/mach/omx11</property>
                     </product>
-                    <value>-23.529988227735053</value>
+                    <value>-3.508521113589206e+44</value>
                   </difference>
                 </sqrt>
               </quotient>
@@ -2885,65 +2789,75 @@
           <sum>
             <product>
               <quotient>
-                <value>0.9756486661751334</value>
+                <value>0.2482421492147793</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-47.557642427704046</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.40779885395314697</value>
+                    </quotient>
+                  </exp>
+                  <value>-11.325279312853871</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/uv</property>
             </product>
             <product>
               <quotient>
-                <value>-0.06455646005020041</value>
+                <value>-5.601432972003053</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>7.841650163916083</value>
+                      <value>1.0039929841896198</value>
                     </quotient>
                   </exp>
-                  <value>-0.3504000828065763</value>
+                  <value>-117.51070514113923</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/vw</property>
             </product>
             <product>
               <quotient>
-                <value>17.207120004856876</value>
+                <value>19662046696.088734</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>3.919877424206694</value>
+                      <value>0.9999999999999996</value>
                     </quotient>
                   </exp>
-                  <value>-6144.465252481776</value>
+                  <value>-7022159533753.73</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/da-rad</property>
             </product>
             <product>
               <quotient>
-                <value>-0.5906755312724985</value>
+                <value>-0.14924795625191328</value>
                 <difference>
-                  <property>aerosim/plain/mach/pow22</property>
-                  <value>-21.285408316509965</value>
+                  <exp>
+                    <quotient>
+                      <property>aerosim/plain/mach/lnmach0</property>
+                      <value>0.432885049386129</value>
+                    </quotient>
+                  </exp>
+                  <value>-4.606831888072966</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/controls/dr-rad</property>
             </product>
             <product>
               <quotient>
-                <value>0.016891533025738373</value>
+                <value>2.1557603281491287</value>
                 <difference>
                   <exp>
                     <quotient>
                       <property>aerosim/plain/mach/lnmach0</property>
-                      <value>0.5044396351104093</value>
+                      <value>1.000374393572754</value>
                     </quotient>
                   </exp>
-                  <value>-0.28210095166066307</value>
+                  <value>-200.3101848294706</value>
                 </difference>
               </quotient>
               <property>aerosim/plain/basis/dr_absdr</property>
@@ -2953,14 +2867,14 @@
         <product>
           <property>aerosim/plain/mach/hsub1</property>
           <quotient>
-            <value>-4.0369210646311394e-05</value>
+            <value>-0.0006042140408842872</value>
             <sqrt>
               <difference>
                 <product>
-                  <property>aerosim/plain/mach/omx40</property>
-                  <property>aerosim/plain/mach/omx40</property>
+                  <property>aerosim/plain/mach/omx33</property>
+                  <property>aerosim/plain/mach/omx33</property>
                 </product>
-                <value>-0.1798124104997189</value>
+                <value>-439.6516333138981</value>
               </difference>
             </sqrt>
           </quotient>
@@ -2969,15 +2883,10 @@
         <product>
           <property>aerosim/plain/mach/hsup1</property>
           <quotient>
-            <value>0.0068430244166195085</value>
+            <value>1.1342969742088974e+16</value>
             <difference>
-              <exp>
-                <quotient>
-                  <property>aerosim/plain/mach/lnmach0</property>
-                  <value>307.8142716379072</value>
-                </quotient>
-              </exp>
-              <value>-148.81769789667783</value>
+              <property>velocities/mach</property>
+              <value>-3.036286849966761e+20</value>
             </difference>
           </quotient>
           <property>aerosim/plain/basis/dr_alpha</property>
