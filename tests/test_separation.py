@@ -7,7 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from aerosim.gap.candidates import CANDIDATES
 from aerosim.gap.which import Score, inseparable, score_difference
+
+CANDIDATES_BY_NAME = {c.name: c.parameters for c in CANDIDATES.values()}
 
 
 def _case(rng, n=2000, rate=50.0, keep_a=0.5, keep_b=0.5, channels=2, extra=0.05):
@@ -84,3 +87,19 @@ def test_a_second_effect_is_retried_on_the_share_of_the_gap_the_first_leaves():
     second = Score("vertical_gust", "pitch", score=0.5, significant=True)
     pool = retry_pool([second, Score("cg_offset", "pitch", score=0.0)], second, 0.07, history)
     assert pool == ["transonic_break"] and "vertical_gust" not in history
+
+
+def test_a_parameter_at_a_bound_of_zero_is_an_absent_part_not_a_nonphysical_value():
+    """An actuator lag fitted with no transport delay (delay 0 s, its lower bound) is a pure
+    first-order lag, which the physics allows; a lag time constant against the top of its range
+    (0.2 s) or a vane scale error at its -0.3 limit is what the rule is for. Seen in the world of
+    2026-12-20: the surface lag (0.05 s delay and 0.03 s lag) fitted as delay 1e-6 s, tau 0.058 s,
+    held-out score 0.30, and was refused."""
+    from aerosim.gap.which import at_absent_bound
+
+    delay, tau = CANDIDATES_BY_NAME["actuator_lag"]
+    assert at_absent_bound(1.3e-6, delay.lower, delay.upper, delay.upper - delay.lower)
+    assert not at_absent_bound(0.1999, tau.lower, tau.upper, tau.upper - tau.lower)
+    assert not at_absent_bound(-0.2999, -0.3, 0.3, 0.6)
+    assert at_absent_bound(-1e-4, -10.0, 0.0, 10.0)        # a separated-flow lift loss of zero
+    assert not at_absent_bound(0.05, delay.lower, delay.upper, delay.upper - delay.lower)

@@ -20,7 +20,8 @@ autocorrelation of the base residual), at level ``alpha`` divided by the number 
 held-out gap; or, for a sensor's error (which touches only its own channels: a vane bias one of
 twelve), half of that and at least ``min_channel_score`` (50 %) of the gap of one of its channels —
 none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
-taken as absorbing something else).
+taken as absorbing something else), unless that bound is zero, where part of the hypothesis is
+simply absent (:func:`at_absent_bound`).
 """
 
 from __future__ import annotations
@@ -472,7 +473,8 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     F, pv = partial_f(J0, J1, p, n_eff)
     span = upper - lower
     pinned = [n for n, x, lo, hi, w in zip(cand.names, theta, lower, upper, span)
-              if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w) and not (lo < 0 < hi and x == 0)]
+              if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w)
+              and not (lo < 0 < hi and x == 0) and not at_absent_bound(x, lo, hi, w)]
     channel_scores = {}
     for c in dict.fromkeys(problem.channel):
         sel = held & (problem.channel == c)
@@ -494,6 +496,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
                  problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores, rank)
+
+
+def at_absent_bound(x: float, lo: float, hi: float, width: float) -> bool:
+    """Whether ``x`` sits at a bound of zero: that part of the hypothesis is absent (an actuator
+    lag with no transport delay, a first-order lag alone), a value the physics allows, not one it
+    forbids — unlike a gain or a time constant driven against the end of its plausible range."""
+    return (lo == 0.0 and x - lo < 0.005 * width) or (hi == 0.0 and hi - x < 0.005 * width)
 
 
 def polish(problem: Problem, cand: Candidate, score: Score, *args) -> Score:
