@@ -239,7 +239,7 @@ def fit(db):
     prior = ParameterSet.load(Path(__file__).resolve().parents[1] / "aircraft" / "ftb1" / "params" / "prior.json")
     _, paper = fit_preflight(db, prior, regularise=True)
     rep = select_terms(db, prior)
-    _, chosen = fit_preflight(db, rep.apply(prior), regularise=True)
+    _, chosen = fit_preflight(db, rep.apply(prior), drop=rep.dropped_gains)
     print("| coefficient | bound [%] | paper's catalog max / RMS [%] | selected terms | selected max / RMS [%] |")
     print("|---|---:|---:|---|---:|")
     for c in PAPER_BOUNDS_PCT:

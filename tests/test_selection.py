@@ -153,7 +153,7 @@ def test_a_lifting_body_database_is_fitted_within_the_bounds_with_selection_and_
     _, paper = fit_preflight(db, prior, regularise=True)
     rep = select_terms(db, prior)
     assert any(k.endswith("#2") for k in rep.terms.get("Cm", ())), rep.terms      # the Mach law, for C_m
-    _, selected = fit_preflight(db, rep.apply(prior), regularise=True)
+    _, selected = fit_preflight(db, rep.apply(prior), drop=rep.dropped_gains)
     for c in ("CS", "Cl", "Cn", "Cm"):
         assert paper.max_error_pct[c] > PAPER_BOUNDS_PCT[c], (c, paper.max_error_pct[c])
     for c in COEFFICIENTS:
@@ -203,3 +203,33 @@ def test_the_database_fit_figure_uses_the_databases_own_mach_numbers():
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def test_selection_drops_a_paper_term_the_database_holds_at_zero_and_the_fit_keeps_it_there():
+    """A database made by the structured model with the sideslip drag gain (C_D's v^2 term) set to
+    zero: --select drops that paper term (its gain is not determined: sigma/|gain| far above 10 %,
+    and the held-out error does not rise without it), the fit holds it at zero and not free; with
+    the gain at its preflight value the term is kept. Terms no sweep excites (alpha-dot) are kept."""
+    from conftest import database_from_model
+
+    from aerosim.ident.preflight import fit_preflight
+    from aerosim.ident.selection import select_terms
+
+    shipped = AeroDatabase.load(FTB1 / "adb")
+    pre = ParameterSet.load(FTB1 / "params" / "preflight.json")
+    stand_in = AeroDatabase(shipped.frame[np.isin(np.round(shipped.frame["mach"], 9), [0.6, 0.95, 1.1, 1.5, 2.0])]
+                            .reset_index(drop=True), shipped.meta, "cut")
+    zero = pre.copy().set_gain("CD.F_vv", F0=0.0, Fsup=0.0)
+    rep = select_terms(database_from_model(zero, stand_in), pre, mach_law=False)
+    assert "CD.F_vv" in rep.dropped.get("CD", ()), rep.dropped
+    assert not any("alphadot" in g or "_ad" in g for g in rep.dropped_gains)
+    step = next(s for s in rep.steps["CD"] if s.action == "drop" and s.term == "vv")
+    assert step.relative_crb > 0.1 and "not determined" in step.reason
+    fitted, _ = fit_preflight(database_from_model(zero, stand_in), rep.apply(pre), shapes=False, starts=1,
+                              drop=rep.dropped_gains)
+    gi = fitted.gain_names.index("CD.F_vv")
+    assert fitted.values[gi, 0] == fitted.values[gi, 6] == 0.0 and not fitted.free[gi].any()
+    kept = select_terms(database_from_model(pre, stand_in), pre, mach_law=False)
+    assert "CD.F_vv" not in kept.dropped_gains
+    with pytest.raises(Exception, match="cannot drop CD.F_nope"):
+        fit_preflight(stand_in, pre, drop=["CD.F_nope"])

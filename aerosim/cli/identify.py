@@ -37,8 +37,12 @@ def cmd_identify_preflight(args) -> dict:
         prior = selection.apply(prior)
         for c, keys in selection.terms.items():
             print(f"  {c}: + {', '.join(keys)}", file=sys.stderr, flush=True)
+        for c, gains in selection.dropped.items():
+            print(f"  {c}: - {', '.join(gains)} (the paper's, not determined by the database)", file=sys.stderr,
+                  flush=True)
     regularise = not args.plain
-    params, report = fit_preflight(db, prior, regularise=regularise, progress=lambda stage, r: print(
+    dropped = selection.dropped_gains if selection is not None else ()
+    params, report = fit_preflight(db, prior, regularise=regularise, drop=dropped, progress=lambda stage, r: print(
         f"  stage {stage:11s} {len(r.parameters):4d} parameters, {r.rows:5d} rows, {r.nfev:5d} evaluations, "
         f"{r.seconds:5.1f} s{'' if r.converged else '  NOT CONVERGED (stopped at the evaluation cap)'}",
         file=sys.stderr, flush=True))
@@ -304,7 +308,8 @@ def register(sub) -> None:
                           "(stops at its evaluation budget; its last digits depend on the machine)")
     p.add_argument("--select", action="store_true",
                    help="choose further terms per coefficient before the fit (monomials in u, v, w beyond Eq. 20, by "
-                        "held-out database error and the Cramér-Rao bound of the new gain; selection.md, "
+                        "held-out database error and the Cramér-Rao bound of the new gain, and drop the paper's "
+                        "terms the database does not determine; selection.md, "
                         "model_terms.toml for vehicle.toml; a second Eq. 16 gain where one cannot follow the Mach "
                         "dependence); not with --plain")
     p.add_argument("--no-limits", action="store_true",

@@ -143,14 +143,14 @@ def _stage_bases(stage: str, bases: tuple[str, ...], catalog) -> tuple[str, ...]
 
 
 def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], shapes: bool,
-                      well_posed: bool = False) -> list[str]:
+                      well_posed: bool = False, drop: frozenset[str] = frozenset()) -> list[str]:
     """The parameters a stage fits. ``well_posed`` leaves out ``eps``: Eq. 16's subsonic root
     depends on m and eps only through m / eps (divide numerator and denominator by eps), so the
     pair is one parameter and fitting both leaves the cost flat along a line."""
     names = []
     bases = _stage_bases(stage, bases, params.catalog)
     for t in params.catalog:
-        if t.basis not in bases:
+        if t.basis not in bases or t.name in drop:
             continue
         names += [f"{t.name}.F0", f"{t.name}.Fsup"]
         if shapes:  # a vehicle's own terms get every shape parameter: nothing in the prior fixes them
@@ -161,7 +161,7 @@ def _stage_parameters(params: ParameterSet, stage: str, bases: tuple[str, ...], 
 
 def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, starts: int = 3,
                   seed: int = 0, progress=None, blas_threads: int | None = 1,
-                  regularise: bool = True) -> tuple[ParameterSet, FitReport]:
+                  regularise: bool = True, drop=()) -> tuple[ParameterSet, FitReport]:
     """Fit ``prior``'s gains to ``db`` stage by stage; returns the fitted set and its report.
 
     ``regularise`` (the default) is the maximum a posteriori fit of the module docstring, each stage
@@ -171,17 +171,26 @@ def fit_preflight(db: AeroDatabase, prior: ParameterSet, shapes: bool = True, st
     ``aircraft/ftb1/world/``). ``regularise=False`` is the plain least-squares fit of earlier
     versions: its stages stop at their evaluation budget on Mach-shape parameters that run along
     flat valleys, so its last digits depend on the CPU.
+    ``drop``: gain names (``CD.F_vv``) held at zero and not fitted — terms a structure selection
+    dropped (:attr:`aerosim.ident.selection.SelectionReport.dropped`).
     ``blas_threads`` caps the BLAS threads (None: as the machine has); on these small matrices one
     thread is the faster (51 s against 77 s on 2 cores, measured)."""
+    drop = frozenset(drop)
+    unknown = sorted(drop - set(prior.gain_names))
+    if unknown:
+        raise AerosimError(f"cannot drop {', '.join(unknown)}: not gains of the parameter set")
     if blas_threads is None:
-        return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise)
+        return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise, drop)
     with threadpool_limits(limits=blas_threads, user_api="blas"):
-        return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise)
+        return _fit_preflight(db, prior, shapes, starts, seed, progress, regularise, drop)
 
 
-def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=True):
+def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=True, drop=frozenset()):
     t_all = time.perf_counter()
     params = prior.copy()
+    for name in drop:
+        gi = params.gain_names.index(name)
+        params.values[gi, 0] = params.values[gi, 6] = 0.0
     params.name = f"preflight fit to {db.meta.get('description', db.source or 'database')}"
     f = db.frame
     base, _ = _base_index(db)
@@ -195,7 +204,7 @@ def _fit_preflight(db, prior, shapes, starts, seed, progress, regularise=True):
         rows = np.flatnonzero(f["sweep"].to_numpy() == stage)
         if stage != "static" and np.any(base[rows] < 0):
             raise AerosimError(f"{db.source}: sweep {stage!r} has rows with no static row at the same Mach and alpha")
-        names = _stage_parameters(params, stage, bases, shapes, well_posed=regularise)
+        names = _stage_parameters(params, stage, bases, shapes, well_posed=regularise, drop=drop)
         t0 = time.perf_counter()
         if regularise:
             budget = dict(max_nfev=MAX_NFEV, prior_std=SHAPE_PRIOR_STD, prior=prior)

@@ -20,7 +20,11 @@ coefficient's basis) that lowers the held-out RMS error most is added, if it low
 :data:`MIN_GAIN` of its value and passes the bound. Selection stops when the held-out max error is
 within :data:`TARGET_SHARE` of the paper's bound (room for the Mach law's own error), when nothing
 helps, or after :data:`MAX_ADDED` terms; then every added term is tried out again and dropped if the
-others do as well without it. The paper's own terms are never dropped.
+others do as well without it. A term of the paper's is dropped (its gain held at zero in the fit,
+:attr:`SelectionReport.dropped`) when the database does not determine it — its median relative
+Cramér-Rao bound above :data:`MAX_RELATIVE_CRB` — and the others, without it, leave the held-out RMS
+within :data:`DROP_TOLERANCE`; a term the database does not excite at all (the alpha-dot ones) is
+left for the flight.
 
 The Mach law: where one Eq. 16 per gain, fitted to each gain's per-Mach least-squares values, leaves
 the coefficient beyond :data:`MACH_GATE` of its bound, the gains that two Eq. 16 features follow
@@ -38,7 +42,7 @@ import numpy as np
 
 from ..adb import AeroDatabase
 from ..aero import StructuredAeroModel
-from ..catalog import COEFFICIENTS, SECOND_FEATURE, check_term
+from ..catalog import COEFFICIENTS, SECOND_FEATURE, check_term, is_extension
 from ..params import ParameterSet
 from .limits import MACH_TOLERANCE, PAPER_BOUNDS_PCT
 
@@ -101,6 +105,8 @@ class SelectionReport:
     start_max_pct: dict[str, float]
     start_rms_pct: dict[str, float]
     steps: dict[str, list[Step]] = field(default_factory=dict)
+    #: The paper's gains dropped per coefficient (held at zero by the fit: ``fit_preflight(drop=...)``).
+    dropped: dict[str, tuple[str, ...]] = field(default_factory=dict)
     #: Starting Eq. 16 parameters (gain name -> 12 values) of every static gain: one Eq. 16 (two for a
     #: doubled basis) fitted to the gain's per-Mach least-squares values with the chosen basis, which
     #: puts the staged fit near its optimum where the prior's shapes are far from the database's.
@@ -119,7 +125,15 @@ class SelectionReport:
         hi = np.array([SHAPE_BOUNDS.get(n, (-np.inf, np.inf))[1] for n in PARAM_NAMES])
         for name, x in self.starts.items():
             out.values[out.gain_names.index(name)] = np.clip(x, lo, hi)
+        for name in self.dropped_gains:
+            gi = out.gain_names.index(name)
+            out.values[gi, 0] = out.values[gi, 6] = 0.0
         return out
+
+    @property
+    def dropped_gains(self) -> tuple[str, ...]:
+        """Every dropped gain's name (``CD.F_vv``), for ``fit_preflight(drop=...)``."""
+        return tuple(g for c in COEFFICIENTS for g in self.dropped.get(c, ()))
 
     def final(self, c: str) -> tuple[float, float]:
         """Held-out (max, RMS) error of coefficient ``c`` with its chosen terms [% of range]."""
@@ -128,13 +142,14 @@ class SelectionReport:
                                                                                      self.start_rms_pct[c])
 
     def markdown(self) -> str:
-        lines = ["| coefficient | held-out max / RMS before [%] | terms chosen | held-out max / RMS after [%] | "
-                 "why it stopped |", "|---|---:|---|---:|---|"]
+        lines = ["| coefficient | held-out max / RMS before [%] | terms chosen | paper's terms dropped | "
+                 "held-out max / RMS after [%] | why it stopped |", "|---|---:|---|---|---:|---|"]
         for c in COEFFICIENTS:
             after = self.final(c)
             stop = next((s.reason for s in self.steps.get(c, []) if s.action == "stop"), "")
             lines.append(f"| {c} | {self.start_max_pct[c]:.2f} / {self.start_rms_pct[c]:.2f} | "
-                         f"{', '.join(self.terms.get(c, ())) or '—'} | {after[0]:.2f} / {after[1]:.2f} | {stop} |")
+                         f"{', '.join(self.terms.get(c, ())) or '—'} | {', '.join(self.dropped.get(c, ())) or '—'} | "
+                         f"{after[0]:.2f} / {after[1]:.2f} | {stop} |")
         lines += ["", "Each decision (held-out error after it; relative Cramér-Rao bound of the term's gain, median "
                   "over Mach):", "", "| coefficient | decision | term | held-out max / RMS [%] | σ/|gain| | reason |",
                   "|---|---|---|---:|---:|---|"]
@@ -151,7 +166,7 @@ class SelectionReport:
         return "[model.terms]\n" + body + "\n"
 
     def as_dict(self) -> dict:
-        return {c: {"terms": list(self.terms.get(c, ())),
+        return {c: {"terms": list(self.terms.get(c, ())), "dropped": list(self.dropped.get(c, ())),
                     "heldout_before_pct": {"max": round(self.start_max_pct[c], 4), "rms": round(self.start_rms_pct[c], 4)},
                     "heldout_after_pct": dict(zip(("max", "rms"), (round(x, 4) for x in self.final(c)))),
                     "steps": [{"action": s.action, "term": s.term, "heldout_max_pct": round(s.heldout_max_pct, 4),
@@ -326,6 +341,20 @@ def select_terms(db: AeroDatabase, params: ParameterSet, bounds: dict[str, float
             if without[1] <= DROP_TOLERANCE * current[1]:
                 chosen, current = rest, without
                 steps.append(Step("drop", key, *without, float("nan"), "the other added terms do as well without it"))
+        cols = base + [mine[k] for k in chosen]
+        for j in [j for j in base if not is_extension(catalog[j])]:   # the paper's own terms
+            if len(cols) < 2 or not np.any(B[:, j]):
+                continue   # not excited by the database: left for the flight
+            crb = scorer.relative_crb(cols, j)
+            rest = [k for k in cols if k != j]
+            without = scorer.heldout(rest)
+            if crb > MAX_RELATIVE_CRB and without[1] <= DROP_TOLERANCE * current[1]:
+                cols, current = rest, without
+                report.dropped[c] = report.dropped.get(c, ()) + (catalog[j].name,)
+                steps.append(Step("drop", catalog[j].basis, *without, crb,
+                                  f"the paper's {catalog[j].name} is not determined by the database (σ/|gain| "
+                                  f"{crb:.2g} > {MAX_RELATIVE_CRB:g}) and the others do as well without it"))
+        base = [j for j in base if catalog[j].name not in report.dropped.get(c, ())]
         report.steps[c] = steps
         if chosen:
             report.terms[c] = tuple(k for k in candidates[c] if k in chosen)
