@@ -350,9 +350,9 @@ def retry_pool(scores: list[Score], best: Score, min_score: float, history: dict
         if s.name != best.name:
             history[s.name] = max(history.get(s.name, 0.0), s.score / left)
     history.pop(best.name, None)
-    return [s.name for s in scores if s.name != best.name
-            and (s.significant or history.get(s.name, 0.0) >= 0.5 * min_score)] + \
-        [n for n, share in history.items() if share >= 0.5 * min_score and n not in {s.name for s in scores}]
+    fitted_well = {n for n, share in history.items() if share >= 0.5 * min_score}
+    pool = [s.name for s in scores if s.name != best.name and (s.significant or s.name in fitted_well)]
+    return pool + sorted(fitted_well - {s.name for s in scores})
 
 
 def _score_fresh(problem: Problem, name: str, args: tuple) -> tuple[Score, list[tuple[int, int]]]:
