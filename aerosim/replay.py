@@ -76,8 +76,12 @@ class SensorView:
         ts = np.asarray(sim["time_s"]) + t0
         inside = tw <= ts[-1] + 1e-9
 
-        def at(c):
-            return np.interp(tw, ts, sim[c])
+        memo: dict[str, np.ndarray] = {}
+
+        def at(c):   # (out's arrays are changed in place only after their last use here)
+            if c not in memo:
+                memo[c] = np.interp(tw, ts, sim[c])
+            return memo[c]
 
         out = {c: at(c) if c in sim else np.full(tw.size, np.nan) for c in channels}
         if "tas_m_s" in sim:
@@ -168,21 +172,26 @@ def check_flight(flight: FlightData, vehicle: Vehicle, start: float, end: float)
 
 def initial_state(part: pd.DataFrame, t0: float, vehicle: Vehicle, reconstruction: pd.DataFrame | None) -> dict:
     """The flight's state at ``t0`` for the simulator's initial conditions."""
+    t = part["time_s"].to_numpy()
+
+    def at(frame, times, c):
+        return float(np.interp(t0, times, frame[c].to_numpy()))
+
     if reconstruction is not None:
-        r = reconstruction
-        row = {c: float(np.interp(t0, r["time_s"], r[c])) for c in
+        tr = reconstruction["time_s"].to_numpy()
+        row = {c: at(reconstruction, tr, c) for c in
                ("alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s", "phi_rad", "theta_rad", "psi_rad",
                 "h_m", "mach")}
     else:
-        row = {c: float(np.interp(t0, part["time_s"], part[c])) for c in REQUIRED[1:]}
+        row = {c: at(part, t, c) for c in REQUIRED[1:]}
         x = SensorView.of(vehicle).x_boom
         if x != 0.0 and "tas_m_s" in part.columns:
-            v = float(np.interp(t0, part["time_s"], part["tas_m_s"]))
+            v = at(part, t, "tas_m_s")
             row["alpha_rad"] += row["q_rad_s"] * x / v
             row["beta_rad"] -= row["r_rad_s"] * x / v
     for c in ("lat_rad", "lon_rad"):
         if c in part.columns:
-            row[c] = float(np.interp(t0, part["time_s"], part[c]))
+            row[c] = at(part, t, c)
     return row
 
 
@@ -226,15 +235,15 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
                 times: np.ndarray | None = None, initial_correction=None) -> tuple[pd.DataFrame, list[dict], int]:
     """Run ``sim`` over each window from the flight's state, driven by the measured inputs; the
     simulated ``channels`` at the flight's times (``part``, from :func:`check_flight`, or ``times``)."""
-    surf_cols = [s.channel for s in vehicle.surfaces]
-    t_meas = part["time_s"].to_numpy() if times is None else np.asarray(times, float)
+    t_part = part["time_s"].to_numpy()
+    surf = {s.channel: part[s.channel].to_numpy() for s in vehicle.surfaces}
+    t_meas = t_part if times is None else np.asarray(times, float)
     view = SensorView.of(vehicle)
     thrust = thrust_loads(part, vehicle)
     out, diverged, steps = [], [], 0
     for a, b in windows:
-        surfaces = part[["time_s"] + surf_cols].copy()
-        surfaces["time_s"] = surfaces["time_s"] - a
-        surfaces = surfaces[surfaces["time_s"] >= -1e-9]
+        after = t_part >= a - 1e-9
+        surfaces = {"time_s": t_part[after] - a, **{c: y[after] for c, y in surf.items()}}
         ic = initial_state(part, a, vehicle, reconstruction)
         if initial_correction is not None:
             for c, d in initial_correction(a).items():
@@ -244,22 +253,23 @@ def run_windows(sim: Simulator, part: pd.DataFrame, vehicle: Vehicle, windows: l
         try:
             res = sim.run(ic, b - a, surfaces, surface_input="position", external=shifted(thrust, a),
                           record_times=tw - a)
-            sim_frame, stop = res.data.frame, res.stop_reason
+            record, stop = res.channels(), res.stop_reason
             steps += res.steps
         except SimulationError as exc:
-            sim_frame = exc.partial.frame if exc.partial is not None else pd.DataFrame({"time_s": [0.0]})
-            left = exc.time_s - sim.dt if exc.time_s is not None else float(sim_frame["time_s"].iloc[-1])
+            record = exc.partial.frame if exc.partial is not None else pd.DataFrame({"time_s": [0.0]})
+            left = exc.time_s - sim.dt if exc.time_s is not None else float(record["time_s"].iloc[-1])
             diverged.append({"window_start_s": a, "left_envelope_s": a + left, "message": str(exc)})
             stop = "diverged"
         except JSBSimError as exc:
             raise AerosimError(f"replay from t = {a:g} s: {exc}") from None
         if stop == "ground":
-            diverged.append({"window_start_s": a, "left_envelope_s": a + float(sim_frame["time_s"].iloc[-1]),
+            diverged.append({"window_start_s": a, "left_envelope_s": a + float(record["time_s"][-1]),
                              "message": "ground contact"})
-        cols = view.sample(sim_frame, a, tw, channels)
-        frame = pd.DataFrame({"time_s": tw, "window_start_s": a, **cols})
-        out.append(frame if not out else frame[frame["time_s"] > out[-1]["time_s"].iloc[-1] + 1e-9])
-    return pd.concat(out, ignore_index=True), diverged, steps
+        if out:   # a window's samples start after the previous window's last
+            tw = tw[tw > out[-1]["time_s"][-1] + 1e-9]
+        out.append({"time_s": tw, "window_start_s": np.full(tw.size, float(a)), **view.sample(record, a, tw, channels)})
+    frame = {c: np.concatenate([o[c] for o in out]) for c in out[0]}
+    return pd.DataFrame(frame), diverged, steps
 
 
 def tic(sim: np.ndarray, meas: np.ndarray) -> float:

@@ -335,12 +335,26 @@ def test_initial_conditions_are_checked(tmp_path, vehicle):
         sim.run({"h_m": 1000.0, "mach": 0.5, "alpha_rad": 0.0}, 1.0)
 
 
-def test_ground_contact_stops_the_run(tmp_path, vehicle):
+@pytest.mark.parametrize("terrain_m", [0.0, 60.0])
+def test_ground_contact_stops_the_run(tmp_path, vehicle, terrain_m):
+    """The run stops on the first step below ground, by JSBSim's own height above ground (read
+    every step in a bare loop here), with every step recorded or only a few."""
     sim = _zero_aero_sim(tmp_path, vehicle)
-    res = sim.run({"h_m": 200.0, "mach": 0.3, "alpha_rad": 0.0, "theta_rad": math.radians(-60)}, 30.0)
+    ic = {"h_m": 200.0, "mach": 0.3, "alpha_rad": 0.0, "theta_rad": math.radians(-60)}
+    sim.fdm["position/terrain-elevation-asl-ft"] = terrain_m / 0.3048
+    res = sim.run(ic, 30.0)
     assert res.stop_reason == "ground"
     assert res.data["h_agl_m"][-1] < 0 < res.data["h_agl_m"][-2]
     assert res.data.time_s[-1] < 5.0
+    sparse = sim.run(ic, 30.0, record_times=np.arange(0.0, 30.0, 0.5))
+    assert sparse.stop_reason == "ground" and sparse.steps == res.steps
+    assert sparse.data["h_agl_m"][-1] == res.data["h_agl_m"][-1]
+    sim.set_initial_conditions(ic)
+    steps = 0
+    while sim.fdm["position/h-agl-ft"] >= 0.0:
+        sim.fdm.run()
+        steps += 1
+    assert steps == res.steps
 
 
 def test_divergence_raises_with_time_and_last_finite_state(tmp_path, vehicle):

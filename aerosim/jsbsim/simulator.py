@@ -17,11 +17,14 @@ sets each step from the numpy model, with the zero-lag scheme.
 from __future__ import annotations
 
 import math
+import sys
+from array import array
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Callable, Mapping
 
+import jsbsim
 import numpy as np
 import pandas as pd
 
@@ -75,6 +78,9 @@ _RECORD = {
 #: Recorded whatever a run asks for: the step loop's divergence check and report, the specific forces.
 _ALWAYS_RECORDED = ("time_s", "h_m", "mach", "alpha_rad", "beta_rad", "p_rad_s", "q_rad_s", "r_rad_s",
                     "fx_total_lbf", "fy_total_lbf", "fz_total_lbf")
+#: How often (in steps) the recorded steps are checked for divergence and ground contact.
+_CHECK_EVERY = 1024
+_GET = jsbsim.FGPropertyNode.get_double_value
 _F, _M = f"external_reactions/{EXTERNAL_FORCE}", f"external_reactions/{EXTERNAL_MOMENT}"
 _EXTERNAL_COLUMNS = {"fx_n": (f"{_F}/x", 1 / LBF), "fy_n": (f"{_F}/y", 1 / LBF), "fz_n": (f"{_F}/z", 1 / LBF),
                      "mx_nm": (f"{_M}/l", 1 / LBF_FT), "my_nm": (f"{_M}/m", 1 / LBF_FT),
@@ -137,6 +143,26 @@ class SimulationError(JSBSimError):
         super().__init__(message)
         self.partial = partial
         self.time_s = time_s
+
+
+@dataclass(frozen=True)
+class _RecordLayout:
+    """What a run reads per recorded step (``nodes``: the recorded properties that are not
+    filled in afterwards) and where each goes in the record."""
+
+    nodes: list
+    read_cols: list[int]          # each read property's column in the record
+    height: int                   # the height above sea level [m] among the read properties
+    time_col: int
+    filled_surfaces: list[tuple[int, str]]   # (column, surface) taken from the histories
+    rates: list[int]              # p, q, r among the read properties
+    rate_limits: list[float]      # in JSBSim's units
+    limits: np.ndarray            # each read property's bound on its magnitude: the rate and angle
+                                  # limits, the largest float for the others
+
+    @property
+    def width(self) -> int:
+        return len(self.nodes)
 
 
 @dataclass
@@ -243,6 +269,8 @@ class Simulator:
         self._angle_cols = ((names.index("alpha_rad"), names.index("beta_rad"))
                             if "alpha_rad" in names and "beta_rad" in names else (None, None))
         self._columns = None     # the record's columns, made on the first run
+        self._layouts: dict = {}
+        self._factors = np.array([f for _, _, f in self._rec_nodes])
         self._adot_cols = [names.index(c) for c in ("alphadot_rad_s", "betadot_rad_s") if c in names]
         self._cmd_nodes = {s: node(surface_cmd_prop(s)) for s in self._surf_names}
         self._ext_nodes = {c: (node(prop), k) for c, (prop, k) in _EXTERNAL_COLUMNS.items()}
@@ -250,7 +278,7 @@ class Simulator:
         self._pos_nodes = {s: node(surface_pos_prop(s)) for s in self._surf_names}
         self._fcs_execute = node(FCS_EXECUTE_PROP)
         self._mass = node("inertia/mass-slugs")
-        self._agl = node("position/h-agl-ft")
+        self._terrain = node("position/terrain-elevation-asl-ft")
         if self.coupling == "callback":
             from .callback import CallbackCoupling
 
@@ -370,77 +398,144 @@ class Simulator:
             for n in self._ext_magnitudes:
                 n.set_double_value(1.0)
         # the prescribed histories as (setter, values) pairs: plain Python in the step loop
-        surf = [(self._targets[s].set_double_value, hist.tolist()) for s, hist in surf_hist.items()]
-        ext = [(self._ext_nodes[c][0].set_double_value, (hist * self._ext_nodes[c][1]).tolist())
-               for c, hist in ext_hist.items()]
-        ext += [(prop_nodes[c].set_double_value, hist.tolist()) for c, hist in prop_hist.items()]
-        for setter, hist in surf + ext:
-            setter(hist[0])
+        histories = [(self._targets[s].set_double_value, hist) for s, hist in surf_hist.items()]
+        histories += [(self._ext_nodes[c][0].set_double_value, hist * self._ext_nodes[c][1])
+                      for c, hist in ext_hist.items()]
+        histories += [(prop_nodes[c].set_double_value, hist) for c, hist in prop_hist.items()]
+        for setter, hist in histories:
+            setter(float(hist[0]))
         if hook is None:   # (a hook's override lasts one step: then every history is set every step)
             # a history that never changes is set once (a thrust line's zero components, a surface at rest)
-            surf = [(f, h) for f, h in surf if h.count(h[0]) != len(h)]
-            ext = [(f, h) for f, h in ext if h.count(h[0]) != len(h)]
+            histories = [(f, h) for f, h in histories if not np.all(h == h[0])]
+        sets = [(f, h.tolist()) for f, h in histories]
         if ctx is not None:
             hook(ctx)
         applied = self.set_initial_conditions(initial)
-        # the per-step work in plain Python: bound getters into a list per step, the unit factors
-        # applied to the whole array at the end (numpy calls per step cost more than the step)
-        getters = [n.get_double_value for _, n, _ in self._rec_nodes]
-        factors = np.array([f for _, _, f in self._rec_nodes])
-        i, j, m = self._rate_cols
-        fi, fj, fm = factors[i], factors[j], factors[m]
+        # The per-step work in plain Python: a recorded step appends its properties to a flat
+        # buffer (one C-level map over the nodes); the time, and in position mode with no hook
+        # the surfaces, are not read but filled in from the step and the histories afterwards.
+        # The divergence and ground checks of recorded steps run on the buffer every
+        # _CHECK_EVERY steps and at the end (vectorised; JSBSim keeps stepping a NaN state
+        # harmlessly), and the run is cut at the first offending step, as a check after
+        # every step would. Steps not recorded check their rates and height every step.
+        layout = self._layout(hook is None and by_position)
+        nodes = layout.nodes
         callback = self._callback if self.coupling == "callback" else None
-        rows = [[g() for g in getters]]
+        buf = array("d")
+        put = buf.extend
+        put(map(_GET, nodes))
+        ks = [0]
         adots = [callback.alphadot_betadot] if callback is not None else None
-        rate_getters = [getters[c] for c in self._rate_cols]
-        gp, gq, gr = rate_getters
-        agl = self._agl.get_double_value
-        li, lj, lm = (self.max_rate / abs(f) for f in (fi, fj, fm))   # the rate limit in JSBSim's units
-        ia, ib = self._angle_cols
-        la = lb = math.inf
-        if self.max_angle is not None and ia is not None:
-            la, lb = self.max_angle / abs(factors[ia]), self.max_angle / abs(factors[ib])
+        gp, gq, gr = (nodes[c].get_double_value for c in layout.rates)
+        # ground contact: below the terrain's elevation (JSBSim's h-agl-ft is h-sl-ft less it, to
+        # 2e-8 ft at 12 km, and costs three times as much to read)
+        terrain_m = self._terrain.get_double_value() * FT
+        height = nodes[layout.height].get_double_value
+        lp, lq, lr = layout.rate_limits
         need = None if record_times is None else self._recorded_steps(np.asarray(record_times, float) / self.dt,
                                                                       n_steps).tolist()
-        stop = "end_time"
+        checked = 1          # rows of buf already checked (the initial state is not)
+        stop = None          # (row, reason) of the first offending recorded step
         k = 0
         step = callback.step if callback is not None else self.fdm.run
-        for k in range(1, n_steps + 1):
-            for setter, hist in surf:
-                setter(hist[k])
-            for setter, hist in ext:
-                setter(hist[k])
-            if ctx is not None:
-                ctx.k, ctx.t = k, k * self.dt
-                hook(ctx)
-            step()
-            # comparisons with NaN are false: a non-finite rate fails the check too; on a recorded
-            # step the rates are read from its row
-            if need is None or need[k]:
-                vals = [g() for g in getters]
-                rows.append(vals)
-                if adots is not None:
-                    adots.append(callback.alphadot_betadot)
-                if not (-li <= vals[i] <= li and -lj <= vals[j] <= lj and -lm <= vals[m] <= lm) \
-                        or not math.isfinite(sum(vals)) \
-                        or (ia is not None and not (-la <= vals[ia] <= la and -lb <= vals[ib] <= lb)):
-                    self._diverged(self._array(rows, factors, adots, callback), k)
-                ground = agl() < 0.0
+        plain = need is None and ctx is None and adots is None   # every step recorded, nothing else to do
+        for lo in range(1, n_steps + 1, _CHECK_EVERY):
+            hi = min(lo + _CHECK_EVERY, n_steps + 1)
+            unrecorded_offence = False
+            if plain:
+                for k in range(lo, hi):
+                    for setter, hist in sets:
+                        setter(hist[k])
+                    step()
+                    put(map(_GET, nodes))
             else:
-                if not (-li <= gp() <= li and -lj <= gq() <= lj and -lm <= gr() <= lm):
-                    rows.append([g() for g in getters])
-                    self._diverged(self._array(rows, factors, adots, callback), k)
-                ground = agl() < 0.0
-                if ground:
-                    rows.append([g() for g in getters])
+                for k in range(lo, hi):
+                    for setter, hist in sets:
+                        setter(hist[k])
+                    if ctx is not None:
+                        ctx.k, ctx.t = k, k * self.dt
+                        hook(ctx)
+                    step()
+                    recorded = need is None or need[k]
+                    if not recorded and (-lp <= gp() <= lp and -lq <= gq() <= lq and -lr <= gr() <= lr) \
+                            and height() >= terrain_m:
+                        continue
+                    put(map(_GET, nodes))   # (an offending step not to be recorded is recorded after all)
+                    if need is not None:
+                        ks.append(k)
                     if adots is not None:
                         adots.append(callback.alphadot_betadot)
-            if ground:
-                stop = "ground"
+                    if not recorded:
+                        unrecorded_offence = True
+                        break
+            stop = self._first_offence(buf, checked, layout, terrain_m)
+            if unrecorded_offence and stop is None:   # (its row repeats what failed: not reached)
+                stop = len(buf) // layout.width - 1, "diverged"
+            if stop is not None:
                 break
-        columns, record = self._record(self._array(rows, factors, adots, callback))
-        return SimulationResult(columns, record, stop, self.coupling, self.dt, k, {"initial": applied},
-                                self._data_meta())
+            checked = len(buf) // layout.width
+        rows = np.frombuffer(buf).reshape(-1, layout.width)
+        n_rows = rows.shape[0] if stop is None else stop[0] + 1
+        steps_done = np.arange(n_rows) if need is None else np.asarray(ks[:n_rows])
+        rec = self._assemble(rows[:n_rows], steps_done, layout, surf_hist, adots)
+        k = int(steps_done[-1]) if stop is not None else k
+        if stop is not None and stop[1] == "diverged":
+            self._diverged(rec, k)
+        columns, record = self._record(rec)
+        return SimulationResult(columns, record, "end_time" if stop is None else "ground", self.coupling,
+                                self.dt, k, {"initial": applied}, self._data_meta())
+
+    def _layout(self, surfaces_from_histories: bool) -> _RecordLayout:
+        cached = self._layouts.get(surfaces_from_histories)
+        if cached is not None:
+            return cached
+        names = [ch for ch, _, _ in self._rec_nodes]
+        factors = [f for _, _, f in self._rec_nodes]
+        filled = ([(names.index(ch), s) for ch, s in self._surf_channels.items()]
+                  if surfaces_from_histories else [])
+        skip = {names.index("time_s")} | {c for c, _ in filled}
+        read = [i for i in range(len(names)) if i not in skip]
+        rates = [read.index(c) for c in self._rate_cols]
+        limits = np.full(len(read), sys.float_info.max)
+        for c in rates:
+            limits[c] = self.max_rate / abs(factors[read[c]])
+        if self.max_angle is not None and self._angle_cols[0] is not None:
+            for c in self._angle_cols:
+                limits[read.index(c)] = self.max_angle / abs(factors[c])
+        layout = _RecordLayout(
+            nodes=[self._rec_nodes[i][1] for i in read], read_cols=read, height=read.index(names.index("h_m")),
+            time_col=names.index("time_s"), filled_surfaces=filled, rates=rates,
+            rate_limits=[float(limits[c]) for c in rates], limits=limits)
+        self._layouts[surfaces_from_histories] = layout
+        return layout
+
+    @staticmethod
+    def _first_offence(buf: array, checked: int, layout: _RecordLayout, terrain_m: float) -> tuple[int, str] | None:
+        """The first row of ``buf`` from row ``checked`` on whose state diverged (a rate or an angle
+        beyond its limit, or anything not finite) or is below the terrain's elevation ``terrain_m``:
+        (row, ``diverged``/``ground``)."""
+        w = layout.width
+        if len(buf) <= checked * w:
+            return None
+        a = np.frombuffer(buf[checked * w:]).reshape(-1, w)   # a copy: buf stays extendable
+        bad = ~(np.abs(a) <= layout.limits).all(axis=1)   # (NaN and inf fail)
+        hit = np.flatnonzero(bad | (a[:, layout.height] < terrain_m))
+        if not hit.size:
+            return None
+        return checked + int(hit[0]), "diverged" if bad[hit[0]] else "ground"
+
+    def _assemble(self, rows: np.ndarray, steps: np.ndarray, layout: _RecordLayout,
+                  surf_hist: dict[str, np.ndarray], adots: list | None) -> np.ndarray:
+        """The record of the recorded ``steps``, every channel of ``_rec_nodes`` in SI units."""
+        rec = np.empty((rows.shape[0], len(self._rec_nodes)))
+        rec[:, layout.read_cols] = rows
+        rec[:, layout.time_col] = steps * self.dt
+        for col, name in layout.filled_surfaces:
+            rec[:, col] = surf_hist[name][steps] if name in surf_hist else 0.0
+        rec *= self._factors
+        if adots is not None:
+            rec[:, self._adot_cols] = np.array(adots[:rows.shape[0]], float)
+        return rec
 
     @staticmethod
     def _recorded_steps(x: np.ndarray, n_steps: int) -> np.ndarray:
@@ -455,14 +550,6 @@ class Simulator:
         need[np.clip(lo, 0, n_steps)] = True
         need[np.clip(lo + 1, 0, n_steps)] = True
         return need
-
-    def _array(self, rows: list[list[float]], factors: np.ndarray, adots: list | None, callback=None) -> np.ndarray:
-        rec = np.array(rows, float) * factors
-        if adots is not None:
-            if len(adots) < len(rows):  # the row a divergence was caught on
-                adots = adots + [callback.alphadot_betadot]
-            rec[:, self._adot_cols] = np.array(adots, float)
-        return rec
 
     def _interpolate(self, frame, t_grid, columns: dict[str, str], what: str) -> dict[str, np.ndarray]:
         """``frame``'s columns (a DataFrame or a mapping of arrays, ``time_s`` among them) at ``t_grid``."""
