@@ -171,13 +171,15 @@ def _run_scenario(args) -> dict:
     vehicle, ref = Vehicle.load(prepared["vehicle_dir"]), ParameterSet.from_dict(reference)
     # the scenarios run side by side on the cores; within one, its candidates one at a time
     d = diagnose(prepared["flight"], vehicle, ref, start=segment[0], end=segment[1],
-                 max_effects=2 if name in TWO_EFFECT else 1, workers=1, reconstruction=prepared["reconstruction"])
+                 max_effects=2 if name in TWO_EFFECT else 1, workers=1, reconstruction=prepared["reconstruction"],
+                 design_next=False)
     accepted = [s.name for s in d.accepted]
     top = d.ranking[0] if d.ranking else None
     own_null = None
     if _own_null(name):  # its own null flight: the TIC the effect added, and the candidate's false alarm
         n = diagnose(prepared["null_flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1,
-                     candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"])
+                     candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"],
+                     design_next=False)
         own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right, "accepted": accepted,

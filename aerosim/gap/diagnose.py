@@ -43,6 +43,8 @@ from ..replay import tic
 from ..vehicle import Vehicle
 from .candidates import (CANDIDATES, LINEAR_INCREMENTS, MODEL_ERRORS, NONE, Context, derivative_corrections,
                          with_reidentification)
+from ..workers import fork_map
+from .design import design_input
 from .engine import GapReplay, compose
 from .unexplained import evidence as unexplained_evidence
 from .where import coefficient_residuals, gap_regions, replay_residuals, residual_map
@@ -82,6 +84,7 @@ class Diagnosis:
     answer_set: list[dict] = field(default_factory=list)  # the first round's answer and those it cannot be told from
     unexplained: list[dict] = field(default_factory=list)  # what the data show beyond the sensor noise (.unexplained)
     outside_envelope: list[dict] = field(default_factory=list)  # where the flight leaves the identified envelope
+    next_input: dict | None = None   # an ambiguous answer: the input that would separate it (.design)
 
     @property
     def ambiguous(self) -> bool:
@@ -127,6 +130,7 @@ class Diagnosis:
             "seconds": round(self.seconds, 2), "replay_windows_run": self.replays, "profile": self.profile,
             "not_offered": self.excluded,
             "unexplained": self.unexplained, "outside_envelope": self.outside_envelope,
+            "next_input": self.next_input,
         }
 
 
@@ -180,7 +184,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
              candidates: list[str] | None = None, max_effects: int = 2, window_s: float = 4.0,
              block_s: float = 1.0, alpha: float = 0.01, min_score: float = 0.07,
              reconstruction: pd.DataFrame | None = None, refit_unidentified: bool = True,
-             reidentify: bool = True, progress=None, workers: int | None = None, scheduler=None) -> Diagnosis:
+             reidentify: bool = True, progress=None, workers: int | None = None, scheduler=None,
+             design_next: bool = True) -> Diagnosis:
     """Diagnose the gap between ``flight`` and the replay of ``params`` (see the module docstring).
 
     holdout : a second flight: candidates are fitted on ``flight`` and scored on it
@@ -193,6 +198,8 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
     workers : processes the candidates are fitted on (default: up to 2); the answers do not depend on it
     scheduler : a Dask scheduler address or ``distributed.Client``: the candidates are fitted on that
         cluster instead (the same answers)
+    design_next : when the first round's answer cannot be told from another (``answer_set``), design
+        the input that would (:mod:`.design`; ``next_input``)
     """
     t_start = time.perf_counter()
     say = progress or (lambda msg: None)
@@ -256,6 +263,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         mach = lambda t: np.interp(t, flight.frame["time_s"], flight.frame["mach"])  # noqa: E731
         rounds, accepted, reidentified = [], [], []
         answer_set: list[dict] = []
+        next_input = None
         sim_effect = sim_after = sim_base
         pool = names
         pool_history: dict[str, float] = {}   # candidate -> its best share of the gap left, over the rounds
@@ -269,6 +277,14 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             scores = rank(scores)
             if round_ == 0:
                 answer_set = inseparable(problem.time, held, r_base, scores)
+                if len(answer_set) > 1 and design_next:
+                    say(f"what to fly next: an input that tells {', '.join(a['effect'] for a in answer_set)} apart")
+                    named = {s.name: s for s in scores}
+                    chosen = [named[a["effect"]] for a in answer_set]
+                    # in a process of its own: its replays leave this one's JSBSim state as it was
+                    next_input = next(fork_map(lambda _: design_input(engines[0], vehicle, chosen, seg, say).as_dict(),
+                                               [None], 1))[1]
+                    stage("what to fly next: the input design")
             if scores and scores[0].significant and CANDIDATES[scores[0].name].linear_mask.any():
                 say(f"how far: {scores[0].name}'s amplitudes fitted to convergence")
                 scores[0] = polish(problem, CANDIDATES[scores[0].name], scores[0], r_base, folds, ctx, seg,
@@ -332,7 +348,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
-                     excluded, profile, answer_set, beyond_noise, outside)
+                     excluded, profile, answer_set, beyond_noise, outside, next_input)
 
 
 def retry_pool(scores: list[Score], best: Score, min_score: float, history: dict[str, float] | None = None
@@ -391,8 +407,6 @@ def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: i
     the time spent and an estimate of the time left.
     """
     import os
-
-    from ..workers import fork_map
 
     workers = min(2, os.cpu_count() or 1) if workers is None else max(int(workers), 1)
     t0 = time.perf_counter()

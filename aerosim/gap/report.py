@@ -223,7 +223,18 @@ def markdown(diag, flight_label: str) -> str:
                   + ", ".join(f"{a['effect']} (its lead {a['lead']:+.3f} ± {a['lead_se']:.3f} in held-out score)"
                               for a in others)
                   + f". The answer is one of {', '.join(a['effect'] for a in answer_set)}; {first['effect']} "
-                    "was carried forward. A manoeuvre exciting what tells them apart would separate them.", ""]
+                    "was carried forward.", ""]
+        nxt = getattr(diag, "next_input", None)
+        if nxt and nxt.get("input"):
+            a, b = nxt["pair"]
+            lines += [f"**What to fly next:** {nxt['input']['description']}. Flown on this record with each "
+                      f"hypothesis as fitted here, it is predicted to separate them by {nxt['predicted_lead']:.3f} "
+                      f"in held-out score ({a} true, {b} refitted to it, the least separated pair), their responses "
+                      f"by {nxt['separation_sigma']:.2f} σ of sensor noise RMS — against {nxt['flown_lead']:.4f} and "
+                      f"{nxt['flown_separation_sigma']:.2f} σ for the record as flown. The prediction holds the "
+                      f"hypotheses' shapes at their fitted values "
+                      f"and leaves out noise and turbulence; of {len(nxt['trials'])} trial inputs (doublets and "
+                      f"multisines on each pseudo-control, within the surfaces' limits) this one separates best.", ""]
     outside = getattr(diag, "outside_envelope", [])
     if outside:
         unit = {"mach": "", "alpha_deg": "°", "beta_deg": "°", "q_hat": "", "de_deg": "°"}

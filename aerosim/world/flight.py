@@ -18,6 +18,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from typing import Callable, Mapping
 
 import numpy as np
 import pandas as pd
@@ -101,8 +102,11 @@ def truth_vehicle(vehicle: Vehicle, effects: EffectSet) -> Vehicle:
 
 def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, dt: float = 0.005,
         rate_hz: float = 100.0, fcs_hz: float = 100.0, duration_s: float | None = None,
-        noise: bool = True) -> Flight:
-    """Fly ``scenario`` with ``effects`` (specs such as ``"wake_lag=4"``); sensors seeded by ``seed``."""
+        noise: bool = True, excitation: Mapping[str, Callable[[float], float]] | None = None) -> Flight:
+    """Fly ``scenario`` with ``effects`` (specs such as ``"wake_lag=4"``); sensors seeded by ``seed``.
+
+    ``excitation``: {surface: f(t) [rad]} added to that surface's actuator command, the flight-control
+    loop closed around it (a flight-test excitation input, e.g. the one a diagnosis asks for)."""
     if scenario not in SCENARIOS:
         raise AerosimError(f"unknown scenario {scenario!r}; scenarios are {', '.join(SCENARIOS)}")
     aircraft_dir = Path(aircraft_dir)
@@ -122,7 +126,11 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         sim = Simulator(built.path, true_vehicle, model=aero, dt=dt, check_load=False,
                         extra_channels=EXTRA_CHANNELS, max_rate_rad_s=10.0)
         aero.bind(sim._node)
-        loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed)
+        unknown = [n for n in (excitation or {}) if n not in {s.name for s in vehicle.surfaces}]
+        if unknown:
+            raise AerosimError(f"excitation: no surface {unknown[0]!r}; surfaces are "
+                               f"{', '.join(s.name for s in vehicle.surfaces)}")
+        loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed, excitation or {})
         result = sim.run(mission.initial, duration, surface_input="position", hook=loop)
     clean = result.data.frame
     if mission.thrust_n is not None:
@@ -189,8 +197,9 @@ class _Loop:
     """The closed loop, called by the simulator before every step (see StepContext)."""
 
     def __init__(self, sim: Simulator, mission, vehicle: Vehicle, trim: TrimTable, fx: EffectSet,
-                 dt: float, fcs_hz: float, seed: int):
+                 dt: float, fcs_hz: float, seed: int, excitation: Mapping[str, Callable[[float], float]]):
         self.mission, self.dt, self.vehicle = mission, dt, vehicle
+        self.excitation = [([s.name for s in vehicle.surfaces].index(n), f) for n, f in excitation.items()]
         self.fcs = FlightControl(trim)
         self.every = max(1, int(round(1.0 / (fcs_hz * dt))))
         names = [s.name for s in vehicle.surfaces]
@@ -246,6 +255,8 @@ class _Loop:
         self.commands = self.unmix @ np.array([de, da, dr])
         for name, x in cmd.inputs:  # additional inputs: commanded directly, outside the mixing
             self.commands[self.names.index(name)] = x
+        for i, f in self.excitation:
+            self.commands[i] += f(t)
 
     def _environment_start(self, ctx: StepContext) -> None:
         if self.fx.get("wind") is not None:
