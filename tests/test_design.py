@@ -72,6 +72,7 @@ def ambiguous(tmp_path_factory):
     return vehicle, ref, d
 
 
+@pytest.mark.slow
 def test_an_ambiguous_answer_comes_with_the_input_that_would_separate_it(ambiguous):
     from aerosim.gap.report import markdown
 
@@ -110,3 +111,28 @@ def test_the_designed_input_flown_in_the_world_separates_what_the_record_could_n
         answers[label] = [a["effect"] for a in again.answer_set]
     assert answers["best"] == ["unsteady_alphadot"], answers
     assert len(answers["worst"]) == 2, answers
+
+
+def test_an_effect_that_collapses_once_reidentified_is_answered_as_a_base_model_error():
+    """Issue 22 item 6: the re-identification kept the derivative corrections and none of the
+    effect's amplitudes (each within 2 sigma of zero): the answer is the model error of the axis
+    whose correction is the most significant; one amplitude clear of zero keeps the effect."""
+    from aerosim.gap import CANDIDATES
+    from aerosim.gap.diagnose import collapse
+    from aerosim.gap.which import Score
+
+    cg = CANDIDATES["cg_offset"]
+    re = Score("cg_offset+reidentified", cg.acts_on,
+               parameters={"dx_m": 0.01, "dz_m": -0.02, "dCm0": 0.004, "dCm_dalpha": -0.03, "dCl_dbeta": 1e-4},
+               std={"dx_m": 0.02, "dz_m": 0.05, "dCm0": 0.0005, "dCm_dalpha": 0.01, "dCl_dbeta": 1e-4})
+    got = collapse(cg, re)
+    assert got is not None and got["answer"] == "model_error_longitudinal"
+    assert list(got["corrections"])[:2] == ["dCm0", "dCm_dalpha"]          # by significance (8 and 3 sigma)
+    assert got["amplitudes"] == {"dx_m": [0.01, 0.02], "dz_m": [-0.02, 0.05]}
+    re.parameters["dx_m"] = 0.05                                           # 2.5 sigma: the effect stands
+    assert collapse(cg, re) is None
+    lag = CANDIDATES["wake_lag"]                                           # shape parameters do not count
+    re2 = Score("wake_lag+reidentified", lag.acts_on,
+                parameters={"lag_lengths": 5.0, "dCL_dalpha_lagged": 0.1, "dCm_dalpha_lagged": -0.01, "dCm0": 0.01},
+                std={"lag_lengths": 0.1, "dCL_dalpha_lagged": 0.2, "dCm_dalpha_lagged": 0.01, "dCm0": 0.001})
+    assert collapse(lag, re2)["answer"] == "model_error_longitudinal"

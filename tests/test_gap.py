@@ -173,7 +173,7 @@ def test_candidate_scores_do_not_depend_on_their_order_the_workers_or_the_cluste
     keeps 1e-12-sized traces of its earlier runs, which a fit's finite differences amplify)."""
     flight = fly("dtft1", ("unsteady",) + BACKGROUND, seed=5, duration_s=31.0)
     names = ["wake_lag", "unsteady_alphadot", "air_data_delay"]
-    kw = dict(start=17.0, end=29.0, max_effects=1, reidentify=False, refit_unidentified=False)
+    kw = dict(start=17.0, end=29.0, max_effects=1, reidentify=False, refit_unidentified=False, design_next=False)
     runs = {(w, tuple(c)): diagnose(flight.measured, vehicle, reference, candidates=c, workers=w, **kw)
             for w, c in ((1, names), (2, names), (2, names[::-1]))}
     scores = {k: {s.name: (s.score, s.p_value, tuple(s.parameters.values())) for s in d.ranking}
@@ -296,3 +296,31 @@ def test_the_benchmark_on_a_dask_cluster_gives_the_local_pools_answers(tmp_path)
 
     assert rows(local) == rows(remote)
     assert [r["scenario"] for r in remote["rows"]] == names and remote["rows"][1]["answer_set"]
+
+
+def test_the_input_design_separates_two_hypotheses_the_flown_record_cannot(reference, vehicle):
+    """``design_input`` alone, on a 12-s DTFT1 window with alpha-dot aerodynamics withheld and the
+    two hypotheses a diagnosis of the whole window could not tell apart, at (rounded) values it
+    fitted them to: the proposed input is on the elevons and separates their responses by several
+    times what the record as flown does. (The whole diagnosis, and the proof by flying the input in
+    the world: the slow tests of test_design.py.)"""
+    from aerosim.gap.candidates import LINEAR_INCREMENTS
+    from aerosim.gap.design import design_input
+    from aerosim.gap.diagnose import _reconstruct
+    from aerosim.gap.engine import GapReplay
+    from aerosim.gap.which import Score
+
+    flight = fly("dtft1", ["unsteady", *BACKGROUND], seed=3).measured
+    seg = (17.0, 29.0)
+    engine = GapReplay(flight, vehicle, reference, *seg, _reconstruct(flight, vehicle, *seg), 4.0,
+                       increments=LINEAR_INCREMENTS)
+    try:
+        scores = [Score("unsteady_alphadot", "aerodynamics", {"dCL_dalphadot_hat": 8.0, "dCm_dalphadot_hat": -6.7}),
+                  Score("wake_lag", "aerodynamics", {"lag_lengths": 3.0, "dCL_dalpha_lagged": -2.6,
+                                                     "dCm_dalpha_lagged": 2.3})]
+        d = design_input(engine, vehicle, scores, seg)
+    finally:
+        engine.close()
+    assert d.best is not None and d.best.control == "de", d.as_dict()
+    assert d.separation_sigma >= 5 * d.flown_separation_sigma, (d.separation_sigma, d.flown_separation_sigma)
+    assert len(d.trials) == 3 * 7 and all(t["separation_sigma"] is not None for t in d.trials)

@@ -163,7 +163,8 @@ def cmd_diagnose(args) -> dict:
             holdout = corr.unbiased(holdout, float(holdout.time_s[0]))
     diag = diagnose(flight, vehicle, params, holdout=holdout, split_s=args.split, start=args.start, end=args.end,
                     candidates=args.candidate, max_effects=args.max_effects, workers=args.workers,
-                    scheduler=args.scheduler, progress=lambda m: print(f"  {m}", flush=True))
+                    scheduler=args.scheduler, design_next=not args.no_design,
+                    progress=lambda m: print(f"  {m}", flush=True))
     save_figure(plot_residual_map(diag), out / "residual_map.png")
     save_figure(plot_ranking(diag), out / "ranking.png")
     save_figure(plot_before_after(diag), out / "before_after.png")
@@ -256,6 +257,9 @@ def register(sub) -> None:
     _add_corrections(p)
     p.add_argument("--max-effects", type=count(0), default=2,
                    help="effects added one after the other at most (default 2)")
+    p.add_argument("--no-design", action="store_true",
+                   help="when the answer is ambiguous, do not design the input that would separate it "
+                        "(what to fly next; about 10 s)")
     p.add_argument("--workers", type=count(1), default=None,
                    help="processes the candidates are fitted on (default: up to 2; the answers do not depend "
                         "on it)")

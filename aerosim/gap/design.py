@@ -53,9 +53,9 @@ MULTISINE_HARMONICS = 6
 
 @dataclass(frozen=True)
 class TrialInput:
-    """One input added to the measured surfaces: a doublet (``start_s``, ``width_s``: up for a
-    width, down for a width) or a multisine (``start_s`` to ``end_s``, the band's harmonics of that period, phases for a low peak) on
-    ``control``."""
+    """One input added to the measured surfaces on ``control``: a doublet (``start_s``, ``width_s``:
+    up for a width, down for a width) or a multisine (``start_s`` to ``end_s``: the band's harmonics
+    of that period, with phases for a low peak)."""
 
     kind: str
     control: str
@@ -317,5 +317,5 @@ def design_input(engine: GapReplay, vehicle: Vehicle, answer_set: list, segment:
             + ("diverged" if sep is None else f"separation {sep[1]:.2f} sigma, predicted lead {sep[0]:.3f}"))
         if sep is not None and sep[1] > best[2]:
             best = (trial, sep[0], sep[1], sep[2])
-    return InputDesign(names, best[0], float(best[1]), flown[0], float(best[2]) if best[0] is not None else float("nan"),
-                       best[3], rows, flown[1])
+    separation = float(best[2]) if best[0] is not None else float("nan")
+    return InputDesign(names, best[0], float(best[1]), flown[0], separation, best[3], rows, flown[1])

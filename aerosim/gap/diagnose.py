@@ -41,9 +41,9 @@ from ..ident.reconstruction import FlightPathReconstruction, ReconstructionSetti
 from ..params import ParameterSet
 from ..replay import tic
 from ..vehicle import Vehicle
-from .candidates import (CANDIDATES, LINEAR_INCREMENTS, MODEL_ERRORS, NONE, Context, derivative_corrections,
-                         with_reidentification)
 from ..workers import fork_map
+from .candidates import (_LATERAL, CANDIDATES, LINEAR_INCREMENTS, MODEL_ERRORS, NONE, Context,
+                         derivative_corrections, with_reidentification)
 from .design import design_input
 from .engine import GapReplay, compose
 from .unexplained import evidence as unexplained_evidence
@@ -85,6 +85,7 @@ class Diagnosis:
     unexplained: list[dict] = field(default_factory=list)  # what the data show beyond the sensor noise (.unexplained)
     outside_envelope: list[dict] = field(default_factory=list)  # where the flight leaves the identified envelope
     next_input: dict | None = None   # an ambiguous answer: the input that would separate it (.design)
+    collapsed: list[dict] = field(default_factory=list)  # accepted effects the re-identification reduced to nothing
 
     @property
     def ambiguous(self) -> bool:
@@ -101,7 +102,8 @@ class Diagnosis:
         data hold more than the sensor noise allows (:mod:`.unexplained`) and no effect (only the
         base model's corrections, or nothing) was significant; ``none`` when nothing was."""
         if self.accepted and self.accepted[0].name not in MODEL_ERRORS:
-            return self.accepted[0].name
+            gone = next((c for c in self.collapsed if c["effect"] == self.accepted[0].name), None)
+            return gone["answer"] if gone is not None else self.accepted[0].name
         if self.unexplained:
             return "unexplained"
         return self.accepted[0].name if self.accepted else "none"
@@ -130,8 +132,35 @@ class Diagnosis:
             "seconds": round(self.seconds, 2), "replay_windows_run": self.replays, "profile": self.profile,
             "not_offered": self.excluded,
             "unexplained": self.unexplained, "outside_envelope": self.outside_envelope,
-            "next_input": self.next_input,
+            "next_input": self.next_input, "collapsed": self.collapsed,
         }
+
+
+#: An accepted effect whose amplitudes all fall within this many standard deviations of zero once it
+#: is refitted together with the base derivatives has collapsed.
+COLLAPSE_SIGMAS = 2.0
+
+
+def collapse(effect, reidentified: Score, sigmas: float = COLLAPSE_SIGMAS) -> dict | None:
+    """"Your model is wrong here", not an effect: when the effect, refitted together with the base
+    model's derivatives of its axes (the re-identification, significant on the held-out data), keeps
+    none of its amplitude — each of them (:attr:`Candidate.linear`; every parameter of an effect
+    that declares none) within ``sigmas`` of zero — the improvement came from the derivative
+    corrections. Returns the finding (the answer: the base-model error of the effect's axes, and the
+    corrections to re-identify, largest first) or None."""
+    amplitudes = [n for n in effect.names if n in effect.linear] or list(effect.names)
+    values = {n: (float(reidentified.parameters[n]), float(reidentified.std.get(n, float("inf")))) for n in amplitudes}
+    if not all(abs(v) <= sigmas * sd for v, sd in values.values()):
+        return None
+    corrections = {n: (float(v), float(reidentified.std.get(n, float("nan"))))
+                   for n, v in reidentified.parameters.items() if n not in effect.names}
+    order = sorted(corrections, key=lambda n: -abs(corrections[n][0]) / max(corrections[n][1], 1e-300))
+    lateral = {n for n, _, _ in _LATERAL}
+    axis = effect.axes[0] if len(effect.axes) == 1 or not order else \
+        ("lateral" if order[0] in lateral else "longitudinal")   # (of the most significant correction)
+    return {"effect": effect.name, "answer": f"model_error_{axis}", "axes": list(effect.axes),
+            "amplitudes": {n: list(v) for n, v in values.items()},
+            "corrections": {n: list(corrections[n]) for n in order}, "sigmas": sigmas}
 
 
 def offered(names: list[str], vehicle: Vehicle) -> tuple[list[str], dict[str, str]]:
@@ -264,6 +293,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         rounds, accepted, reidentified = [], [], []
         answer_set: list[dict] = []
         next_input = None
+        collapsed: list[dict] = []
         sim_effect = sim_after = sim_base
         pool = names
         pool_history: dict[str, float] = {}   # candidate -> its best share of the gap left, over the rounds
@@ -320,6 +350,12 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 if re.significant:
                     base_augs.append(joint.augmentation(list(re.parameters.values()), vehicle))
                     sim_after = re.heldout_simulated
+                    gone = collapse(effect, re)
+                    if gone is not None:
+                        collapsed.append(gone)
+                        say(f"how far: {best.name} collapses once refitted with the {' and '.join(effect.axes)} "
+                            f"derivatives (its amplitudes within {COLLAPSE_SIGMAS:g} sigma of zero): the "
+                            "improvement is the derivatives', a base-model error")
                 else:
                     say(f"how far: re-identifying with {best.name} does not predict better (p = {re.p_value:.2g}); "
                         "the base parameters stand")
@@ -348,7 +384,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             e.close()
     return Diagnosis(seg, folds.description, regions, rmap, coef, rep, corrections, rounds, accepted,
                      reidentified, gap_model, gap_before, gap_after, gap_after_effect, heldout, time.perf_counter() - t_start, replays,
-                     excluded, profile, answer_set, beyond_noise, outside, next_input)
+                     excluded, profile, answer_set, beyond_noise, outside, next_input, collapsed)
 
 
 def retry_pool(scores: list[Score], best: Score, min_score: float, history: dict[str, float] | None = None

@@ -189,7 +189,9 @@ def markdown(diag, flight_label: str) -> str:
              f"Segment {diag.segment[0]:g}-{diag.segment[1]:g} s; held-out data: {diag.folds}; "
              f"{diag.seconds:.0f} s, {diag.replays} replay windows.", ""]
     found = getattr(diag, "unexplained", [])
-    answer = " + ".join(f"**{s.name}**" for s in diag.accepted) or "**none** (nothing significant)"
+    gone = {c["effect"]: c for c in getattr(diag, "collapsed", [])}
+    answer = " + ".join(f"**{gone[s.name]['answer']}** ({s.name} collapsed)" if s.name in gone else f"**{s.name}**"
+                        for s in diag.accepted) or "**none** (nothing significant)"
     if diag.top == "unexplained":
         answer = "**unexplained** (nothing in the library explains what the data show)" + (
             " + " + " + ".join(f"**{s.name}**" for s in diag.accepted) if diag.accepted else "")
@@ -205,6 +207,15 @@ def markdown(diag, flight_label: str) -> str:
             lines.append(f"- {u['what']}" + (f"; the best candidate ({best}) removes {100 * share:.0f} % of "
                                              f"its held-out gap" if share is not None and best else ""))
         lines.append("")
+    for c in gone.values():
+        axes = " and ".join(c["axes"])
+        amps = ", ".join(f"{n} = {v:+.3g} ± {sd:.2g}" for n, (v, sd) in c["amplitudes"].items())
+        top = ", ".join(f"{n} = {v:+.3g} ± {sd:.2g}" for n, (v, sd) in list(c["corrections"].items())[:4])
+        lines += [f"**Your model is wrong here ({axes}), not {c['effect']}:** refitted together with the "
+                  f"{axes} derivatives, {c['effect']} keeps none of its amplitude ({amps}: within "
+                  f"{c['sigmas']:g} σ of zero) and the improvement comes from the derivative corrections "
+                  f"({top}). Re-identify those derivatives on this flight (output error) before looking for "
+                  "an effect.", ""]
     for i, s in enumerate(diag.accepted):
         if s.name not in MODEL_ERRORS:
             continue
