@@ -243,9 +243,10 @@ def markdown(diag, flight_label: str) -> str:
                       f"in held-out score ({a} true, {b} refitted to it, the least separated pair), their responses "
                       f"by {nxt['separation_sigma']:.2f} σ of sensor noise RMS — against {nxt['flown_lead']:.4f} and "
                       f"{nxt['flown_separation_sigma']:.2f} σ for the record as flown. The prediction holds the "
-                      f"hypotheses' shapes at their fitted values "
-                      f"and leaves out noise and turbulence; of {len(nxt['trials'])} trial inputs (doublets and "
-                      f"multisines on each pseudo-control, within the surfaces' limits) this one separates best.", ""]
+                      "hypotheses' shapes at their fitted values and flies them without turbulence or noise (what "
+                      "they left unexplained of this record is kept in the gap); of "
+                      f"{len(nxt['trials'])} trial inputs (doublets and multisines on each pseudo-control, within "
+                      "the surfaces' limits) this one separates best.", ""]
     outside = getattr(diag, "outside_envelope", [])
     if outside:
         unit = {"mach": "", "alpha_deg": "°", "beta_deg": "°", "q_hat": "", "de_deg": "°"}
