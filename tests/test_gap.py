@@ -204,7 +204,7 @@ def test_a_campaign_ranks_the_effects_across_its_flights(tmp_path, capsys, refer
     from aerosim.gap.campaign import diagnose_campaign
 
     kw = dict(start=17.0, end=29.0, candidates=["unsteady_alphadot", "air_data_delay", "model_error_longitudinal"],
-              max_effects=1, reidentify=False, refit_unidentified=False)
+              max_effects=1, reidentify=False, refit_unidentified=False, design_next=False)
     flights = [(f"unsteady-{seed}", fly("dtft1", ("unsteady",) + BACKGROUND, seed=seed, duration_s=31.0).measured)
                for seed in (5, 6)]
     flights.append(("clean-7", fly("dtft1", BACKGROUND, seed=7, duration_s=31.0).measured))

@@ -36,7 +36,8 @@ def reference(tmp_path_factory):
 ])
 def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
     flight = fly("dtft1", effects + BACKGROUND, seed=21, duration_s=SEGMENT[1] + 1.0)
-    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1)
+    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1,
+                 design_next=False)   # (the design: test_design.py)
     assert d.top in right, [(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]]
     summary = d.summary()
     assert {"regions", "ranking", "gap_before", "gap_after", "gap_after_effect", "reidentified"} <= set(summary)
@@ -116,7 +117,8 @@ def test_an_effect_outside_the_library_is_unexplained_and_located(reference, veh
     """The whole library offered; no effect passes, and the answer is "unexplained" with the channel
     the world's effect corrupts (the structural mode's ringing in q; the clipped gyros against theta)."""
     flight = fly("dtft1", (effect,) + BACKGROUND, seed=21, duration_s=SEGMENT[1] + 1.0)
-    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1)
+    d = diagnose(flight.measured, vehicle, reference, start=SEGMENT[0], end=SEGMENT[1], max_effects=1,
+                 design_next=False)   # (the design: test_design.py)
     assert d.top == "unexplained", ([(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]], d.unexplained)
     assert d.unexplained[0]["channel"] == channel
     assert set(d.best_removal()) == {u["channel"] for u in d.unexplained}

@@ -92,7 +92,7 @@ def _diagnose_campaign(args, flights: list[Path], read, vehicle, params, params_
         named = [(f"{i + 1}-{n}", f) for i, (n, f) in enumerate(named)]
     camp = diagnose_campaign(named, vehicle, params, start=args.start, end=args.end, candidates=args.candidate,
                              max_effects=args.max_effects, workers=args.workers, scheduler=args.scheduler,
-                             progress=lambda m: print(f"  {m}", flush=True))
+                             design_next=not args.no_design, progress=lambda m: print(f"  {m}", flush=True))
     out = args.out
     for (name, _), d in zip(named, camp.diagnoses):
         atomic_write_text(out / name / "report.md", markdown(d, name))
