@@ -219,12 +219,9 @@ class _Flights:
         r = self.engine.vector(out)
         return r if np.all(np.isfinite(r)) else None
 
-    def hypothesis(self, name: str, theta: np.ndarray) -> Augmentation | None:
-        return CANDIDATES[name].augmentation(theta, self.vehicle)
-
     def response(self, name: str, inp: Augmentation | None, theta: np.ndarray | None = None):
         theta = self.scores[name] if theta is None else theta
-        return self.residual([a for a in (inp, self.hypothesis(name, theta)) if a is not None])
+        return self.residual([a for a in (inp, CANDIDATES[name].augmentation(theta, self.vehicle)) if a is not None])
 
     def amplitude_jacobian(self, name: str, inp, r: np.ndarray) -> np.ndarray | None:
         """d r / d (the hypothesis's amplitudes), by one-sided differences at its fitted values."""
