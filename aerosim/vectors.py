@@ -1,4 +1,5 @@
-"""Three-vector algebra along the last axis, for the per-sample loops of the filters and replays."""
+"""Three-vector algebra along the last axis, for the per-sample loops of the filters and replays:
+the cross product, its matrix, and the body-to-NED rotation of 3-2-1 Euler angles."""
 
 from __future__ import annotations
 
@@ -17,3 +18,23 @@ def cross(a, b) -> np.ndarray:
     out[..., 1] = a2 * b0 - a0 * b2
     out[..., 2] = a0 * b1 - a1 * b0
     return out
+
+
+def skew(r) -> np.ndarray:
+    """The matrix S with S @ b = r x b; for rows of vectors B, ``B @ S.T`` is ``cross(r, B)``."""
+    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+
+
+def dcm_body_to_ned(phi, th, psi) -> np.ndarray:
+    """(..., 3, 3) rotation body -> NED for arrays of Euler angles (3-2-1)."""
+    return dcm_from_trig(np.sin(phi), np.cos(phi), np.sin(th), np.cos(th), np.sin(psi), np.cos(psi))
+
+
+def dcm_from_trig(sphi, cphi, sth, cth, sps, cps) -> np.ndarray:
+    """:func:`dcm_body_to_ned` from the angles' sines and cosines, for a loop that has them."""
+    C = np.empty(np.shape(sphi) + (3, 3))
+    sth_cps, sth_sps = sth * cps, sth * sps
+    C[..., 0, 0], C[..., 0, 1], C[..., 0, 2] = cth * cps, sphi * sth_cps - cphi * sps, cphi * sth_cps + sphi * sps
+    C[..., 1, 0], C[..., 1, 1], C[..., 1, 2] = cth * sps, sphi * sth_sps + cphi * cps, cphi * sth_sps - sphi * cps
+    C[..., 2, 0], C[..., 2, 1], C[..., 2, 2] = -sth, sphi * cth, cphi * cth
+    return C

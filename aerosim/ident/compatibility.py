@@ -39,7 +39,7 @@ from scipy.optimize import least_squares
 from ..errors import AerosimError
 from ..flightdata import FlightData
 from ..vehicle import Vehicle
-from ..vectors import cross
+from ..vectors import cross, dcm_body_to_ned, dcm_from_trig
 from .postflight import coloured_bounds
 
 OMEGA_E = 7.292115e-5
@@ -153,28 +153,23 @@ class _Kinematics:
         two_oe = 2.0 * oe
         tan_lat = math.tan(lat)
 
+        h0 = B[:, 12]
+
         def rates(x, v, hk, wk, ak):
             s, c = np.sin(x), np.cos(x)
-            sf, st, sp, cf, ct, cp = s[:, 0], s[:, 1], s[:, 2], c[:, 0], c[:, 1], c[:, 2]
-            C = np.empty((x.shape[0], 3, 3))       # body -> NED
-            C[:, 0, 0], C[:, 0, 1], C[:, 0, 2] = ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp
-            C[:, 1, 0], C[:, 1, 1], C[:, 1, 2] = ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp
-            C[:, 2, 0], C[:, 2, 1], C[:, 2, 2] = -st, sf * ct, cf * ct
+            sf, st, cf, ct = s[:, 0], s[:, 1], c[:, 0], c[:, 1]
+            C = dcm_from_trig(sf, cf, st, ct, s[:, 2], c[:, 2])       # body -> NED
             # the gyros measure rates relative to the Earth; the local-level frame turns over it at
             # the transport rate rho (JSBSim's WGS84 Earth, spherical radius here)
             inv_r = 1.0 / (R_EQ + hk)
-            rho = np.empty_like(v)
-            rho[:, 0], rho[:, 1], rho[:, 2] = v[:, 1] * inv_r, -v[:, 0] * inv_r, -v[:, 1] * tan_lat * inv_r
+            rho = np.column_stack([v[:, 1], -v[:, 0], -tan_lat * v[:, 1]]) * inv_r[:, None]
             wk = wk - np.einsum("kji,kj->ki", C, rho)
             p, q, rr = wk[:, 0], wk[:, 1], wk[:, 2]
             qs_rc = q * sf + rr * cf
-            dx = np.empty_like(x)
-            dx[:, 0], dx[:, 1], dx[:, 2] = p + qs_rc * st / ct, q * cf - rr * sf, qs_rc / ct
-            dv = np.einsum("kij,kj->ki", C, ak)
-            om = two_oe + rho                        # Coriolis and transport: -(2 Omega + rho) x v
-            dv[:, 0] += g_ref[0] - (om[:, 1] * v[:, 2] - om[:, 2] * v[:, 1])
-            dv[:, 1] += g_ref[1] - (om[:, 2] * v[:, 0] - om[:, 0] * v[:, 2])
-            dv[:, 2] += g_ref[2] + dg_dh * (hk - B[:, 12]) - (om[:, 0] * v[:, 1] - om[:, 1] * v[:, 0])
+            dx = np.column_stack([p + qs_rc * st / ct, q * cf - rr * sf, qs_rc / ct])
+            # Coriolis and transport: -(2 Omega + rho) x v; gravity linear in height about the start
+            dv = np.einsum("kij,kj->ki", C, ak) + g_ref - cross(two_oe + rho, v)
+            dv[:, 2] += dg_dh * (hk - h0)
             return dx, dv
 
         for k in range(N - 1):
@@ -494,7 +489,6 @@ def _initial_velocity(f: pd.DataFrame) -> tuple[float, float, float]:
     V, al, be = r["tas_m_s"], r["alpha_rad"], r["beta_rad"]
     ub = np.array([V * math.cos(al) * math.cos(be), V * math.sin(be), V * math.sin(al) * math.cos(be)])
     phi, th, psi = r["phi_rad"], r["theta_rad"], r["psi_rad"]
-    from .reconstruction import _dcm_body_to_ned
 
-    v = _dcm_body_to_ned(np.array([phi]), np.array([th]), np.array([psi]))[0] @ ub
+    v = dcm_body_to_ned(np.array([phi]), np.array([th]), np.array([psi]))[0] @ ub
     return float(v[0]), float(v[1]), float(v[2])

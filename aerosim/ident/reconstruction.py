@@ -38,7 +38,7 @@ from ..aero import body_to_wind_matrix
 from ..atmosphere import standard_atmosphere
 from ..ukf import BatchUKF, ForwardPass, SmootherLinearisation
 from ..vehicle import Vehicle
-from ..vectors import cross
+from ..vectors import cross, dcm_body_to_ned, dcm_from_trig, skew
 
 G0 = 9.80665
 GM = 3.986004418e14          # WGS84 gravitational parameter [m^3/s^2]
@@ -51,17 +51,6 @@ IX = {n: i for i, n in enumerate(STATE_NAMES)}
 N_STATE = len(STATE_NAMES)
 REQUIRED = ("time_s", "p_rad_s", "q_rad_s", "r_rad_s", "ax_m_s2", "ay_m_s2", "az_m_s2", "phi_rad",
             "theta_rad", "psi_rad", "alpha_rad", "beta_rad", "tas_m_s", "h_m")
-
-
-def _dcm_body_to_ned(phi, th, psi) -> np.ndarray:
-    """(N, 3, 3) rotation body -> NED for arrays of Euler angles (3-2-1)."""
-    cphi, sphi, cth, sth, cps, sps = np.cos(phi), np.sin(phi), np.cos(th), np.sin(th), np.cos(psi), np.sin(psi)
-    return np.stack([
-        np.stack([cth * cps, sphi * sth * cps - cphi * sps, cphi * sth * cps + sphi * sps], -1),
-        np.stack([cth * sps, sphi * sth * sps + cphi * cps, cphi * sth * sps - sphi * cps], -1),
-        np.stack([-sth, sphi * cth, cphi * cth], -1)], 1)
-
-
 
 
 @dataclass
@@ -129,6 +118,7 @@ class FlightPathReconstruction:
         self.I = vehicle.inertia_kg_m2
         self.Iinv = np.linalg.inv(self.I)
         self.r_mrp = vehicle.to_body(vehicle.mrp_m)
+        self._mrp_cross_t = skew(self.r_mrp).T   # rows of forces F -> rows of r_mrp x F
         self.r_imu = vehicle.to_body(self.sensors["imu"].position_m)
         self.x_boom = vehicle.to_body(self.sensors["air_data"].position_m)[0]
         self.atm = standard_atmosphere()
@@ -140,40 +130,36 @@ class FlightPathReconstruction:
 
     # ------------------------------------------------------------------ model
     def _derivatives(self, X: np.ndarray):
+        """State derivatives of the sigma points X (K, n), the body force F and the angular
+        acceleration; written as few array operations as the algebra allows (the filter calls it
+        four times per sample on 2n + 1 points, so the per-operation overhead is the cost)."""
         v = self.v
-        u, vv, w = X[:, 0], X[:, 1], X[:, 2]
-        p, q, r = X[:, 3], X[:, 4], X[:, 5]
-        phi, th = X[:, 6], X[:, 7]
+        uvw, omega = X[:, 0:3], X[:, 3:6]
         h = X[:, 9]
-        V2 = u * u + vv * vv + w * w
-        qbar = 0.5 * self.atm.density(h) * V2
-        qs = qbar * v.area_m2
+        qs = (0.5 * v.area_m2) * self.atm.density(h) * np.einsum("ki,ki->k", uvw, uvw)
         Fa = qs[:, None] * X[:, 10:13]
         F = Fa + self._thrust_f
-        M = (qs * v.length_m)[:, None] * X[:, 13:16] + cross(self.r_mrp, Fa) + self._thrust_m
-        omega = X[:, 3:6]
-        Iw = omega @ self.I.T
-        wdot = (M - cross(omega, Iw)) @ self.Iinv.T
-        sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(th), np.cos(th)
-        m = v.mass_kg
-        Rbn = _dcm_body_to_ned(phi, th, X[:, 8])
-        hdot = u * sth - vv * sphi * cth - w * cphi * cth
-        a_ned = self._earth_acceleration(h, np.einsum("kij,kj->ki", Rbn, X[:, 0:3]) + self._wind3(X))
+        M = (qs * v.length_m)[:, None] * X[:, 13:16] + Fa @ self._mrp_cross_t + self._thrust_m
+        wdot = (M - cross(omega, omega @ self.I.T)) @ self.Iinv.T
+        s, c = np.sin(X[:, 6:9]), np.cos(X[:, 6:9])
+        sphi, sth, cphi, cth = s[:, 0], s[:, 1], c[:, 0], c[:, 1]
+        Rbn = dcm_from_trig(sphi, cphi, sth, cth, s[:, 2], c[:, 2])
+        v_ned = np.einsum("kij,kj->ki", Rbn, uvw)
+        hdot = -v_ned[:, 2]
+        v_ned[:, 0:2] += X[:, 24:26]
+        a_ned = self._earth_acceleration(h, v_ned)
         if self.n > N_STATE:  # the air's own acceleration along a sheared wind: d(v_air)/dt = a - dW/dt
             wind_rate = X[:, 26:28] * hdot[:, None]
             a_ned[:, 0:2] -= wind_rate
-        a_b = np.einsum("kji,kj->ki", Rbn, a_ned)  # NED -> body (transpose)
-        udot = r * vv - q * w + a_b[:, 0] + F[:, 0] / m
-        vdot = p * w - r * u + a_b[:, 1] + F[:, 1] / m
-        wdotb = q * u - p * vv + a_b[:, 2] + F[:, 2] / m
-        tth = sth / cth
-        phidot = p + (q * sphi + r * cphi) * tth
-        thdot = q * cphi - r * sphi
-        psidot = (q * sphi + r * cphi) / cth
         D = np.zeros_like(X)
-        D[:, 0], D[:, 1], D[:, 2] = udot, vdot, wdotb
+        D[:, 0:3] = np.einsum("kji,kj->ki", Rbn, a_ned) + F / v.mass_kg - cross(omega, uvw)
         D[:, 3:6] = wdot
-        D[:, 6], D[:, 7], D[:, 8], D[:, 9] = phidot, thdot, psidot, hdot
+        p, q, r = X[:, 3], X[:, 4], X[:, 5]
+        qs_rc = q * sphi + r * cphi
+        D[:, 6] = p + qs_rc * sth / cth
+        D[:, 7] = q * cphi - r * sphi
+        D[:, 8] = qs_rc / cth
+        D[:, 9] = hdot
         if self.n > N_STATE:
             D[:, 24:26] = wind_rate
         return D, F, wdot
@@ -185,14 +171,14 @@ class FlightPathReconstruction:
     def _earth_acceleration(self, h, v_ned):
         """Gravity (WGS84 + J2) plus centrifugal and Coriolis accelerations, NED [m/s^2]."""
         lat = self.lat
+        slat, clat = math.sin(lat), math.cos(lat)
         r = R_EQ + h
-        g = GM / r ** 2 * (1.0 + 1.5 * J2 * (R_EQ / r) ** 2 * (1.0 - 3.0 * math.sin(lat) ** 2))
-        cent = OMEGA_E ** 2 * r * math.cos(lat)
-        a = np.zeros_like(v_ned)
-        a[:, 0] = cent * math.sin(lat)
-        a[:, 2] = g - cent * math.cos(lat)
-        om = np.array([OMEGA_E * math.cos(lat), 0.0, -OMEGA_E * math.sin(lat)])
-        return a - 2.0 * cross(om, v_ned)
+        g = GM / r ** 2 * (1.0 + 1.5 * J2 * (R_EQ / r) ** 2 * (1.0 - 3.0 * slat ** 2))
+        cent = OMEGA_E ** 2 * r * clat
+        a = v_ned @ (-2.0 * skew((OMEGA_E * clat, 0.0, -OMEGA_E * slat))).T
+        a[:, 0] += cent * slat
+        a[:, 2] += g - cent * clat
+        return a
 
     def fx(self, X: np.ndarray, dt: float) -> np.ndarray:
         k1, _, _ = self._derivatives(X)
@@ -215,7 +201,7 @@ class FlightPathReconstruction:
         return np.column_stack([alpha, beta, V, X[:, 9]])
 
     def h_gps(self, X):
-        v = np.einsum("kij,kj->ki", _dcm_body_to_ned(X[:, 6], X[:, 7], X[:, 8]), X[:, 0:3]) + self._wind3(X)
+        v = np.einsum("kij,kj->ki", dcm_body_to_ned(X[:, 6], X[:, 7], X[:, 8]), X[:, 0:3]) + self._wind3(X)
         return np.column_stack([X[:, 9], v])
 
     # ------------------------------------------------------------------ run
