@@ -625,3 +625,24 @@ def test_sigterm_is_handled_like_ctrl_c(tmp_path):
     assert code == 143, err
     assert "terminated" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("sig, code, word", [(signal.SIGINT, 130, "interrupted"), (signal.SIGTERM, 143, "terminated")])
+def test_a_signal_that_surfaces_as_another_error_is_still_an_interruption(monkeypatch, tmp_path, capsys, sig, code,
+                                                                           word):
+    """A Ctrl-C landing inside an extension module's import comes out as "ImportError:
+    initialization failed" (seen under load in test_ctrl_c_during_world_fly_leaves_nothing): once
+    a signal was received, the run ends as interrupted (or terminated), not as a bug."""
+    import aerosim.cli as cli
+
+    def run(args):
+        cli._SIGNALLED.append(sig)
+        raise ImportError("initialization failed")
+
+    monkeypatch.setattr(cli, "_run", run)
+    out = tmp_path / "flight"
+    assert cli.main(["world", "fly", "--out", str(out)]) == code
+    assert capsys.readouterr().err.strip() == f"aerosim world fly: {word}; {out} left as it was"
+    monkeypatch.setattr(cli, "_run", lambda args: (_ for _ in ()).throw(ImportError("initialization failed")))
+    assert cli.main(["world", "fly", "--out", str(out)]) == 1   # with no signal it is a bug
+    assert "internal error: ImportError" in capsys.readouterr().err

@@ -136,7 +136,7 @@ def main(argv: list[str] | None = None) -> int:
         return int(exc.code or 0) if not isinstance(exc.code, str) else BAD_INPUT
     name = f"aerosim {args.command}"
     debug = getattr(args, "debug", False)
-    previous = _on_sigterm()
+    previous = _on_signals()
     try:
         summary = _run(args)
     except KeyboardInterrupt:
@@ -153,13 +153,20 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name}: error: {_one_line(exc)}", file=sys.stderr)
         return BAD_INPUT
     except Exception as exc:  # a bug: say so in one line, the traceback with --debug
+        if _SIGNALLED and not debug:
+            # a Ctrl-C or SIGTERM that landed inside an extension module's import or an embedded
+            # call surfaces as that code's own error ("ImportError: initialization failed")
+            terminated = _SIGNALLED[-1] == signal.SIGTERM
+            print(f"{name}: {'terminated' if terminated else 'interrupted'}; {_left_as_it_was(args)}",
+                  file=sys.stderr)
+            return TERMINATED if terminated else INTERRUPTED
         if debug:
             raise
         print(f"{name}: internal error: {type(exc).__name__}: {_one_line(exc)} "
               f"(rerun with --debug for the traceback, and please report it)", file=sys.stderr)
         return BUG
     finally:
-        _restore_sigterm(previous)
+        _restore_signals(previous)
     if summary is not None and getattr(args, "out", None) is not None:
         print(f"{name}: wrote {args.out}/ ({summary['wall_time_s']:.2f} s)")
     return OK
@@ -186,19 +193,35 @@ def _left_as_it_was(args) -> str:
     return f"{out} left as it was" if out is not None else "nothing written"
 
 
-def _on_sigterm():
+#: The signals received during this run of :func:`main` (SIGINT, SIGTERM), in order.
+_SIGNALLED: list[int] = []
+
+
+def _on_signals():
+    """SIGTERM raises :class:`Terminated`; SIGINT, where Python's own handler is set, still raises
+    KeyboardInterrupt; both are remembered in :data:`_SIGNALLED`. Returns what to restore."""
+    _SIGNALLED.clear()
     if not _main_thread():
         return None
 
-    def handler(signum, frame):
+    def on_term(signum, frame):
+        _SIGNALLED.append(signum)
         raise Terminated()
 
-    return signal.signal(signal.SIGTERM, handler)
+    def on_int(signum, frame):
+        _SIGNALLED.append(signum)
+        signal.default_int_handler(signum, frame)
+
+    previous = {signal.SIGTERM: signal.signal(signal.SIGTERM, on_term)}
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        previous[signal.SIGINT] = signal.signal(signal.SIGINT, on_int)
+    return previous
 
 
-def _restore_sigterm(previous) -> None:
+def _restore_signals(previous) -> None:
     if previous is not None and _main_thread():
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def _main_thread() -> bool:
