@@ -41,3 +41,28 @@ def test_the_parameter_file_keeps_the_envelope_and_names_a_bad_one(preflight, tm
         data["envelope"] = bad
         with pytest.raises(ParameterError, match=what):
             ParameterSet.from_dict(data, source="p.json")
+
+
+def test_the_beyond_envelope_error_is_offered_only_above_the_identified_alpha(vehicle):
+    """model_error_beyond_envelope: not excited when the flight's alpha stays within the margin of
+    the identified range's top, or when the parameter file records none; excited above it; its
+    increments act only above the edge (the derived state max(0, alpha - edge))."""
+    import pandas as pd
+
+    from aerosim.gap.candidates import BEYOND_ENVELOPE, MODEL_ERRORS, Context
+
+    assert BEYOND_ENVELOPE.name in MODEL_ERRORS
+
+    def ctx(alpha_top_deg, envelope):
+        t = np.linspace(0.0, 10.0, 1001)
+        rec = pd.DataFrame({"time_s": t, "alpha_rad": np.radians(2.0 + (alpha_top_deg - 2.0) * t / 10.0)})
+        return Context(vehicle, t, np.array(["q_rad_s"] * t.size), np.zeros(t.size), (0.0, 10.0),
+                       lambda x: np.full(np.size(x), 0.8), rec, envelope)
+
+    identified = {"alpha_deg": (0.9, 7.2)}
+    assert "not excited" in BEYOND_ENVELOPE.excited(BEYOND_ENVELOPE, ctx(7.2 + 0.5 * MARGIN["alpha_deg"], identified))
+    assert "records no identified" in BEYOND_ENVELOPE.excited(BEYOND_ENVELOPE, ctx(16.0, {}))
+    assert BEYOND_ENVELOPE.excited(BEYOND_ENVELOPE, ctx(16.0, identified)) is None
+    aug = BEYOND_ENVELOPE.augmentation(np.array([1.0, 2.0, 3.0, 4.0, 5.0]), vehicle)
+    assert aug.increments == {("CL", "alpha_above"): 1.0, ("CL", "alpha_above2"): 2.0, ("Cm", "alpha_above"): 3.0,
+                              ("Cm", "alpha_above2"): 4.0, ("CD", "alpha_above"): 5.0}

@@ -55,6 +55,25 @@ def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():
     assert runs_test(drift) < 1e-6 and ljung_box(drift) < 1e-6
 
 
+def test_the_noise_floor_measures_what_a_fit_removes_in_sensor_sigmas():
+    """The materiality floor's quantity, against the sums written out: a channel whose residual
+    (sensor noise 0.02) falls from RMS 0.10 to 0.06 lost sqrt(0.10^2 - 0.06^2) = 0.08, 4 sigma;
+    it does not depend on the residual's scaling, and a fit that makes it worse removed nothing."""
+    from aerosim.gap.which import removed_in_noise
+
+    rng = np.random.default_rng(5)
+    e0 = rng.normal(size=2000)
+    e0 *= 0.10 / np.sqrt(np.mean(e0 ** 2))
+    e1 = rng.normal(size=2000)
+    e1 *= 0.06 / np.sqrt(np.mean(e1 ** 2))
+    sigma = np.full(2000, 0.02)
+    for scale in (1.0, 0.1, 7.0):
+        s = np.full(2000, scale)
+        assert removed_in_noise(e0 / s, e1 / s, s, sigma) == pytest.approx(4.0, rel=1e-9)
+    assert removed_in_noise(e1, e0, np.ones(2000), sigma) == 0.0
+    assert removed_in_noise(e0, e1, np.ones(2000), np.zeros(2000)) == np.inf
+
+
 def test_reidentification_refits_the_axes_the_effect_acts_on(reference, vehicle):
     from aerosim.gap.candidates import derivative_corrections, with_reidentification
 

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import pytest
 
-from aerosim.gap import diagnose
+from aerosim.gap import CANDIDATES, diagnose
 from aerosim.gap.bench import BACKGROUND, reference_model
+from aerosim.gap.which import NOISE_FLOOR_SIGMAS
 from aerosim.world import fly
 
 SEGMENT = (17.0, 41.0)
@@ -41,6 +42,11 @@ def test_withheld_effects_are_diagnosed(reference, vehicle, effects, right):
     assert d.top in right, [(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]]
     summary = d.summary()
     assert {"regions", "ranking", "gap_before", "gap_after", "gap_after_effect", "reidentified"} <= set(summary)
+    for s in d.ranking:   # the absolute floor: a significant fit removes 2 noise sigmas from a channel
+        if s.significant and s.name in CANDIDATES:
+            own = CANDIDATES[s.name].sensor_channels
+            channels = {c: v for c, v in s.removed_sigmas.items() if not own or c in own}
+            assert max(channels.values()) >= NOISE_FLOOR_SIGMAS, (s.name, channels)
     if right != {"none"}:
         best = d.accepted[0]
         assert [r.name for r in d.reidentified] == [f"{best.name}+reidentified"]
@@ -122,3 +128,20 @@ def test_an_effect_outside_the_library_is_unexplained_and_located(reference, veh
     assert d.top == "unexplained", ([(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]], d.unexplained)
     assert d.unexplained[0]["channel"] == channel
     assert set(d.best_removal()) == {u["channel"] for u in d.unexplained}
+
+
+@pytest.mark.slow
+def test_the_stall_null_beyond_the_envelope_is_the_base_models_error(reference, vehicle):
+    """The benchmark's null_stall flight (seed 0 + its place, 19): the DTFT1 reference model (alpha
+    identified to 7.2 deg) flown to 16 deg with no effect, the whole library: the answer is the base
+    model's error beyond the envelope (measured 2026-12-21: {model_error_beyond_envelope 0.377,
+    cg_offset 0.385, flow_separation 0.384} inseparable; cg_offset, a false alarm, before the rule),
+    and the report says what to re-identify."""
+    from aerosim.gap.report import markdown
+
+    flight = fly("stall", BACKGROUND, seed=19)
+    d = diagnose(flight.measured, vehicle, reference, start=STALL_SEGMENT[0], end=STALL_SEGMENT[1],
+                 max_effects=1, design_next=False)
+    assert "alpha_deg" in [o["quantity"] for o in d.outside_envelope]
+    assert d.top == "model_error_beyond_envelope", [(s.name, round(s.score, 3), s.significant) for s in d.ranking[:4]]
+    assert "outside its identified envelope" in markdown(d, "stall")

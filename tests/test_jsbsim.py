@@ -397,11 +397,12 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     """``increments=True``: with random gains on every (coefficient, state), the coefficients JSBSim
     records equal the numpy model's at the recorded states plus sum_s k_(C,s) x_s (Eq. 10 rates;
     the Gaussian of Mach at its run-time centre and width; the moments' body-axis force states
-    from the recorded force coefficients; the lag of alpha stepped along the recorded alpha, all
-    written here in numpy); with the gains at 0 the file is the model's."""
+    from the recorded force coefficients; the lag of alpha stepped along the recorded alpha; alpha
+    above a run-time edge and its square, all written here in numpy); with the gains at 0 the file
+    is the model's."""
     from aerosim.catalog import COEFFICIENTS
-    from aerosim.jsbsim.xmlwriter import (ALPHA_LAG_LENGTHS, ALPHA_LAG_PREVIOUS, INCREMENT_STATES, MACH_PEAK_CENTRE,
-                                          MACH_PEAK_WIDTH, increment_prop)
+    from aerosim.jsbsim.xmlwriter import (ALPHA_EDGE, ALPHA_LAG_LENGTHS, ALPHA_LAG_PREVIOUS, INCREMENT_STATES,
+                                          MACH_PEAK_CENTRE, MACH_PEAK_WIDTH, increment_prop)
 
     surf = pd.read_csv(SCENARIO / "doublets.csv")
     surf = surf.assign(rudder_rad=0.02 * np.sin(surf["time_s"]))
@@ -417,6 +418,8 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
             sim.fdm[increment_prop(c, st)] = k
     sim.fdm[MACH_PEAK_CENTRE], sim.fdm[MACH_PEAK_WIDTH], sim.fdm[ALPHA_LAG_LENGTHS] = 0.9, 0.35, 2.5
     sim.fdm[ALPHA_LAG_PREVIOUS] = ic["alpha_rad"]
+    edge = ic["alpha_rad"] + 0.1   # (the random gains pitch the vehicle up by 0.4 rad in the 2 s)
+    sim.fdm[ALPHA_EDGE] = edge
     every = sim.run(ic, 2.0, surf).data.frame
     lag = np.empty(len(every))
     a_all, v_all = every["alpha_rad"].to_numpy(), every["tas_m_s"].to_numpy()
@@ -436,6 +439,9 @@ def test_run_time_increments_add_their_linear_terms_to_each_coefficient(tmp_path
     x["mach_peak"] = a * np.exp(-0.5 * ((m - 0.9) / 0.35) ** 2)
     x["alpha_lag"] = lag[1::20] - a
     assert np.ptp(x["alpha_lag"]) > 1e-4
+    x["alpha_above"] = np.maximum(a - edge, 0.0)
+    x["alpha_above2"] = x["alpha_above"] ** 2
+    assert np.ptp(x["alpha_above"]) > 1e-3 and np.mean(x["alpha_above"] == 0.0) > 0.2   # both sides of the edge
     CD, CS, CL = (f[c].to_numpy() for c in ("CD", "CS", "CL"))
     x["cx"] = -(np.cos(a) * np.cos(b) * CD - np.cos(a) * np.sin(b) * CS - np.sin(a) * CL)
     x["cy"] = -(np.sin(b) * CD + np.cos(b) * CS)

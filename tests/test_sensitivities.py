@@ -124,6 +124,7 @@ class _RidgeResponse(_StepResponse):
         self.t = np.linspace(0.0, 1.5, 300)
         self.channel = np.array(["y"] * self.t.size)
         self.y = self.model(np.array([2.0, 2.5])) + rng.normal(0.0, 0.02, self.t.size)
+        self.scale = self.noise = np.full(self.t.size, 0.02)   # residual scale and sensor noise (SI)
         self.evaluations = 0
 
     def residual(self, theta):

@@ -38,7 +38,7 @@ derivatives (:func:`derivative_corrections`) of the axes it acts on (``Candidate
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -71,6 +71,7 @@ class Context:
     segment: tuple[float, float]
     mach_of_time: Callable[[np.ndarray], np.ndarray]
     reconstruction: pd.DataFrame | None = None
+    envelope: dict = field(default_factory=dict)   # the ranges the parameter set was identified on
 
     def peak(self, channel: str, smooth_s: float = 0.5) -> tuple[float, float, float]:
         """Time of the largest smoothed |residual| of a channel, and the span above half of it."""
@@ -457,7 +458,8 @@ _CORRECTION_KEYS = {"dCS_dbeta": ("CS", "beta"), "dCl_dbeta": ("Cl", "beta"), "d
 #: aircraft is built with (:class:`~.engine.GapReplay`).
 LINEAR_INCREMENTS = (tuple(_CORRECTION_KEYS.values()) + tuple((c, st) for st, cs in _UNSTEADY.values() for c in cs)
                      + (("CL", "mach_peak"), ("Cm", "mach_peak"), ("Cl", "cy"), ("Cm", "cx"), ("Cm", "cz"), ("Cn", "cy"),
-                        ("CL", "alpha_lag"), ("Cm", "alpha_lag")))
+                        ("CL", "alpha_lag"), ("Cm", "alpha_lag"), ("CL", "alpha_above"), ("CL", "alpha_above2"),
+                        ("Cm", "alpha_above"), ("Cm", "alpha_above2"), ("CD", "alpha_above")))
 
 
 def derivative_corrections(params, vehicle: Vehicle, axes: tuple[str, ...] | None = None) -> Candidate | None:
@@ -593,7 +595,50 @@ def _model_error(axis: str) -> Candidate:
 #: derivatives, fitted and scored like any effect. A parameter set carries at their preflight value
 #: the parameters its flight could not identify, and those are off on a real vehicle; an effect is
 #: named only where it explains the held-out data better than such corrections do.
-MODEL_ERRORS: dict[str, Candidate] = {c.name: c for c in (_model_error("longitudinal"), _model_error("lateral"))}
+def _beyond_envelope(theta, v):
+    cl1, cl2, cm1, cm2, cd1 = theta
+    return Augmentation(increments={("CL", "alpha_above"): cl1, ("CL", "alpha_above2"): cl2,
+                                    ("Cm", "alpha_above"): cm1, ("Cm", "alpha_above2"): cm2,
+                                    ("CD", "alpha_above"): cd1})
+
+
+def _beyond_envelope_excited(cand, ctx: Context) -> str | None:
+    """Only a flight that flies above the identified alpha range (by the envelope's margin) shows
+    how the base model extrapolates there."""
+    from ..envelope import MARGIN
+
+    r, edge = ctx.reconstruction, ctx.envelope.get("alpha_deg")
+    if edge is None:
+        return "not excited: the parameter set records no identified alpha range"
+    if r is None or "alpha_rad" not in r:
+        return None
+    sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
+    top = float(np.percentile(np.degrees(r.loc[sel, "alpha_rad"].to_numpy()), 99.5))
+    if top - edge[1] <= MARGIN["alpha_deg"]:
+        return (f"not excited: alpha stays within {MARGIN['alpha_deg']:g} deg of the identified range "
+                f"(up to {top:.1f} deg, identified to {edge[1]:.1f} deg)")
+    return None
+
+
+#: The base model extrapolated above the alpha range its parameters were identified on (issue 22:
+#: "base-model error outside the identified envelope"): the structured model's alpha polynomials
+#: carry the identified slopes beyond where they were seen, and a real vehicle's lift, drag and
+#: pitching moment bend there. Increments linear and quadratic in alpha - alpha_max (C_L, C_m; C_D
+#: linear), zero inside the identified range; alpha_max is the parameter file's own (the replay sets it).
+BEYOND_ENVELOPE = Candidate(
+    "model_error_beyond_envelope", "base model",
+    "no effect is missing: the base model is extrapolated above the identified alpha range "
+    "(C_L, C_m, C_D bend with alpha - alpha_max)",
+    # (steps of a few thousandths of C_L, C_m and C_D at 10 deg above the edge: the replay stays linear)
+    (_p("dCL_dalpha_above", 0, -10, 10, 0.05, "1/rad"), _p("dCL_dalpha2_above", 0, -100, 100, 0.5, "1/rad^2"),
+     _p("dCm_dalpha_above", 0, -2, 2, 0.005, "1/rad"), _p("dCm_dalpha2_above", 0, -20, 20, 0.05, "1/rad^2"),
+     _p("dCD_dalpha_above", 0, -3, 3, 0.01, "1/rad")),
+    _beyond_envelope, linear=("dCL_dalpha_above", "dCL_dalpha2_above", "dCm_dalpha_above", "dCm_dalpha2_above",
+                              "dCD_dalpha_above"),
+    axes=("longitudinal",), excited=_beyond_envelope_excited)
+
+MODEL_ERRORS: dict[str, Candidate] = {c.name: c for c in (_model_error("longitudinal"), _model_error("lateral"),
+                                                           BEYOND_ENVELOPE)}
 CANDIDATES.update(MODEL_ERRORS)
 
 

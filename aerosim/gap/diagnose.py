@@ -298,7 +298,7 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         pool = names
         pool_history: dict[str, float] = {}   # candidate -> its best share of the gap left, over the rounds
         for round_ in range(max(max_effects, 1)):
-            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec)
+            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec, dict(params.envelope))
             scores = _score_candidates(problem, pool, (r_base, folds, ctx, seg, len(names), alpha, min_score),
                                        workers, say, f"which (round {round_ + 1})", scheduler)
             for s in scores:
@@ -307,6 +307,12 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
             scores = rank(scores)
             if round_ == 0:
                 answer_set = inseparable(problem.time, held, r_base, scores)
+                error = next((a["effect"] for a in answer_set if a["effect"] in MODEL_ERRORS), None)
+                if outside and error is not None and error != answer_set[0]["effect"]:
+                    # beyond the identified envelope the base model's error comes first (issue 22)
+                    say(f"which: the flight leaves the identified envelope; {error} comes first")
+                    scores = [s for s in scores if s.name == error] + [s for s in scores if s.name != error]
+                    answer_set = inseparable(problem.time, held, r_base, scores)
                 if len(answer_set) > 1 and design_next:
                     say(f"what to fly next: an input that tells {', '.join(a['effect'] for a in answer_set)} apart")
                     named = {s.name: s for s in scores}

@@ -28,7 +28,7 @@ from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import SimulationError, Simulator, StepContext
 from ..jsbsim.units import FT, PSF
-from ..jsbsim.xmlwriter import ALPHA_LAG_PREVIOUS, COEFF_PROPS, CONTROL_PROPS, INCREMENT_PARAMETERS, increment_prop
+from ..jsbsim.xmlwriter import ALPHA_EDGE, ALPHA_LAG_PREVIOUS, COEFF_PROPS, CONTROL_PROPS, INCREMENT_PARAMETERS, increment_prop
 from ..params import ParameterSet
 from ..replay import _EXTRA, REPLAY_RECORD, SensorView, check_flight, initial_state, shifted, thrust_loads
 from ..vehicle import Vehicle
@@ -375,7 +375,10 @@ class GapReplay:
                              max_rate_rad_s=5.0, record=REPLAY_RECORD)
         self._increment_nodes = {k: self.sim._node(increment_prop(*k)) for k in self.increments}
         declared = {st for _, st in self.increments}
-        self._parameter_nodes = {p: (self.sim._node(p), x) for p, (state, x) in INCREMENT_PARAMETERS.items()
+        edge = self.params.envelope.get("alpha_deg")   # alpha_above's edge: the identified range's top
+        loaded = {**{p: x for p, (_, x) in INCREMENT_PARAMETERS.items()},
+                  **({ALPHA_EDGE: math.radians(edge[1])} if edge is not None else {})}
+        self._parameter_nodes = {p: (self.sim._node(p), loaded[p]) for p, (state, _) in INCREMENT_PARAMETERS.items()
                                  if state in declared}
         self._alpha_lag = self.sim._node(ALPHA_LAG_PREVIOUS) if "alpha_lag" in declared else None
 

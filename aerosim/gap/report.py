@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from ..catalog import COEFFICIENTS
-from .candidates import MODEL_ERRORS
+from .candidates import BEYOND_ENVELOPE, MODEL_ERRORS
 from .engine import GAP_CHANNELS
 from .where import LABEL
 
@@ -222,6 +222,17 @@ def markdown(diag, flight_label: str) -> str:
         axis = MODEL_ERRORS[s.name].axes[0]
         than = ("better than any unmodelled effect" if i == 0 else
                 f"left after {' + '.join(a.name for a in diag.accepted[:i])} better than any other candidate")
+        if s.name == BEYOND_ENVELOPE.name:
+            flown = next((o for o in diag.outside_envelope if o["quantity"] == "alpha_deg"), None)
+            where = (f" (flown to {flown['flown'][1]:.1f}°, identified to {flown['identified'][1]:.1f}°)"
+                     if flown else "")
+            lines += [f"**Your model is wrong here, outside its identified envelope:** the flight flies α above "
+                      f"the range the parameter set was identified on{where}, and increments of C_L, C_m and "
+                      f"C_D growing with α − α_max explain the held-out data {than}: "
+                      + ", ".join(f"{k} = {v:+.4g}" for k, v in s.parameters.items())
+                      + ". Re-identify C_L, C_m and C_D on this flight (output error) before looking for an effect.",
+                      ""]
+            continue
         lines += [f"**Your model is wrong here ({axis}):** constant corrections of the {axis} derivatives "
                   f"explain the held-out data {than}: "
                   + ", ".join(f"{k} = {v:+.4g}" for k, v in s.parameters.items())
@@ -234,7 +245,10 @@ def markdown(diag, flight_label: str) -> str:
                   + ", ".join(f"{a['effect']} (its lead {a['lead']:+.3f} ± {a['lead_se']:.3f} in held-out score)"
                               for a in others)
                   + f". The answer is one of {', '.join(a['effect'] for a in answer_set)}; {first['effect']} "
-                    "was carried forward.", ""]
+                    "was carried forward"
+                  + (" (the flight leaves the envelope the parameters were identified on: the base model's "
+                     "error there comes before any effect)" if first["effect"] in MODEL_ERRORS
+                     and getattr(diag, "outside_envelope", None) else "") + ".", ""]
         nxt = getattr(diag, "next_input", None)
         if nxt and nxt.get("input"):
             a, b = nxt["pair"]

@@ -19,6 +19,10 @@ autocorrelation of the base residual), at level ``alpha`` divided by the number 
 (Bonferroni); a candidate must also be material — remove at least ``min_score`` (7 %) of the whole
 held-out gap; or, for a sensor's error (which touches only its own channels: a vane bias one of
 twelve), half of that and at least ``min_channel_score`` (50 %) of the gap of one of its channels —
+and, whatever the share, it must remove from one channel it can change (a sensor's error: one of
+its own) a held-out RMS of at least
+:data:`NOISE_FLOOR_SIGMAS` (2) times its sensor noise (the absolute floor: on a clean flight the
+whole gap is a few noise sigmas, and a share of it is less than the noise can hide);
 none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
 taken as absorbing something else), unless that bound is zero, where part of the hypothesis is
 simply absent (:func:`at_absent_bound`).
@@ -50,6 +54,8 @@ class Problem:
                                       for i, e in enumerate(engines)])
         self.scale = np.concatenate([e.row_scale for e in engines])
         self.measured = np.concatenate([e.meas_vector for e in engines])
+        # each row's sensor noise (1 sigma, SI; vehicle.toml), for the materiality floor
+        self.noise = np.concatenate([np.array([e.noise[c] for c in e.row_channel], float) for e in engines])
         self.evaluations = 0
 
     def residual(self, aug: Augmentation | None) -> np.ndarray:
@@ -304,6 +310,7 @@ class Score:
     at_bound: list[str] = field(default_factory=list)   # fitted at a physical bound: not credible
     channel_scores: dict[str, float] = field(default_factory=dict)  # share of each channel's held-out gap removed
     rank_score: float = 0.0      # share removed on the channels the hypothesis can change
+    removed_sigmas: dict[str, float] = field(default_factory=dict)  # held-out RMS removed per channel / its sensor noise
     note: str = ""               # why it was not fitted (the flight cannot show it)
 
     def as_dict(self) -> dict:
@@ -315,7 +322,8 @@ class Score:
                 "std": {k: _f(v) for k, v in self.std.items()}, "units": dict(self.units),
                 "fold_parameters": [{k: _f(v) for k, v in d.items()} for d in self.fold_parameters],
                 "at_bound": list(self.at_bound),
-                "channel_scores": {k: _f(v) for k, v in self.channel_scores.items()}, "evaluations": self.evaluations,
+                "channel_scores": {k: _f(v) for k, v in self.channel_scores.items()},
+                "removed_sigmas": {k: _f(v) for k, v in self.removed_sigmas.items()}, "evaluations": self.evaluations,
                 "seconds": round(self.seconds, 3), "note": self.note}
 
 
@@ -397,6 +405,15 @@ def partial_f(J0: float, J1: float, p: int, n_eff: float) -> tuple[float, float]
 #: sensor's, 3.5 % and half of one of its channels') to count, and a fit of p parameters to noise
 #: alone removes about p / N_eff.
 EARLY_EXIT_SHARE = 0.01
+#: The absolute materiality floor: a candidate must remove, from at least one channel it can change
+#: (a sensor's error: its own), a held-out RMS of this many times that channel's sensor noise
+#: (vehicle.toml). The share rule alone (``min_score``) lets a clean flight, whose whole gap is a
+#: few noise sigmas, alarm on a fit that removes less than the noise can hide. Measured (seed 0
+#: suite, 2026-12-21): the right answers remove 5.6-726 sigma from their best channel; alpha-dot
+#: aerodynamics on a 12-s window 2.5 sigma (p 3e-56); the seed-21 DTFT1 null's transonic_break false
+#: alarm 3.3 sigma — so no floor tells that false alarm from a real effect, and this one is low
+#: enough to keep every effect found.
+NOISE_FLOOR_SIGMAS = 2.0
 
 
 def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows: np.ndarray,
@@ -417,7 +434,8 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
                     max_iter: int = 6, early_exit: bool = True, tolerance: float = FIT_TOLERANCE,
-                    fold_starts: list[np.ndarray] | None = None, active: np.ndarray | None = None) -> Score:
+                    fold_starts: list[np.ndarray] | None = None, active: np.ndarray | None = None,
+                    noise_floor: float = NOISE_FLOOR_SIGMAS) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
     the flight cannot excite is not fitted: it scores 0, not significant, with the reason; nor, with
     ``early_exit``, one whose start and the best step of its linearisation there remove less than
@@ -475,13 +493,16 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     pinned = [n for n, x, lo, hi, w in zip(cand.names, theta, lower, upper, span)
               if np.isfinite(w) and w < 1e8 and (x - lo < 0.005 * w or hi - x < 0.005 * w)
               and not (lo < 0 < hi and x == 0) and not at_absent_bound(x, lo, hi, w)]
-    channel_scores = {}
+    channel_scores, removed_sigmas = {}, {}
     for c in dict.fromkeys(problem.channel):
         sel = held & (problem.channel == c)
         j0 = float(np.sum(r_base[sel] ** 2))
         channel_scores[c] = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0 if j0 > 0 else 0.0
+        removed_sigmas[c] = removed_in_noise(r_base[sel], r_held[sel], problem.scale[sel], problem.noise[sel])
     own = [channel_scores[c] for c in cand.sensor_channels if c in channel_scores]
-    material = score >= min_score or bool(own and score >= 0.5 * min_score and max(own) >= min_channel_score)
+    audible = [removed_sigmas[c] for c in (cand.sensor_channels or removed_sigmas) if c in removed_sigmas]
+    material = ((score >= min_score or bool(own and score >= 0.5 * min_score and max(own) >= min_channel_score))
+                and max(audible, default=0.0) >= noise_floor)
     significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
     # the ranking key: the share of the held-out gap removed on the channels the hypothesis can
     # change (all of them, but for a sensor's error: its own)
@@ -495,7 +516,22 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                  dict(zip(cand.names, std.tolist())), {q.name: q.unit for q in cand.parameters},
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
-                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores, rank)
+                 problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores, rank,
+                 removed_sigmas=removed_sigmas)
+
+
+def removed_in_noise(r0: np.ndarray, r1: np.ndarray, scale: np.ndarray, noise: np.ndarray) -> float:
+    """The RMS a fit removes from one channel's held-out residual (scaled rows ``r0`` before,
+    ``r1`` after, ``scale`` back to SI), in units of the channel's sensor noise ``noise``:
+    sqrt(mean(e0^2) - mean(e1^2)) / sigma, 0 when it removes nothing (and when the noise is not
+    known: inf)."""
+    if r0.size == 0:
+        return 0.0
+    removed = float(np.mean((r0 * scale) ** 2) - np.mean((r1 * scale) ** 2))
+    sigma = float(np.sqrt(np.mean(noise ** 2)))
+    if removed <= 0:
+        return 0.0
+    return float(np.sqrt(removed) / sigma) if sigma > 0 else float("inf")
 
 
 def at_absent_bound(x: float, lo: float, hi: float, width: float) -> bool:

@@ -97,16 +97,20 @@ INCREMENT_STATES = {"one": None, "alpha": "aero/alpha-rad", "beta": "aero/beta-r
 #: first-order lag of alpha, a_lag <- a_lag + (alpha - a_lag) dt / (tau + dt) each step with
 #: tau = n L / V (n vehicle lengths travelled, a run-time property); a_lag is kept in
 #: :data:`ALPHA_LAG_PREVIOUS` between steps, which a run sets to the initial alpha (a window's
-#: history before its start is unknown: the lag starts settled).
+#: history before its start is unknown: the lag starts settled). ``alpha_above`` = max(0, alpha -
+#: alpha_edge) and ``alpha_above2`` its square: how far alpha is above a run-time edge
+#: (:data:`ALPHA_EDGE`, the top of the range a parameter set was identified on).
 DERIVED_STATES = {"mach_peak": "aerosim/state/mach-peak-alpha", "cx": "aerosim/state/cx", "cy": "aerosim/state/cy",
-                  "cz": "aerosim/state/cz", "alpha_lag": "aerosim/state/alpha-lag-minus-alpha"}
+                  "cz": "aerosim/state/cz", "alpha_lag": "aerosim/state/alpha-lag-minus-alpha",
+                  "alpha_above": "aerosim/state/alpha-above-edge", "alpha_above2": "aerosim/state/alpha-above-edge-squared"}
 INCREMENT_STATES.update(DERIVED_STATES)
 MACH_PEAK_CENTRE = "aerosim/increment/mach-peak/centre"
 MACH_PEAK_WIDTH = "aerosim/increment/mach-peak/width"
 ALPHA_LAG_LENGTHS = "aerosim/increment/alpha-lag/lengths"
+ALPHA_EDGE = "aerosim/increment/alpha-edge/rad"
 #: The run-time parameters of the derived states: property -> (its state, the value it is loaded with).
 INCREMENT_PARAMETERS = {MACH_PEAK_CENTRE: ("mach_peak", 1.0), MACH_PEAK_WIDTH: ("mach_peak", 0.1),
-                        ALPHA_LAG_LENGTHS: ("alpha_lag", 1.0)}
+                        ALPHA_LAG_LENGTHS: ("alpha_lag", 1.0), ALPHA_EDGE: ("alpha_above", 1.0)}
 ALPHA_LAG_PREVIOUS = "aerosim/state/alpha-lag-previous"
 _FORCE_STATES = ("cx", "cy", "cz")
 _FORCES = ("CD", "CS", "CL")
@@ -431,6 +435,16 @@ def _mach_peak_state() -> ET.Element:
     z = OP("quotient", OP("difference", P("velocities/mach"), P(MACH_PEAK_CENTRE)), P(MACH_PEAK_WIDTH))
     return _function(DERIVED_STATES["mach_peak"], OP("product", P("aero/alpha-rad"), OP(
         "exp", OP("product", V(-0.5), z, z))), "alpha times a Gaussian of Mach (run-time centre, width)")
+
+
+def _alpha_above_states() -> list[ET.Element]:
+    """``alpha_above`` and ``alpha_above2`` of :data:`DERIVED_STATES`."""
+    above = _function(DERIVED_STATES["alpha_above"], OP("max", V(0.0), OP("difference", P("aero/alpha-rad"),
+                                                                           P(ALPHA_EDGE))),
+                      "alpha above the run-time edge, 0 below it")
+    square = _function(DERIVED_STATES["alpha_above2"], OP("product", P(DERIVED_STATES["alpha_above"]),
+                                                          P(DERIVED_STATES["alpha_above"])), "its square")
+    return [above, square]
 
 
 def _body_force_states() -> list[ET.Element]:
@@ -901,6 +915,8 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
         ET.SubElement(aero, "property", value="0.0").text = increment_prop(c, state)
     incremented = {c: [st for k, st in increments if k == c] for c in COEFFICIENTS}
     derived = {st for _, st in increments if st in DERIVED_STATES}
+    if "alpha_above2" in derived:   # (the square reads the linear state)
+        derived.add("alpha_above")
     for prop, (state, value) in INCREMENT_PARAMETERS.items():
         if state in derived:
             ET.SubElement(aero, "property", value=_num(value)).text = prop
@@ -998,6 +1014,8 @@ def _aerodynamics(aero: ET.Element, v: Vehicle, params: ParameterSet | None, mod
             aero.extend(_alpha_lag_state())
         if "mach_peak" in derived:
             aero.append(_mach_peak_state())
+        if "alpha_above" in derived:
+            aero.extend(_alpha_above_states())
         # each coefficient's increment just before it, the body-axis force states after C_L: the
         # functions are evaluated in the file's order, so nothing reads a value of the last step
         for c, function in zip(COEFFICIENTS, coefficient_functions):
