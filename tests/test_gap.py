@@ -299,12 +299,14 @@ def test_the_fast_diagnosis_gives_the_answers_of_the_earlier_implementation(tmp_
 
 @pytest.mark.slow
 def test_the_benchmark_on_a_dask_cluster_gives_the_local_pools_answers(tmp_path):
-    """Two scenarios of the suite on the local pool and on a 2-worker ``LocalCluster``: the same
-    rows (answer, answer set, score and fitted parameters, bit for bit)."""
+    """Three scenarios of the suite on the local pool and on a 2-worker ``LocalCluster``: the same
+    rows (answer, answer set, score and fitted parameters, bit for bit). The alpha-dot one's
+    polished score differed at 1e-12 until the polish started from freshly loaded aircraft (on a
+    Dask worker the candidates run in the scenario's own process and leave their traces there)."""
     from aerosim.gap.bench import run_benchmark
 
     distributed = pytest.importorskip("distributed")
-    names = ["null", "cg_offset"]
+    names = ["null", "cg_offset", "unsteady"]
     local = run_benchmark(tmp_path, seed=0, scenarios=names)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:

@@ -465,6 +465,11 @@ def _score_candidates(problem: Problem, pool: list[str], args: tuple, workers: i
         spent = time.perf_counter() - t0
         say(f"{label}: {pool[i]} [{len(got)}/{len(pool)}], {spent:.0f} s, about "
             f"{spent / len(got) * (len(pool) - len(got)):.0f} s left")
+    # what runs here next (the winner's polish, its re-identification) starts from freshly loaded
+    # aircraft too: in a daemonic worker (a Dask or pool worker) the candidates ran here, one after
+    # the other, and left their 1e-12-sized traces, which forked ones do not
+    for e in problem.engines:
+        e.reload()
     return [got[i] for i in range(len(pool))]
 
 
