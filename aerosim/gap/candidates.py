@@ -605,7 +605,7 @@ def _beyond_envelope(theta, v):
 def _beyond_envelope_excited(cand, ctx: Context) -> str | None:
     """Only a flight that flies above the identified alpha range (by the envelope's margin) shows
     how the base model extrapolates there."""
-    from ..envelope import MARGIN
+    from ..envelope import MARGIN, TAIL
 
     r, edge = ctx.reconstruction, ctx.envelope.get("alpha_deg")
     if edge is None:
@@ -613,7 +613,7 @@ def _beyond_envelope_excited(cand, ctx: Context) -> str | None:
     if r is None or "alpha_rad" not in r:
         return None
     sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
-    top = float(np.percentile(np.degrees(r.loc[sel, "alpha_rad"].to_numpy()), 99.5))
+    top = float(np.quantile(np.degrees(r.loc[sel, "alpha_rad"].to_numpy()), 1.0 - TAIL))   # as the envelope's
     if top - edge[1] <= MARGIN["alpha_deg"]:
         return (f"not excited: alpha stays within {MARGIN['alpha_deg']:g} deg of the identified range "
                 f"(up to {top:.1f} deg, identified to {edge[1]:.1f} deg)")

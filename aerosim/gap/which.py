@@ -434,8 +434,7 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                     folds: Folds, ctx: Context, segment: tuple[float, float], n_tests: int,
                     alpha: float = 0.01, min_score: float = 0.07, min_channel_score: float = 0.5,
                     max_iter: int = 6, early_exit: bool = True, tolerance: float = FIT_TOLERANCE,
-                    fold_starts: list[np.ndarray] | None = None, active: np.ndarray | None = None,
-                    noise_floor: float = NOISE_FLOOR_SIGMAS) -> Score:
+                    fold_starts: list[np.ndarray] | None = None, active: np.ndarray | None = None) -> Score:
     """Fit ``cand`` on each fold, predict the held-out rows, and test the improvement (a candidate
     the flight cannot excite is not fitted: it scores 0, not significant, with the reason; nor, with
     ``early_exit``, one whose start and the best step of its linearisation there remove less than
@@ -502,7 +501,7 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     own = [channel_scores[c] for c in cand.sensor_channels if c in channel_scores]
     audible = [removed_sigmas[c] for c in (cand.sensor_channels or removed_sigmas) if c in removed_sigmas]
     material = ((score >= min_score or bool(own and score >= 0.5 * min_score and max(own) >= min_channel_score))
-                and max(audible, default=0.0) >= noise_floor)
+                and max(audible, default=0.0) >= NOISE_FLOOR_SIGMAS)
     significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
     # the ranking key: the share of the held-out gap removed on the channels the hypothesis can
     # change (all of them, but for a sensor's error: its own)
