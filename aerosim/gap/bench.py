@@ -157,15 +157,17 @@ def _own_null(name: str) -> bool:
     return MISSION.get(name, ("dtft1",))[0] != "dtft1" and bool(set(ALL_SCENARIOS[name][1]) - set(NO_EFFECT))
 
 
-def _run_scenario(args) -> dict:
-    name, index, seed, reference = args[:4]
+def _run_scenario(args, prepared: dict | None = None) -> dict:
+    """One scenario's diagnosis (``args``: name, index, seed, the reference set as a dict;
+    ``prepared``: its :func:`_prepare_scenario`, made here when not given)."""
+    name, index, seed, reference = args
     from ..params import ParameterSet
     from ..vehicle import Vehicle
     from .diagnose import diagnose
 
     effects, right = ALL_SCENARIOS[name]
     t0 = time.perf_counter()
-    prepared = args[4] if len(args) > 4 and args[4] is not None else _prepare_scenario((name, index, seed))
+    prepared = prepared if prepared is not None else _prepare_scenario((name, index, seed))
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     # the diagnosis sees the measured flights, their reconstructions and the vehicle, not the world
     vehicle, ref = Vehicle.load(prepared["vehicle_dir"]), ParameterSet.from_dict(reference)
@@ -227,26 +229,31 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         say(f"{row['scenario']:24s} top {row['top']:22s} score {row['top_score']:.3f} "
             f"{'right' if row['correct'] else 'WRONG'} ({row['seconds']:.0f} s)")
 
+    # either way, the flights and their reconstructions are made on the workers while this process
+    # identifies the reference
+    said = ("reference model: identifying a clean DTFT1 flight (the scenarios' flights and "
+            "reconstructions alongside)")
     if scheduler is not None:
         from ..workers import dask_client
 
-        say("reference model: identifying a clean DTFT1 flight")
-        reference = reference_model(seed, out).to_dict()
         with dask_client(scheduler) as client:
             from distributed import as_completed as dask_completed
 
-            futures = {client.submit(_run_scenario, jobs[i] + (reference,), pure=False): i for i in order}
+            prepared = {i: client.submit(_prepare_scenario, jobs[i], pure=False) for i in order}
+            say(said)
+            reference = reference_model(seed, out).to_dict()
+            # (a future as an argument: the scenario runs where its flights are, once they are made)
+            futures = {client.submit(_run_scenario, jobs[i] + (reference,), prepared[i], pure=False): i
+                       for i in order}
             for fut in dask_completed(list(futures)):
                 done(futures[fut], fut.result())
     else:
         workers = workers or min(len(jobs), os.cpu_count() or 1)
         with process_pool(workers) as pool:
-            # the flights and their reconstructions on the pool while this process identifies the reference
             prepared = {i: pool.submit(_prepare_scenario, jobs[i]) for i in order}
-            say("reference model: identifying a clean DTFT1 flight (the scenarios' flights and "
-                "reconstructions alongside)")
+            say(said)
             reference = reference_model(seed, out).to_dict()
-            futures = {pool.submit(_run_scenario, jobs[i] + (reference, prepared[i].result())): i for i in order}
+            futures = {pool.submit(_run_scenario, jobs[i] + (reference,), prepared[i].result()): i for i in order}
             for fut in as_completed(futures):
                 done(futures[fut], fut.result())
     rows = [got[i] for i in range(len(jobs))]
