@@ -433,7 +433,9 @@ class Simulator:
         height = nodes[layout.height].get_double_value
         lp, lq, lr = layout.rate_limits
         need = None if record_times is None else self._recorded_steps(np.asarray(record_times, float) / self.dt,
-                                                                      n_steps).tolist()
+                                                                      n_steps)
+        # (times denser than the steps, e.g. 100-Hz records at 120 Hz, need every step: the plain loop)
+        need = None if need is None or need.all() else need.tolist()
         checked = 1          # rows of buf already checked (the initial state is not)
         stop = None          # (row, reason) of the first offending recorded step
         k = 0
