@@ -175,7 +175,12 @@ def initial_state(part: pd.DataFrame, t0: float, vehicle: Vehicle, reconstructio
     t = part["time_s"].to_numpy()
 
     def at(frame, times, c):
-        return float(np.interp(t0, times, frame[c].to_numpy()))
+        y = frame[c].to_numpy()
+        if c in ("psi_rad", "phi_rad"):   # a heading through north jumps by 2 pi between two samples
+            k = int(np.clip(np.searchsorted(times, t0), 1, len(times) - 1))
+            pair = np.unwrap(y[k - 1:k + 1])
+            return float(np.interp(t0, times[k - 1:k + 1], pair)) if len(times) > 1 else float(y[0])
+        return float(np.interp(t0, times, y))
 
     if reconstruction is not None:
         tr = reconstruction["time_s"].to_numpy()

@@ -166,6 +166,31 @@ def test_out_of_library_scenarios_are_scored_apart_and_named_in_the_table(tmp_pa
     assert not (tmp_path / "bench").exists()
 
 
+def test_a_hardship_scenario_is_its_pairs_flight_under_the_hardships_and_is_measured_against_their_null():
+    """The hardship scenarios fly their pair's seed (the same noise and turbulence), and their TIC
+    shrink is taken against the null flight under the same hardships, not against the plain null."""
+    from aerosim.gap.bench import (ALL_SCENARIOS, HARDSHIP, HARDSHIPS_OF, NO_EFFECT, PAIRED, _hardship_null,
+                                   _prepare_scenario)
+
+    assert set(HARDSHIP) == set(HARDSHIPS_OF) == set(PAIRED) and set(HARDSHIP) <= set(ALL_SCENARIOS)
+    for name, pair in PAIRED.items():
+        assert ALL_SCENARIOS[name][0] == ALL_SCENARIOS[pair][0]      # the same effects
+        assert set(ALL_SCENARIOS[name][1]) == set(ALL_SCENARIOS[pair][1])
+    rows = [{"scenario": n, "hardships": list(HARDSHIPS_OF[n]), "right_answers": list(HARDSHIP[n][1])} for n in HARDSHIP]
+    by = {r["scenario"]: r for r in rows}
+    for r in rows:
+        null = _hardship_null(r, rows)
+        assert null is not None and set(null["hardships"]) == set(r["hardships"])
+        assert not set(null["right_answers"]) - set(NO_EFFECT)
+    assert _hardship_null({"scenario": "cg_offset", "hardships": []}, rows) is None
+    assert _hardship_null(by["unsteady_no_gps_heading"], rows)["scenario"] == "null_no_gps_late_start"
+    # the flight under its hardships: no GPS, from the late start on, the heading in [0, 2 pi)
+    index = list(ALL_SCENARIOS).index("unsteady")
+    hard = _prepare_scenario(("unsteady_no_gps_heading", index, 0))["flight"].frame
+    assert "vn_m_s" not in hard.columns and hard["time_s"].iloc[0] == pytest.approx(17.0)
+    assert hard["psi_rad"].min() >= 0.0 and hard["psi_rad"].max() < 2 * np.pi
+
+
 def test_known_mass_properties_rule_out_the_candidates_that_contradict_them(tmp_path):
     from aerosim.errors import VehicleError
     from aerosim.gap.candidates import CANDIDATES

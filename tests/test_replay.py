@@ -109,3 +109,20 @@ def test_the_fast_cross_product_is_numpys_bit_for_bit():
     a, b, c = rng.normal(size=(50, 3)), rng.normal(size=(50, 3)), rng.normal(size=3)
     for x, y in ((a, b), (c, b), (a, c), (c, c)):
         assert np.array_equal(cross(x, y), np.cross(x, y))
+
+
+def test_the_initial_heading_between_two_samples_through_north_is_the_flights(vehicle):
+    """A heading recorded in [0, 2 pi) jumps through north: between those two samples the initial
+    state's heading is the flight's (the clean truth's), not the average of 0 and 2 pi."""
+    from aerosim.replay import check_flight, initial_state
+
+    f = fly("dtft1", noise=False, hardships=["heading_wrap"])
+    m = f.measured.frame
+    t, psi = m["time_s"].to_numpy(), m["psi_rad"].to_numpy()
+    jumps = np.flatnonzero(np.abs(np.diff(psi)) > np.pi)
+    assert jumps.size, "the heading did not cross north"
+    t0 = 0.5 * (t[jumps[0]] + t[jumps[0] + 1])
+    part = check_flight(f.measured, vehicle, float(t[0]), float(t[-1]))
+    got = initial_state(part, t0, vehicle, None)["psi_rad"]
+    clean = float(np.interp(t0, f.clean["time_s"], np.unwrap(f.clean["psi_rad"])))
+    assert abs((got - clean + np.pi) % (2 * np.pi) - np.pi) < 1e-3   # (linear between 100-Hz samples in the dive)

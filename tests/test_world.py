@@ -316,6 +316,12 @@ def test_world_cli_commands(tmp_path):
     assert main(["world", "adb", "--out", str(tmp_path / "adb")]) == 0
     assert AeroDatabase.load(tmp_path / "adb").meta["synthetic"] is True
     assert main(["world", "fly", "--effect", "nope", "--out", str(tmp_path / "g")]) == 2
+    assert main(["world", "fly", "--hardship", "no_gps", "--hardship", "late_start=30", "--out", str(tmp_path / "h")]) == 0
+    s = json.loads((tmp_path / "h" / "summary.json").read_text())
+    assert s["hardships"] == {"no_gps": {}, "late_start": {"start_s": 30.0}} and s["rows"] == 3001
+    assert "vn_m_s" not in pd.read_csv(tmp_path / "h" / "flight.csv", nrows=1).columns
+    assert main(["world", "fly", "--hardship", "no_radar", "--out", str(tmp_path / "i")]) == 2
+    assert not (tmp_path / "i").exists()
 
 
 def test_the_ramp_gust_is_a_trapezoid():
@@ -355,3 +361,67 @@ def test_the_indicial_lag_follows_wagners_two_exponentials(preflight):
         T1, T2 = e["lengths1"] * 8.0 / 200.0, e["lengths2"] * 8.0 / 200.0
         want.append(step * (1.0 - e["a1"] * np.exp(-tp / T1) - e["a2"] * np.exp(-tp / T2)))
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15)
+
+
+# --------------------------------------------------------------------------- flight-test hardships
+def test_no_gps_and_a_late_start_cut_the_record_and_change_nothing_else(nominal):
+    from aerosim.world.hardships import GPS_CHANNELS
+
+    hard = fly("dtft1", seed=3, hardships=["no_gps", "late_start=20"])
+    m, n = hard.measured.frame, nominal.measured.frame
+    assert not set(GPS_CHANNELS) & set(m.columns) and set(GPS_CHANNELS) <= set(n.columns)
+    assert m["time_s"].iloc[0] == pytest.approx(20.0) and m["time_s"].iloc[-1] == n["time_s"].iloc[-1]
+    later = n[n["time_s"] >= 20.0 - 1e-9].reset_index(drop=True)
+    pd.testing.assert_frame_equal(m, later[m.columns])          # the same flight, the same noise
+    assert hard.truth["parameters"] == nominal.truth["parameters"]
+    assert hard.meta["hardships"] == {"no_gps": {}, "late_start": {"start_s": 20.0}}
+
+
+def test_a_heading_through_north_wraps_the_record_and_not_the_flight(nominal):
+    hard = fly("dtft1", seed=3, hardships=["heading_wrap"])
+    psi = hard.measured.frame["psi_rad"].to_numpy()
+    assert psi.min() >= 0.0 and psi.max() < 2 * np.pi
+    seg = (hard.measured.frame["time_s"] > 17) & (hard.measured.frame["time_s"] < 45)
+    assert np.any(psi[seg] < np.radians(1.0)) and np.any(psi[seg] > np.radians(359.0))   # both sides of north
+    heading = np.degrees(np.unwrap(psi))
+    assert np.ptp(heading[seg]) < 5.0                   # a crossing, not a spin
+    # the heading matters to the flight only through the Earth's rotation
+    for c in ("alpha_rad", "q_rad_s", "mach"):
+        assert np.max(np.abs(hard.clean[c] - nominal.clean[c])) < 2e-3 * max(1.0, np.max(np.abs(nominal.clean[c])))
+
+
+def test_a_trim_change_and_a_speed_drift_move_the_commanded_alpha(nominal):
+    t = nominal.clean["time_s"].to_numpy()
+    alpha0 = np.degrees(nominal.clean["alpha_rad"].to_numpy())
+    trim = np.degrees(fly("dtft1", seed=3, hardships=["trim_change"]).clean["alpha_rad"].to_numpy())
+    before, after = (t > 20) & (t < 30.5), (t > 35) & (t < 38.5)
+    assert np.max(np.abs(trim[before] - alpha0[before])) < 1e-9      # the same flight until the change
+    assert np.mean(trim[after] - alpha0[after]) == pytest.approx(1.5, abs=0.3)
+    drift = fly("dtft1", seed=3, hardships=["speed_drift:rate_deg_s=0.1,start_s=20"]).clean
+    assert np.mean(np.degrees(drift["alpha_rad"][(t > 36) & (t < 38.5)]) - alpha0[(t > 36) & (t < 38.5)]) \
+        == pytest.approx(0.1 * 17.2, abs=0.4)
+    late = t > 38.0
+    assert np.max(drift["mach"][late]) < np.max(nominal.clean["mach"][late]) - 0.005   # slower
+
+
+def test_open_lateral_loops_hold_aileron_and_rudder_and_the_motion_goes_on():
+    flight = fly("dtft1", ["turbulence=1"], seed=3, hardships=["lateral_free=20"])
+    c = flight.clean
+    held = (c["time_s"] > 20.5) & (c["time_s"] < 38.5)
+    aileron = c["elevon_left_rad"] - c["elevon_right_rad"]
+    assert np.ptp(aileron[held]) < 1e-9 and np.ptp(c["rudder_rad"][held]) < 1e-9
+    # small lateral oscillations (a tenth of a degree of sideslip, about a degree per second of roll rate)
+    assert 0.02 < np.degrees(np.std(c["beta_rad"][held])) < 0.5 and 0.1 < np.degrees(np.std(c["p_rad_s"][held])) < 3
+
+
+def test_hardship_specs_parse_and_bad_ones_are_named():
+    from aerosim.world.hardships import HardshipSet
+
+    assert HardshipSet.from_specs(["late_start=12", "trim_change:time_s=30"]).as_dict() == {
+        "late_start": {"start_s": 12.0}, "trim_change": {"dalpha_deg": 1.5, "time_s": 30.0, "ramp_s": 1.5}}
+    with pytest.raises(AerosimError, match="unknown hardship 'no_radar'"):
+        HardshipSet.from_specs(["no_radar"])
+    with pytest.raises(AerosimError, match="hardship 'late_start' has no parameter 'at'"):
+        HardshipSet.from_specs(["late_start:at=3"])
+    with pytest.raises(AerosimError, match="given twice"):
+        HardshipSet.from_specs(["no_gps", "no_gps"])

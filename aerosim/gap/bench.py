@@ -16,7 +16,9 @@ The flow-separation scenario flies the quasi-steady stall manoeuvre instead of D
 (:data:`MISSION`), diagnosed with the same DTFT1 reference model. ``--extended`` adds effects no
 hypothesis describes (:data:`OUT_OF_LIBRARY`, right answer "unexplained"), in-library effects in
 another form than their hypotheses (:data:`MISSPECIFIED`) and further null flights
-(:data:`NULLS`), each scored apart from the suite's top-1 accuracy.
+(:data:`NULLS`), and flights under real flight-test hardships (:data:`HARDSHIP`: no GPS, a heading
+through north, a late start, a trim change, a speed drift, lateral loops open), each scored apart
+from the suite's top-1 accuracy.
 
 Effects use the world's default parameters except ``control_nonlinearity``, whose default
 saturation scale (10 deg) changes the effectiveness by < 1 % at DTFT1's deflections (under 1.5 deg):
@@ -100,8 +102,29 @@ TWO_EFFECT_RIGHT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 }
 #: Scenarios flown without the suite's light turbulence.
 CALM = ("null_calm",)
-#: Every scenario; a scenario's flight seed is the run's seed plus its place here.
-ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED, **TWO_EFFECT}
+#: Flights under real flight-test hardships (:mod:`aerosim.world.hardships`, run with ``--extended``):
+#: no GPS, a heading through north, a record that starts in the middle of the flight, a trim change
+#: mid-record, a slow speed drift, lateral loops open (small lateral oscillations, no lateral
+#: input); the right answer is that of the same flight without them.
+HARDSHIP: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "null_no_gps_late_start": ((), NO_EFFECT),
+    "null_trim_drift_lateral": ((), NO_EFFECT),
+    "unsteady_no_gps_heading": (("unsteady",), ("unsteady_alphadot", "unsteady_betadot")),
+    "control_trim_lateral": (("control_nonlinearity=2.5",), ("control_nonlinearity",)),
+}
+#: Each hardship scenario's hardships.
+HARDSHIPS_OF: dict[str, tuple[str, ...]] = {
+    "null_no_gps_late_start": ("no_gps", "late_start", "heading_wrap"),
+    "null_trim_drift_lateral": ("trim_change", "speed_drift", "lateral_free"),
+    "unsteady_no_gps_heading": ("no_gps", "heading_wrap", "late_start"),
+    "control_trim_lateral": ("trim_change", "speed_drift", "lateral_free"),
+}
+#: A hardship scenario flies the seed of the scenario it is that flight of (the same noise and
+#: turbulence), so that the two differ by the hardships alone.
+PAIRED = {"null_no_gps_late_start": "null", "null_trim_drift_lateral": "null",
+          "unsteady_no_gps_heading": "unsteady", "control_trim_lateral": "control_nonlinearity"}
+#: Every scenario; a scenario's flight seed is the run's seed plus its place here (its pair's, :data:`PAIRED`).
+ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED, **TWO_EFFECT, **HARDSHIP}
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
 #: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
@@ -143,7 +166,9 @@ def _prepare_scenario(args) -> dict:
     mission, segment = MISSION.get(name, ("dtft1", SEGMENT))
     vehicle = Vehicle.load(FTB1)
     background = () if name in CALM else BACKGROUND
-    out = {"vehicle_dir": str(FTB1), "flight": fly(mission, effects + background, seed=seed + index).measured}
+    hardships = HARDSHIPS_OF.get(name, ())
+    out = {"vehicle_dir": str(FTB1),
+           "flight": fly(mission, effects + background, seed=seed + index, hardships=hardships).measured}
     out["reconstruction"] = _reconstruct(out["flight"], vehicle, *segment)
     if _own_null(name):
         out["null_flight"] = fly(mission, BACKGROUND, seed=seed + index).measured
@@ -183,7 +208,8 @@ def _run_scenario(args, prepared: dict | None = None) -> dict:
                      candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"],
                      design_next=False)
         own_null = {"gap_before": n.gap_before, "top": n.top}
-    return {"scenario": name, "effects": list(effects), "seed": seed + index, "right_answers": list(right),
+    return {"scenario": name, "effects": list(effects), "hardships": list(HARDSHIPS_OF.get(name, ())),
+            "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right, "accepted": accepted,
             "both_found": (all(any(a in r for a in accepted) for r in TWO_EFFECT_RIGHT[name])
                            if name in TWO_EFFECT else None),
@@ -217,8 +243,8 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     out.mkdir(parents=True, exist_ok=True)
     say = progress or (lambda msg: None)
     t0 = time.perf_counter()
-    # a scenario's flight seed is seed + its place in ALL_SCENARIOS, so a subset flies the same flights
-    jobs = [(n, list(ALL_SCENARIOS).index(n), seed) for n in names]
+    # a scenario's flight seed is seed + its (or its pair's) place in ALL_SCENARIOS: a subset flies the same flights
+    jobs = [(n, list(ALL_SCENARIOS).index(PAIRED.get(n, n)), seed) for n in names]
     # the long ones first (another mission: a longer record and its own null flight), so that no
     # core waits alone for one at the end; the rows come back in the suite's order
     order = sorted(range(len(jobs)), key=lambda i: jobs[i][0] not in MISSION)
@@ -259,7 +285,7 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
     rows = [got[i] for i in range(len(jobs))]
     null = next((r for r in rows if r["scenario"] == "null"), None)
     for r in rows:
-        ref = r["own_null"] if r.get("own_null") else null
+        ref = r["own_null"] if r.get("own_null") else _hardship_null(r, rows) or null
         r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, ref)
         r["tic_shrink_effect"] = _shrink(r, ref, "gap_after_effect")[3]
     library = [r for r in rows if r["scenario"] in SCENARIOS]
@@ -279,6 +305,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "two_effect": {r["scenario"]: r["accepted"] for r in rows if r["scenario"] in TWO_EFFECT},
         "two_effect_both_found": (float(np.mean([r["both_found"] for r in rows if r["scenario"] in TWO_EFFECT]))
                                   if any(r["scenario"] in TWO_EFFECT for r in rows) else None),
+        # under flight-test hardships: what was answered, and the share answered right
+        "hardships": {r["scenario"]: r["top"] for r in rows if r["scenario"] in HARDSHIP},
+        "hardships_right": (float(np.mean([r["correct"] for r in rows if r["scenario"] in HARDSHIP]))
+                            if any(r["scenario"] in HARDSHIP for r in rows) else None),
         # the further nulls: what they were answered, and those that named an effect
         "extended_nulls": {r["scenario"]: r["top"] for r in rows if r["scenario"] in NULLS},
         "extended_null_false_alarms": {r["scenario"]: r["top"] for r in rows
@@ -296,6 +326,15 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "rows": rows,
     }
     return summary
+
+
+def _hardship_null(row: dict, rows: list[dict]) -> dict | None:
+    """A hardship scenario's null: the null flight of the run under the same hardships (the TIC the
+    hardships add is not the effect's), or None."""
+    if not row.get("hardships"):
+        return None
+    return next((x for x in rows if x["scenario"] in HARDSHIP and not set(x["right_answers"]) - set(NO_EFFECT)
+                 and set(x["hardships"]) == set(row["hardships"])), None)
 
 
 def _shrink(row: dict, null: dict | None, after_key: str = "gap_after"):
@@ -355,6 +394,10 @@ def table(summary: dict) -> str:
         lines.append(f"\ntwo effects in one flight (up to two accepted): both found in "
                      f"{100 * (summary.get('two_effect_both_found') or 0):.0f} %; accepted "
                      + ", ".join(f"{scen}: {' + '.join(acc) or 'none'}" for scen, acc in two.items()))
+    hard = summary.get("hardships") or {}
+    if hard:
+        lines.append(f"\nunder flight-test hardships: {100 * (summary.get('hardships_right') or 0):.0f} % right; answered "
+                     + ", ".join(f"{scen} ({' + '.join(HARDSHIPS_OF[scen])}): {top}" for scen, top in hard.items()))
     nulls = summary.get("extended_nulls") or {}
     if nulls:
         lines.append("\nfurther nulls (whole library, DTFT1 reference model): "

@@ -49,8 +49,8 @@ class Effect:
         values = {k: p.default for k, p in self.parameters.items()}
         for k, v in (overrides or {}).items():
             if k not in values:
-                raise AerosimError(f"effect {self.name!r} has no parameter {k!r}; parameters are "
-                                   f"{', '.join(values)}")
+                raise AerosimError(f"{'hardship' if self.category == 'hardship' else 'effect'} {self.name!r} "
+                                   f"has no parameter {k!r}; parameters are {', '.join(values) or 'none'}")
             values[k] = float(v)
         return values
 
@@ -173,26 +173,28 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
 )}
 
 
-def parse_effect(text: str) -> tuple[str, dict[str, float]]:
-    """``NAME`` or ``NAME=VALUE`` (the primary parameter) or ``NAME:param=value,param=value``."""
+def parse_effect(text: str, registry: dict[str, Effect] | None = None, what: str = "effect") -> tuple[str, dict[str, float]]:
+    """``NAME`` or ``NAME=VALUE`` (the primary parameter) or ``NAME:param=value,param=value``
+    (``registry``: :data:`EFFECTS`, or another table of the same kind, e.g. the hardships)."""
+    registry = EFFECTS if registry is None else registry
     text = text.strip()
     name, sep, rest = text.partition(":")
     overrides: dict[str, float] = {}
     if not sep:
         name, eq, value = text.partition("=")
         if eq:
-            rest = f"{EFFECTS[name].primary}={value}" if name in EFFECTS else ""
-    if name not in EFFECTS:
-        raise AerosimError(f"unknown effect {name!r}; effects are {', '.join(EFFECTS)}")
+            rest = f"{registry[name].primary}={value}" if name in registry else ""
+    if name not in registry:
+        raise AerosimError(f"unknown {what} {name!r}; {what}s are {', '.join(registry)}")
     for item in filter(None, (s.strip() for s in rest.split(","))):
         key, eq, value = item.partition("=")
         if not eq:
-            raise AerosimError(f"effect {text!r}: expected param=value, got {item!r}")
+            raise AerosimError(f"{what} {text!r}: expected param=value, got {item!r}")
         try:
             overrides[key.strip()] = float(value)
         except ValueError:
-            raise AerosimError(f"effect {text!r}: {key.strip()} = {value!r} is not a number") from None
-    EFFECTS[name].resolve(overrides)  # checks the parameter names
+            raise AerosimError(f"{what} {text!r}: {key.strip()} = {value!r} is not a number") from None
+    registry[name].resolve(overrides)  # checks the parameter names
     return name, overrides
 
 

@@ -36,6 +36,7 @@ from .actuators import Actuator, ActuatorModel
 from .aero import TruthAero
 from .effects import EffectSet
 from .fcs import FlightControl, TrimTable
+from .hardships import HardshipSet
 from .missions import MISSIONS, mission_for
 from .sensors import SensorSuite
 from .truth import truth_parameters, world_base, world_base_path
@@ -102,8 +103,12 @@ def truth_vehicle(vehicle: Vehicle, effects: EffectSet) -> Vehicle:
 
 def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, dt: float = 0.005,
         rate_hz: float = 100.0, fcs_hz: float = 100.0, duration_s: float | None = None,
-        noise: bool = True, excitation: Mapping[str, Callable[[float], float]] | None = None) -> Flight:
+        noise: bool = True, excitation: Mapping[str, Callable[[float], float]] | None = None,
+        hardships=()) -> Flight:
     """Fly ``scenario`` with ``effects`` (specs such as ``"wake_lag=4"``); sensors seeded by ``seed``.
+
+    ``hardships``: conditions of the test and its record (:mod:`.hardships`, specs such as
+    ``"late_start=20"``), which leave the truth as it is.
 
     ``excitation``: {surface: f(t) [rad]} added to that surface's actuator command, the flight-control
     loop closed around it (a flight-test excitation input, e.g. the one a diagnosis asks for)."""
@@ -117,6 +122,9 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
     true_vehicle = truth_vehicle(vehicle, fx)
     # an open-loop manoeuvre starts from the trim the pilot finds on the real aircraft: the truth's
     mission = mission_for(scenario, fx, true_vehicle, StructuredAeroModel(truth))
+    hard = HardshipSet.from_specs(hardships)
+    mission = dataclasses.replace(mission, initial=hard.initial(mission.initial),
+                                  commands=hard.commands(mission.commands))
     trim = _trim_table(str(aircraft_dir), params_path.stat().st_mtime)  # FCS designed on the base (.truth)
     duration = float(duration_s if duration_s is not None else mission.duration_s)
 
@@ -130,7 +138,7 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         if unknown:
             raise AerosimError(f"excitation: no surface {unknown[0]!r}; surfaces are "
                                f"{', '.join(s.name for s in vehicle.surfaces)}")
-        loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed, excitation or {})
+        loop = _Loop(sim, mission, vehicle, trim, fx, dt, fcs_hz, seed, excitation or {}, hardships=hard)
         result = sim.run(mission.initial, duration, surface_input="position", hook=loop)
     clean = result.data.frame
     if mission.thrust_n is not None:
@@ -144,16 +152,17 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
         raise AerosimError(f"{scenario}: the synthetic flight hit the ground at t = {clean['time_s'].iloc[-1]:.2f} s")
     suite = SensorSuite(vehicle, fx, seed, rate_hz, noise=noise)
     offset = loop.wind_ned(mission.initial["h_m"]) if "wind" in fx else (0.0, 0.0)
-    measured = suite.measure(clean, ground_velocity_offset=offset)
+    measured = FlightData(hard.record(suite.measure(clean, ground_velocity_offset=offset).frame))
     meta = {
         "format": "aerosim.flight", "version": 1, "vehicle": vehicle.name, "scenario": scenario,
         "description": mission.description, "seed": int(seed), "rate_hz": rate_hz,
         "duration_s": duration, "events": mission.events, "sensors": suite.describe(),
+        "hardships": hard.as_dict(),
         "channels": list(measured.frame.columns), "synthetic": True,
     }
     truth_doc = {
         "format": "aerosim.truth", "version": 1, "scenario": scenario, "seed": int(seed),
-        "effects": fx.as_dict(), "parameters": truth.to_dict(),
+        "effects": fx.as_dict(), "hardships": hard.as_dict(), "parameters": truth.to_dict(),
         "vehicle": {"mass_kg": true_vehicle.mass_kg, "cg_m": true_vehicle.cg_m.tolist(),
                     "ixx_kg_m2": true_vehicle.ixx_kg_m2, "iyy_kg_m2": true_vehicle.iyy_kg_m2,
                     "izz_kg_m2": true_vehicle.izz_kg_m2, "ixz_kg_m2": true_vehicle.ixz_kg_m2},
@@ -197,7 +206,8 @@ class _Loop:
     """The closed loop, called by the simulator before every step (see StepContext)."""
 
     def __init__(self, sim: Simulator, mission, vehicle: Vehicle, trim: TrimTable, fx: EffectSet,
-                 dt: float, fcs_hz: float, seed: int, excitation: Mapping[str, Callable[[float], float]]):
+                 dt: float, fcs_hz: float, seed: int, excitation: Mapping[str, Callable[[float], float]],
+                 hardships: HardshipSet | None = None):
         self.mission, self.dt, self.vehicle = mission, dt, vehicle
         self.excitation = [([s.name for s in vehicle.surfaces].index(n), f) for n, f in excitation.items()]
         self.fcs = FlightControl(trim)
@@ -222,6 +232,9 @@ class _Loop:
         self.floats = [n.startswith(("elevon", "elevator")) for n in names]
         self.ram: dict[int, list[float]] = {}
         self.seed = seed
+        self.hardships = hardships or HardshipSet()
+        self.lateral_hold_from = self.hardships.lateral_hold_from()   # the lateral loops open then, the surfaces held
+        self.lateral_held: tuple[float, float] | None = None
 
     def __call__(self, ctx: StepContext) -> None:
         if ctx.k == 0:
@@ -252,6 +265,10 @@ class _Loop:
             ctx.get("aero/alpha-rad"), ctx.get("aero/beta-rad"), ctx.get("velocities/p-rad_sec"),
             ctx.get("velocities/q-rad_sec"), ctx.get("velocities/r-rad_sec"), ctx.get("attitude/phi-rad"), nz,
             ctx.get("attitude/theta-rad"))
+        if self.lateral_hold_from is not None and t >= self.lateral_hold_from and cmd.engaged:
+            if self.lateral_held is None:
+                self.lateral_held = (da, dr)
+            da, dr = self.lateral_held
         self.commands = self.unmix @ np.array([de, da, dr])
         for name, x in cmd.inputs:  # additional inputs: commanded directly, outside the mixing
             self.commands[self.names.index(name)] = x
@@ -295,6 +312,8 @@ class _Loop:
             ctx.set("atmosphere/gust-down-fps", w / FT)
         if (g := self.fx.get("gust_ramp")) is not None:
             ctx.set("atmosphere/gust-down-fps", ramp_gust(t, g) / FT)
+        if self.lateral_hold_from is not None:
+            ctx.set("atmosphere/gust-east-fps", self.hardships.side_gust(t) / FT)
         loads = {}
         if self.mission.thrust_n is not None:
             loads = {k: float(v) for k, v in self.vehicle.thrust_loads(self.mission.thrust_n(t)).items()}
