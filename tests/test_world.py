@@ -363,6 +363,59 @@ def test_the_indicial_lag_follows_wagners_two_exponentials(preflight):
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15)
 
 
+def test_the_lagged_unsteady_terms_follow_a_second_order_step_response(preflight):
+    """A step of alpha-dot L/V seen by ``unsteady_lagged``: its C_m increment is cm_alphadot times the
+    step response of omega^2 / (s^2 + 2 zeta omega s + omega^2) (scipy's, one step late as every
+    lag of the truth is), against the truth's own integration."""
+    from scipy.signal import lti, step as step_response
+
+    from aerosim.world.aero import TruthAero
+    from aerosim.world.effects import EffectSet
+
+    class Node:
+        def __init__(self, v):
+            self.v = v
+
+        def get_double_value(self):
+            return self.v
+
+    e = EFFECTS["unsteady_lagged"].resolve()
+    aero = TruthAero(preflight, EffectSet.from_specs(["unsteady_lagged"]), length_m=8.0)
+    clock, vt = Node(0.0), Node(200.0 / 0.3048)
+    aero.bind(lambda name: {"simulation/sim-time-sec": clock, "velocities/vt-fps": vt}[name])
+    aero._lagged_rates(0.0, 0.0)
+    dt, u = 0.005, 0.01
+    got = []
+    for k in range(1, 400):
+        clock.v = k * dt
+        got.append(aero._lagged_rates(u, 0.0)[0])
+    w, z = e["omega_rad_s"], e["zeta"]
+    _, want = step_response(lti([w * w], [1.0, 2 * z * w, w * w]), T=np.arange(0, 399) * dt)
+    np.testing.assert_allclose(got, u * want, atol=5e-3 * u)   # (the input reaches the lag one step late)
+    base = aero.model.coefficients_one(0.8, 0.1, alphadot_hat=u)
+    c = aero.coefficients_one(0.8, 0.1, alphadot_hat=u)
+    assert c[4] - base[4] == pytest.approx(e["cm_alphadot"] * aero._rate_lag[0][0], rel=1e-12)
+
+
+def test_the_free_play_holds_the_surface_until_the_ram_has_crossed_it():
+    """A slow ram sine through ``surface_backlash``: the effective deflection stays within half the
+    free play of the ram, stops at each reversal until the ram has moved the whole width back, and
+    the linkage passes the slow motion with unit gain."""
+    from aerosim.world.flight import _Backlash
+
+    width, dt = np.radians(0.3), 0.005
+    link = _Backlash(width, 35.0, 0.5, dt)
+    t = np.arange(0.0, 20.0, dt)
+    ram = np.radians(2.0) * np.sin(2 * np.pi * 0.05 * t)
+    out = np.array([link.step(x, k > 0) for k, x in enumerate(ram)])
+    late = t > 0.5
+    assert np.max(np.abs(out[late] - ram[late])) < 0.5 * width * 1.15   # (and the linkage's small lag)
+    top = int(np.argmax(ram))                      # the reversal at the sine's top
+    held = (ram[top:] > ram[top] - 0.9 * width) & (np.arange(t.size - top) < 2000)
+    assert np.ptp(out[top:][held]) < 0.05 * width  # the far side has not moved
+    assert np.max(out) == pytest.approx(np.max(ram) - 0.5 * width, rel=0.02)
+
+
 # --------------------------------------------------------------------------- flight-test hardships
 def test_no_gps_and_a_late_start_cut_the_record_and_change_nothing_else(nominal):
     from aerosim.world.hardships import GPS_CHANNELS

@@ -22,7 +22,9 @@ from the suite's top-1 accuracy.
 
 Effects use the world's default parameters except ``control_nonlinearity``, whose default
 saturation scale (10 deg) changes the effectiveness by < 1 % at DTFT1's deflections (under 1.5 deg):
-the suite uses 2.5 deg, which an engineer would call a strongly non-linear control.
+the suite uses 2.5 deg, which an engineer would call a strongly non-linear control; and
+``gyro_saturation``, whose default 2.5 deg/s range the DTFT1 pull-out's pitch rate (2.66 deg/s at
+its peak) exceeds for a moment only: the suite uses 2 deg/s, clipped for a third of the segment.
 
 The world's ``actuator`` effect (slower command-to-ram dynamics) sits behind the surface
 position sensors, so a replay driven by the measured positions cannot see it: its right answer is
@@ -71,15 +73,19 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 #: answered.
 OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "structural_mode": (("structural_mode",), ("unexplained",)),
-    "gyro_saturation": (("gyro_saturation",), ("unexplained",)),
+    "gyro_saturation": (("gyro_saturation=2.0",), ("unexplained",)),
     "surface_float": (("surface_float",), ("unexplained",)),
 }
 #: In-library effects in another form than their hypotheses (run with ``--extended``): Wagner's
 #: indicial build-up of lift (two exponentials) for the one-lag and alpha-dot hypotheses, a
-#: ramp-and-hold gust for the 1-cosine one.
+#: ramp-and-hold gust for the 1-cosine one, alpha-dot aerodynamics built up through a second-order
+#: lag for the instantaneous alpha-dot terms, free play and a second-order linkage for the
+#: delay-and-first-order actuator lag.
 MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "indicial_lag": (("indicial_lag",), ("wake_lag", "unsteady_alphadot")),
     "gust_ramp": (("gust_ramp",), ("vertical_gust",)),
+    "unsteady_lagged": (("unsteady_lagged",), ("unsteady_alphadot", "unsteady_betadot", "wake_lag")),
+    "surface_backlash": (("surface_backlash",), ("actuator_lag",)),
 }
 #: Null flights beyond the suite's DTFT1 one, run with ``--extended``: DTFT1 in calm air, DTFT2,
 #: the stall manoeuvre, each with the whole library and the DTFT1 reference model (the last two
@@ -288,6 +294,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         ref = r["own_null"] if r.get("own_null") else _hardship_null(r, rows) or null
         r["tic_channel"], r["tic_before"], r["tic_after"], r["tic_shrink"] = _shrink(r, ref)
         r["tic_shrink_effect"] = _shrink(r, ref, "gap_after_effect")[3]
+        # an effect that adds no TIC over the null's (x 1.5) on any channel the model predicts well
+        # is invisible in the replay: "none" is then no failure of the diagnosis (still counted wrong)
+        r["visible"] = (r["tic_channel"] is not None
+                        if set(r["right_answers"]) - set(NO_EFFECT) - {"unexplained"} else None)
     library = [r for r in rows if r["scenario"] in SCENARIOS]
     effect_rows = [r for r in library if set(r["right_answers"]) - set(NO_EFFECT)]
     shrinks = [r["tic_shrink"] for r in effect_rows if r["tic_shrink"] is not None]
@@ -319,6 +329,7 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "null_false_alarm": bool(null["top"] not in NO_EFFECT) if null is not None else None,
         "own_null_false_alarms": {r["scenario"]: r["own_null"]["top"] for r in rows
                                   if r.get("own_null") and r["own_null"]["top"] not in NO_EFFECT},
+        "invisible_effects": [r["scenario"] for r in rows if r["visible"] is False],
         "median_tic_shrink": float(np.median(shrinks)) if shrinks else None,
         "median_tic_shrink_effect_only": float(np.median(shrinks_effect)) if shrinks_effect else None,
         "wall_seconds": time.perf_counter() - t0,
@@ -374,7 +385,8 @@ def table(summary: dict) -> str:
         shrink_e = f"{100 * r['tic_shrink_effect']:.0f} %" if r.get("tic_shrink_effect") is not None else "—"
         tics = f"{r['tic_before']:.4f} → {r['tic_after']:.4f}" if r["tic_before"] is not None else "—"
         top = r["top"] + (f" (not separable from {', '.join(r['answer_set'][1:])})" if len(r.get("answer_set", [])) > 1 else "")
-        right = "yes" if r["correct"] else ("in the answer set" if r.get("correct_in_set") else "**no**")
+        right = "yes" if r["correct"] else ("in the answer set" if r.get("correct_in_set") else
+                                            "**no** (invisible)" if r.get("visible") is False else "**no**")
         lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {top} | {r['top_score']:.3f} | "
                      f"{right} | {r['tic_channel'] or '—'} | {tics} | {shrink_e} | {shrink} |")
     for scen, top in (summary.get("own_null_false_alarms") or {}).items():
@@ -407,6 +419,8 @@ def table(summary: dict) -> str:
     lines += ["", f"top-1 accuracy {100 * (acc or 0):.0f} % over {summary['scenarios']} in-library scenarios "
               f"(misses whose answer set holds the truth: {', '.join(summary.get('ambiguous_set_holds_truth') or []) or 'none'}); "
               f"false alarm on the null scenario: {'yes' if summary['null_false_alarm'] else 'no'}; "
+              f"effects invisible in the replay (no channel's held-out TIC above 1.5 x the null's): "
+              f"{', '.join(summary.get('invisible_effects') or []) or 'none'}; "
               f"median held-out TIC shrink {100 * (summary['median_tic_shrink'] or 0):.0f} % re-identified "
               f"({100 * (summary.get('median_tic_shrink_effect_only') or 0):.0f} % with the effect alone); "
               f"wall time {summary['wall_seconds']:.0f} s"]

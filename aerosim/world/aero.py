@@ -28,6 +28,8 @@ class TruthAero:
         self._t_last = None
         self._alpha_lag = None
         self.unsteady = effects.get("unsteady")
+        self.lagged = effects.get("unsteady_lagged")
+        self._rate_lag = None
         self.wake = effects.get("wake_lag")
         self.indicial = effects.get("indicial_lag")
         self._indicial_lags = None
@@ -44,6 +46,7 @@ class TruthAero:
 
     def reset(self) -> None:
         self._indicial_lags = None
+        self._rate_lag = None
         self._t_last = None
         self._alpha_lag = None
         self._x_sep = self._t_sep = None
@@ -76,6 +79,13 @@ class TruthAero:
             c[_CL] += u["cl_alphadot"] * alphadot_hat
             c[_Cn] += u["cn_betadot"] * betadot_hat
             c[_CS] += u["cs_betadot"] * betadot_hat
+        if self.lagged is not None:
+            u = self.lagged
+            a_lag, b_lag = self._lagged_rates(alphadot_hat, betadot_hat)
+            c[_Cm] += u["cm_alphadot"] * a_lag
+            c[_CL] += u["cl_alphadot"] * a_lag
+            c[_Cn] += u["cn_betadot"] * b_lag
+            c[_CS] += u["cs_betadot"] * b_lag
         if self.sep is not None:
             x = self._separation(alpha, alphadot_hat)
             attached_alpha_part = c[_CL] - self.model.coefficients_one(mach, 0.0, beta, *args, inputs=inputs, tas_m_s=tas_m_s)[_CL]
@@ -127,6 +137,29 @@ class TruthAero:
         self._indicial_lags[3] = alpha
         lag1, lag2 = self._indicial_lags[0], self._indicial_lags[1]
         return (1.0 - e["a1"] - e["a2"]) * alpha + e["a1"] * lag1 + e["a2"] * lag2
+
+    def _lagged_rates(self, alphadot_hat: float, betadot_hat: float) -> tuple[float, float]:
+        """alpha-dot L/V and beta-dot L/V through the second-order lag of ``unsteady_lagged``,
+        x'' = omega^2 (u - x) - 2 zeta omega x' (semi-implicit Euler over each advance of the
+        simulation time, in substeps of at most 1 ms); starts at rest at the first rates."""
+        e = self.lagged
+        t = self._time.get_double_value() if self._time is not None else 0.0
+        u = (alphadot_hat, betadot_hat)
+        if self._rate_lag is None:
+            self._rate_lag = [list(u), [0.0, 0.0], t, list(u)]      # x, x', time, previous input
+            return u
+        x, xd, t_last, prev = self._rate_lag
+        if t > t_last:
+            w, z = e["omega_rad_s"], e["zeta"]
+            n = max(1, int(math.ceil((t - t_last) / 1e-3)))
+            h = (t - t_last) / n
+            for _ in range(n):
+                for i in (0, 1):
+                    xd[i] += h * (w * w * (prev[i] - x[i]) - 2.0 * z * w * xd[i])
+                    x[i] += h * xd[i]
+            self._rate_lag[2] = t
+        self._rate_lag[3] = list(u)
+        return x[0], x[1]
 
     def _lagged_alpha(self, alpha: float) -> float:
         t = self._time.get_double_value() if self._time is not None else 0.0

@@ -78,6 +78,15 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "lengths2": _p(1.7, "L/V", "its time constant")},
         "another form of an in-library effect: the lift and pitching moment build up after an alpha change "
         "as Wagner's indicial function (two exponentials, Jones), not as one lag or alpha-dot terms"),
+    Effect("unsteady_lagged", "aero", "cm_alphadot", {
+        "cm_alphadot": _p(-6.0, "1", "dCm/d(alphadot L/V) once built up"),
+        "cl_alphadot": _p(3.0, "1", "dCL/d(alphadot L/V) once built up"),
+        "cn_betadot": _p(0.3, "1", "dCn/d(betadot L/V) once built up"),
+        "cs_betadot": _p(-0.5, "1", "dCS/d(betadot L/V) once built up"),
+        "omega_rad_s": _p(6.0, "rad/s", "natural frequency of the second-order lag the rates pass through"),
+        "zeta": _p(0.7, "1", "its damping ratio")},
+        "another form of an in-library effect: the alpha-dot and beta-dot aerodynamics build up through a "
+        "second-order lag of the rates, not at once"),
     Effect("transonic_break", "aero", "dcm_dalpha", {
         "dcm_dalpha": _p(-0.4, "1/rad", "peak change of the pitching-moment slope"),
         "dcl_dalpha": _p(-1.0, "1/rad", "peak change of the lift slope"),
@@ -110,6 +119,12 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "tau_s": _p(0.03, "s", "first-order lag after the delay (linkage compliance, flow over the surface)")},
         "the aerodynamically effective deflection lags the position the sensors on the actuator rams "
         "measure"),
+    Effect("surface_backlash", "actuator", "free_play_deg", {
+        "free_play_deg": _p(0.3, "deg", "free play of the linkage (its full width)"),
+        "omega_rad_s": _p(35.0, "rad/s", "natural frequency of the compliant linkage after the free play"),
+        "zeta": _p(0.5, "1", "its damping ratio")},
+        "another form of an in-library effect: the effective deflection follows the measured (ram) position "
+        "through free play and a second-order linkage, not a delay and a first-order lag"),
     Effect("air_data", "air_data", "alpha_bias_deg", {
         "alpha_bias_deg": _p(0.6, "deg", "alpha vane bias"),
         "alpha_scale": _p(1.06, "1", "alpha vane scale factor (upwash)"),

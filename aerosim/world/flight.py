@@ -183,6 +183,27 @@ def ramp_gust(t: float, g: dict) -> float:
     return g["amplitude_m_s"] * min(x / r, 1.0, (2 * r + h - x) / r)
 
 
+class _Backlash:
+    """Free play (a dead band of full width ``width``: the far side follows only once the ram has
+    crossed it) then a second-order compliant linkage, from a ram position to the effective deflection."""
+
+    def __init__(self, width: float, omega: float, zeta: float, dt: float):
+        self.half, self.w, self.z, self.dt = 0.5 * width, omega, zeta, dt
+        self.play = self.y = self.yd = None
+
+    def step(self, x: float, advance: bool) -> float:
+        if self.y is None:
+            self.play, self.y, self.yd = x, x, 0.0
+        if advance:
+            self.play = min(max(self.play, x - self.half), x + self.half)
+            n = max(1, int(math.ceil(self.dt / 5e-4)))
+            h = self.dt / n
+            for _ in range(n):
+                self.yd += h * (self.w * self.w * (self.play - self.y) - 2.0 * self.z * self.w * self.yd)
+                self.y += h * self.yd
+        return self.y
+
+
 class _Linkage:
     """Transport delay then first-order lag from a ram position to the effective deflection."""
 
@@ -226,8 +247,11 @@ class _Loop:
             self.actuators.append(Actuator(m, dt))
         self.commands = np.zeros(len(names))
         self.fx = fx
-        lag = fx.get("surface_lag")
+        lag, play = fx.get("surface_lag"), fx.get("surface_backlash")
         self.linkage = [_Linkage(lag["delay_s"], lag["tau_s"], dt) for _ in names] if lag is not None else None
+        if play is not None:
+            self.linkage = [_Backlash(math.radians(play["free_play_deg"]), play["omega_rad_s"], play["zeta"], dt)
+                            for _ in names]
         self.float = fx.get("surface_float")
         self.floats = [n.startswith(("elevon", "elevator")) for n in names]
         self.ram: dict[int, list[float]] = {}
