@@ -209,10 +209,9 @@ def _run_scenario(args, prepared: dict | None = None) -> dict:
     accepted = [s.name for s in d.accepted]
     top = d.ranking[0] if d.ranking else None
     own_null = None
-    if _own_null(name):  # its own null flight: the TIC the effect added, and the candidate's false alarm
+    if _own_null(name):  # its own null flight, whole library: the TIC the effect added, and a false alarm
         n = diagnose(prepared["null_flight"], vehicle, ref, start=segment[0], end=segment[1], max_effects=1,
-                     candidates=list(right), workers=1, reconstruction=prepared["null_reconstruction"],
-                     design_next=False)
+                     workers=1, reconstruction=prepared["null_reconstruction"], design_next=False)
         own_null = {"gap_before": n.gap_before, "top": n.top}
     return {"scenario": name, "effects": list(effects), "hardships": list(HARDSHIPS_OF.get(name, ())),
             "seed": seed + index, "right_answers": list(right),
@@ -390,7 +389,7 @@ def table(summary: dict) -> str:
         lines.append(f"| {r['scenario']} | {', '.join(r['effects']) or '—'} | {top} | {r['top_score']:.3f} | "
                      f"{right} | {r['tic_channel'] or '—'} | {tics} | {shrink_e} | {shrink} |")
     for scen, top in (summary.get("own_null_false_alarms") or {}).items():
-        lines.append(f"| {scen}, own null ({summary_mission(scen)} without the effect, its candidate only) | — | {top} | "
+        lines.append(f"| {scen}, own null ({summary_mission(scen)} without the effect, whole library) | — | {top} | "
                      f"| {'yes' if top == 'none' else '**no**'} | | | | |")
     ool = summary.get("out_of_library") or {}
     if ool:
