@@ -55,6 +55,37 @@ def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():
     assert runs_test(drift) < 1e-6 and ljung_box(drift) < 1e-6
 
 
+def test_a_fit_started_on_a_bound_still_moves():
+    """A fold that starts where the previous fold ended on a bound (a delay of zero): scipy's trust
+    region starts as large as the start's norm in the fit's coordinates, so a start on the bound,
+    made strictly feasible (1e-10), froze the fit there. On a linear problem whose optimum is
+    (0.3, 2.0), started at (0, 0) with the first parameter's lower bound at 0, the fit reaches it."""
+    from aerosim.gap.candidates import Candidate, CandidateParameter
+    from aerosim.gap.which import fit_candidate
+
+    rng = np.random.default_rng(5)
+    A = rng.normal(size=(200, 2))
+    b = A @ np.array([0.3, 2.0])
+
+    class Linear:
+        vehicle = None
+        evaluations = 0
+
+        def residual(self, theta):
+            self.evaluations += 1
+            return A @ theta - b
+
+        def effective_samples(self, r, rows):
+            return float(rows.sum())
+
+    cand = Candidate("toy", "test", "a linear toy", (CandidateParameter("a", 0.0, 0.0, 1.0, 0.05, "1"),
+                                                     CandidateParameter("c", 0.0, -5.0, 5.0, 0.2, "1")),
+                     build=lambda theta, vehicle: np.asarray(theta, float))
+    rows = np.ones(200, bool)
+    fit = fit_candidate(Linear(), cand, np.zeros(2), rows, cand.lower, cand.upper, max_iter=20, tolerance=1e-10)
+    np.testing.assert_allclose(fit.theta, [0.3, 2.0], atol=1e-6)
+
+
 def test_the_noise_floor_measures_what_a_fit_removes_in_sensor_sigmas():
     """The materiality floor's quantity, against the sums written out: a channel whose residual
     (sensor noise 0.02) falls from RMS 0.10 to 0.06 lost sqrt(0.10^2 - 0.06^2) = 0.08, 4 sigma;

@@ -154,7 +154,11 @@ class _Scaled:
         self.lb = (lower[self.act] - self.theta0[self.act]) / self.step
         ub = (upper[self.act] - self.theta0[self.act]) / self.step
         self.ub = np.where(ub <= self.lb, self.lb + 1e-9, ub)
-        self.z0 = np.clip(np.zeros(self.act.sum()), self.lb, self.ub)
+        # a start on a bound (a fold starting from the previous fold's solution there, a hold time
+        # of zero) moves half a step inside: scipy's trust region starts as large as |z0|, and a
+        # start at z = 0 made strictly feasible, |z0| ~ 1e-10, would never let the fit move
+        inside = np.minimum(0.5, 0.5 * (self.ub - self.lb))
+        self.z0 = np.clip(np.zeros(self.act.sum()), self.lb + inside, self.ub - inside)
         self._seen: dict[bytes, np.ndarray] = {}
 
     def theta(self, z) -> np.ndarray:
