@@ -173,9 +173,11 @@ def test_out_of_library_scenarios_are_scored_apart_and_named_in_the_table(tmp_pa
     from aerosim.errors import AerosimError
     from aerosim.gap.bench import ALL_SCENARIOS, OUT_OF_LIBRARY, SCENARIOS, run_benchmark, table
 
-    from aerosim.gap.bench import NULLS
+    from aerosim.gap.bench import DTFT2_EFFECTS, MISSION, NULLS, _own_null
 
     assert set(OUT_OF_LIBRARY).isdisjoint(SCENARIOS) and list(ALL_SCENARIOS)[:len(SCENARIOS)] == list(SCENARIOS)
+    # the DTFT2 effects fly DTFT2, each with its own DTFT2 null flight
+    assert all(MISSION[n][0] == "dtft2" and _own_null(n) for n in DTFT2_EFFECTS)
     assert set(NULLS) <= set(ALL_SCENARIOS) and set(NULLS).isdisjoint(SCENARIOS)
     row = {"scenario": "cg_offset", "effects": ["cg_offset"], "top": "cg_offset", "top_score": 0.5, "correct": True,
            "tic_channel": "q_rad_s", "tic_before": 0.1, "tic_after": 0.01, "tic_shrink": 0.9, "tic_shrink_effect": 0.8}

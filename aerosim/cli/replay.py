@@ -112,8 +112,8 @@ def cmd_diagnose(args) -> dict:
 
     out = args.out
     if args.bench:
-        from ..gap.bench import (ALL_SCENARIOS, HARDSHIP, MISSPECIFIED, NULLS, OUT_OF_LIBRARY, SCENARIOS,
-                                 TWO_EFFECT, run_benchmark, table)
+        from ..gap.bench import (ALL_SCENARIOS, DTFT2_EFFECTS, HARDSHIP, MISSPECIFIED, NULLS, OUT_OF_LIBRARY,
+                                 SCENARIOS, TWO_EFFECT, run_benchmark, table)
 
         unknown = [n for n in (args.scenario or []) if n not in ALL_SCENARIOS]
         if unknown:
@@ -121,8 +121,8 @@ def cmd_diagnose(args) -> dict:
                                f"{', '.join(ALL_SCENARIOS)}")
         chosen = args.scenario or list(SCENARIOS)
         if args.extended:
-            chosen = chosen + [n for n in (*OUT_OF_LIBRARY, *MISSPECIFIED, *NULLS, *TWO_EFFECT, *HARDSHIP)
-                               if n not in chosen]
+            extended = (*OUT_OF_LIBRARY, *MISSPECIFIED, *NULLS, *TWO_EFFECT, *HARDSHIP, *DTFT2_EFFECTS)
+            chosen = chosen + [n for n in extended if n not in chosen]
         summary = run_benchmark(out, seed=args.seed, scenarios=chosen, progress=print,
                                 workers=args.workers, scheduler=args.scheduler)
         atomic_write_text(out / "benchmark.md", "# Gap-diagnosis benchmark\n\n" + table(summary))

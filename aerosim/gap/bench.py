@@ -108,6 +108,12 @@ TWO_EFFECT_RIGHT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 }
 #: Scenarios flown without the suite's light turbulence.
 CALM = ("null_calm",)
+#: In-library effects flown on DTFT2 (run with ``--extended``; each with its own DTFT2 null flight),
+#: diagnosed with the DTFT1 reference model: a longer, faster flight with an alpha sweep and turns.
+DTFT2_EFFECTS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "unsteady_dtft2": (("unsteady",), ("unsteady_alphadot", "unsteady_betadot")),
+    "cg_offset_dtft2": (("cg_offset",), ("cg_offset",)),
+}
 #: Flights under real flight-test hardships (:mod:`aerosim.world.hardships`, run with ``--extended``):
 #: no GPS, a heading through north, a record that starts in the middle of the flight, a trim change
 #: mid-record, a slow speed drift, lateral loops open (small lateral oscillations, no lateral
@@ -130,13 +136,14 @@ HARDSHIPS_OF: dict[str, tuple[str, ...]] = {
 PAIRED = {"null_no_gps_late_start": "null", "null_trim_drift_lateral": "null",
           "unsteady_no_gps_heading": "unsteady", "control_trim_lateral": "control_nonlinearity"}
 #: Every scenario; a scenario's flight seed is the run's seed plus its place here (its pair's, :data:`PAIRED`).
-ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED, **TWO_EFFECT, **HARDSHIP}
+ALL_SCENARIOS = {**SCENARIOS, **OUT_OF_LIBRARY, **NULLS, **MISSPECIFIED, **TWO_EFFECT, **HARDSHIP, **DTFT2_EFFECTS}
 BACKGROUND = ("turbulence=1",)
 SEGMENT = (17.0, 45.0)
 #: Scenarios flown on another mission than DTFT1, with their diagnosis segment: flow separation
 #: needs the quasi-steady stall manoeuvre (alpha 5 -> 16 -> 5 deg; DTFT1 stays near 7 deg).
 MISSION = {"flow_separation": ("stall", (28.0, 72.0)), "null_stall": ("stall", (28.0, 72.0)),
-           "null_dtft2": ("dtft2", (30.0, 90.0))}
+           "null_dtft2": ("dtft2", (30.0, 90.0)), "unsteady_dtft2": ("dtft2", (30.0, 90.0)),
+           "cg_offset_dtft2": ("dtft2", (30.0, 90.0))}
 
 
 def reference_model(seed: int, out: Path):
@@ -314,6 +321,10 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "two_effect": {r["scenario"]: r["accepted"] for r in rows if r["scenario"] in TWO_EFFECT},
         "two_effect_both_found": (float(np.mean([r["both_found"] for r in rows if r["scenario"] in TWO_EFFECT]))
                                   if any(r["scenario"] in TWO_EFFECT for r in rows) else None),
+        # in-library effects on DTFT2: what was answered, and the share answered right
+        "dtft2_effects": {r["scenario"]: r["top"] for r in rows if r["scenario"] in DTFT2_EFFECTS},
+        "dtft2_effects_right": (float(np.mean([r["correct"] for r in rows if r["scenario"] in DTFT2_EFFECTS]))
+                                if any(r["scenario"] in DTFT2_EFFECTS for r in rows) else None),
         # under flight-test hardships: what was answered, and the share answered right
         "hardships": {r["scenario"]: r["top"] for r in rows if r["scenario"] in HARDSHIP},
         "hardships_right": (float(np.mean([r["correct"] for r in rows if r["scenario"] in HARDSHIP]))
@@ -405,6 +416,11 @@ def table(summary: dict) -> str:
         lines.append(f"\ntwo effects in one flight (up to two accepted): both found in "
                      f"{100 * (summary.get('two_effect_both_found') or 0):.0f} %; accepted "
                      + ", ".join(f"{scen}: {' + '.join(acc) or 'none'}" for scen, acc in two.items()))
+    d2 = summary.get("dtft2_effects") or {}
+    if d2:
+        lines.append(f"\nin-library effects on DTFT2 (DTFT1 reference model): "
+                     f"{100 * (summary.get('dtft2_effects_right') or 0):.0f} % right; answered "
+                     + ", ".join(f"{scen}: {top}" for scen, top in d2.items()))
     hard = summary.get("hardships") or {}
     if hard:
         lines.append(f"\nunder flight-test hardships: {100 * (summary.get('hardships_right') or 0):.0f} % right; answered "
