@@ -333,6 +333,16 @@ def test_the_ramp_gust_is_a_trapezoid():
     np.testing.assert_allclose([ramp_gust(x, g) for x in t], [0, 0, 0.5 * a, a, a, a, 0.5 * a, 0], atol=1e-12)
 
 
+class _Node:
+    """A JSBSim property node's stand-in: the truth's lags read the clock and the airspeed."""
+
+    def __init__(self, v):
+        self.v = v
+
+    def get_double_value(self):
+        return self.v
+
+
 def test_the_indicial_lag_follows_wagners_two_exponentials(preflight):
     """A step of alpha at t = 0 seen by the truth's indicial build-up: alpha_eff = alpha (1 - a1
     exp(-t'/T1) - a2 exp(-t'/T2)), T_i = lengths_i L / V, t' lagging one step (the lags hold the
@@ -340,16 +350,9 @@ def test_the_indicial_lag_follows_wagners_two_exponentials(preflight):
     from aerosim.world.aero import TruthAero
     from aerosim.world.effects import EffectSet
 
-    class Node:
-        def __init__(self, v):
-            self.v = v
-
-        def get_double_value(self):
-            return self.v
-
     e = EFFECTS["indicial_lag"].resolve()
     aero = TruthAero(preflight, EffectSet.from_specs(["indicial_lag"]), length_m=8.0)
-    clock, vt = Node(0.0), Node(200.0 / 0.3048)
+    clock, vt = _Node(0.0), _Node(200.0 / 0.3048)
     aero.bind(lambda name: {"simulation/sim-time-sec": clock, "velocities/vt-fps": vt}[name])
     dt, step = 0.01, 0.1
     assert aero._indicial_alpha(0.0) == 0.0
@@ -372,16 +375,9 @@ def test_the_lagged_unsteady_terms_follow_a_second_order_step_response(preflight
     from aerosim.world.aero import TruthAero
     from aerosim.world.effects import EffectSet
 
-    class Node:
-        def __init__(self, v):
-            self.v = v
-
-        def get_double_value(self):
-            return self.v
-
     e = EFFECTS["unsteady_lagged"].resolve()
     aero = TruthAero(preflight, EffectSet.from_specs(["unsteady_lagged"]), length_m=8.0)
-    clock, vt = Node(0.0), Node(200.0 / 0.3048)
+    clock, vt = _Node(0.0), _Node(200.0 / 0.3048)
     aero.bind(lambda name: {"simulation/sim-time-sec": clock, "velocities/vt-fps": vt}[name])
     aero._lagged_rates(0.0, 0.0)
     dt, u = 0.005, 0.01

@@ -215,18 +215,21 @@ def parse_effect(text: str, registry: dict[str, Effect] | None = None, what: str
 
 @dataclass
 class EffectSet:
-    """Effects active in one flight, with resolved parameters."""
+    """Effects active in one flight, with resolved parameters (a subclass names another table of
+    the same kind: ``registry``, ``what``)."""
 
     active: dict[str, dict[str, float]] = field(default_factory=dict)
+    registry = EFFECTS
+    what = "effect"
 
     @classmethod
     def from_specs(cls, specs) -> "EffectSet":
         out = cls()
         for spec in specs or ():
-            name, overrides = parse_effect(spec) if isinstance(spec, str) else spec
+            name, overrides = parse_effect(spec, cls.registry, cls.what) if isinstance(spec, str) else spec
             if name in out.active:
-                raise AerosimError(f"effect {name!r} given twice")
-            out.active[name] = EFFECTS[name].resolve(overrides)
+                raise AerosimError(f"{cls.what} {name!r} given twice")
+            out.active[name] = cls.registry[name].resolve(overrides)
         return out
 
     def get(self, name: str) -> dict[str, float] | None:

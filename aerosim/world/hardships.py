@@ -24,13 +24,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
 import pandas as pd
 
-from .effects import Effect, _p, parse_effect
+from .effects import Effect, EffectSet, _p
 from .fcs import Commands
 
 HARDSHIPS: dict[str, Effect] = {h.name: h for h in (
@@ -63,34 +62,12 @@ HARDSHIPS: dict[str, Effect] = {h.name: h for h in (
 GPS_CHANNELS = ("h_gps_m", "lat_rad", "lon_rad", "vn_m_s", "ve_m_s", "vd_m_s")
 
 
-@dataclass
-class HardshipSet:
-    """Hardships of one flight, with resolved parameters."""
+class HardshipSet(EffectSet):
+    """Hardships of one flight, with resolved parameters, and where each acts."""
 
-    active: dict[str, dict[str, float]] = field(default_factory=dict)
+    registry = HARDSHIPS
+    what = "hardship"
 
-    @classmethod
-    def from_specs(cls, specs) -> "HardshipSet":
-        out = cls()
-        for spec in specs or ():
-            name, overrides = parse_effect(spec, HARDSHIPS, "hardship") if isinstance(spec, str) else spec
-            if name in out.active:
-                from ..errors import AerosimError
-
-                raise AerosimError(f"hardship {name!r} given twice")
-            out.active[name] = HARDSHIPS[name].resolve(overrides)
-        return out
-
-    def get(self, name: str) -> dict[str, float] | None:
-        return self.active.get(name)
-
-    def __contains__(self, name: str) -> bool:
-        return name in self.active
-
-    def as_dict(self) -> dict:
-        return {k: dict(v) for k, v in self.active.items()}
-
-    # ------------------------------------------------------------------ where each acts
     def initial(self, initial: dict[str, float]) -> dict[str, float]:
         """The mission's release state (``heading_wrap``: its heading)."""
         if (h := self.get("heading_wrap")) is not None:
