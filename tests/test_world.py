@@ -393,6 +393,24 @@ def test_the_lagged_unsteady_terms_follow_a_second_order_step_response(preflight
     assert c[4] - base[4] == pytest.approx(e["cm_alphadot"] * aero._rate_lag[0][0], rel=1e-12)
 
 
+def test_the_other_separation_form_has_a_gaussian_static_characteristic(preflight):
+    """``flow_separation_erf``'s static separation point is the share of local stall angles (normal,
+    alpha* +- spread) not yet reached: scipy's normal survival function, at a first evaluation
+    (before any lag); giving both separation forms is an error."""
+    from scipy.stats import norm
+
+    from aerosim.world.aero import TruthAero
+    from aerosim.world.effects import EffectSet
+
+    e = EFFECTS["flow_separation_erf"].resolve()
+    for alpha_deg in (8.0, 11.0, 13.5):
+        aero = TruthAero(preflight, EffectSet.from_specs(["flow_separation_erf"]), length_m=8.0)
+        x = aero._separation(np.radians(alpha_deg), 0.0)
+        assert x == pytest.approx(norm.sf((alpha_deg - e["alpha_break_deg"]) / e["spread_deg"]), rel=1e-12)
+    with pytest.raises(AerosimError, match="two forms of one effect"):
+        TruthAero(preflight, EffectSet.from_specs(["flow_separation", "flow_separation_erf"]), length_m=8.0)
+
+
 def test_the_free_play_holds_the_surface_until_the_ram_has_crossed_it():
     """A slow ram sine through ``surface_backlash``: the effective deflection stays within half the
     free play of the ram, stops at each reversal until the ram has moved the whole width back, and

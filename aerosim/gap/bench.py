@@ -80,12 +80,14 @@ OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 #: indicial build-up of lift (two exponentials) for the one-lag and alpha-dot hypotheses, a
 #: ramp-and-hold gust for the 1-cosine one, alpha-dot aerodynamics built up through a second-order
 #: lag for the instantaneous alpha-dot terms, free play and a second-order linkage for the
-#: delay-and-first-order actuator lag.
+#: delay-and-first-order actuator lag, and (on the stall manoeuvre) a separation point with an
+#: error-function static characteristic and one time constant for the tanh one with two.
 MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "indicial_lag": (("indicial_lag",), ("wake_lag", "unsteady_alphadot")),
     "gust_ramp": (("gust_ramp",), ("vertical_gust",)),
     "unsteady_lagged": (("unsteady_lagged",), ("unsteady_alphadot", "unsteady_betadot", "wake_lag")),
     "surface_backlash": (("surface_backlash",), ("actuator_lag",)),
+    "flow_separation_erf": (("flow_separation_erf",), ("flow_separation",)),
 }
 #: Null flights beyond the suite's DTFT1 one, run with ``--extended``: DTFT1 in calm air, DTFT2,
 #: the stall manoeuvre, each with the whole library and the DTFT1 reference model (the last two
@@ -143,7 +145,7 @@ SEGMENT = (17.0, 45.0)
 #: needs the quasi-steady stall manoeuvre (alpha 5 -> 16 -> 5 deg; DTFT1 stays near 7 deg).
 MISSION = {"flow_separation": ("stall", (28.0, 72.0)), "null_stall": ("stall", (28.0, 72.0)),
            "null_dtft2": ("dtft2", (30.0, 90.0)), "unsteady_dtft2": ("dtft2", (30.0, 90.0)),
-           "cg_offset_dtft2": ("dtft2", (30.0, 90.0))}
+           "cg_offset_dtft2": ("dtft2", (30.0, 90.0)), "flow_separation_erf": ("stall", (28.0, 72.0))}
 
 
 def reference_model(seed: int, out: Path):

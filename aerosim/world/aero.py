@@ -34,7 +34,12 @@ class TruthAero:
         self.indicial = effects.get("indicial_lag")
         self._indicial_lags = None
         self.brk = effects.get("transonic_break")
-        self.sep = effects.get("flow_separation")
+        if "flow_separation" in effects and "flow_separation_erf" in effects:
+            from ..errors import AerosimError
+
+            raise AerosimError("flow_separation and flow_separation_erf are two forms of one effect: give one")
+        self.sep = effects.get("flow_separation") or effects.get("flow_separation_erf")
+        self._sep_erf = "flow_separation_erf" in effects
         self._x_sep = self._t_sep = None
         sat = effects.get("control_nonlinearity")
         self.sat_rad = math.radians(sat["saturation_deg"]) if sat else None
@@ -106,14 +111,18 @@ class TruthAero:
         s = self.sep
         # alphadot_hat = alpha-dot L/V, so tau2 alpha-dot = delay_lengths * alphadot_hat
         a_eff = alpha - s["delay_lengths"] * alphadot_hat
-        x0 = 0.5 * (1.0 - math.tanh(s["steepness_per_deg"] * (math.degrees(a_eff) - s["alpha_break_deg"])))
+        if self._sep_erf:   # (flow_separation_erf: an error-function characteristic, one time constant)
+            x0 = 0.5 * math.erfc((math.degrees(a_eff) - s["alpha_break_deg"]) / (math.sqrt(2.0) * s["spread_deg"]))
+        else:
+            x0 = 0.5 * (1.0 - math.tanh(s["steepness_per_deg"] * (math.degrees(a_eff) - s["alpha_break_deg"])))
         t = self._time.get_double_value() if self._time is not None else 0.0
         if self._x_sep is None:
             self._x_sep, self._t_sep = x0, t
             return x0
         if t > self._t_sep:
             v = max(self._vt.get_double_value() * 0.3048, 1.0) if self._vt is not None else 100.0
-            lengths = s["tau_rise_lengths"] if x0 < self._x_sep else s["tau_fall_lengths"]
+            lengths = (s["tau_lengths"] if self._sep_erf else
+                       s["tau_rise_lengths"] if x0 < self._x_sep else s["tau_fall_lengths"])
             tau = lengths * self.length_m / v
             self._x_sep += (x0 - self._x_sep) * (1.0 - math.exp(-(t - self._t_sep) / tau))
             self._t_sep = t

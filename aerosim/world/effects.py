@@ -104,6 +104,16 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "flow separation with stall hysteresis: Kirchhoff lift with a separation point x following its "
         "static characteristic through first-order dynamics (Goman-Khrabrov / Fischenberg), rise and "
         "fall at different rates"),
+    Effect("flow_separation_erf", "aero", "alpha_break_deg", {
+        "alpha_break_deg": _p(11.0, "deg", "alpha of half-separated flow"),
+        "spread_deg": _p(2.5, "deg", "spread of the local stall angles: x0 = erfc((alpha - alpha*) / (sqrt(2) spread)) / 2"),
+        "tau_lengths": _p(18.0, "L/V", "one time constant, separating and reattaching alike"),
+        "delay_lengths": _p(6.0, "L/V", "quasi-steady delay tau2: x0 is evaluated at alpha - tau2 alpha-dot"),
+        "dcm": _p(-0.025, "1", "pitching-moment change of fully separated flow"),
+        "dcd": _p(0.06, "1", "drag increase of fully separated flow")},
+        "another form of an in-library effect: Kirchhoff lift with a separation point whose static "
+        "characteristic is an error function (a Gaussian spread of local stall angles), not a tanh, "
+        "following it with one time constant (no faster separation than reattachment)"),
     Effect("control_nonlinearity", "aero", "saturation_deg", {
         "saturation_deg": _p(10.0, "deg", "deflection scale of the effectiveness loss, s tanh(d/s)")},
         "control effectiveness saturating with deflection (separation on the surfaces)"),
