@@ -492,3 +492,5 @@ def test_hardship_specs_parse_and_bad_ones_are_named():
         HardshipSet.from_specs(["late_start:at=3"])
     with pytest.raises(AerosimError, match="given twice"):
         HardshipSet.from_specs(["no_gps", "no_gps"])
+    with pytest.raises(AerosimError, match="late_start: start_s = 70 s leaves less than 1 s of the record"):
+        HardshipSet.from_specs(["late_start=70"]).record(pd.DataFrame({"time_s": np.arange(0.0, 60.01, 0.01)}))

@@ -29,6 +29,7 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from ..errors import AerosimError
 from .effects import Effect, EffectSet, _p
 from .fcs import Commands
 
@@ -115,5 +116,9 @@ class HardshipSet(EffectSet):
         if "no_gps" in self:
             frame = frame.drop(columns=[c for c in GPS_CHANNELS if c in frame.columns])
         if (h := self.get("late_start")) is not None:
+            t = frame["time_s"].to_numpy()
+            if h["start_s"] >= t[-1] - 1.0:
+                raise AerosimError(f"hardship late_start: start_s = {h['start_s']:g} s leaves less than 1 s of the "
+                                   f"record ({t[0]:g} to {t[-1]:g} s)")
             frame = frame[frame["time_s"] >= h["start_s"] - 1e-9].reset_index(drop=True)
         return frame
