@@ -377,6 +377,32 @@ def test_the_benchmark_on_a_dask_cluster_gives_the_local_pools_answers(tmp_path)
     assert [r["scenario"] for r in remote["rows"]] == names and remote["rows"][1]["answer_set"]
 
 
+@pytest.mark.slow
+def test_a_campaign_on_a_dask_cluster_gives_the_local_answers_flight_by_flight(reference, vehicle):
+    """``--campaign --scheduler``: the flights side by side on a 2-worker ``LocalCluster`` (each
+    flight's candidates one after the other on its worker) give the local pool's diagnoses, scores
+    and fitted parameters bit for bit, in the flights' order."""
+    distributed = pytest.importorskip("distributed")
+    from aerosim.gap.campaign import diagnose_campaign
+
+    kw = dict(start=17.0, end=29.0, candidates=["unsteady_alphadot", "air_data_delay", "model_error_longitudinal"],
+              max_effects=1, reidentify=False, refit_unidentified=False, design_next=False)
+    flights = [(f"f{seed}", fly("dtft1", fx + BACKGROUND, seed=seed, duration_s=31.0).measured)
+               for seed, fx in ((5, ("unsteady",)), (7, ()))]
+    local = diagnose_campaign(flights, vehicle, reference, workers=2, **kw)
+    said = []
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        dask = diagnose_campaign(flights, vehicle, reference, scheduler=client, progress=said.append, **kw)
+    assert dask.names == local.names == ["f5", "f7"]
+    for a, b in zip(local.diagnoses, dask.diagnoses):
+        assert a.top == b.top
+        assert [(s.name, s.score, s.p_value, s.parameters) for s in a.ranking] == \
+            [(s.name, s.score, s.p_value, s.parameters) for s in b.ranking]
+    assert dask.table.equals(local.table)
+    assert sum("done" in m and "left" in m for m in said) == 2
+
+
 def test_the_input_design_separates_two_hypotheses_the_flown_record_cannot(reference, vehicle):
     """``design_input`` alone, on a 12-s DTFT1 window with alpha-dot aerodynamics withheld and the
     two hypotheses a diagnosis of the whole window could not tell apart, at (rounded) values it

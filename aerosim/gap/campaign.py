@@ -69,13 +69,47 @@ class Campaign:
         return "\n".join(lines) + "\n"
 
 
+def _diagnose_flight(flight: FlightData, vehicle: Vehicle, params: ParameterSet, kw: dict) -> Diagnosis:
+    """One flight of a campaign on a Dask worker: its candidates one after the other there."""
+    return diagnose(flight, vehicle, params, workers=1, **kw)
+
+
 def diagnose_campaign(flights: list[tuple[str, FlightData]], vehicle: Vehicle, params: ParameterSet,
-                      progress=None, **kw) -> Campaign:
+                      progress=None, scheduler=None, **kw) -> Campaign:
     """Diagnose each ``(name, flight)`` with the same model; ``kw`` as :func:`diagnose` (a
-    ``start``/``end`` applies to every flight)."""
+    ``start``/``end`` applies to every flight).
+
+    On the local pool the flights are diagnosed one after the other, each flight's candidates side
+    by side (``workers``); on a Dask cluster (``scheduler``: an address or a ``distributed.Client``)
+    the flights side by side, one per worker, each flight's candidates one after the other there —
+    the same answers either way (a diagnosis is a pure function of its flight, model and options)."""
     say = progress or (lambda m: None)
-    out = []
-    for i, (name, flight) in enumerate(flights):
-        say(f"flight {i + 1}/{len(flights)}: {name}")
-        out.append(diagnose(flight, vehicle, params, progress=lambda m, n=name: say(f"{n}: {m}"), **kw))
-    return Campaign([n for n, _ in flights], out)
+    names = [n for n, _ in flights]
+    if scheduler is None or len(flights) < 2:
+        out = []
+        for i, (name, flight) in enumerate(flights):
+            say(f"flight {i + 1}/{len(flights)}: {name}")
+            out.append(diagnose(flight, vehicle, params, progress=lambda m, n=name: say(f"{n}: {m}"),
+                                scheduler=scheduler, **kw))
+        return Campaign(names, out)
+    import time
+
+    from distributed import as_completed
+
+    from ..workers import dask_client
+
+    kw = {k: v for k, v in kw.items() if k != "workers"}
+    t0 = time.perf_counter()
+    done: dict[int, Diagnosis] = {}
+    with dask_client(scheduler) as client:
+        futures = {client.submit(_diagnose_flight, flight, vehicle, params, kw, pure=False): i
+                   for i, (_, flight) in enumerate(flights)}
+        say(f"{len(flights)} flights on the Dask cluster")
+        for fut in as_completed(list(futures)):
+            i = futures[fut]
+            done[i] = fut.result()
+            elapsed = time.perf_counter() - t0
+            left = elapsed / len(done) * (len(flights) - len(done))
+            say(f"flight {names[i]} done ({len(done)}/{len(flights)}): {done[i].top}; "
+                f"{elapsed:.0f} s, about {left:.0f} s left")
+    return Campaign(names, [done[i] for i in range(len(flights))])
