@@ -5,7 +5,8 @@ makes both: a database from independent engineering aerodynamics (:mod:`.adb_sta
 flights of a *truth* vehicle — the structured model with the paper's Table 1 corrections
 (:mod:`.truth`), optionally with physical effects a model may lack (:mod:`.effects`) — flown in
 JSBSim by a flight-control system along the DTFT1 or DTFT2 profile (:mod:`.missions`, :mod:`.fcs`)
-and measured by noisy sensors (:mod:`.sensors`).
+and measured by noisy sensors (:mod:`.sensors`), on request under the hardships of a real flight
+test (:mod:`.hardships`).
 
 **The wall.** Only this package knows the truth. Identification, replay and diagnosis read what a
 flight test would give them — the measured flight, the vehicle description, the database — and no

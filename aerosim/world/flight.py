@@ -4,7 +4,9 @@
 effects), feeds JSBSim's aerodynamics with :class:`.aero.TruthAero` through the zero-lag callback
 coupling, closes the loops with :class:`.fcs.FlightControl` at the FCS rate, moves the surfaces
 through the truth actuators (:mod:`.actuators`), applies winds, gusts and events, records the clean
-states at the simulation rate and hands them to the sensors (:mod:`.sensors`). The result is a
+states at the simulation rate and hands them to the sensors (:mod:`.sensors`); the hardships of
+the test (:mod:`.hardships`: no GPS, a late start, a trim change...) change the mission and the
+record, never the truth. The result is a
 :class:`Flight`: the measured time series (what identification may read), its metadata, and the
 truth (what only this package and the tests may read), each written to its own file.
 """
