@@ -314,25 +314,17 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "seed": seed, "scenarios": len(library), "segment_s": list(SEGMENT), "background": list(BACKGROUND),
         "top1_accuracy": float(np.mean([r["correct"] for r in library])) if library else None,
         # effects outside the library: what the diagnosis answered (the right answer: "unexplained")
-        "out_of_library": {r["scenario"]: r["top"] for r in rows if r["scenario"] in OUT_OF_LIBRARY},
+        "out_of_library": _answers(rows, OUT_OF_LIBRARY),
         # in-library effects in other forms: the share answered right
-        "misspecified": {r["scenario"]: r["top"] for r in rows if r["scenario"] in MISSPECIFIED},
-        "misspecified_top1": (float(np.mean([r["correct"] for r in rows if r["scenario"] in MISSPECIFIED]))
-                              if any(r["scenario"] in MISSPECIFIED for r in rows) else None),
+        "misspecified": _answers(rows, MISSPECIFIED), "misspecified_top1": _share(rows, MISSPECIFIED),
         # two effects in one flight: what was accepted, and the share where both were found
-        "two_effect": {r["scenario"]: r["accepted"] for r in rows if r["scenario"] in TWO_EFFECT},
-        "two_effect_both_found": (float(np.mean([r["both_found"] for r in rows if r["scenario"] in TWO_EFFECT]))
-                                  if any(r["scenario"] in TWO_EFFECT for r in rows) else None),
+        "two_effect": _answers(rows, TWO_EFFECT, "accepted"), "two_effect_both_found": _share(rows, TWO_EFFECT, "both_found"),
         # in-library effects on DTFT2: what was answered, and the share answered right
-        "dtft2_effects": {r["scenario"]: r["top"] for r in rows if r["scenario"] in DTFT2_EFFECTS},
-        "dtft2_effects_right": (float(np.mean([r["correct"] for r in rows if r["scenario"] in DTFT2_EFFECTS]))
-                                if any(r["scenario"] in DTFT2_EFFECTS for r in rows) else None),
+        "dtft2_effects": _answers(rows, DTFT2_EFFECTS), "dtft2_effects_right": _share(rows, DTFT2_EFFECTS),
         # under flight-test hardships: what was answered, and the share answered right
-        "hardships": {r["scenario"]: r["top"] for r in rows if r["scenario"] in HARDSHIP},
-        "hardships_right": (float(np.mean([r["correct"] for r in rows if r["scenario"] in HARDSHIP]))
-                            if any(r["scenario"] in HARDSHIP for r in rows) else None),
+        "hardships": _answers(rows, HARDSHIP), "hardships_right": _share(rows, HARDSHIP),
         # the further nulls: what they were answered, and those that named an effect
-        "extended_nulls": {r["scenario"]: r["top"] for r in rows if r["scenario"] in NULLS},
+        "extended_nulls": _answers(rows, NULLS),
         "extended_null_false_alarms": {r["scenario"]: r["top"] for r in rows
                                        if r["scenario"] in NULLS and r["top"] not in NO_EFFECT},
         # a miss whose reported answer set (top candidates the held-out data cannot tell apart) holds the truth
@@ -349,6 +341,17 @@ def run_benchmark(out_dir, seed: int = 0, scenarios=None, workers: int | None = 
         "rows": rows,
     }
     return summary
+
+
+def _answers(rows: list[dict], group: dict, key: str = "top") -> dict:
+    """What each scenario of ``group`` in the run was answered (``key``: its top answer, or what it accepted)."""
+    return {r["scenario"]: r[key] for r in rows if r["scenario"] in group}
+
+
+def _share(rows: list[dict], group: dict, key: str = "correct") -> float | None:
+    """The share of ``group``'s scenarios in the run whose ``key`` holds (None: none of them ran)."""
+    flags = [r[key] for r in rows if r["scenario"] in group]
+    return float(np.mean(flags)) if flags else None
 
 
 def _hardship_null(row: dict, rows: list[dict]) -> dict | None:
