@@ -430,6 +430,125 @@ def test_the_free_play_holds_the_surface_until_the_ram_has_crossed_it():
     assert np.max(out) == pytest.approx(np.max(ram) - 0.5 * width, rel=0.02)
 
 
+def test_the_control_knee_is_piecewise_linear_in_the_deflection():
+    """Against np.interp through the knee's breakpoints (odd in the deflection)."""
+    from aerosim.world.aero import control_knee
+
+    e = EFFECTS["control_knee"].resolve()
+    k, s = np.radians(e["knee_deg"]), e["slope_beyond"]
+    d = np.radians(np.linspace(-3.0, 3.0, 61))
+    top = np.radians(3.0)
+    table = np.interp(d, [-top, -k, k, top], [-(k + s * (top - k)), -k, k, k + s * (top - k)])
+    np.testing.assert_allclose([control_knee(x, k, s) for x in d], table, rtol=0, atol=1e-15)
+
+
+def test_the_skewed_transonic_break_rises_to_its_peak_and_recovers_exponentially():
+    from scipy.integrate import trapezoid
+
+    from aerosim.world.aero import skewed_break
+
+    e = EFFECTS["transonic_skewed"].resolve()
+    m0, r, d = e["mach_onset"], e["rise"], e["decay"]
+    assert skewed_break(m0 - 0.01, m0, r, d) == 0.0 and skewed_break(m0 + 0.5 * r, m0, r, d) == pytest.approx(0.5)
+    assert skewed_break(m0 + r, m0, r, d) == pytest.approx(1.0)
+    assert skewed_break(m0 + r + d, m0, r, d) == pytest.approx(math.exp(-1.0))
+    mach = np.linspace(m0 - 0.1, m0 + 0.5, 601)
+    shape = np.array([skewed_break(m, m0, r, d) for m in mach])
+    peak = mach[np.argmax(shape)]
+    # skewed: the area beyond the peak (the slow recovery) is larger than the rise's, r / 2 against d
+    assert trapezoid(shape[mach > peak], mach[mach > peak]) > 2 * trapezoid(shape[mach <= peak], mach[mach <= peak])
+
+
+def test_the_vanes_follow_a_second_order_step_response_and_read_the_upwash():
+    """A step of alpha through ``vane_dynamics`` against the closed-form underdamped response,
+    y = 1 - exp(-zeta w t) sin(w_d t + acos zeta) / sqrt(1 - zeta^2); a lift coefficient adds
+    its upwash; beta is read with its scale factor."""
+    from aerosim.world.sensors import _vane_readings
+
+    e = EFFECTS["vane_dynamics"].resolve()
+    w, z = e["omega_rad_s"], e["zeta"]
+    t = np.arange(0.0, 2.0, 0.001)
+    step = np.where(t >= 0.5, np.radians(1.0), 0.0)
+    clean = pd.DataFrame({"time_s": t, "tas_m_s": 200.0, "alpha_rad": step, "beta_rad": step, "q_rad_s": 0.0,
+                          "r_rad_s": 0.0, "CL": 0.2})
+    alpha, beta = _vane_readings(clean, 0.0, e)
+    tau = np.clip(t - 0.5, 0.0, None)
+    wd = w * math.sqrt(1 - z * z)
+    response = 1.0 - np.exp(-z * w * tau) * np.sin(wd * tau + math.acos(z)) / math.sqrt(1 - z * z)
+    upwash = np.radians(e["upwash_deg_per_cl"]) * 0.2
+    after = t >= 0.5
+    # (lsim holds the input between samples: a 1-ms grid is within 1e-3 of the step's size)
+    np.testing.assert_allclose(alpha[after] - upwash, np.radians(1.0) * response[after], atol=np.radians(1.0) * 2e-2)
+    np.testing.assert_allclose(alpha[~after], upwash, atol=1e-12)
+    assert beta[-1] == pytest.approx(np.radians(1.0) * e["beta_scale"], rel=1e-3)
+    assert np.max(alpha - upwash) > np.radians(1.0) * (1 + 0.5 * math.exp(-z * math.pi / math.sqrt(1 - z * z)))
+
+
+def test_the_slosh_mass_follows_a_damped_spring_under_the_specific_force():
+    """Under a constant deceleration the liquid moves forward to f / w^2, overshooting as the
+    closed-form step response of a damped oscillator does; the CG moves forward by its share."""
+    from aerosim.world.flight import _Slosh
+
+    e = EFFECTS["cg_slosh"].resolve()
+    mass, dt, fx = 1000.0, 0.005, -5000.0            # 5 m/s^2 of deceleration
+    s = _Slosh(e, mass, dt)
+    t = np.arange(1, 1601) * dt
+    xi = []
+    for _ in t:
+        s.step(fx)
+        xi.append(s.xi)
+    w, z = 2 * math.pi * e["freq_hz"], e["zeta"]
+    wd = w * math.sqrt(1 - z * z)
+    exact = 5.0 / w ** 2 * (1 - np.exp(-z * w * t) * (np.cos(wd * t) + z / math.sqrt(1 - z * z) * np.sin(wd * t)))
+    np.testing.assert_allclose(xi, exact, atol=2e-3 * 5.0 / w ** 2)
+    assert s.cg_forward_m == pytest.approx(e["slosh_fraction"] * xi[-1])
+
+
+def test_the_jet_wind_peaks_at_its_core_and_the_drogue_snatches_then_holds():
+    from aerosim.world.effects import EffectSet
+    from aerosim.world.flight import drogue_force, wind_ned
+
+    fx = EffectSet.from_specs(["wind_jet"])
+    w = fx.get("wind_jet")
+    speed = lambda h: math.hypot(*wind_ned(fx, h))   # noqa: E731
+    assert speed(w["altitude_m"]) == pytest.approx(w["speed_m_s"])
+    assert speed(w["altitude_m"] + w["width_m"]) == pytest.approx(
+        w["background_m_s"] + (w["speed_m_s"] - w["background_m_s"]) * math.exp(-0.5))
+    assert speed(w["altitude_m"] - 10 * w["width_m"]) == pytest.approx(w["background_m_s"], rel=1e-9)
+    north, east = wind_ned(fx, w["altitude_m"])
+    assert east == pytest.approx(w["speed_m_s"]) and abs(north) < 1e-9   # (from the west, towards the east)
+    with pytest.raises(AerosimError, match="two forms of one wind"):
+        fly("dtft1", effects=["wind", "wind_jet"], duration_s=1.0, noise=False)
+
+    d = EFFECTS["drogue_snatch"].resolve()
+    t0, ti, peak = d["start_s"], d["inflation_s"], d["snatch"] * d["force_n"]
+    assert drogue_force(t0, d) == 0.0 and drogue_force(t0 + 0.5 * ti, d) == pytest.approx(0.25 * peak)
+    assert drogue_force(t0 + ti, d) == pytest.approx(peak)
+    assert drogue_force(t0 + ti + 3 * d["decay_s"], d) == pytest.approx(
+        d["force_n"] + (peak - d["force_n"]) * math.exp(-3.0))
+    assert drogue_force(t0 + d["duration_s"], d) == 0.0
+
+
+def test_the_drogue_pulls_against_the_flow_and_the_slosh_moves_the_trim(nominal_clean_sensors):
+    """In flight: the drogue decelerates along the flow from its line stretch on; the liquid
+    sloshing forward as the drag builds moves the CG forward, so the alpha-holding flight control
+    trims with more nose-up elevon than against the same static offset held fixed, the more so
+    the harder the vehicle decelerates."""
+    base = nominal_clean_sensors.clean
+    drogue = _clean_flight("drogue_snatch").clean
+    d = EFFECTS["drogue_snatch"].resolve()
+    t = base["time_s"].to_numpy()
+    before, during = t < d["start_s"] - 0.01, (t > d["start_s"] + 0.3) & (t < d["start_s"] + 1.0)
+    np.testing.assert_allclose(drogue["ax_m_s2"][before], base["ax_m_s2"][before], atol=1e-9)
+    assert np.mean(drogue["ax_m_s2"][during] - base["ax_m_s2"][during]) < -2.0
+    slosh = _clean_flight("cg_slosh").clean
+    static = _clean_flight("cg_offset").clean            # 0.10 m aft: the slosh's offset at rest
+    de = slosh["de_rad"].to_numpy() - static["de_rad"].to_numpy()
+    decel = -static["ax_m_s2"].to_numpy()
+    hard, soft = (t > 20.0) & (t < 38.0) & (decel > 4.0), (t > 12.0) & (decel < 1.0)
+    assert np.mean(de[hard]) < -math.radians(0.02) and abs(np.mean(de[soft])) < 0.3 * abs(np.mean(de[hard]))
+
+
 # --------------------------------------------------------------------------- flight-test hardships
 def test_no_gps_and_a_late_start_cut_the_record_and_change_nothing_else(nominal):
     from aerosim.world.hardships import GPS_CHANNELS

@@ -88,6 +88,12 @@ MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "unsteady_lagged": (("unsteady_lagged",), ("unsteady_alphadot", "unsteady_betadot", "wake_lag")),
     "surface_backlash": (("surface_backlash",), ("actuator_lag",)),
     "flow_separation_erf": (("flow_separation_erf",), ("flow_separation",)),
+    "transonic_skewed": (("transonic_skewed",), ("transonic_break",)),
+    "control_knee": (("control_knee",), ("control_nonlinearity",)),
+    "vane_dynamics": (("vane_dynamics",), ("alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
+    "cg_slosh": (("cg_slosh",), ("cg_offset",)),
+    "wind_jet": (("wind_jet",), ("wind_shear",)),
+    "drogue_snatch": (("drogue_snatch",), ("external_event",)),
 }
 #: Null flights beyond the suite's DTFT1 one, run with ``--extended``: DTFT1 in calm air, DTFT2,
 #: the stall manoeuvre, each with the whole library and the DTFT1 reference model (the last two

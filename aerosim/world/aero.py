@@ -41,8 +41,11 @@ class TruthAero:
         self.sep = effects.get("flow_separation") or effects.get("flow_separation_erf")
         self._sep_erf = "flow_separation_erf" in effects
         self._x_sep = self._t_sep = None
+        self.skewed = effects.get("transonic_skewed")
         sat = effects.get("control_nonlinearity")
         self.sat_rad = math.radians(sat["saturation_deg"]) if sat else None
+        knee = effects.get("control_knee")
+        self.knee = (math.radians(knee["knee_deg"]), knee["slope_beyond"]) if knee else None
 
     def bind(self, get_node) -> None:
         """Give the model JSBSim's clock and airspeed (for the wake lag's time constant)."""
@@ -70,6 +73,8 @@ class TruthAero:
         if self.sat_rad is not None:
             s = self.sat_rad
             de, da, dr = s * math.tanh(de / s), s * math.tanh(da / s), s * math.tanh(dr / s)
+        if self.knee is not None:
+            de, da, dr = (control_knee(d, *self.knee) for d in (de, da, dr))
         args = (p_hat, q_hat, r_hat, alphadot_hat, betadot_hat, de, da, dr)
         c = list(self.model.coefficients_one(mach, alpha, beta, *args, inputs=inputs, tas_m_s=tas_m_s))
         # a share of C_L's and C_m's alpha-dependence follows an alpha with a history
@@ -101,6 +106,11 @@ class TruthAero:
         if self.brk is not None:
             b = self.brk
             bump = math.exp(-(((mach - b["mach"]) / b["width"]) ** 2))
+            c[_Cm] += b["dcm_dalpha"] * bump * alpha
+            c[_CL] += b["dcl_dalpha"] * bump * alpha
+        if self.skewed is not None:
+            b = self.skewed
+            bump = skewed_break(mach, b["mach_onset"], b["rise"], b["decay"])
             c[_Cm] += b["dcm_dalpha"] * bump * alpha
             c[_CL] += b["dcl_dalpha"] * bump * alpha
         return tuple(c)
@@ -184,3 +194,21 @@ class TruthAero:
             self._t_last = t
         self._alpha_prev = alpha
         return self._alpha_lag
+
+
+def control_knee(d: float, knee: float, slope_beyond: float) -> float:
+    """The ``control_knee`` effect's effective pseudo-control [rad]: ``d`` up to ``knee`` in
+    magnitude, then ``slope_beyond`` per radian beyond it."""
+    m = abs(d)
+    return math.copysign(m if m <= knee else knee + slope_beyond * (m - knee), d)
+
+
+def skewed_break(mach: float, onset: float, rise: float, decay: float) -> float:
+    """The ``transonic_skewed`` effect's shape in Mach (0 to 1): nothing below ``onset``, a
+    half-cosine rise to 1 at ``onset + rise``, an exponential recovery of e-folding ``decay``."""
+    x = mach - onset
+    if x <= 0.0:
+        return 0.0
+    if x < rise:
+        return 0.5 * (1.0 - math.cos(math.pi * x / rise))
+    return math.exp(-(x - rise) / decay)

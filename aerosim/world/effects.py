@@ -93,6 +93,14 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "mach": _p(0.97, "-", "Mach of the break"),
         "width": _p(0.04, "-", "half-width in Mach (Gaussian)")},
         "a local transonic break in C_m and C_L, narrower than Eq. 16's shapes can follow"),
+    Effect("transonic_skewed", "aero", "dcm_dalpha", {
+        "dcm_dalpha": _p(-0.25, "1/rad", "peak change of the pitching-moment slope"),
+        "dcl_dalpha": _p(-0.6, "1/rad", "peak change of the lift slope"),
+        "mach_onset": _p(0.93, "-", "Mach where the break begins (drag divergence)"),
+        "rise": _p(0.04, "-", "Mach from the onset to the peak (a half-cosine rise)"),
+        "decay": _p(0.06, "-", "Mach e-folding of the recovery after the peak (exponential)")},
+        "another form of an in-library effect: a transonic break that rises from its onset to a peak and "
+        "recovers slowly beyond it (skewed in Mach), not a symmetric Gaussian bump"),
     Effect("flow_separation", "aero", "alpha_break_deg", {
         "alpha_break_deg": _p(11.0, "deg", "alpha of half-separated flow (break point of the static characteristic)"),
         "steepness_per_deg": _p(0.35, "1/deg", "steepness a1 of x0 = (1 - tanh(a1 (alpha - alpha*))) / 2"),
@@ -117,6 +125,11 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
     Effect("control_nonlinearity", "aero", "saturation_deg", {
         "saturation_deg": _p(10.0, "deg", "deflection scale of the effectiveness loss, s tanh(d/s)")},
         "control effectiveness saturating with deflection (separation on the surfaces)"),
+    Effect("control_knee", "aero", "knee_deg", {
+        "knee_deg": _p(0.3, "deg", "pseudo-control deflection beyond which the effectiveness falls"),
+        "slope_beyond": _p(0.85, "1", "effectiveness beyond the knee, per unit of the linear one")},
+        "another form of an in-library effect: full control effectiveness up to a knee deflection and less "
+        "beyond it (piecewise linear, flow separating on the surface), not a smooth s tanh(d/s)"),
     Effect("actuator", "actuator", "delay_s", {
         "delay_s": _p(0.04, "s", "transport delay of the surface commands"),
         "omega_rad_s": _p(22.0, "rad/s", "natural frequency (nominal: 2/tau = 40)"),
@@ -142,10 +155,24 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "beta_scale": _p(1.03, "1", "beta vane scale factor (sidewash)"),
         "delay_s": _p(0.06, "s", "pneumatic/processing delay of the air data")},
         "air-data errors: alpha/beta bias, upwash scale factor, time delay"),
+    Effect("vane_dynamics", "air_data", "omega_rad_s", {
+        "omega_rad_s": _p(15.0, "rad/s", "natural frequency of the vanes (inertia against the flow's spring)"),
+        "zeta": _p(0.45, "1", "their damping ratio"),
+        "upwash_deg_per_cl": _p(1.5, "deg", "upwash at the alpha vane per unit of the lift coefficient"),
+        "beta_scale": _p(1.03, "1", "beta vane scale factor (sidewash)")},
+        "another form of an in-library effect: alpha and beta vanes with second-order dynamics and an upwash "
+        "that follows the lift, not a bias, a scale factor and a pure delay"),
     Effect("cg_offset", "vehicle", "dx_m", {
         "dx_m": _p(0.10, "m", "true CG aft of vehicle.toml's (structural x)"),
         "dz_m": _p(0.0, "m", "true CG above vehicle.toml's (structural z)")},
         "the true CG is not where the mass properties say"),
+    Effect("cg_slosh", "vehicle", "slosh_fraction", {
+        "slosh_fraction": _p(0.08, "1", "share of the mass that is liquid ballast free to slosh fore and aft"),
+        "freq_hz": _p(0.5, "Hz", "slosh frequency (the liquid's pendulum mode)"),
+        "zeta": _p(0.15, "1", "its damping ratio (baffles)"),
+        "dx_m": _p(0.10, "m", "true CG aft of vehicle.toml's with the liquid at rest")},
+        "another form of an in-library effect: a CG that moves in flight, the liquid ballast sloshing forward "
+        "as the drag decelerates the vehicle, on top of a static offset, not one fixed offset"),
     Effect("mass_error", "vehicle", "ratio", {
         "ratio": _p(1.04, "1", "true mass / nominal (the inertias scale with it)")},
         "the true mass and inertias differ from the nominal ones"),
@@ -154,6 +181,14 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "from_deg": _p(270.0, "deg", "direction the wind blows from (0 = north)"),
         "speed_8km_m_s": _p(8.0, "m/s", "wind speed at 8 km (linear in altitude between)")},
         "a horizontal wind, steady in time, sheared with altitude"),
+    Effect("wind_jet", "environment", "speed_m_s", {
+        "speed_m_s": _p(25.0, "m/s", "peak wind speed of the jet layer"),
+        "altitude_m": _p(17000.0, "m", "altitude of the jet's core"),
+        "width_m": _p(2000.0, "m", "half-width of the layer (Gaussian in altitude)"),
+        "from_deg": _p(270.0, "deg", "direction the wind blows from (0 = north)"),
+        "background_m_s": _p(5.0, "m/s", "wind speed far from the layer")},
+        "another form of an in-library effect: a wind layer peaked at one altitude (a jet), not a wind "
+        "changing linearly with altitude"),
     Effect("gust", "environment", "amplitude_m_s", {
         "amplitude_m_s": _p(6.0, "m/s", "peak vertical gust (positive down)"),
         "start_s": _p(25.0, "s", "start time"),
@@ -195,6 +230,16 @@ EFFECTS: dict[str, Effect] = {e.name: e for e in (
         "duration_s": _p(1.2, "s", "duration at peak"),
         "ramp_s": _p(0.15, "s", "rise and fall time")},
         "an event-localised external pull, like a parachute deploying early"),
+    Effect("drogue_snatch", "event", "force_n", {
+        "force_n": _p(5000.0, "N", "steady drag of the inflated drogue"),
+        "start_s": _p(41.0, "s", "line stretch: the canopy begins to inflate"),
+        "inflation_s": _p(0.25, "s", "inflation time (the force grows with the square of time)"),
+        "snatch": _p(1.8, "1", "opening-shock peak over the steady drag"),
+        "decay_s": _p(0.2, "s", "time constant of the shock's decay to the steady drag"),
+        "duration_s": _p(1.2, "s", "time from line stretch to the cut"),
+        "arm_m": _p(3.0, "m", "attachment point aft of the CG")},
+        "another form of an in-library effect: a drogue opening (inflation, opening shock, steady drag, cut) "
+        "pulling against the airflow from a point aft of the CG, not a body-axis force pulse"),
 )}
 
 

@@ -31,7 +31,7 @@ from ..fileio import atomic_write_json
 from ..flightdata import FlightData
 from ..jsbsim.build import write_aircraft
 from ..jsbsim.simulator import Simulator, StepContext
-from ..jsbsim.units import FT, PSF
+from ..jsbsim.units import FT, LBF, PSF
 from ..params import ParameterSet
 from ..vehicle import Vehicle
 from .actuators import Actuator, ActuatorModel
@@ -96,6 +96,8 @@ def truth_vehicle(vehicle: Vehicle, effects: EffectSet) -> Vehicle:
     v = vehicle
     if (e := effects.get("cg_offset")) is not None:
         v = dataclasses.replace(v, cg_m=v.cg_m + np.array([e["dx_m"], 0.0, e["dz_m"]]))
+    if (e := effects.get("cg_slosh")) is not None:   # (the liquid at rest; it moves in flight: _Slosh)
+        v = dataclasses.replace(v, cg_m=v.cg_m + np.array([e["dx_m"], 0.0, 0.0]))
     if (e := effects.get("mass_error")) is not None:
         k = e["ratio"]
         v = dataclasses.replace(v, mass_kg=v.mass_kg * k, ixx_kg_m2=v.ixx_kg_m2 * k,
@@ -153,7 +155,7 @@ def fly(scenario: str = "dtft1", effects=(), seed: int = 0, aircraft_dir=FTB1, d
     if result.stop_reason != "end_time":
         raise AerosimError(f"{scenario}: the synthetic flight hit the ground at t = {clean['time_s'].iloc[-1]:.2f} s")
     suite = SensorSuite(vehicle, fx, seed, rate_hz, noise=noise)
-    offset = loop.wind_ned(mission.initial["h_m"]) if "wind" in fx else (0.0, 0.0)
+    offset = loop.wind_ned(mission.initial["h_m"]) if loop.windy else (0.0, 0.0)
     measured = FlightData(hard.record(suite.measure(clean, ground_velocity_offset=offset).frame))
     meta = {
         "format": "aerosim.flight", "version": 1, "vehicle": vehicle.name, "scenario": scenario,
@@ -206,6 +208,43 @@ class _Backlash:
         return self.y
 
 
+class _Slosh:
+    """The ``cg_slosh`` effect's liquid ballast: a share ``slosh_fraction`` of the mass on a damped
+    spring along body x, pushed by the specific force, xi'' + 2 zeta w xi' + w^2 xi = -f_x (xi
+    forward). The vehicle's CG moves forward by fraction xi; JSBSim keeps its CG where the mass
+    properties put it, so the hook adds the moment the aerodynamic force has about the moved CG,
+    M_y = fraction xi F_z (the liquid's own reaction force, fraction xi'' m, is left out: a few
+    hundredths of a m/s^2)."""
+
+    def __init__(self, e: dict, mass_kg: float, dt: float):
+        self.fraction, self.w, self.z, self.mass, self.dt = e["slosh_fraction"], 2 * math.pi * e["freq_hz"], e["zeta"], mass_kg, dt
+        self.xi = self.xid = 0.0
+
+    def step(self, fx_n: float) -> None:
+        """Advance one time step under the body-x force ``fx_n`` [N] (all but gravity)."""
+        n = max(1, int(math.ceil(self.dt / 5e-4)))
+        h, f = self.dt / n, fx_n / self.mass
+        for _ in range(n):
+            self.xid += h * (-f - self.w * self.w * self.xi - 2.0 * self.z * self.w * self.xid)
+            self.xi += h * self.xid
+
+    @property
+    def cg_forward_m(self) -> float:
+        return self.fraction * self.xi
+
+
+def drogue_force(t: float, d: dict) -> float:
+    """The ``drogue_snatch`` effect's pull [N] at ``t``: (t/t_i)^2 of the shock's peak while the
+    canopy inflates, then the peak decaying to the steady drag, nothing after the cut."""
+    x = t - d["start_s"]
+    if x <= 0.0 or x >= d["duration_s"]:
+        return 0.0
+    peak = d["snatch"] * d["force_n"]
+    if x < d["inflation_s"]:
+        return peak * (x / d["inflation_s"]) ** 2
+    return d["force_n"] + (peak - d["force_n"]) * math.exp(-(x - d["inflation_s"]) / d["decay_s"])
+
+
 class _Linkage:
     """Transport delay then first-order lag from a ram position to the effective deflection."""
 
@@ -223,6 +262,20 @@ class _Linkage:
             u = self.queue.popleft()
             self.y += self.a * (u - self.y)
         return self.y
+
+
+def wind_ned(fx: EffectSet, h_m: float) -> tuple[float, float]:
+    """The wind's (north, east) [m/s] at altitude ``h_m``: the ``wind`` effect's linear shear, or
+    the ``wind_jet`` effect's layer (Gaussian in altitude)."""
+    if (w := fx.get("wind_jet")) is not None:
+        core = math.exp(-0.5 * ((h_m - w["altitude_m"]) / w["width_m"]) ** 2)
+        speed = w["background_m_s"] + (w["speed_m_s"] - w["background_m_s"]) * core
+    else:
+        w = fx.get("wind")
+        x = min(max((h_m - 8000.0) / 12000.0, 0.0), 1.2)
+        speed = w["speed_8km_m_s"] + (w["speed_m_s"] - w["speed_8km_m_s"]) * x
+    frm = math.radians(w["from_deg"])
+    return -speed * math.cos(frm), -speed * math.sin(frm)
 
 
 class _Loop:
@@ -250,10 +303,16 @@ class _Loop:
         self.commands = np.zeros(len(names))
         self.fx = fx
         lag, play = fx.get("surface_lag"), fx.get("surface_backlash")
+        if lag is not None and play is not None:
+            raise AerosimError("surface_lag and surface_backlash are two forms of one linkage: give one")
         self.linkage = [_Linkage(lag["delay_s"], lag["tau_s"], dt) for _ in names] if lag is not None else None
         if play is not None:
             self.linkage = [_Backlash(math.radians(play["free_play_deg"]), play["omega_rad_s"], play["zeta"], dt)
                             for _ in names]
+        self.slosh = _Slosh(fx.get("cg_slosh"), vehicle.mass_kg, dt) if "cg_slosh" in fx else None
+        if "wind" in fx and "wind_jet" in fx:
+            raise AerosimError("wind and wind_jet are two forms of one wind: give one")
+        self.windy = "wind" in fx or "wind_jet" in fx
         self.float = fx.get("surface_float")
         self.floats = [n.startswith(("elevon", "elevator")) for n in names]
         self.ram: dict[int, list[float]] = {}
@@ -302,7 +361,7 @@ class _Loop:
             self.commands[i] += f(t)
 
     def _environment_start(self, ctx: StepContext) -> None:
-        if self.fx.get("wind") is not None:
+        if self.windy:
             self._wind(ctx)
         if (tb := self.fx.get("turbulence")) is not None:
             ctx.set("simulation/randomseed", float(self.seed))
@@ -311,12 +370,7 @@ class _Loop:
             ctx.set("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", tb["wind20ft_m_s"] / FT)
 
     def wind_ned(self, h_m: float) -> tuple[float, float]:
-        """The wind effect's (north, east) wind [m/s] at altitude ``h_m`` (linear shear)."""
-        w = self.fx.get("wind")
-        x = min(max((h_m - 8000.0) / 12000.0, 0.0), 1.2)
-        speed = w["speed_8km_m_s"] + (w["speed_m_s"] - w["speed_8km_m_s"]) * x
-        frm = math.radians(w["from_deg"])
-        return -speed * math.cos(frm), -speed * math.sin(frm)
+        return wind_ned(self.fx, h_m)
 
     def _wind(self, ctx: StepContext) -> None:
         # JSBSim flies in the frame of the air at release (the vehicle drifts with it on the
@@ -330,7 +384,7 @@ class _Loop:
 
     def _events(self, ctx: StepContext) -> None:
         t = ctx.t
-        if self.fx.get("wind") is not None and ctx.k > 0:
+        if self.windy and ctx.k > 0:
             self._wind(ctx)
         if (g := self.fx.get("gust")) is not None:
             x = (t - g["start_s"]) / g["length_s"]
@@ -354,6 +408,20 @@ class _Loop:
             else:
                 f = (t0 + 2 * r + d - t) / r
             loads["fx_n"] = loads.get("fx_n", 0.0) - pc["force_n"] * f
+        if (d := self.fx.get("drogue_snatch")) is not None and (pull := drogue_force(t, d)) > 0.0:
+            # against the airflow, from a point arm_m aft of the CG: body (-cos a cos b, -sin b, -sin a cos b)
+            a, b = ctx.get("aero/alpha-rad"), ctx.get("aero/beta-rad")
+            fx, fy, fz = (-pull * math.cos(a) * math.cos(b), -pull * math.sin(b), -pull * math.sin(a) * math.cos(b))
+            loads["fx_n"] = loads.get("fx_n", 0.0) + fx
+            loads["fy_n"] = loads.get("fy_n", 0.0) + fy
+            loads["fz_n"] = loads.get("fz_n", 0.0) + fz
+            # r = (-arm, 0, 0): M = r x F = (0, arm fz, -arm fy)
+            loads["my_nm"] = loads.get("my_nm", 0.0) + d["arm_m"] * fz
+            loads["mz_nm"] = loads.get("mz_nm", 0.0) - d["arm_m"] * fy
+        if self.slosh is not None:
+            if ctx.k > 0:
+                self.slosh.step(ctx.get("forces/fbx-total-lbs") * LBF)
+            loads["my_nm"] = loads.get("my_nm", 0.0) + self.slosh.cg_forward_m * ctx.get("forces/fbz-aero-lbs") * LBF
         if loads:
             ctx.external(**loads)
 

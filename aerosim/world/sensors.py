@@ -178,6 +178,10 @@ class SensorSuite:
         vt = sample("tas_m_s", ad.rate_hz, delay)
         alpha = sample("alpha_rad", ad.rate_hz, delay) - sample("q_rad_s", ad.rate_hz, delay) * x_boom / vt
         beta = sample("beta_rad", ad.rate_hz, delay) + sample("r_rad_s", ad.rate_hz, delay) * x_boom / vt
+        if (vd := self.effects.get("vane_dynamics")) is not None:
+            vanes = _vane_readings(clean, x_boom, vd)
+            ts = np.floor(t * ad.rate_hz + 1e-9) / ad.rate_hz
+            alpha, beta = (np.interp(ts, t_clean, x) for x in vanes)
         out["alpha_rad"] = noisy(alpha * e["alpha_scale"] + math.radians(e["alpha_bias_deg"]) + vane_bias[0], "air_data",
                                  "alpha_rad", "vane", _QUANTUM["vane"])
         out["beta_rad"] = noisy(beta * e["beta_scale"] + math.radians(e["beta_bias_deg"]) + vane_bias[1], "air_data",
@@ -214,3 +218,20 @@ class SensorSuite:
                                     "engine", "thrust_n", "thrust")
         frame = pd.DataFrame(out)
         return FlightData(frame, {"source": "synthetic sensors"})
+
+
+def _vane_readings(clean: pd.DataFrame, x_boom: float, e: dict) -> tuple[np.ndarray, np.ndarray]:
+    """The ``vane_dynamics`` effect's alpha and beta vane angles on the clean time grid: the local
+    flow at the boom (the rate-induced angles, an upwash of ``upwash_deg_per_cl`` per unit C_L,
+    the sidewash scale) through the vanes' second-order dynamics, w^2 / (s^2 + 2 zeta w s + w^2),
+    started at rest in the initial flow."""
+    from scipy.signal import lsim
+
+    t = clean["time_s"].to_numpy()
+    vt = np.maximum(clean["tas_m_s"].to_numpy(), 1.0)
+    alpha = (clean["alpha_rad"].to_numpy() - clean["q_rad_s"].to_numpy() * x_boom / vt
+             + math.radians(e["upwash_deg_per_cl"]) * clean["CL"].to_numpy())
+    beta = (clean["beta_rad"].to_numpy() + clean["r_rad_s"].to_numpy() * x_boom / vt) * e["beta_scale"]
+    w, z = e["omega_rad_s"], e["zeta"]
+    vane = ([w * w], [1.0, 2.0 * z * w, w * w])
+    return tuple(u[0] + lsim(vane, u - u[0], t)[1] for u in (alpha, beta))
