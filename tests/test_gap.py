@@ -105,6 +105,22 @@ def test_the_noise_floor_measures_what_a_fit_removes_in_sensor_sigmas():
     assert removed_in_noise(e0, e1, np.ones(2000), np.zeros(2000)) == np.inf
 
 
+@pytest.mark.parametrize("score, axis, own, sigmas, material", [
+    (0.08, None, None, 2.5, True),     # 7 % of the whole gap and 2 sigma removed
+    (0.08, None, None, 1.9, False),    # under the absolute floor
+    (0.05, None, None, 9.0, False),    # a two-axis hypothesis: the whole gap only
+    (0.04, 0.072, None, 4.7, True),    # a one-axis hypothesis: 7 % of its axis's gap, 3 sigma
+    (0.04, 0.083, None, 2.5, False),   # ... but the raised floor
+    (0.04, 0.060, None, 9.0, False),
+    (0.04, None, 0.6, 2.5, True),      # a sensor's error: half the share and half of its channel
+    (0.04, None, 0.4, 2.5, False),
+])
+def test_the_materiality_rule(score, axis, own, sigmas, material):
+    from aerosim.gap.which import is_material
+
+    assert is_material(score, axis, own, sigmas, min_score=0.07, min_channel_score=0.5) is material
+
+
 def test_reidentification_refits_the_axes_the_effect_acts_on(reference, vehicle):
     from aerosim.gap.candidates import derivative_corrections, with_reidentification
 

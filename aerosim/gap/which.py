@@ -22,7 +22,9 @@ twelve), half of that and at least ``min_channel_score`` (50 %) of the gap of on
 and, whatever the share, it must remove from one channel it can change (a sensor's error: one of
 its own) a held-out RMS of at least
 :data:`NOISE_FLOOR_SIGMAS` (2) times its sensor noise (the absolute floor: on a clean flight the
-whole gap is a few noise sigmas, and a share of it is less than the noise can hide);
+whole gap is a few noise sigmas, and a share of it is less than the noise can hide); a hypothesis
+of one axis (a gust, α̇ terms) is also material with 7 % of its axis's gap and
+:data:`AXIS_FLOOR_SIGMAS` (3) sigma removed;
 none of its parameters may sit at a physical bound (a hypothesis that needs a non-physical value is
 taken as absorbing something else), unless that bound is zero, where part of the hypothesis is
 simply absent (:func:`at_absent_bound`).
@@ -315,11 +317,13 @@ class Score:
     channel_scores: dict[str, float] = field(default_factory=dict)  # share of each channel's held-out gap removed
     rank_score: float = 0.0      # share removed on the channels the hypothesis can change
     removed_sigmas: dict[str, float] = field(default_factory=dict)  # held-out RMS removed per channel / its sensor noise
+    axis_score: float | None = None  # share removed of the held-out gap of its one axis's channels (one-axis hypotheses)
     note: str = ""               # why it was not fitted (the flight cannot show it)
 
     def as_dict(self) -> dict:
         return {"effect": self.name, "acts_on": self.acts_on, "score": _f(self.score),
                 "rank_score": _f(self.rank_score),
+                "axis_score": None if self.axis_score is None else _f(self.axis_score),
                 "significant": bool(self.significant), "p_value": _f(self.p_value),
                 "f_statistic": _f(self.f_statistic), "n_effective": _f(self.n_effective),
                 "parameters": {k: _f(v) for k, v in self.parameters.items()},
@@ -418,6 +422,18 @@ EARLY_EXIT_SHARE = 0.01
 #: alarm 3.3 sigma — so no floor tells that false alarm from a real effect, and this one is low
 #: enough to keep every effect found.
 NOISE_FLOOR_SIGMAS = 2.0
+AXIS_FLOOR_SIGMAS = 3.0
+#: The channels of each axis: a hypothesis that acts on one axis only (:attr:`Candidate.axes`) is
+#: also material when it removes ``min_score`` of the held-out gap of its axis's channels, as a
+#: sensor's error is on its own channels — a gust cannot remove the part of the gap the lateral
+#: model leaves — and removes :data:`AXIS_FLOOR_SIGMAS` of noise from one of them. On the scaled
+#: residuals the two axes share the gap about evenly, so this halves the share a one-axis
+#: hypothesis needs, and the floor is raised to keep the nulls quiet: measured on the seed-0
+#: suite (2026-12-22), the one-axis hypotheses that reach 7 % of their axis's gap on the DTFT1
+#: nulls remove at most 2.0 sigma; the 1-cosine gust on the ramp gust's flight 4.7 sigma (7.2 % of
+#: the longitudinal gap, 3.7 % of the whole), on the 1-cosine one 5.9.
+AXIS_CHANNELS = {"longitudinal": ("alpha_rad", "q_rad_s", "theta_rad", "ax_m_s2", "az_m_s2", "mach", "tas_m_s", "h_m"),
+                 "lateral": ("beta_rad", "p_rad_s", "r_rad_s", "phi_rad", "psi_rad", "ay_m_s2")}
 
 
 def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows: np.ndarray,
@@ -504,8 +520,13 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
         removed_sigmas[c] = removed_in_noise(r_base[sel], r_held[sel], problem.scale[sel], problem.noise[sel])
     own = [channel_scores[c] for c in cand.sensor_channels if c in channel_scores]
     audible = [removed_sigmas[c] for c in (cand.sensor_channels or removed_sigmas) if c in removed_sigmas]
-    material = ((score >= min_score or bool(own and score >= 0.5 * min_score and max(own) >= min_channel_score))
-                and max(audible, default=0.0) >= NOISE_FLOOR_SIGMAS)
+    axis_score = None
+    if not cand.sensor_channels and len(cand.axes) == 1:
+        sel = held & np.isin(problem.channel, AXIS_CHANNELS[cand.axes[0]])
+        j0a = float(np.sum(r_base[sel] ** 2))
+        axis_score = 1.0 - float(np.sum(r_held[sel] ** 2)) / j0a if j0a > 0 else 0.0
+    material = is_material(score, axis_score, max(own, default=None), max(audible, default=0.0),
+                           min_score, min_channel_score)
     significant = bool(pv < alpha / max(n_tests, 1) and material and not pinned)
     # the ranking key: the share of the held-out gap removed on the channels the hypothesis can
     # change (all of them, but for a sensor's error: its own)
@@ -520,7 +541,20 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
                  score, float(F), pv, significant, J1, J0, n_eff,
                  [dict(zip(cand.names, f.theta.tolist())) for f in fold_fits], r_held, None,
                  problem.evaluations - ev0, time.perf_counter() - t_start, pinned, channel_scores, rank,
-                 removed_sigmas=removed_sigmas)
+                 removed_sigmas=removed_sigmas, axis_score=axis_score)
+
+
+def is_material(score: float, axis_score: float | None, own_channel_score: float | None, loudest_sigmas: float,
+                min_score: float = 0.07, min_channel_score: float = 0.5) -> bool:
+    """The materiality rule (module docstring): ``score`` the share of the whole held-out gap
+    removed; ``axis_score`` of its one axis's channels (None for a hypothesis of both axes or a
+    sensor's error); ``own_channel_score`` the best share of a sensor's own channel (None for
+    any other hypothesis); ``loudest_sigmas`` the most noise sigmas removed from a channel it can
+    change."""
+    by_share = score >= min_score or (own_channel_score is not None and score >= 0.5 * min_score
+                                      and own_channel_score >= min_channel_score)
+    by_axis = axis_score is not None and axis_score >= min_score
+    return bool((by_share and loudest_sigmas >= NOISE_FLOOR_SIGMAS) or (by_axis and loudest_sigmas >= AXIS_FLOOR_SIGMAS))
 
 
 def removed_in_noise(r0: np.ndarray, r1: np.ndarray, scale: np.ndarray, noise: np.ndarray) -> float:
