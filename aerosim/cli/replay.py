@@ -112,6 +112,9 @@ def cmd_diagnose(args) -> dict:
 
     out = args.out
     if args.bench:
+        if args.flight:
+            raise AerosimError(f"diagnose --bench flies its own flights: it takes no FLIGHT (got "
+                               f"{', '.join(map(str, args.flight))})")
         from ..gap.bench import (ALL_SCENARIOS, DTFT2_EFFECTS, HARDSHIP, MISSPECIFIED, NULLS, OUT_OF_LIBRARY,
                                  SCENARIOS, TWO_EFFECT, run_benchmark, table)
 
@@ -267,7 +270,8 @@ def register(sub) -> None:
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="fit the candidates on this Dask cluster instead (tcp://host:8786; the same answers)")
     p.add_argument("--bench", action="store_true", help="run the withheld-effect benchmark instead")
-    p.add_argument("--scenario", action="append", default=None, help="--bench: only these scenarios (repeatable)")
+    p.add_argument("--scenario", action="extend", nargs="+", default=None, metavar="NAME",
+                   help="--bench: only these scenarios (--scenario A B, or repeated)")
     p.add_argument("--extended", action="store_true",
                    help="--bench: add the effects no candidate describes (right answer: unexplained), in-library "
                         "effects in other forms, further null flights (calm DTFT1, DTFT2, the stall manoeuvre) and "

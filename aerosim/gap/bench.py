@@ -80,8 +80,15 @@ OUT_OF_LIBRARY: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
 #: indicial build-up of lift (two exponentials) for the one-lag and alpha-dot hypotheses, a
 #: ramp-and-hold gust for the 1-cosine one, alpha-dot aerodynamics built up through a second-order
 #: lag for the instantaneous alpha-dot terms, free play and a second-order linkage for the
-#: delay-and-first-order actuator lag, and (on the stall manoeuvre) a separation point with an
-#: error-function static characteristic and one time constant for the tanh one with two.
+#: delay-and-first-order actuator lag, (on the stall manoeuvre) a separation point with an
+#: error-function static characteristic and one time constant for the tanh one with two, a
+#: transonic break skewed in Mach (half-cosine rise, exponential recovery) for the Gaussian one, a
+#: piecewise-linear loss of control effectiveness beyond a knee for s tanh(d/s), vanes with
+#: second-order dynamics and an upwash that follows the lift for bias, scale and delay, a CG moved
+#: by sloshing liquid ballast for a fixed offset, a jet-like wind layer for a linear shear, and a
+#: drogue opening (inflation, opening shock, steady drag, along the flow from a point aft of the
+#: CG) for a body-axis force pulse. The world's rate-limited actuators were tried as a further form
+#: and left out: the flight control cannot fly DTFT1 with a rate limit its segment would reach.
 MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "indicial_lag": (("indicial_lag",), ("wake_lag", "unsteady_alphadot")),
     "gust_ramp": (("gust_ramp",), ("vertical_gust",)),

@@ -15,6 +15,9 @@ Categories and where they act:
 * ``vehicle``     — the truth's mass properties (the model keeps vehicle.toml's);
 * ``environment`` — wind, gusts, turbulence (JSBSim's winds model);
 * ``event``       — an external force localised in time (:mod:`aerosim.jsbsim` external load);
+
+Effects whose description begins "another form of an in-library effect" are a physically different
+form of an effect the candidate library has a hypothesis for (the benchmark's misspecified group);
 * ``structure``, ``sensor`` — what the IMU reads (:mod:`aerosim.world.sensors`): a structural mode,
   a gyro range. These two and ``surface_float`` (elevons floating under their hinge moments) have no
   hypothesis in :mod:`aerosim.gap.candidates` on purpose: the diagnosis's right answer for them is
