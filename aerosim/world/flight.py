@@ -213,8 +213,7 @@ class _Slosh:
     spring along body x, pushed by the specific force, xi'' + 2 zeta w xi' + w^2 xi = -f_x (xi
     forward). The vehicle's CG moves forward by fraction xi; JSBSim keeps its CG where the mass
     properties put it, so the hook adds the moment the aerodynamic force has about the moved CG,
-    M_y = fraction xi F_z (the liquid's own reaction force, fraction xi'' m, is left out: a few
-    hundredths of a m/s^2)."""
+    M_y = fraction xi F_z (the liquid's own reaction force along x, fraction xi'' m, is left out)."""
 
     def __init__(self, e: dict, mass_kg: float, dt: float):
         self.fraction, self.w, self.z, self.mass, self.dt = e["slosh_fraction"], 2 * math.pi * e["freq_hz"], e["zeta"], mass_kg, dt
