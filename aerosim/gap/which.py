@@ -429,9 +429,12 @@ AXIS_FLOOR_SIGMAS = 3.0
 #: model leaves — and removes :data:`AXIS_FLOOR_SIGMAS` of noise from one of them. On the scaled
 #: residuals the two axes share the gap about evenly, so this halves the share a one-axis
 #: hypothesis needs, and the floor is raised to keep the nulls quiet: measured on the seed-0
-#: suite (2026-12-22), the one-axis hypotheses that reach 7 % of their axis's gap on the DTFT1
-#: nulls remove at most 2.0 sigma; the 1-cosine gust on the ramp gust's flight 4.7 sigma (7.2 % of
-#: the longitudinal gap, 3.7 % of the whole), on the 1-cosine one 5.9.
+#: suite (2026-12-22), on the DTFT1 nulls in turbulence, in calm air and with no GPS and a late
+#: start, the one-axis hypotheses that reach 7 % of their axis's gap remove at most 2.0 sigma (on
+#: the null with a trim change, a speed drift and open lateral loops, flow separation reached
+#: 12.8 % of the longitudinal gap and 8.0 sigma with parameters at their bounds: not significant);
+#: the 1-cosine gust on the ramp gust's flight 4.7 sigma (7.2 % of the longitudinal gap, 3.7 % of
+#: the whole), on the 1-cosine one 5.9.
 AXIS_CHANNELS = {"longitudinal": ("alpha_rad", "q_rad_s", "theta_rad", "ax_m_s2", "az_m_s2", "mach", "tas_m_s", "h_m"),
                  "lateral": ("beta_rad", "p_rad_s", "r_rad_s", "phi_rad", "psi_rad", "ay_m_s2")}
 
