@@ -38,6 +38,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.stats import f as f_dist
 
+from ..ident.output_error import AXIS_CHANNELS as OE_AXIS_CHANNELS
 from .candidates import CANDIDATES, Candidate, Context
 from .engine import Augmentation, GapReplay
 
@@ -435,8 +436,9 @@ AXIS_FLOOR_SIGMAS = 3.0
 #: 12.8 % of the longitudinal gap and 8.0 sigma with parameters at their bounds: not significant);
 #: the 1-cosine gust on the ramp gust's flight 4.7 sigma (7.2 % of the longitudinal gap, 3.7 % of
 #: the whole), on the 1-cosine one 5.9.
-AXIS_CHANNELS = {"longitudinal": ("alpha_rad", "q_rad_s", "theta_rad", "ax_m_s2", "az_m_s2", "mach", "tas_m_s", "h_m"),
-                 "lateral": ("beta_rad", "p_rad_s", "r_rad_s", "phi_rad", "psi_rad", "ay_m_s2")}
+#: (Output error's axis channels, with the air data and heading the replay also compares.)
+AXIS_CHANNELS = {"longitudinal": OE_AXIS_CHANNELS["longitudinal"] + ("mach", "h_m"),
+                 "lateral": OE_AXIS_CHANNELS["lateral"] + ("psi_rad",)}
 
 
 def linear_reduction(problem: Problem, cand: Candidate, theta: np.ndarray, rows: np.ndarray,
