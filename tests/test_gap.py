@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import math
 import subprocess
 import sys
 
@@ -45,6 +46,44 @@ def test_the_library_holds_every_hypothesis_the_issue_names():
     assert needed <= set(CANDIDATES)
     for c in CANDIDATES.values():
         assert np.all(c.lower < c.upper) and np.all(c.steps > 0), c.name
+
+
+def test_the_wind_layer_is_bickleys_jet_added_from_each_window_start():
+    """The wind-layer hypothesis against sech^2 written out (4 / (e^x + e^-x)^2), and its hook
+    against the increment a window starting at altitude h0 should see: U (s(h) - s(h0))."""
+    from aerosim.gap.candidates import wind_layer_speed
+    from aerosim.jsbsim.units import FT
+
+    core, width = 17000.0, 2500.0
+    for dh in (0.0, 1000.0, -2500.0, 2500.0, 6000.0):
+        x = dh / width
+        assert wind_layer_speed(core + dh, core, width) == pytest.approx(4.0 / (math.exp(x) + math.exp(-x)) ** 2)
+    assert wind_layer_speed(core - 2500.0, core, width) == pytest.approx(0.41997, abs=1e-5)
+    slope = np.gradient(wind_layer_speed(np.array([15000.0, 15001.0, 19000.0, 19001.0]), core, width))
+    assert slope[0] > 0 > slope[2]          # the shear changes sign through the core
+
+    class Ctx:
+        def __init__(self, k, h):
+            self.k, self.h, self.props = k, h, {}
+
+        def get(self, name):
+            assert name == "position/h-sl-meters"
+            return self.h
+
+        def set(self, name, value):
+            self.props[name] = value
+
+    aug = CANDIDATES["wind_layer"].augmentation([4.0, 20.0, core, width], None)
+    hook = aug.hook(25.0)
+    first = Ctx(0, 18500.0)
+    hook(first)
+    assert first.props == {}                 # the initial state is the reconstruction's, wind included
+    for h in (18500.0, 17000.0, 14000.0):
+        c = Ctx(1, h)
+        hook(c)
+        ds = 1.0 / math.cosh((h - core) / width) ** 2 - 1.0 / math.cosh(1500.0 / width) ** 2
+        assert c.props["atmosphere/wind-north-fps"] * FT == pytest.approx(4.0 * ds, abs=1e-12)
+        assert c.props["atmosphere/wind-east-fps"] * FT == pytest.approx(20.0 * ds, abs=1e-12)
 
 
 def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():

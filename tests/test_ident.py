@@ -114,6 +114,26 @@ def test_reconstruction_tracks_the_truth(flight, vehicle):
     assert abs(bias - flight.truth["sensor_biases"]["gyro_rad_s"][1]) < 1e-4
 
 
+@pytest.mark.parametrize("effect, limit_deg", [("wind_jet", 0.25), ("wind", 0.1), (None, 0.1)])
+def test_the_sheared_wind_reconstruction_follows_a_jet_without_taking_it_for_a_vane_bias(vehicle, effect, limit_deg):
+    """The diagnosis's step 1 (wind gradients as states): on a flight through the world's jet
+    layer (25 m/s at 17 km, its shear changing sign at the core, crossed in about 8 s), the
+    sideslip against the world's clean one. With the gradients' walk at 1e-5 (m/s)/m per sqrt(s)
+    the gradient could not follow, and the cross wind went into the beta vane's bias: beta off by
+    1.79 deg rms (measured 2026-12-22, seed 29); at 3e-4, 0.10 deg; the linear shear and no wind
+    0.03 and 0.02 deg."""
+    from aerosim.gap.bench import BACKGROUND, SEGMENT
+    from aerosim.gap.diagnose import _reconstruct
+    from aerosim.world import fly
+
+    flight = fly("dtft1", ((effect,) if effect else ()) + BACKGROUND, seed=29, duration_s=SEGMENT[1] + 1.0)
+    rec = _reconstruct(flight.measured, vehicle, *SEGMENT)
+    sel = (rec["time_s"] > SEGMENT[0]) & (rec["time_s"] < SEGMENT[1])
+    truth = np.interp(rec["time_s"], flight.clean["time_s"], flight.clean["beta_rad"])
+    err = np.degrees(rec["beta_rad"] - truth)[sel]
+    assert np.sqrt(np.mean(err ** 2)) < limit_deg
+
+
 def test_lateral_parameters_are_reported_unidentifiable_on_dtft1(identified):
     selected = [n for w in identified.windows.values() for n in w.selected]
     lateral = [n for n in selected if n.split(".")[0] in ("CS", "Cl", "Cn")]

@@ -61,7 +61,7 @@ SCENARIOS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "air_data": (("air_data",), ("alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
     "cg_offset": (("cg_offset",), ("cg_offset",)),
     "mass_error": (("mass_error",), ("mass_error",)),
-    "wind": (("wind",), ("wind_shear",)),
+    "wind": (("wind",), ("wind_shear", "wind_layer")),
     "gust": (("gust",), ("vertical_gust",)),
     "parachute": (("parachute",), ("external_event",)),
     "actuator_behind_sensors": (("actuator",), NO_EFFECT),
@@ -99,7 +99,7 @@ MISSPECIFIED: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "control_knee": (("control_knee",), ("control_nonlinearity",)),
     "vane_dynamics": (("vane_dynamics",), ("alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
     "cg_slosh": (("cg_slosh",), ("cg_offset",)),
-    "wind_jet": (("wind_jet",), ("wind_shear",)),
+    "wind_jet": (("wind_jet",), ("wind_shear", "wind_layer")),
     "drogue_snatch": (("drogue_snatch",), ("external_event",)),
 }
 #: Null flights beyond the suite's DTFT1 one, run with ``--extended``: DTFT1 in calm air, DTFT2,
@@ -114,12 +114,12 @@ TWO_EFFECT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "two_unsteady_gust": (("unsteady", "gust"), ("unsteady_alphadot", "unsteady_betadot", "vertical_gust")),
     "two_surface_lag_air_data": (("surface_lag", "air_data"),
                                  ("actuator_lag", "alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
-    "two_control_wind": (("control_nonlinearity=2.5", "wind"), ("control_nonlinearity", "wind_shear")),
+    "two_control_wind": (("control_nonlinearity=2.5", "wind"), ("control_nonlinearity", "wind_shear", "wind_layer")),
 }
 TWO_EFFECT_RIGHT: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "two_unsteady_gust": (("unsteady_alphadot", "unsteady_betadot"), ("vertical_gust",)),
     "two_surface_lag_air_data": (("actuator_lag",), ("alpha_vane_bias_scale", "beta_vane_bias_scale", "air_data_delay")),
-    "two_control_wind": (("control_nonlinearity",), ("wind_shear",)),
+    "two_control_wind": (("control_nonlinearity",), ("wind_shear", "wind_layer")),
 }
 #: Scenarios flown without the suite's light turbulence.
 CALM = ("null_calm",)

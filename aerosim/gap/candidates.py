@@ -24,6 +24,9 @@ air_data_delay        measurement chain       the vanes (and Mach) lag the motio
 cg_offset             vehicle                 the CG is not where the mass properties say (body x, z)
 mass_error            vehicle                 mass and inertias off by a ratio (all loads scale by 1/ratio)
 wind_shear            environment             a horizontal wind changing linearly with altitude
+wind_layer            environment             a wind layer peaked at one altitude (a jet): Bickley's
+                                              U sech^2((h - h_core)/L), north and east peaks, the core
+                                              within the altitudes the segment flew through
 vertical_gust         environment             one 1-cosine vertical gust (amplitude, start, length)
 external_event        event                   a body-axis force pulse (fx, fz, start, duration)
 none                  —                       nothing is missing
@@ -107,6 +110,7 @@ class Candidate:
     axes: tuple[str, ...] = ("longitudinal", "lateral")  # whose derivatives absorb it while it is missing
     excited: Callable[["Candidate", Context], str | None] | None = None  # why the flight cannot show it
     contradicts: tuple[str, ...] = ()  # vehicle.toml [known] quantities it would change (mass, inertia, cg)
+    bounds: Callable[["Candidate", Context], tuple[np.ndarray, np.ndarray]] | None = None  # the flight's own
 
     @property
     def names(self) -> list[str]:
@@ -383,6 +387,59 @@ def _wind_start(cand, ctx: Context):
     return np.array([np.polyfit(h, r.loc[sel, c].to_numpy(), 1)[0] for c in ("w_n", "w_e")])
 
 
+def wind_layer_speed(h_m, core_m: float, half_width_m: float):
+    """The wind layer's profile per unit peak, sech^2((h - h_core)/L) (Bickley's jet): 1 at the core,
+    0.42 at one half-width, its gradient changing sign through the core."""
+    return 1.0 / np.cosh(np.clip((np.asarray(h_m, float) - core_m) / max(half_width_m, 1.0), -300.0, 300.0)) ** 2
+
+
+def _wind_layer(theta, vehicle):
+    un, ue, core, width = theta
+
+    def factory(t0):
+        w0 = [None]
+
+        def hook(ctx):
+            if ctx.k == 0:
+                return
+            s = float(wind_layer_speed(ctx.get("position/h-sl-meters"), core, width))
+            if w0[0] is None:  # the window starts from the reconstruction's air-relative state
+                w0[0] = s
+            ctx.set("atmosphere/wind-north-fps", un * (s - w0[0]) / FT)
+            ctx.set("atmosphere/wind-east-fps", ue * (s - w0[0]) / FT)
+        return hook
+
+    return Augmentation(hook=factory)
+
+
+def _flown_altitudes(ctx: Context) -> tuple[float, float] | None:
+    r = ctx.reconstruction
+    if r is None or "h_m" not in r:
+        return None
+    sel = (r["time_s"] >= ctx.segment[0]) & (r["time_s"] <= ctx.segment[1])
+    h = r.loc[sel, "h_m"].to_numpy()
+    return (float(np.min(h)), float(np.max(h))) if h.size else None
+
+
+def _wind_layer_grid(cand, ctx: Context):
+    """Cores at five altitudes across the segment's (from the reconstruction), two half-widths."""
+    flown = _flown_altitudes(ctx)
+    if flown is None:
+        return [cand.x0(ctx)]
+    return [np.array([0.0, 0.0, c, w]) for c in np.linspace(*flown, 5) for w in (1000.0, 2500.0)]
+
+
+def _wind_layer_bounds(cand, ctx: Context):
+    """The core within the altitudes the segment flew through: a layer whose core the flight does
+    not cross is a shear curving with altitude, which the hypothesis does not claim."""
+    lower, upper = cand.lower.copy(), cand.upper.copy()
+    flown = _flown_altitudes(ctx)
+    if flown is not None and flown[1] > flown[0]:
+        j = cand.names.index("core_altitude_m")
+        lower[j], upper[j] = flown
+    return lower, upper
+
+
 def _gust(theta, vehicle):
     amp, t0, length = theta
     length = max(length, 0.05)
@@ -509,9 +566,14 @@ def with_reidentification(effect: Candidate, theta: np.ndarray, corrections: Can
         augs = [a for a in (effect.augmentation(th[:n], v), corrections.augmentation(th[n:], v)) if a is not None]
         return compose(augs)
 
+    def bounds(c, ctx):
+        lo, hi = effect.bounds(effect, ctx)
+        return np.concatenate([lo, corrections.lower]), np.concatenate([hi, corrections.upper])
+
     return Candidate(f"{effect.name}+reidentified", effect.acts_on,
                      f"{effect.description}, with the base derivatives refitted", effect.parameters
-                     + corrections.parameters, build, start=lambda c, ctx: x0.copy(), axes=effect.axes)
+                     + corrections.parameters, build, start=lambda c, ctx: x0.copy(), axes=effect.axes,
+                     bounds=bounds if effect.bounds is not None else None)
 
 
 def _event_grid(cand, ctx: Context):
@@ -572,6 +634,12 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("wind_shear", "environment", "a horizontal wind changing linearly with altitude",
               (_p("north_m_s_per_km", 0, -20, 20, 0.5, "m/s/km"), _p("east_m_s_per_km", 0, -20, 20, 0.5, "m/s/km")),
               _wind_shear, _wind_start),
+    Candidate("wind_layer", "environment", "a wind layer peaked at one altitude (a jet)",
+              (_p("north_peak_m_s", 0, -60, 60, 1.0, "m/s"), _p("east_peak_m_s", 0, -60, 60, 1.0, "m/s"),
+               _p("core_altitude_m", 15000.0, 0.0, 50000.0, 100.0, "m"),
+               _p("half_width_m", 1500.0, 300.0, 8000.0, 100.0, "m")),
+              _wind_layer, linear=("north_peak_m_s", "east_peak_m_s"), grid=_wind_layer_grid,
+              bounds=_wind_layer_bounds),
     Candidate("vertical_gust", "environment", "one 1-cosine vertical gust",
               (_p("amplitude_m_s", 0, -30, 30, 0.5, "m/s"), _p("start_s", 0, -1e9, 1e9, 0.05, "s"),
                _p("length_s", 1.0, 0.2, 5.0, 0.1, "s")), _gust, _gust_start, linear=("amplitude_m_s",),

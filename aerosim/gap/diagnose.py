@@ -189,7 +189,8 @@ def default_segment(flight: FlightData) -> tuple[float, float]:
 
 def _reconstruct(flight: FlightData, vehicle: Vehicle, start: float, end: float) -> pd.DataFrame:
     """Step 1 with a sheared wind: a replay started from a reconstruction whose wind lags the shear
-    starts with the wrong sideslip (the vane bias takes up the difference)."""
+    starts with the wrong sideslip (the vane bias takes up the difference); the gradients walk
+    (``ReconstructionSettings.shear_walk``) so that a shear changing with altitude is followed."""
     t = flight.frame["time_s"]
     settings = ReconstructionSettings.for_vehicle(vehicle)
     settings.wind_shear = True

@@ -62,7 +62,10 @@ class ReconstructionSettings:
     bias_walk: float = 1e-5
     wind_walk: float = 0.1
     wind_shear: bool = False          # estimate dW/dh too (states g_n, g_e) [(m/s)/m]
-    shear_walk: float = 1e-5
+    # (m/s)/m per sqrt(s): a gradient that changes with altitude (a jet layer's shear reverses over
+    # a few km, crossed in seconds on a descent) must be followed, or the cross wind it leaves goes
+    # into the beta vane's bias (issue 22: 1e-5 left beta 1.8 deg off through the world's jet)
+    shear_walk: float = 3e-4
     initial_sigma: dict = field(default_factory=lambda: {
         "u": 2.0, "v": 1.0, "w": 1.0, "p": 0.01, "q": 0.01, "r": 0.01, "phi": 0.01, "theta": 0.01,
         "psi": 0.01, "h": 10.0, "CX": 0.05, "CY": 0.05, "CZ": 0.2, "Cl": 0.01, "Cm": 0.05, "Cn": 0.01,
