@@ -86,6 +86,28 @@ def test_the_wind_layer_is_bickleys_jet_added_from_each_window_start():
         assert c.props["atmosphere/wind-east-fps"] * FT == pytest.approx(20.0 * ds, abs=1e-12)
 
 
+def test_the_wind_layers_core_is_bounded_by_the_altitudes_flown_also_when_reidentified():
+    import pandas as pd
+
+    from aerosim.gap.candidates import Context, derivative_corrections, with_reidentification
+
+    t = np.linspace(10.0, 50.0, 81)
+    rec = pd.DataFrame({"time_s": t, "h_m": 20000.0 - 200.0 * (t - 10.0)})   # 20 km down to 12 km
+    ctx = Context(None, t, np.array(["alpha_rad"] * t.size), np.zeros(t.size), (17.0, 45.0), lambda x: x, rec)
+    layer = CANDIDATES["wind_layer"]
+    j = layer.names.index("core_altitude_m")
+    lower, upper = layer.bounds(layer, ctx)
+    assert (lower[j], upper[j]) == (13000.0, 18600.0)      # 17 s and 45 s of the segment
+    others = [k for k in range(len(layer.names)) if k != j]
+    assert np.array_equal(lower[others], layer.lower[others]) and np.array_equal(upper[others], layer.upper[others])
+    assert all(lower[j] <= x[j] <= upper[j] for x in layer.starts(ctx))
+    corr = derivative_corrections(None, None, axes=("longitudinal", "lateral"))
+    joint = with_reidentification(layer, layer.x0(ctx), corr)
+    jl, ju = joint.bounds(joint, ctx)
+    assert np.array_equal(jl, np.concatenate([lower, corr.lower])) and np.array_equal(ju, np.concatenate([upper, corr.upper]))
+    assert CANDIDATES["wind_shear"].bounds is None
+
+
 def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():
     rng = np.random.default_rng(3)
     noise = rng.normal(size=400)
