@@ -106,6 +106,11 @@ def test_the_wind_layers_core_is_bounded_by_the_altitudes_flown_also_when_reiden
     jl, ju = joint.bounds(joint, ctx)
     assert np.array_equal(jl, np.concatenate([lower, corr.lower])) and np.array_equal(ju, np.concatenate([upper, corr.upper]))
     assert CANDIDATES["wind_shear"].bounds is None
+    for name in ("vertical_gust", "external_event"):   # an event starts within the segment (from 1 s before)
+        cand = CANDIDATES[name]
+        lo, hi = cand.bounds(cand, ctx)
+        k = cand.names.index("start_s")
+        assert (lo[k], hi[k]) == (16.0, 45.0), name
 
 
 def test_runs_and_whiteness_tests_tell_a_systematic_error_from_noise():

@@ -440,6 +440,14 @@ def _wind_layer_bounds(cand, ctx: Context):
     return lower, upper
 
 
+def _start_within_segment(cand, ctx: Context):
+    """An event's start time within the segment (from a second before it)."""
+    lower, upper = cand.lower.copy(), cand.upper.copy()
+    j = cand.names.index("start_s")
+    lower[j], upper[j] = ctx.segment[0] - 1.0, ctx.segment[1]
+    return lower, upper
+
+
 def _gust(theta, vehicle):
     amp, t0, length = theta
     length = max(length, 0.05)
@@ -643,11 +651,12 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
     Candidate("vertical_gust", "environment", "one 1-cosine vertical gust",
               (_p("amplitude_m_s", 0, -30, 30, 0.5, "m/s"), _p("start_s", 0, -1e9, 1e9, 0.05, "s"),
                _p("length_s", 1.0, 0.2, 5.0, 0.1, "s")), _gust, _gust_start, linear=("amplitude_m_s",),
-              grid=_gust_grid, axes=("longitudinal",)),
+              grid=_gust_grid, axes=("longitudinal",), bounds=_start_within_segment),
     Candidate("external_event", "event", "a body-axis force pulse",
               (_p("fx_n", 0, -1e5, 1e5, 200.0, "N"), _p("fz_n", 0, -1e5, 1e5, 200.0, "N"),
                _p("start_s", 0, -1e9, 1e9, 0.05, "s"), _p("duration_s", 1.0, 0.1, 6.0, 0.05, "s")),
-              _event, _event_start, linear=("fx_n", "fz_n"), grid=_event_grid, axes=("longitudinal",)),
+              _event, _event_start, linear=("fx_n", "fz_n"), grid=_event_grid, axes=("longitudinal",),
+              bounds=_start_within_segment),
 )}
 
 def _model_error(axis: str) -> Candidate:

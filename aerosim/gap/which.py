@@ -473,9 +473,6 @@ def score_candidate(problem: Problem, cand: Candidate, r_base: np.ndarray,
     t_start = time.perf_counter()
     ev0 = problem.evaluations
     lower, upper = cand.bounds(cand, ctx) if cand.bounds is not None else (cand.lower.copy(), cand.upper.copy())
-    for j, name in enumerate(cand.names):
-        if name == "start_s":
-            lower[j], upper[j] = segment[0] - 1.0, segment[1]
     held = folds.heldout
     r_held = r_base.copy()
     fold_fits = []
