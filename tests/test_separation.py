@@ -89,6 +89,23 @@ def test_a_second_effect_is_retried_on_the_share_of_the_gap_the_first_leaves():
     assert pool == ["transonic_break"] and "vertical_gust" not in history
 
 
+def test_a_candidate_whose_fit_was_led_astray_is_retried_and_one_not_fitted_is_not():
+    """Seen on seed 0's gust beside alpha-dot aerodynamics: in round 1 the 1-cosine gust fitted one
+    fold's data as -15 m/s for 0.9 s at 42 s and predicted the other fold worse than no fit (score
+    -1.50); judged by its share it was never tried again. A fit that predicts worse than nothing
+    was not a judgement of the hypothesis; a candidate not fitted at all (early exit, no fold
+    solutions) scored 0 by being unable to touch the gap, and is not retried."""
+    from aerosim.gap.diagnose import retry_pool
+
+    best = Score("unsteady_alphadot", "pitch", score=0.39, significant=True)
+    astray = Score("vertical_gust", "pitch", score=-1.50, fold_parameters=[{"amplitude_m_s": -15.0}] * 2)
+    unfitted = Score("mass_error", "pitch", score=0.0)
+    slightly_worse = Score("wind_shear", "pitch", score=-0.001, fold_parameters=[{"dwn_dh": 0.0}] * 2)
+    pool = retry_pool([best, astray, unfitted, slightly_worse], best, 0.07, {})
+    assert pool == ["vertical_gust", "wind_shear"]
+    assert retry_pool([best, Score("vertical_gust", "pitch", score=-1.5)], best, 0.07, {}) == []
+
+
 def test_a_parameter_at_a_bound_of_zero_is_an_absent_part_not_a_nonphysical_value():
     """An actuator lag fitted with no transport delay (delay 0 s, its lower bound) is a pure
     first-order lag, which the physics allows; a lag time constant against the top of its range

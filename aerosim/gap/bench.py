@@ -238,6 +238,7 @@ def _run_scenario(args, prepared: dict | None = None) -> dict:
     return {"scenario": name, "effects": list(effects), "hardships": list(HARDSHIPS_OF.get(name, ())),
             "seed": seed + index, "right_answers": list(right),
             "top": d.top, "correct": d.top in right, "accepted": accepted,
+            "accepted_parameters": {s.name: s.parameters for s in d.accepted},
             "both_found": (all(any(a in r for a in accepted) for r in TWO_EFFECT_RIGHT[name])
                            if name in TWO_EFFECT else None),
             "answer_set": [a["effect"] for a in d.answer_set],

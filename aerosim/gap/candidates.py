@@ -75,6 +75,7 @@ class Context:
     mach_of_time: Callable[[np.ndarray], np.ndarray]
     reconstruction: pd.DataFrame | None = None
     envelope: dict = field(default_factory=dict)   # the ranges the parameter set was identified on
+    earlier: dict = field(default_factory=dict)    # candidate -> its fold solutions from the round it fitted best
 
     def peak(self, channel: str, smooth_s: float = 0.5) -> tuple[float, float, float]:
         """Time of the largest smoothed |residual| of a channel, and the span above half of it."""
@@ -196,7 +197,8 @@ class SeparationPoint:
     """The flow-separation hypothesis' internal state, stepped along a history of alpha.
 
     tau1 dx/dt + x = x0(alpha - tau2 alpha-dot), x0(a) = (1 - tanh(s (a - alpha*))) / 2, with the time
-    constants in vehicle lengths travelled (L/V); x = 1 attached, 0 separated. It starts at its
+    constants in vehicle lengths travelled (L/V), tau2 >= 0 (Goman and Khrabrov's quasi-steady delay
+    of the separation point: a lag, not a lead); x = 1 attached, 0 separated. It starts at its
     static value (a window's history before its start is unknown).
     """
 
@@ -615,7 +617,7 @@ CANDIDATES: dict[str, Candidate] = {c.name: c for c in (
               _transonic, _transonic_start, linear=("dCm_dalpha_peak", "dCL_dalpha_peak"), axes=("longitudinal",)),
     Candidate("flow_separation", "aerodynamics", "flow separation with a separation-point state (stall hysteresis)",
               (_p("alpha_star_deg", 12.0, 3.0, 30.0, 0.25, "deg"), _p("steepness_per_deg", 0.3, 0.05, 2.0, 0.02, "1/deg"),
-               _p("tau1_lengths", 10.0, 0.5, 80.0, 1.0, "L/V"), _p("tau2_lengths", 3.0, -5.0, 30.0, 0.5, "L/V"),
+               _p("tau1_lengths", 10.0, 0.5, 80.0, 1.0, "L/V"), _p("tau2_lengths", 3.0, 0.0, 30.0, 0.5, "L/V"),
                # separated flow loses lift and adds drag (physical bounds); the pitch break has either sign
                _p("dCL_separated", -0.1, -10.0, 0.0, 0.1, "1/rad"), _p("dCm_separated", 0.0, -0.3, 0.3, 0.002, "1"),
                _p("dCD_separated", 0.005, 0.0, 0.5, 0.005, "1")), _separation,

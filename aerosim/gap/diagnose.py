@@ -298,8 +298,10 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
         sim_effect = sim_after = sim_base
         pool = names
         pool_history: dict[str, float] = {}   # candidate -> its best share of the gap left, over the rounds
+        earlier: dict[str, list[np.ndarray]] = {}   # candidate -> its fold solutions in that round
         for round_ in range(max(max_effects, 1)):
-            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec, dict(params.envelope))
+            ctx = Context(vehicle, problem.time, problem.channel, r_base, seg, mach, rec, dict(params.envelope),
+                          dict(earlier))
             scores = _score_candidates(problem, pool, (r_base, folds, ctx, seg, len(names), alpha, min_score),
                                        workers, say, f"which (round {round_ + 1})", scheduler)
             for s in scores:
@@ -372,7 +374,11 @@ def diagnose(flight: FlightData, vehicle: Vehicle, params: ParameterSet, *, hold
                 say(f"how far: {best.name} joins the base model")
                 base_augs.append(effect.augmentation(list(best.parameters.values()), vehicle))
                 sim_after = sim_effect
+            before = dict(pool_history)
             pool = retry_pool(scores, best, min_score, pool_history)
+            for s in scores:
+                if s.fold_parameters and pool_history.get(s.name, 0.0) > before.get(s.name, 0.0):
+                    earlier[s.name] = [np.array([d[n] for n in CANDIDATES[s.name].names]) for d in s.fold_parameters]
             if round_ + 1 >= max_effects or not pool:
                 break
             problem.set_base(compose(base_augs))
@@ -402,7 +408,11 @@ def retry_pool(scores: list[Score], best: Score, min_score: float, history: dict
     the first round is a share of a gap the first one dominates (a gust that removes 3 % of a gap
     of which the alpha-dot aerodynamics remove 60 % removes 7.5 % of the rest). ``history``
     (updated here) keeps each candidate's best such share over the rounds, so one that fitted well
-    in an earlier round is retried in every later one."""
+    in an earlier round is retried in every later one. So is one whose fit predicts its held-out
+    data worse than no fit at all (a negative score): it was not judged but led astray, its fit
+    having chased the gap the first effect leaves in one fold's data (seen: a 1-cosine gust beside
+    alpha-dot aerodynamics fitted as -15 m/s for 0.9 s at 42 s, score -1.50, and was never tried
+    against the base with the alpha-dot terms in it)."""
     left = max(1.0 - best.score, 1e-9)
     history = {} if history is None else history
     for s in scores:
@@ -410,7 +420,8 @@ def retry_pool(scores: list[Score], best: Score, min_score: float, history: dict
             history[s.name] = max(history.get(s.name, 0.0), s.score / left)
     history.pop(best.name, None)
     fitted_well = {n for n, share in history.items() if share >= 0.5 * min_score}
-    pool = [s.name for s in scores if s.name != best.name and (s.significant or s.name in fitted_well)]
+    astray = {s.name for s in scores if s.score < 0 and s.fold_parameters}
+    pool = [s.name for s in scores if s.name != best.name and (s.significant or s.name in fitted_well | astray)]
     return pool + sorted(fitted_well - {s.name for s in scores})
 
 

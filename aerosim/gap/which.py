@@ -267,10 +267,20 @@ def fit_candidate(problem: Problem, cand: Candidate, x0: np.ndarray,
 
 
 def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
-    """The candidate's starting point: of its alternatives, the best once its amplitudes are fitted."""
-    starts = [np.clip(x, lower, upper) for x in cand.starts(ctx)]
+    """The candidate's starting point: of its alternatives — and of its fold solutions from the
+    round where it fitted best (``ctx.earlier``: a second effect retried against a new base starts
+    where it was found, not only from its grid) — the best once its amplitudes are fitted (a
+    candidate without amplitudes: its first start, or an earlier solution that fits better)."""
+    grid = [np.clip(x, lower, upper) for x in cand.starts(ctx)]
+    earlier = [np.clip(np.asarray(x, float), lower, upper) for x in ctx.earlier.get(cand.name, ())]
     mask = cand.linear_mask
-    if not mask.any() or len(starts) == 1:
+    if not mask.any():
+        if not earlier:
+            return grid[0]
+        cost = lambda x: float(np.sum(problem.residual(cand.augmentation(x, problem.vehicle))[rows] ** 2))  # noqa: E731
+        return min([grid[0], *earlier], key=cost)
+    starts = grid + earlier
+    if len(starts) == 1:
         return starts[0]
     if mask.sum() == 1:  # one amplitude: its best value at each start by projection (one replay each)
         j = int(np.flatnonzero(mask)[0])
