@@ -120,3 +120,36 @@ def test_a_parameter_at_a_bound_of_zero_is_an_absent_part_not_a_nonphysical_valu
     assert not at_absent_bound(-0.2999, -0.3, 0.3, 0.6)
     assert at_absent_bound(-1e-4, -10.0, 0.0, 10.0)        # a separated-flow lift loss of zero
     assert not at_absent_bound(0.05, delay.lower, delay.upper, delay.upper - delay.lower)
+
+
+def test_a_retried_candidate_starts_from_its_earlier_solution_when_that_fits_better():
+    """A pulse of unknown time on a residual: the grid's starts (10 s, 40 s) are far from the pulse
+    at 27 s, the earlier round's solution is on it. The start is the earlier solution with its
+    amplitude refitted by projection; without it, the grid's better point."""
+    from aerosim.gap.candidates import CandidateParameter, Candidate, Context
+    from aerosim.gap.which import _best_start
+
+    t = np.arange(0.0, 50.0, 0.1)
+    pulse = lambda a, t0: a * np.exp(-0.5 * ((t - t0) / 0.8) ** 2)   # noqa: E731
+
+    class Pulse:      # what the fake problem's residual needs of an augmentation
+        def __init__(self, theta):
+            self.a, self.t0 = theta
+
+    class FakeProblem:
+        vehicle = None
+
+        def residual(self, aug):
+            return pulse(3.0, 27.0) - (pulse(aug.a, aug.t0) if aug is not None else 0.0)
+
+    cand = Candidate("pulse", "event", "a pulse", (CandidateParameter("a", 0.0, -10, 10, 0.5, "m/s"),
+                                                   CandidateParameter("t0", 10.0, 0, 50, 0.05, "s")),
+                     lambda th, v: Pulse(th), linear=("a",),
+                     grid=lambda c, ctx: [np.array([0.0, 10.0]), np.array([0.0, 40.0])])
+    rows = np.ones(t.size, bool)
+    lo, hi = cand.lower, cand.upper
+    ctx = Context(None, t, np.full(t.size, "az"), pulse(3.0, 27.0), (0.0, 50.0), lambda x: x)
+    assert _best_start(FakeProblem(), cand, ctx, rows, lo, hi)[1] in (10.0, 40.0)
+    ctx.earlier = {"pulse": [np.array([-1.0, 27.1])]}
+    start = _best_start(FakeProblem(), cand, ctx, rows, lo, hi)
+    assert start[1] == 27.1 and abs(start[0] - 3.0) < 0.2     # its amplitude refitted, not carried
