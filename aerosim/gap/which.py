@@ -272,7 +272,7 @@ def _best_start(problem, cand, ctx, rows, lower, upper) -> np.ndarray:
     where it was found, not only from its grid) — the best once its amplitudes are fitted (a
     candidate without amplitudes: its first start, or an earlier solution that fits better)."""
     grid = [np.clip(x, lower, upper) for x in cand.starts(ctx)]
-    earlier = [np.clip(np.asarray(x, float), lower, upper) for x in ctx.earlier.get(cand.name, ())]
+    earlier = [np.clip(np.asarray(x, float), lower, upper) for x in getattr(ctx, "earlier", {}).get(cand.name, ())]
     mask = cand.linear_mask
     if not mask.any():
         if not earlier:
